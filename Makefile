@@ -1,0 +1,204 @@
+# tauq — fixed-point motion-control firmware and its host tools.
+# Plain GNU Make, out of tree in $(BUILD)/. `make help` lists the targets.
+
+SHELL := bash
+.SHELLFLAGS := -o pipefail -c
+.DEFAULT_GOAL := all
+.DELETE_ON_ERROR:
+.SECONDARY:
+.SUFFIXES:
+
+BUILD ?= build
+OUT ?= out
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
+
+# ---------------------------------------------------------------------------
+# Debian packages (make deps). Later subsystems add theirs here.
+DEB_PACKAGES := g++ make python3 \
+	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
+	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev
+
+DEPS_STAMP := $(BUILD)/.deps-ok
+
+# ---------------------------------------------------------------------------
+# Toolchains and flags
+HOST_CXX ?= g++
+ARM_CXX := arm-none-eabi-g++
+ARM_NM := arm-none-eabi-nm
+ARM_SIZE := arm-none-eabi-size
+ARM_OBJCOPY := arm-none-eabi-objcopy
+QEMU ?= qemu-system-arm
+
+GEN := $(BUILD)/gen
+INCLUDES := -Ifirmware -Ihal/include -Ihal -I$(GEN) -isystem /usr/include/eigen3
+WARN := -Wall -Wextra -Wshadow -Werror
+# Firmware rules, on every build of firmware code (host or target).
+FW_RULES := -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE
+
+HOST_CXXFLAGS := -std=c++17 -O2 -g $(WARN) $(INCLUDES)
+ASAN_CXXFLAGS := -std=c++17 -O1 -g $(WARN) $(INCLUDES) \
+	-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+ASAN_LDFLAGS := -fsanitize=address,undefined
+
+ARM_ARCH := -mcpu=cortex-m3 -mthumb
+ARM_CXXFLAGS := -std=c++17 -Os -g $(ARM_ARCH) $(WARN) $(INCLUDES) $(FW_RULES) \
+	-DTAUQ_TARGET -DEIGEN_MAX_STATIC_ALIGN_BYTES=0 \
+	-ffunction-sections -fdata-sections -fno-threadsafe-statics -fno-use-cxa-atexit \
+	-fno-unwind-tables -fno-asynchronous-unwind-tables
+ARM_LDFLAGS := $(ARM_ARCH) -nostartfiles -T hal/mps2-an385/linker.ld -Wl,--gc-sections \
+	--specs=nano.specs
+
+# ---------------------------------------------------------------------------
+# Sources
+FW_SELFTEST_SRC := firmware/app/selftest.cpp firmware/app/text_out.cpp
+SELFTEST_MAIN := firmware/app/selftest_main.cpp
+HAL_SIL_SRC := hal/sil/sil_hal.cpp hal/sil/fake_plant.cpp
+HAL_MOCK_SRC := hal/mock/hal_mock.cpp
+HAL_MPS2_SRC := $(wildcard hal/mps2-an385/*.cpp)
+
+FX_TABLES := $(GEN)/fx/tables.gen.hpp
+SELFTEST_VECTORS := $(GEN)/app/selftest_vectors.gen.hpp
+GENERATED := $(FX_TABLES) $(SELFTEST_VECTORS)
+
+# Unit tests: tests/unit/test_NAME.cpp, linked with the objects listed in
+# TEST_LINK_NAME (default: none besides the test itself).
+UNIT_TESTS := $(patsubst tests/unit/%.cpp,%,$(wildcard tests/unit/test_*.cpp))
+TEST_LINK_test_selftest := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
+TEST_LINK_test_sil_hal := $(HAL_SIL_SRC)
+TEST_LINK_test_no_alloc := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
+
+TARGET_DIR := $(BUILD)/target/mps2-an385
+SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
+HOST_SELFTEST := $(BUILD)/host/bin/tauq-selftest
+
+obj = $(patsubst %.cpp,$(1)/%.o,$(2))
+HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
+ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(UNIT_TESTS))
+
+# ---------------------------------------------------------------------------
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report
+
+help:
+	@echo "make deps      install the Debian packages tauq needs (idempotent)"
+	@echo "make           host build: tools, self-test, unit tests"
+	@echo "make firmware  cross-compiled Cortex-M3 image $(SELFTEST_ELF)"
+	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
+	@echo "make run       run the firmware self-test on the host (SIL HAL) and in QEMU; results in $(OUT)/"
+	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
+	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
+
+deps:
+	@host/tools/deps.sh install $(DEB_PACKAGES)
+	@mkdir -p $(BUILD) && touch $(DEPS_STAMP)
+
+# Every build checks the packages once per Makefile change and installs what
+# is missing (or says exactly what is, when it cannot install).
+$(DEPS_STAMP): Makefile host/tools/deps.sh
+	@host/tools/deps.sh ensure $(DEB_PACKAGES)
+	@mkdir -p $(@D) && touch $@
+
+all: $(HOST_SELFTEST) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
+
+firmware: $(SELFTEST_ELF) size
+
+# ---------------------------------------------------------------------------
+# Compile rules. Each also writes a compile_commands.json fragment.
+define compile_rule
+$(1)/%.o: %.cpp $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	@printf '{"directory":"%s","file":"%s","command":"%s"},\n' "$$(CURDIR)" "$$<" \
+		"$(2) $(3) -c $$< -o $$@" > $$@.json
+	$(2) $(3) -MMD -MP -c $$< -o $$@
+endef
+$(eval $(call compile_rule,$(BUILD)/host,$(HOST_CXX),$(HOST_CXXFLAGS) $$(FW_FLAGS)))
+$(eval $(call compile_rule,$(BUILD)/asan,$(HOST_CXX),$(ASAN_CXXFLAGS) $$(FW_FLAGS)))
+$(eval $(call compile_rule,$(TARGET_DIR),$(ARM_CXX),$(ARM_CXXFLAGS)))
+
+# Firmware, HAL and tests obey the firmware rules on the host too; host tools
+# (host/, plant/) may use exceptions and the standard library freely.
+$(BUILD)/host/firmware/%.o $(BUILD)/asan/firmware/%.o: FW_FLAGS := $(FW_RULES)
+$(BUILD)/host/hal/%.o $(BUILD)/asan/hal/%.o: FW_FLAGS := $(FW_RULES)
+$(BUILD)/host/tests/%.o $(BUILD)/asan/tests/%.o: FW_FLAGS := $(FW_RULES) -Itests
+
+# ---------------------------------------------------------------------------
+# Generated headers (host-computed constants; the firmware has no floating point)
+$(BUILD)/host/bin/gen_fx_tables: host/tools/gen_fx_tables.cpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(HOST_CXX) -std=c++17 -O2 $(WARN) $< -o $@
+
+$(FX_TABLES): $(BUILD)/host/bin/gen_fx_tables
+	@mkdir -p $(@D)
+	$< $@
+
+$(BUILD)/host/bin/gen_selftest_vectors: host/tools/gen_selftest_vectors.cpp $(FX_TABLES) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $< -o $@
+
+$(SELFTEST_VECTORS): $(BUILD)/host/bin/gen_selftest_vectors
+	@mkdir -p $(@D)
+	$< $@
+
+# ---------------------------------------------------------------------------
+# Host programs
+$(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_SIL_SRC))
+	@mkdir -p $(@D)
+	$(HOST_CXX) $^ -o $@
+
+.SECONDEXPANSION:
+$(BUILD)/host/tests/%: $(BUILD)/host/tests/unit/%.o $$(call obj,$(BUILD)/host,$$(TEST_LINK_%))
+	$(HOST_CXX) $^ -lcmocka -o $@
+
+$(BUILD)/asan/tests/%: $(BUILD)/asan/tests/unit/%.o $$(call obj,$(BUILD)/asan,$$(TEST_LINK_%))
+	$(HOST_CXX) $(ASAN_LDFLAGS) $^ -lcmocka -o $@
+
+FX_REPORT := $(BUILD)/host/bin/fx_error_report
+$(FX_REPORT): $(BUILD)/host/tests/tools/fx_error_report.o
+	$(HOST_CXX) $^ -o $@
+
+fx-report: $(FX_REPORT)
+	@$<
+
+# ---------------------------------------------------------------------------
+# Target image
+$(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
+
+size: $(SELFTEST_ELF)
+	@$(ARM_SIZE) $<
+
+# No heap, no exceptions, no soft float in the fixed-point image.
+check-image: $(SELFTEST_ELF)
+	tests/target/check_image_symbols.sh $(ARM_NM) $<
+
+# ---------------------------------------------------------------------------
+# compile_commands.json for clangd: the host tree, then target-only files.
+$(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(HOST_TEST_BINS)
+	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
+
+# ---------------------------------------------------------------------------
+TEST_ENTRIES := \
+	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
+	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
+	check:selftest.sil:$(HOST_SELFTEST) \
+	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
+	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
+
+test: all $(ASAN_TEST_BINS) firmware
+	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
+
+test-unit: $(HOST_TEST_BINS)
+	@tests/run_suite.sh $(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t))
+
+run: $(HOST_SELFTEST) $(SELFTEST_ELF)
+	@mkdir -p $(OUT)/selftest
+	@echo "== firmware self-test on the host (SIL HAL) -> $(OUT)/selftest/sil.txt"
+	@$(HOST_SELFTEST) | tee $(OUT)/selftest/sil.txt
+	@echo "== firmware self-test in QEMU mps2-an385 -> $(OUT)/selftest/qemu.txt"
+	@tests/target/run_qemu.sh $(SELFTEST_ELF) 60 | tee $(OUT)/selftest/qemu.txt
+
+clean:
+	rm -rf $(BUILD) $(OUT)
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

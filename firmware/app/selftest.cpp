@@ -1,0 +1,133 @@
+#include "app/selftest.hpp"
+
+#include <cstdint>
+
+#include "app/selftest_vectors.gen.hpp"
+#include "app/text_out.hpp"
+#include "fx/eigen.hpp"
+#include "fx/fixed.hpp"
+#include "fx/sqrt.hpp"
+#include "fx/trig.hpp"
+
+namespace tauq::app {
+
+namespace {
+
+namespace v = selftest_vectors;
+using fx::q16;
+
+// Tallies one group of checks and prints its line: "name: ok (n checks)" or
+// "name: FAIL case i got g want w (tol t)" for the first failure.
+class Group {
+public:
+    explicit Group(const char* name) : name_(name) {}
+
+    void expect(int32_t got, int32_t want, int32_t tol) {
+        const int64_t err = int64_t{got} - want;
+        if (err > tol || err < -tol) {
+            if (failures_ == 0) {
+                put(name_);
+                put(": FAIL case ");
+                put_int(count_);
+                put(" got ");
+                put_int(got);
+                put(" want ");
+                put_int(want);
+                put(" (tol ");
+                put_int(tol);
+                put(")\n");
+            }
+            ++failures_;
+        }
+        ++count_;
+    }
+    void expect_true(bool ok) { expect(ok ? 1 : 0, 1, 0); }
+
+    void finish(SelftestResult& r) {
+        if (failures_ == 0) {
+            put(name_);
+            put(": ok (");
+            put_int(count_);
+            put(" checks)\n");
+            ++r.passed;
+        } else {
+            ++r.failed;
+        }
+    }
+
+private:
+    const char* name_;
+    int count_ = 0;
+    int failures_ = 0;
+};
+
+template <typename Op, unsigned N>
+void check_binary(const char* name, const v::BinaryCase (&cases)[N], Op op, SelftestResult& r) {
+    Group g(name);
+    for (const auto& c : cases) {
+        fx::clear_status();
+        const q16 out = op(q16::from_raw(c.a), q16::from_raw(c.b));
+        g.expect(out.raw(), c.expect, 0);
+        g.expect_true((fx::status() != 0) == c.flagged);
+    }
+    g.finish(r);
+}
+
+void check_trig(SelftestResult& r) {
+    Group g("sin/cos (tol 2 LSB)");
+    for (const auto& c : v::kTrig) {
+        const q16 x = q16::from_raw(c.x);
+        g.expect(fx::sin(x).raw(), c.sin, 2);
+        g.expect(fx::cos(x).raw(), c.cos, 2);
+        const auto sc = fx::sincos(x);
+        g.expect(sc.sin.raw(), c.sin, 2);
+        g.expect(sc.cos.raw(), c.cos, 2);
+    }
+    g.finish(r);
+
+    Group a("atan2 (tol 4 LSB)");
+    for (const auto& c : v::kAtan2) a.expect(fx::atan2(q16::from_raw(c.y), q16::from_raw(c.x)).raw(), c.angle, 4);
+    a.finish(r);
+}
+
+void check_sqrt(SelftestResult& r) {
+    Group g("sqrt (tol 1 LSB)");
+    for (const auto& c : v::kSqrt) g.expect(fx::sqrt(q16::from_raw(c.x)).raw(), c.root, 1);
+    g.finish(r);
+}
+
+void check_solve(SelftestResult& r) {
+    Group g("3x3 LDLT solve (tol 8 LSB)");
+    Eigen::Matrix<q16, 3, 3> A;
+    Eigen::Matrix<q16, 3, 1> b;
+    for (int i = 0; i < 3; ++i) {
+        b(i) = q16::from_raw(v::kSolveB[i]);
+        for (int j = 0; j < 3; ++j) A(i, j) = q16::from_raw(v::kSolveA[3 * i + j]);
+    }
+    const Eigen::Matrix<q16, 3, 1> x = A.ldlt().solve(b);
+    for (int i = 0; i < 3; ++i) g.expect(x(i).raw(), v::kSolveX[i], 8);
+    const Eigen::Matrix<q16, 3, 1> y = A.inverse() * b;
+    for (int i = 0; i < 3; ++i) g.expect(y(i).raw(), v::kSolveX[i], 8);
+    g.finish(r);
+}
+
+}  // namespace
+
+SelftestResult run_selftest() {
+    SelftestResult r;
+    put("tauq self-test: Q16.16\n");
+    check_binary("add", v::kAdd, [](q16 a, q16 b) { return a + b; }, r);
+    check_binary("mul", v::kMul, [](q16 a, q16 b) { return a * b; }, r);
+    check_binary("div", v::kDiv, [](q16 a, q16 b) { return a / b; }, r);
+    check_trig(r);
+    check_sqrt(r);
+    check_solve(r);
+    put("self-test: ");
+    put_int(r.passed);
+    put(" passed, ");
+    put_int(r.failed);
+    put(" failed\n");
+    return r;
+}
+
+}  // namespace tauq::app

@@ -1,0 +1,17 @@
+// What the board does when something goes wrong: say so on UART0 and end the
+// QEMU run with a failure status, so a trap never hangs a test.
+#pragma once
+
+namespace tauq::hal::mps2 {
+
+// Exit status of any fault, unexpected interrupt or runtime failure.
+constexpr int kFaultExitStatus = 3;
+
+// Prints "*** <why>" on UART0 and exits with kFaultExitStatus.
+[[noreturn]] void fail(const char* why);
+
+}  // namespace tauq::hal::mps2
+
+// Vector-table entry for every exception and IRQ without its own handler
+// (faults, NMI, SVC, PendSV, all IRQs). Reports which one fired and where.
+extern "C" void Default_Handler();

@@ -1,0 +1,10 @@
+// CMocka for C++ test files: its headers must come in this order.
+#pragma once
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+extern "C" {  // cmocka 1.1 headers declare no C linkage
+#include <cmocka.h>
+}

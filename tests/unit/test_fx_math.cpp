@@ -1,0 +1,88 @@
+// sin, cos, atan2, sqrt, wrap_angle (Q16.16) against long double, over dense
+// sweeps; bounds are the targets (sin/cos 2 LSB, sqrt 1, atan2 4).
+#include <cmath>
+
+#include "support/cmocka.hpp"
+#include "support/fx_sweeps.hpp"
+
+namespace {
+
+using namespace tauq::test;
+namespace fx = tauq::fx;
+
+void assert_bound(const char* what, const ErrorStats& s, long double bound) {
+    print_message("%s: %lld samples, max %.3Lf LSB, rms %.3Lf LSB\n", what, s.count, s.max_abs, s.rms());
+    if (s.max_abs > bound) fail_msg("%s: max error %.3Lf LSB at raw %d exceeds %.1Lf", what, s.max_abs, s.worst_input, bound);
+}
+
+void test_sin_full_circle(void**) { assert_bound("sin", sweep_sin(), 2); }
+void test_cos_full_circle(void**) { assert_bound("cos", sweep_cos(), 2); }
+void test_sin_large_angles(void**) { assert_bound("sin large", sweep_sin_large(), 2); }
+void test_atan2(void**) { assert_bound("atan2", sweep_atan2(), 4); }
+void test_sqrt(void**) { assert_bound("sqrt", sweep_sqrt(), 1); }
+void test_wrap(void**) { assert_bound("wrap", sweep_wrap(), 1); }
+
+void test_quadrant_points_exact(void**) {
+    const q16 half_pi = q16::from_raw(102944);  // round(pi/2 * 2^16)
+    const q16 pi = q16::from_raw(205887);
+    assert_int_equal(fx::sin(q16(0)).raw(), 0);
+    assert_int_equal(fx::cos(q16(0)).raw(), 65536);
+    assert_int_equal(fx::sin(half_pi).raw(), 65536);
+    assert_int_equal(fx::sin(-half_pi).raw(), -65536);
+    assert_int_equal(fx::cos(pi).raw(), -65536);
+    assert_int_equal(fx::cos(-pi).raw(), -65536);
+    assert_in_range(fx::cos(-half_pi).raw() + 2, 0, 4);  // ~0, the CMSIS-DSP trap
+    assert_in_range(fx::sin(pi).raw() + 2, 0, 4);
+    const auto sc = fx::sincos(-half_pi);
+    assert_int_equal(sc.sin.raw(), fx::sin(-half_pi).raw());
+    assert_int_equal(sc.cos.raw(), fx::cos(-half_pi).raw());
+}
+
+void test_atan2_axes_and_range(void**) {
+    const int32_t pi = 205887;
+    assert_int_equal(fx::atan2(q16(0), q16(0)).raw(), 0);
+    assert_int_equal(fx::atan2(q16(0), q16(1)).raw(), 0);
+    assert_int_equal(fx::atan2(q16(0), q16(-1)).raw(), pi);  // (-pi, pi]: +pi on the negative x axis
+    assert_int_equal(fx::atan2(q16(1), q16(0)).raw(), 102944);
+    assert_int_equal(fx::atan2(q16(-1), q16(0)).raw(), -102944);
+    // -3pi/4 = -154415.4 LSB: within 1 LSB, and no overflow on INT32_MIN.
+    assert_in_range(fx::atan2(q16::min(), q16::min()).raw(), -154416, -154414);
+    assert_in_range(fx::atan2(q16::max(), q16::min()).raw(), 154414, 154416);
+}
+
+void test_sqrt_domain(void**) {
+    fx::clear_status();
+    assert_int_equal(fx::sqrt(q16(-1)).raw(), 0);
+    assert_true(fx::status() & fx::kDomain);
+    fx::clear_status();
+    assert_int_equal(fx::sqrt(q16(4)).raw(), 2 << 16);
+    assert_int_equal(fx::sqrt(q16::max()).raw(), 11863283);  // sqrt(32768) * 2^16
+    assert_int_equal(fx::status(), 0);
+}
+
+void test_wrap_interval(void**) {
+    const int32_t pi = 205887;
+    assert_int_equal(fx::wrap_angle(q16::from_raw(pi)).raw(), pi);    // +pi stays
+    // pi * 2^16 = 205887.4: raw -205887 lies inside (-pi, pi], -205888 beyond -pi.
+    assert_int_equal(fx::wrap_angle(q16::from_raw(-pi)).raw(), -pi);
+    assert_int_equal(fx::wrap_angle(q16::from_raw(-pi - 1)).raw(), pi);
+    assert_int_equal(fx::wrap_angle(q16::from_raw(3 * pi)).raw(), 205886);  // 9.424760 - 2pi
+    assert_int_equal(fx::wrap_angle(q16::from_raw(12345)).raw(), 12345);
+    for (int32_t r = INT32_MIN; r < INT32_MAX - 99991; r += 99991) {
+        const int32_t w = fx::wrap_angle(q16::from_raw(r)).raw();
+        if (w <= -pi || w > pi) fail_msg("wrap(%d) = %d outside (-pi, pi]", r, w);
+    }
+}
+
+}  // namespace
+
+int main() {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sin_full_circle),   cmocka_unit_test(test_cos_full_circle),
+        cmocka_unit_test(test_sin_large_angles),  cmocka_unit_test(test_atan2),
+        cmocka_unit_test(test_sqrt),              cmocka_unit_test(test_wrap),
+        cmocka_unit_test(test_quadrant_points_exact), cmocka_unit_test(test_atan2_axes_and_range),
+        cmocka_unit_test(test_sqrt_domain),       cmocka_unit_test(test_wrap_interval),
+    };
+    return cmocka_run_group_tests_name("fx math", tests, nullptr, nullptr);
+}
