@@ -70,6 +70,7 @@ TEST_LINK_test_no_alloc := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
 SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
+TRAP_ELF := $(TARGET_DIR)/tests/tauq-trap.elf
 HOST_SELFTEST := $(BUILD)/host/bin/tauq-selftest
 
 obj = $(patsubst %.cpp,$(1)/%.o,$(2))
@@ -165,6 +166,9 @@ $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 
+$(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<
 
@@ -183,9 +187,10 @@ TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
+	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
 
-test: all $(ASAN_TEST_BINS) firmware
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)
