@@ -17,7 +17,8 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 # Debian packages (make deps). Later subsystems add theirs here.
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
-	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev
+	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
+	liburdfdom-dev liborocos-kdl-dev
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -31,7 +32,7 @@ ARM_OBJCOPY := arm-none-eabi-objcopy
 QEMU ?= qemu-system-arm
 
 GEN := $(BUILD)/gen
-INCLUDES := -Ifirmware -Ihal/include -Ihal -I$(GEN) -isystem /usr/include/eigen3
+INCLUDES := -Ifirmware -Ihal/include -Ihal -I. -I$(GEN) -isystem /usr/include/eigen3
 WARN := -Wall -Wextra -Wshadow -Werror
 # Firmware rules, on every build of firmware code (host or target).
 FW_RULES := -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE
@@ -57,9 +58,15 @@ HAL_SIL_SRC := hal/sil/sil_hal.cpp hal/sil/fake_plant.cpp
 HAL_MOCK_SRC := hal/mock/hal_mock.cpp
 HAL_MPS2_SRC := $(wildcard hal/mps2-an385/*.cpp)
 
+PLANT_SRC := plant/urdf_chain.cpp
+URDF_LIBS := -lurdfdom_model
+
 FX_TABLES := $(GEN)/fx/tables.gen.hpp
 SELFTEST_VECTORS := $(GEN)/app/selftest_vectors.gen.hpp
-GENERATED := $(FX_TABLES) $(SELFTEST_VECTORS)
+# Built-in robots: plant/robots/NAME.urdf -> constexpr tables for the image.
+ROBOTS := rrr3 planar2 rprp4 omni3 iiwa14
+ROBOT_TABLES := $(patsubst %,$(GEN)/robots/%.gen.hpp,$(ROBOTS))
+GENERATED := $(FX_TABLES) $(SELFTEST_VECTORS) $(ROBOT_TABLES)
 
 # Unit tests: tests/unit/test_NAME.cpp, linked with the objects listed in
 # TEST_LINK_NAME (default: none besides the test itself).
@@ -67,6 +74,21 @@ UNIT_TESTS := $(patsubst tests/unit/%.cpp,%,$(wildcard tests/unit/test_*.cpp))
 TEST_LINK_test_selftest := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
 TEST_LINK_test_sil_hal := $(HAL_SIL_SRC)
 TEST_LINK_test_no_alloc := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
+
+# Tests of host-only code (the URDF loader, the KDL oracle): built with
+# exceptions and linked with their libraries.
+HOST_CODE_TESTS := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables
+KDL_SUPPORT := tests/support/kdl_chain.cpp
+TEST_LINK_test_urdf_chain := $(PLANT_SRC) $(KDL_SUPPORT)
+TEST_LIBS_test_urdf_chain := $(URDF_LIBS) -lorocos-kdl
+TEST_LINK_test_model_closed_form := $(PLANT_SRC)
+TEST_LIBS_test_model_closed_form := $(URDF_LIBS)
+TEST_LINK_test_model_kdl := $(PLANT_SRC) $(KDL_SUPPORT)
+TEST_LIBS_test_model_kdl := $(URDF_LIBS) -lorocos-kdl
+TEST_LINK_test_model_fixed := $(PLANT_SRC)
+TEST_LIBS_test_model_fixed := $(URDF_LIBS)
+TEST_LINK_test_robot_tables := $(PLANT_SRC)
+TEST_LIBS_test_robot_tables := $(URDF_LIBS)
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
 SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
@@ -78,7 +100,7 @@ HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(UNIT_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -87,6 +109,7 @@ help:
 	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
 	@echo "make run       run the firmware self-test on the host (SIL HAL) and in QEMU; results in $(OUT)/"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
+	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -121,6 +144,10 @@ $(eval $(call compile_rule,$(TARGET_DIR),$(ARM_CXX),$(ARM_CXXFLAGS)))
 $(BUILD)/host/firmware/%.o $(BUILD)/asan/firmware/%.o: FW_FLAGS := $(FW_RULES)
 $(BUILD)/host/hal/%.o $(BUILD)/asan/hal/%.o: FW_FLAGS := $(FW_RULES)
 $(BUILD)/host/tests/%.o $(BUILD)/asan/tests/%.o: FW_FLAGS := $(FW_RULES) -Itests
+HOST_CODE_TEST_OBJS := $(foreach t,$(HOST_CODE_TESTS),$(BUILD)/host/tests/unit/$(t).o $(BUILD)/asan/tests/unit/$(t).o) \
+	$(BUILD)/host/tests/support/kdl_chain.o $(BUILD)/asan/tests/support/kdl_chain.o \
+	$(BUILD)/host/tests/tools/model_fx_report.o
+$(HOST_CODE_TEST_OBJS): FW_FLAGS := -Itests
 
 # ---------------------------------------------------------------------------
 # Generated headers (host-computed constants; the firmware has no floating point)
@@ -140,6 +167,16 @@ $(SELFTEST_VECTORS): $(BUILD)/host/bin/gen_selftest_vectors
 	@mkdir -p $(@D)
 	$< $@
 
+# The robot-table generator links the URDF loader; built directly (not via
+# the compile rule, whose objects all wait for the generated headers).
+$(BUILD)/host/bin/gen_robot_params: host/tools/gen_robot_params.cpp $(PLANT_SRC) plant/urdf_chain.hpp firmware/fx/fixed.hpp firmware/model/chain_params.hpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $(filter %.cpp,$^) $(URDF_LIBS) -o $@
+
+$(GEN)/robots/%.gen.hpp: plant/robots/%.urdf $(BUILD)/host/bin/gen_robot_params
+	@mkdir -p $(@D)
+	$(BUILD)/host/bin/gen_robot_params $< $* $@
+
 # ---------------------------------------------------------------------------
 # Host programs
 $(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_SIL_SRC))
@@ -148,16 +185,23 @@ $(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $
 
 .SECONDEXPANSION:
 $(BUILD)/host/tests/%: $(BUILD)/host/tests/unit/%.o $$(call obj,$(BUILD)/host,$$(TEST_LINK_%))
-	$(HOST_CXX) $^ -lcmocka -o $@
+	$(HOST_CXX) $^ $(TEST_LIBS_$*) -lcmocka -o $@
 
 $(BUILD)/asan/tests/%: $(BUILD)/asan/tests/unit/%.o $$(call obj,$(BUILD)/asan,$$(TEST_LINK_%))
-	$(HOST_CXX) $(ASAN_LDFLAGS) $^ -lcmocka -o $@
+	$(HOST_CXX) $(ASAN_LDFLAGS) $^ $(TEST_LIBS_$*) -lcmocka -o $@
 
 FX_REPORT := $(BUILD)/host/bin/fx_error_report
 $(FX_REPORT): $(BUILD)/host/tests/tools/fx_error_report.o
 	$(HOST_CXX) $^ -o $@
 
 fx-report: $(FX_REPORT)
+	@$<
+
+MODEL_FX_REPORT := $(BUILD)/host/bin/model_fx_report
+$(MODEL_FX_REPORT): $(BUILD)/host/tests/tools/model_fx_report.o $(call obj,$(BUILD)/host,$(PLANT_SRC))
+	$(HOST_CXX) $^ $(URDF_LIBS) -o $@
+
+model-fx-report: $(MODEL_FX_REPORT)
 	@$<
 
 # ---------------------------------------------------------------------------

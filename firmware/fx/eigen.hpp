@@ -31,6 +31,7 @@ namespace tauq::fx {
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <Eigen/LU>
 #include <limits>
 

@@ -1,4 +1,5 @@
-// CMocka for C++ test files: its headers must come in this order.
+// CMocka for C++ test files: its headers must come in this order. Include it
+// after the standard library: cmocka's macros (fail, ...) clash with <ios>.
 #pragma once
 #include <setjmp.h>
 #include <stdarg.h>

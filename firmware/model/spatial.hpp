@@ -1,0 +1,81 @@
+// 3-vectors, rotations and the joint transform of a chain, for any scalar
+// (double, float, fx::Fixed<F>). Loads parameters from the plain arrays of
+// ChainParams into fixed-size Eigen types.
+#pragma once
+
+#include <cmath>
+
+#include "fx/eigen.hpp"
+#include "fx/trig.hpp"
+#include "model/chain_params.hpp"
+
+namespace tauq::model {
+
+template <typename S>
+using Vec3 = Eigen::Matrix<S, 3, 1>;
+template <typename S>
+using Mat3 = Eigen::Matrix<S, 3, 3>;
+template <typename S, int N>
+using VecN = Eigen::Matrix<S, N, 1>;
+
+template <typename S>
+Vec3<S> load_vec3(const S (&v)[3]) {
+    return Vec3<S>(v[0], v[1], v[2]);
+}
+
+template <typename S>
+Mat3<S> load_mat3(const S (&m)[3][3]) {
+    Mat3<S> r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+    return r;
+}
+
+template <typename S>
+struct SinCos {
+    S sin;
+    S cos;
+};
+
+inline SinCos<double> sincos_of(double x) { return {std::sin(x), std::cos(x)}; }
+inline SinCos<float> sincos_of(float x) { return {std::sin(x), std::cos(x)}; }
+template <int F>
+SinCos<fx::Fixed<F>> sincos_of(fx::Fixed<F> x) {
+    const auto r = fx::sincos(x);
+    return {r.sin, r.cos};
+}
+
+// Rotation by angle (given as sin, cos) about a unit axis (Rodrigues).
+template <typename S>
+Mat3<S> axis_rotation(const Vec3<S>& a, SinCos<S> sc) {
+    const S one(1);
+    const S v = one - sc.cos;
+    Mat3<S> r;
+    r(0, 0) = sc.cos + a(0) * a(0) * v;
+    r(0, 1) = a(0) * a(1) * v - a(2) * sc.sin;
+    r(0, 2) = a(0) * a(2) * v + a(1) * sc.sin;
+    r(1, 0) = a(1) * a(0) * v + a(2) * sc.sin;
+    r(1, 1) = sc.cos + a(1) * a(1) * v;
+    r(1, 2) = a(1) * a(2) * v - a(0) * sc.sin;
+    r(2, 0) = a(2) * a(0) * v - a(1) * sc.sin;
+    r(2, 1) = a(2) * a(1) * v + a(0) * sc.sin;
+    r(2, 2) = sc.cos + a(2) * a(2) * v;
+    return r;
+}
+
+// Pose of link i in link i-1 at joint position q: rotation and origin.
+template <typename S>
+struct LocalPose {
+    Mat3<S> rot;  // parent <- child
+    Vec3<S> pos;  // child origin in the parent frame
+};
+
+template <typename S>
+LocalPose<S> joint_pose(const JointParams<S>& j, S q) {
+    const Mat3<S> r0 = load_mat3(j.rot);
+    const Vec3<S> axis = load_vec3(j.axis);
+    if (j.type == JointType::kPrismatic) return {r0, load_vec3(j.xyz) + r0 * (axis * q)};
+    return {r0 * axis_rotation(axis, sincos_of(q)), load_vec3(j.xyz)};
+}
+
+}  // namespace tauq::model
