@@ -63,10 +63,11 @@ URDF_LIBS := -lurdfdom_model
 
 FX_TABLES := $(GEN)/fx/tables.gen.hpp
 SELFTEST_VECTORS := $(GEN)/app/selftest_vectors.gen.hpp
+SELFTEST_MODEL_VECTORS := $(GEN)/app/selftest_model_vectors.gen.hpp
 # Built-in robots: plant/robots/NAME.urdf -> constexpr tables for the image.
 ROBOTS := rrr3 planar2 rprp4 omni3 iiwa14
 ROBOT_TABLES := $(patsubst %,$(GEN)/robots/%.gen.hpp,$(ROBOTS))
-GENERATED := $(FX_TABLES) $(SELFTEST_VECTORS) $(ROBOT_TABLES)
+GENERATED := $(FX_TABLES) $(SELFTEST_VECTORS) $(ROBOT_TABLES) $(SELFTEST_MODEL_VECTORS)
 
 # Unit tests: tests/unit/test_NAME.cpp, linked with the objects listed in
 # TEST_LINK_NAME (default: none besides the test itself).
@@ -176,6 +177,16 @@ $(BUILD)/host/bin/gen_robot_params: host/tools/gen_robot_params.cpp $(PLANT_SRC)
 $(GEN)/robots/%.gen.hpp: plant/robots/%.urdf $(BUILD)/host/bin/gen_robot_params
 	@mkdir -p $(@D)
 	$(BUILD)/host/bin/gen_robot_params $< $* $@
+
+# Runs the firmware model code on the host: rebuilt when that code changes.
+$(BUILD)/host/bin/gen_selftest_model_vectors: host/tools/gen_selftest_model_vectors.cpp $(FX_TABLES) $(ROBOT_TABLES) \
+		$(wildcard firmware/model/*.hpp firmware/fx/*.hpp) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $(FW_RULES) $< -o $@
+
+$(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
+	@mkdir -p $(@D)
+	$< $@
 
 # ---------------------------------------------------------------------------
 # Host programs

@@ -2,12 +2,16 @@
 
 #include <cstdint>
 
+#include "app/selftest_model_vectors.gen.hpp"
 #include "app/selftest_vectors.gen.hpp"
 #include "app/text_out.hpp"
 #include "fx/eigen.hpp"
 #include "fx/fixed.hpp"
 #include "fx/sqrt.hpp"
 #include "fx/trig.hpp"
+#include "model/dynamics.hpp"
+#include "robots/iiwa14.gen.hpp"
+#include "robots/rrr3.gen.hpp"
 
 namespace tauq::app {
 
@@ -111,6 +115,38 @@ void check_solve(SelftestResult& r) {
     g.finish(r);
 }
 
+template <unsigned N>
+void expect_model(Group& g, const int32_t* got, const selftest_model_vectors::ModelCase (&cases)[N]) {
+    for (unsigned i = 0; i < N; ++i) {
+        g.expect(got[i], cases[i].exact, 0);
+        g.expect(got[i], cases[i].reference, cases[i].tol);
+    }
+}
+
+// The model algorithms on the generated tables: bit-exact against the host
+// build of the same code, and close to double.
+void check_model(SelftestResult& r) {
+    namespace mv = selftest_model_vectors;
+    using model::VecN;
+    Group g("model Q16 (bit-exact vs host, ~1e-3 vs double)");
+    VecN<q16, 7> state[3];
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 7; ++i) state[k](i) = q16::from_raw(mv::kIiwaStateRaw[k][i]);
+    fx::clear_status();
+    const VecN<q16, 7> tau = model::rnea(robots::iiwa14::kParamsQ16, state[0], state[1], state[2]);
+    int32_t raw[9];
+    for (int i = 0; i < 7; ++i) raw[i] = tau(i).raw();
+    expect_model(g, raw, mv::kIiwaRnea);
+    VecN<q16, 3> q;
+    for (int i = 0; i < 3; ++i) q(i) = q16::from_raw(mv::kRrr3QRaw[i]);
+    const auto M = model::mass_matrix(robots::rrr3::kParamsQ16, q);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) raw[3 * i + j] = M(i, j).raw();
+    expect_model(g, raw, mv::kRrr3Mass);
+    g.expect_true(fx::status() == 0);
+    g.finish(r);
+}
+
 }  // namespace
 
 SelftestResult run_selftest() {
@@ -122,6 +158,7 @@ SelftestResult run_selftest() {
     check_trig(r);
     check_sqrt(r);
     check_solve(r);
+    check_model(r);
     put("self-test: ");
     put_int(r.passed);
     put(" passed, ");

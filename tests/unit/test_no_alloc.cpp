@@ -9,6 +9,9 @@
 #include "fx/eigen.hpp"
 #include "fx/trig.hpp"
 #include "mock/hal_mock.hpp"
+#include "model/dynamics.hpp"
+#include "robots/iiwa14.gen.hpp"
+#include "robots/rrr3.gen.hpp"
 #include "support/cmocka.hpp"
 
 namespace {
@@ -78,12 +81,43 @@ void test_firmware_math_and_selftest_do_not_allocate(void**) {
     assert_int_equal(during, 0);
 }
 
+// Every model algorithm, in Q16.16 and in double, on the generated tables.
+template <typename S, int N>
+void run_model(const tauq::model::ChainParams<S, N>& p, S& sink) {
+    using namespace tauq::model;
+    VecN<S, N> q, qd, qdd;
+    for (int i = 0; i < N; ++i) q(i) = S(i % 3) / S(4), qd(i) = S(1) / S(i + 2), qdd(i) = S(1);
+    const Wrench<S> w{Vec3<S>(S(1), S(0), S(2)), Vec3<S>(S(0), S(1), S(0))};
+    const auto poses = forward_kinematics(p, q);
+    const auto J = jacobian(p, poses);
+    const auto M = mass_matrix(p, q);
+    const VecN<S, N> tau = rnea(p, q, qd, qdd, &w);
+    const VecN<S, N> g = gravity(p, q);
+    const VecN<S, N> c = coriolis(p, q, qd);
+    const VecN<S, N> a = forward_dynamics(p, q, qd, tau);
+    const auto jd = jdot_qdot(p, q, qd);
+    sink = poses.ee_pos(0) + J(0, 0) + M(0, 0) + tau(0) + g(0) + c(0) + a(0) + jd(0);
+}
+
+void test_model_algorithms_do_not_allocate(void**) {
+    q16 sf(0);
+    double sd = 0;
+    const unsigned long before = g_allocations;
+    run_model(tauq::robots::iiwa14::kParamsQ16, sf);
+    run_model(tauq::robots::iiwa14::kParams, sd);
+    run_model(tauq::robots::rrr3::kParamsQ16, sf);
+    run_model(tauq::robots::rrr3::kParams, sd);
+    assert_int_equal(g_allocations - before, 0);
+    assert_true(sd != 0);
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_counter_counts),
         cmocka_unit_test(test_firmware_math_and_selftest_do_not_allocate),
+        cmocka_unit_test(test_model_algorithms_do_not_allocate),
     };
     return cmocka_run_group_tests_name("no allocation", tests, nullptr, nullptr);
 }

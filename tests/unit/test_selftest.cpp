@@ -14,8 +14,8 @@ void test_selftest_passes(void**) {
     const char* out = tauq::hal::mock::link_output();
     print_message("%s", out);
     assert_int_equal(r.failed, 0);
-    assert_int_equal(r.passed, 7);
-    assert_non_null(std::strstr(out, "self-test: 7 passed, 0 failed\n"));
+    assert_int_equal(r.passed, 8);
+    assert_non_null(std::strstr(out, "self-test: 8 passed, 0 failed\n"));
     assert_null(std::strstr(out, "FAIL"));
 }
 
