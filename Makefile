@@ -18,7 +18,7 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -78,7 +78,8 @@ TEST_LINK_test_no_alloc := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
 
 # Tests of host-only code (the URDF loader, the KDL oracle): built with
 # exceptions and linked with their libraries.
-HOST_CODE_TESTS := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables
+HOST_CODE_TESTS := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables \
+	test_model_dh test_model_ik
 KDL_SUPPORT := tests/support/kdl_chain.cpp
 TEST_LINK_test_urdf_chain := $(PLANT_SRC) $(KDL_SUPPORT)
 TEST_LIBS_test_urdf_chain := $(URDF_LIBS) -lorocos-kdl
@@ -90,6 +91,14 @@ TEST_LINK_test_model_fixed := $(PLANT_SRC)
 TEST_LIBS_test_model_fixed := $(URDF_LIBS)
 TEST_LINK_test_robot_tables := $(PLANT_SRC)
 TEST_LIBS_test_robot_tables := $(URDF_LIBS)
+TEST_LINK_test_model_dh := $(PLANT_SRC)
+TEST_LIBS_test_model_dh := $(URDF_LIBS)
+TEST_LINK_test_model_ik := $(PLANT_SRC)
+TEST_LIBS_test_model_ik := $(URDF_LIBS)
+
+# tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand
+TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*_command.cpp)
+TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
 SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
@@ -123,7 +132,7 @@ $(DEPS_STAMP): Makefile host/tools/deps.sh
 	@host/tools/deps.sh ensure $(DEB_PACKAGES)
 	@mkdir -p $(@D) && touch $@
 
-all: $(HOST_SELFTEST) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
+all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
 
 firmware: $(SELFTEST_ELF) size
 
@@ -190,6 +199,10 @@ $(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
 
 # ---------------------------------------------------------------------------
 # Host programs
+$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC))
+	@mkdir -p $(@D)
+	$(HOST_CXX) $^ $(URDF_LIBS) -o $@
+
 $(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_SIL_SRC))
 	@mkdir -p $(@D)
 	$(HOST_CXX) $^ -o $@
@@ -233,7 +246,7 @@ check-image: $(SELFTEST_ELF)
 
 # ---------------------------------------------------------------------------
 # compile_commands.json for clangd: the host tree, then target-only files.
-$(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(HOST_TEST_BINS)
+$(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
 	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
 
 # ---------------------------------------------------------------------------
@@ -241,6 +254,7 @@ TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
 	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
+	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"

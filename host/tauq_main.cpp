@@ -16,6 +16,7 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "host/cli/model_command.hpp"
 
@@ -40,6 +41,13 @@ std::string command_name(const CLI::App& app) {
     return name;
 }
 
+// "model, sil, ...": the registered subcommands.
+std::string commands(const CLI::App& app) {
+    std::string list;
+    for (const CLI::App* sub : app.get_subcommands({})) list += (list.empty() ? "" : ", ") + sub->get_name();
+    return list;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,8 +55,8 @@ int main(int argc, char** argv) {
                  "trajectories, gains). Units: SI.",
                  "tauq"};
     app.set_version_flag("--version", kVersion, "print the version (\"" + std::string(kVersion) + "\") and exit");
-    app.require_subcommand(1);
     add_commands(app);
+    const auto usage = [&] { return "Run '" + command_name(app) + " --help' for usage.\n"; };
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help, --version: on stdout, status 0
@@ -56,11 +64,20 @@ int main(int argc, char** argv) {
     } catch (const CLI::RuntimeError& e) {  // a command chose its status and has reported already
         return e.get_exit_code();
     } catch (const CLI::Error& e) {  // command-line syntax
-        const std::string name = command_name(app);
-        std::cerr << name << ": error: " << e.what() << "\nRun '" << name << " --help' for usage.\n";
+        const std::vector<std::string> rest = app.remaining();
+        if (app.get_subcommands().empty() && !rest.empty() && rest.front().rfind('-', 0) != 0) {
+            std::cerr << "tauq: error: unknown command '" << rest.front() << "' (commands: " << commands(app)
+                      << ")\n" << usage();
+        } else {
+            std::cerr << command_name(app) << ": error: " << e.what() << '\n' << usage();
+        }
         return kErrorStatus;
     } catch (const std::exception& e) {  // thrown by a command
         std::cerr << command_name(app) << ": error: " << e.what() << '\n';
+        return kErrorStatus;
+    }
+    if (app.get_subcommands().empty()) {
+        std::cerr << "tauq: error: a command is required (commands: " << commands(app) << ")\n" << usage();
         return kErrorStatus;
     }
     std::cout.flush();

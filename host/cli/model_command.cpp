@@ -14,7 +14,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -333,7 +332,6 @@ std::vector<double> parse_joint_values(const std::string& option, const std::str
         const size_t b = items[i].find_first_not_of(" \t");
         if (b == std::string::npos) throw InputError(label + " is empty");
         const std::string item = items[i].substr(b, items[i].find_last_not_of(" \t") - b + 1);
-        errno = 0;
         char* end = nullptr;
         const double v = std::strtod(item.c_str(), &end);
         if (end == item.c_str() || *end != '\0') throw InputError(label + ": '" + item + "' is not a number");
