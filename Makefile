@@ -161,7 +161,7 @@ $(HOST_CODE_TEST_OBJS): FW_FLAGS := -Itests
 
 # ---------------------------------------------------------------------------
 # Generated headers (host-computed constants; the firmware has no floating point)
-$(BUILD)/host/bin/gen_fx_tables: host/tools/gen_fx_tables.cpp | $(DEPS_STAMP)
+$(BUILD)/host/bin/gen_fx_tables: host/tools/gen_fx_tables.cpp host/tools/generated_header.hpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(HOST_CXX) -std=c++17 -O2 $(WARN) $< -o $@
 
@@ -169,7 +169,7 @@ $(FX_TABLES): $(BUILD)/host/bin/gen_fx_tables
 	@mkdir -p $(@D)
 	$< $@
 
-$(BUILD)/host/bin/gen_selftest_vectors: host/tools/gen_selftest_vectors.cpp $(FX_TABLES) | $(DEPS_STAMP)
+$(BUILD)/host/bin/gen_selftest_vectors: host/tools/gen_selftest_vectors.cpp host/tools/generated_header.hpp $(FX_TABLES) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $< -o $@
 
@@ -188,7 +188,7 @@ $(GEN)/robots/%.gen.hpp: plant/robots/%.urdf $(BUILD)/host/bin/gen_robot_params
 	$(BUILD)/host/bin/gen_robot_params $< $* $@
 
 # Runs the firmware model code on the host: rebuilt when that code changes.
-$(BUILD)/host/bin/gen_selftest_model_vectors: host/tools/gen_selftest_model_vectors.cpp $(FX_TABLES) $(ROBOT_TABLES) \
+$(BUILD)/host/bin/gen_selftest_model_vectors: host/tools/gen_selftest_model_vectors.cpp host/tools/generated_header.hpp $(FX_TABLES) $(ROBOT_TABLES) \
 		$(wildcard firmware/model/*.hpp firmware/fx/*.hpp) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $(FW_RULES) $< -o $@
