@@ -109,42 +109,6 @@ Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
     return r;
 }
 
-// The symmetric part's upper triangle mirrored: exactly symmetric in any
-// scalar (fixed-point sums of products are not, when computed twice).
-template <typename S>
-Mat3<S> symmetric(const Mat3<S>& a) {
-    Mat3<S> r = a;
-    r(1, 0) = a(0, 1);
-    r(2, 0) = a(0, 2);
-    r(2, 1) = a(1, 2);
-    return r;
-}
-
-// R I R^T for a symmetric I, computed on the upper triangle and mirrored.
-template <typename S>
-Mat3<S> rotate_inertia(const Mat3<S>& r, const Mat3<S>& inertia) {
-    const Mat3<S> ri = r * inertia;
-    Mat3<S> out;
-    for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) out(a, b) = out(b, a) = ri.row(a).dot(r.row(b));
-    return out;
-}
-
-// Change of reference point of a body's rotational inertia from point A to
-// point B, A = B + p: adds 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T),
-// h = first moment about A, m = mass (parallel-axis theorem without the COM).
-template <typename S>
-Mat3<S> shift_inertia(const Vec3<S>& p, const Vec3<S>& h, S m) {
-    const S diag = (p.dot(h) + p.dot(h)) + m * p.squaredNorm();
-    Mat3<S> out;
-    for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) {
-            const S v = -(h(a) * p(b) + p(a) * h(b)) - m * (p(a) * p(b));
-            out(a, b) = out(b, a) = a == b ? v + diag : v;
-        }
-    return out;
-}
-
 }  // namespace detail
 
 // Inverse dynamics: the joint forces that produce q'' at (q, q') under
@@ -180,40 +144,169 @@ VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<
 //
 // Inward pass: composite body i = links i..N-1 rigidly frozen at q, held in
 // link i's frame as mass m_i, first moment h_i = sum m_k c_k (mass times the
-// composite COM; no division, so nothing to lose for small masses) and the
-// rotational inertia I_i about link i's origin. Composite i is link i (its
-// COM inertia moved to the origin: I + m (|c|^2 1 - c c^T)) plus composite
-// i+1 carried into frame i by the local pose (R, p):
-//   m_i = m_link + m_{i+1},  h_i = h_link + R h_{i+1} + m_{i+1} p,
-//   I_i = I_link + R I_{i+1} R^T + 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T),
-// h = R h_{i+1}, m = m_{i+1}. Then column j: the wrench (f, n) about link j's
-// origin that gives composite j a unit joint-j acceleration at rest
-//   revolute axis a:  f = a x h_j,  n = I_j a;    prismatic:  f = m_j a,  n = h_j x a,
+// composite COM: no division, nothing lost for small masses) and rotational
+// inertia I_i about link i's origin. Composite i is link i (its COM inertia
+// moved to the origin: I + m (|c|^2 1 - c c^T)) plus composite i+1 carried
+// into frame i by the local pose (R, p):
+//   m_i = m_link + m_{i+1},  h_i = m_link c + R h_{i+1} + m_{i+1} p,
+//   I_i = I_link' + R I_{i+1} R^T + 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T),
+// with h = R h_{i+1}, m = m_{i+1}. Then column j: the wrench (f, n) about
+// link j's origin that gives composite j a unit joint-j acceleration at rest
+//   revolute axis a:  f = a x h_j,  n = I_j a;    prismatic:  f = m_j a,  n = h_j x a;
 // M_jj = a . (n or f), and M_ij (i < j) is joint i's axis on that wrench
-// carried inward like the RNEA inward pass (f' = R f, n' = R n + p x f').
-// Costs one composite per link plus N(N-1)/2 wrench transforms.
+// carried inward as in the RNEA inward pass (f' = R f, n' = R n + p x f').
+// One composite per link plus N(N-1)/2 wrench transforms; exactly symmetric.
 //
-// Fixed point: every intermediate is a physical quantity of the composite
-// (kg, kg m, kg m^2 about a link origin, N, N m of the unit-acceleration
-// wrench), so for the project's robots all stay far inside Q16.16's +-32768
-// (largest: rrr3's composite inertia about its base, ~60 kg m^2).
+// Fixed point: sums of products go through detail::Acc (int64, one rounding
+// per output entry), which halves the error of plain saturating Eigen
+// expressions here. Every intermediate is a physical quantity of a composite
+// (kg, kg m, kg m^2 about a link origin, and the N, N m of the unit-
+// acceleration wrench), so for the project's robots all stay far inside
+// Q16.16's +-32768 (largest: rrr3's composite inertia about its base,
+// sum m r^2 < 50 kg m^2; iiwa14's < 10 kg m^2). Measured against double
+// (tests/unit/test_model_fixed.cpp): relative Frobenius error p95 1.4e-5
+// (rrr3), 5.0e-5 (iiwa14), no saturation within the joint limits.
 namespace detail {
+
+// a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
+template <typename S>
+struct Acc {
+    S sum = S(0);
+    void add(S a, S b) { sum = sum + a * b; }
+    S get() const { return sum; }
+};
+
+// For Fixed<F>: each product keeps 8 guard bits below the LSB (F >= 11), the
+// sum is exact in int64 (at most 256 terms) and rounded and saturated once.
+template <int F>
+struct Acc<fx::Fixed<F>> {
+    static_assert(F >= 3, "accumulator needs F >= 3");
+    static constexpr int kShift = F > 11 ? F - 8 : 3;  // products |a b| <= 2^62 -> <= 2^59 after it
+    int64_t sum = 0;
+    void add(fx::Fixed<F> a, fx::Fixed<F> b) {
+        sum += fx::detail::round_shift(int64_t{a.raw()} * b.raw(), kShift);
+    }
+    fx::Fixed<F> get() const {
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kShift)));
+    }
+};
+
+template <typename S>
+S dot3(const Vec3<S>& a, const Vec3<S>& b) {
+    Acc<S> acc;
+    for (int k = 0; k < 3; ++k) acc.add(a(k), b(k));
+    return acc.get();
+}
+
+template <typename S>
+Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
+    Vec3<S> out;
+    for (int r = 0; r < 3; ++r) {
+        Acc<S> acc;
+        for (int k = 0; k < 3; ++k) acc.add(m(r, k), v(k));
+        out(r) = acc.get();
+    }
+    return out;
+}
+
+template <typename S>
+Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
+    Vec3<S> out;
+    for (int r = 0; r < 3; ++r) {
+        const int u = (r + 1) % 3, w = (r + 2) % 3;
+        Acc<S> acc;
+        acc.add(a(u), b(w));
+        acc.add(-a(w), b(u));
+        out(r) = acc.get();
+    }
+    return out;
+}
+
+// R n + p x f (the moment of a wrench carried into the parent frame; f is
+// already in the parent frame), one rounding per entry.
+template <typename S>
+Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, const Vec3<S>& f) {
+    Vec3<S> out;
+    for (int a = 0; a < 3; ++a) {
+        const int u = (a + 1) % 3, w = (a + 2) % 3;
+        Acc<S> acc;
+        for (int k = 0; k < 3; ++k) acc.add(r(a, k), n(k));
+        acc.add(p(u), f(w));
+        acc.add(-p(w), f(u));
+        out(a) = acc.get();
+    }
+    return out;
+}
+
+// R I R^T for a symmetric I: upper triangle, mirrored (exactly symmetric).
+template <typename S>
+Mat3<S> rotate_inertia(const Mat3<S>& r, const Mat3<S>& inertia) {
+    Mat3<S> ri;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            Acc<S> acc;
+            for (int k = 0; k < 3; ++k) acc.add(r(a, k), inertia(k, b));
+            ri(a, b) = acc.get();
+        }
+    Mat3<S> out;
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            Acc<S> acc;
+            for (int k = 0; k < 3; ++k) acc.add(ri(a, k), r(b, k));
+            out(a, b) = out(b, a) = acc.get();
+        }
+    return out;
+}
+
+// What moving the reference point of a rotational inertia from A to B
+// (A = B + p) adds: 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T), h =
+// first moment about A, m = mass. Diagonal entries written without the
+// cancelling terms: sum over k != a of (2 h_k + m p_k) p_k.
+template <typename S>
+Mat3<S> shift_inertia(const Vec3<S>& p, const Vec3<S>& h, S m) {
+    const Vec3<S> mp = p * m;
+    Mat3<S> out;
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            Acc<S> acc;
+            if (a == b) {
+                for (int k = 0; k < 3; ++k) {
+                    if (k == a) continue;
+                    acc.add(h(k), p(k));
+                    acc.add(h(k), p(k));
+                    acc.add(mp(k), p(k));
+                }
+                out(a, a) = acc.get();
+            } else {
+                acc.add(h(a), p(b));
+                acc.add(p(a), h(b));
+                acc.add(mp(a), p(b));
+                out(a, b) = out(b, a) = -acc.get();
+            }
+        }
+    return out;
+}
 
 template <typename S, int N>
 Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N]) {
     S mass[N];
     Vec3<S> moment1[N];  // first moment about link i's origin, link i frame
     Mat3<S> inertia[N];  // rotational inertia about link i's origin, link i frame
+    const Vec3<S> zero = Vec3<S>::Zero();
     for (int i = N - 1; i >= 0; --i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
+        Mat3<S> link_inertia = load_mat3(j.inertia);
+        link_inertia(1, 0) = link_inertia(0, 1);  // symmetric by construction
+        link_inertia(2, 0) = link_inertia(0, 2);
+        link_inertia(2, 1) = link_inertia(1, 2);
         S m = j.mass;
         Vec3<S> h = c * j.mass;
-        Mat3<S> in = symmetric(load_mat3(j.inertia)) + shift_inertia(c, Vec3<S>(Vec3<S>::Zero()), j.mass);
+        Mat3<S> in = link_inertia + shift_inertia(c, zero, j.mass);
         if (i < N - 1) {
             const Mat3<S>& r = local[i + 1].rot;
             const Vec3<S>& o = local[i + 1].pos;
-            const Vec3<S> hc = r * moment1[i + 1];
+            const Vec3<S> hc = mat_vec(r, moment1[i + 1]);
             in = in + rotate_inertia(r, inertia[i + 1]) + shift_inertia(o, hc, mass[i + 1]);
             h = h + hc + o * mass[i + 1];
             m = m + mass[i + 1];
@@ -225,20 +318,15 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
     Eigen::Matrix<S, N, N> M;
     for (int j = 0; j < N; ++j) {
         const Vec3<S> a = load_vec3(p.joints[j].axis);
-        Vec3<S> f, n;
-        if (p.joints[j].type == JointType::kPrismatic) {
-            f = a * mass[j];
-            n = moment1[j].cross(a);
-        } else {
-            f = a.cross(moment1[j]);
-            n = inertia[j] * a;
-        }
-        M(j, j) = a.dot(p.joints[j].type == JointType::kPrismatic ? f : n);
+        const bool prismatic = p.joints[j].type == JointType::kPrismatic;
+        Vec3<S> f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
+        Vec3<S> n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
+        M(j, j) = dot3(a, prismatic ? f : n);
         for (int i = j - 1; i >= 0; --i) {
-            f = local[i + 1].rot * f;
-            n = local[i + 1].rot * n + local[i + 1].pos.cross(f);
+            f = mat_vec(local[i + 1].rot, f);
+            n = carried_moment(local[i + 1].rot, n, local[i + 1].pos, f);
             const JointParams<S>& ji = p.joints[i];
-            M(i, j) = M(j, i) = load_vec3(ji.axis).dot(ji.type == JointType::kPrismatic ? f : n);
+            M(i, j) = M(j, i) = dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
         }
     }
     return M;
