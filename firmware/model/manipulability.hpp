@@ -1,0 +1,140 @@
+// Yoshikawa manipulability of a geometric Jacobian (model/kinematics.hpp:
+// 6 x N, linear rows first):
+//   manipulability(J)          = sqrt(det(J J^T))     N >= 6   (6 x 6)
+//                                sqrt(det(J^T J))     N <  6   (N x N)
+//   position_manipulability(J) = sqrt(det(Jv Jv^T))   N >= 3   (3 x 3, Jv = linear rows)
+//                                sqrt(det(Jv^T Jv))   N <  3   (N x N)
+// i.e. the product of the singular values of J (of Jv): zero at a
+// singularity, the volume of the velocity ellipsoid elsewhere. The full
+// version mixes m and rad: compare values of one robot only.
+//
+// The determinant is never formed: the Gram matrix G (symmetric positive
+// semi-definite, K <= 6) is factored by LDLT with diagonal pivoting (Eigen
+// picks the largest remaining diagonal first) and w = prod_k sqrt(d_k). A
+// pivot at the rounding-noise level or below (rank lost) gives w = 0 exactly;
+// otherwise, as with any Gram-matrix method, a singular value s is resolved
+// only down to about sqrt(noise of G): ~1e-8 in double.
+//
+// Fixed point (fx::Fixed<F>; figures for Q16.16, all measured in
+// tests/unit/test_model_ik.cpp):
+//  - Range: J is first scaled by the largest power of two 2^k (k <= 8) that
+//    keeps every Gram entry (a sum of at most 7 products, accumulated in
+//    int64 and rounded once) below a quarter of the range (8192); w is then
+//    prod_i (sqrt(d_i) 2^-k). Jacobian entries (reach in m, axes <= 1) up
+//    to sqrt(8192 / 7) = 34 m get some scaling; with k = 0 the Gram matrix
+//    saturates (fx::kSaturated) only beyond sqrt(32768 / 7) = 68 m. Pivots
+//    of an LDLT with diagonal pivoting satisfy d_i <= G_ii, so every partial
+//    product is bounded by the Hadamard bound prod_i max(1, sqrt(G_ii))
+//    (< 1000 for a 7-joint arm of 1.3 m reach): nothing saturates for the
+//    project's robots (0 of 2000 random states for rrr3 and iiwa14).
+//  - Resolution: a singular value sigma enters as d ~ sigma^2 4^k; without
+//    the scaling it would be lost below ~4e-3 (d < 1 LSB). Measured against
+//    double over the joint limits: rrr3 relative error of w p95 8e-5
+//    (w > 1e-2), position variant p95 1e-3; iiwa14 (w <= 0.16, small
+//    singular values) p95 1.5e-3 and 3.4e-4. Use it for monitoring and
+//    thresholds (e.g. "w below 1e-2"), not for precise comparisons near 0.
+// Floating scalars have no such limits beyond their own precision.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "fx/eigen.hpp"
+#include "model/dynamics.hpp"  // detail::Acc
+#include "model/spatial.hpp"
+
+namespace tauq::model {
+
+namespace detail {
+
+// sqrt(det(G)) * 2^(-K shift) of a symmetric positive semi-definite K x K
+// matrix G (the Gram matrix of a Jacobian scaled by 2^shift). A pivot at or
+// below the rounding noise of the factorisation counts as zero (rank lost):
+// K eps d_max for floating scalars, 0 for fixed point (its noise is
+// absolute, a few LSB; see the header comment).
+template <typename S, int K>
+S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift) {
+    using std::sqrt;
+    const Eigen::LDLT<Eigen::Matrix<S, K, K>> ldlt(g);
+    const Eigen::Matrix<S, K, 1> d = ldlt.vectorD();
+    S d_max(0);
+    for (int k = 0; k < K; ++k)
+        if (d(k) > d_max) d_max = d(k);
+    S floor(0);
+    if constexpr (!std::numeric_limits<S>::is_exact) floor = S(K) * std::numeric_limits<S>::epsilon() * d_max;
+    const S unscale = S(1) / S(1 << shift);  // a power of two: exact in fixed point
+    S w(1);
+    for (int k = 0; k < K; ++k) {
+        if (!(d(k) > floor)) return S(0);
+        w = w * (sqrt(d(k)) * unscale);
+    }
+    return w;
+}
+
+// G = A A^T (rows of A) with one rounding per entry, exactly symmetric.
+template <typename S, int R, int C>
+Eigen::Matrix<S, R, R> gram_rows(const Eigen::Matrix<S, R, C>& a) {
+    Eigen::Matrix<S, R, R> g;
+    for (int r = 0; r < R; ++r)
+        for (int c = r; c < R; ++c) {
+            Acc<S> acc;
+            for (int k = 0; k < C; ++k) acc.add(a(r, k), a(c, k));
+            g(r, c) = g(c, r) = acc.get();
+        }
+    return g;
+}
+
+// Fixed point: the power of two (at most 2^8) by which A can be scaled so
+// that its Gram matrix (at most C products per entry) stays below a quarter
+// of the format's range; it buys the pivots up to 16 bits of resolution.
+// Floating point: 0.
+template <typename S, int R, int C>
+int gram_shift(const Eigen::Matrix<S, R, C>& a) {
+    if constexpr (!std::numeric_limits<S>::is_exact) {
+        return 0;
+    } else {
+        using std::sqrt;
+        S m(0);
+        for (int r = 0; r < R; ++r)
+            for (int c = 0; c < C; ++c) {
+                const S v = a(r, c) < S(0) ? S(-a(r, c)) : a(r, c);
+                if (v > m) m = v;
+            }
+        const S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));  // |entry| * 2^s <= bound
+        int shift = 0;
+        while (shift < 8 && m * S(2 << shift) <= bound) ++shift;
+        return shift;
+    }
+}
+
+// sqrt(det(A A^T)) if R <= C, else sqrt(det(A^T A)): the smaller Gram matrix.
+template <typename S, int R, int C>
+S yoshikawa(const Eigen::Matrix<S, R, C>& a) {
+    const int shift = gram_shift<S, R, C>(a);
+    const Eigen::Matrix<S, R, C> as = a * S(1 << shift);
+    if constexpr (R <= C) {
+        return sqrt_det_psd<S, R>(gram_rows<S, R, C>(as), shift);
+    } else {
+        const Eigen::Matrix<S, C, R> at = as.transpose();
+        return sqrt_det_psd<S, C>(gram_rows<S, C, R>(at), shift);
+    }
+}
+
+}  // namespace detail
+
+// sqrt(det(J J^T)) (N >= 6) or sqrt(det(J^T J)) (N < 6) of the full 6 x N
+// geometric Jacobian.
+template <typename S, int N>
+S manipulability(const Eigen::Matrix<S, 6, N>& J) {
+    return detail::yoshikawa<S, 6, N>(J);
+}
+
+// The same for the 3 linear rows only: sqrt(det(Jv Jv^T)) (N >= 3) or
+// sqrt(det(Jv^T Jv)) (N < 3), m^3 (m^N) for revolute joints at unit lever.
+template <typename S, int N>
+S position_manipulability(const Eigen::Matrix<S, 6, N>& J) {
+    const Eigen::Matrix<S, 3, N> jv = J.template topRows<3>();
+    return detail::yoshikawa<S, 3, N>(jv);
+}
+
+}  // namespace tauq::model
