@@ -70,7 +70,7 @@ struct IkOptions {
     S damping_min;            // lambda_min, the floor near the target (> 0 keeps the system definite)
     S max_step;               // largest |dq_i| per iteration, rad or m
     S min_step;               // a step below it counts as stalled
-    int stall_iterations;     // this many steps without a new smallest error count as stalled
+    int stall_iterations;     // this many steps without a smaller error than the best so far: stalled
     S orientation_weight;     // ik_pose: w, m per rad of orientation error
 };
 
