@@ -9,6 +9,7 @@
 #include "fx/eigen.hpp"
 #include "model/dynamics.hpp"
 #include "plant/urdf_chain.hpp"
+#include "support/robots.hpp"
 #include "support/cmocka.hpp"
 
 namespace {
@@ -20,10 +21,7 @@ using M3 = Eigen::Matrix<double, 3, 3>;
 constexpr double kM = 10, kL = 1, kG = 9.81;
 constexpr double kIa = kM * kL * kL / 12, kIb = kM * 0.01 * kL * kL;
 
-template <int N>
-ChainParams<double, N> robot(const char* name) {
-    return tauq::plant::to_params<N>(tauq::plant::load_chain(std::string("plant/robots/") + name + ".urdf"));
-}
+using tauq::test::robot;
 
 // Seed 001, printed closed form.
 M3 seed_D(const V3& q) {

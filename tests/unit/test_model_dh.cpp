@@ -11,6 +11,7 @@
 #include "model/kinematics.hpp"
 #include "model/params_convert.hpp"
 #include "plant/urdf_chain.hpp"
+#include "support/robots.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -19,10 +20,7 @@ namespace {
 using namespace tauq::model;
 using tauq::fx::q16;
 
-template <int N>
-ChainParams<double, N> robot(const char* name) {
-    return tauq::plant::to_params<N>(tauq::plant::load_chain(std::string("plant/robots/") + name + ".urdf"));
-}
+using tauq::test::robot;
 
 constexpr double kPi = M_PI;
 constexpr double kL1 = 0.5;  // rprp4's l1 (docs/robots.md)

@@ -15,6 +15,7 @@
 #include "model/manipulability.hpp"
 #include "model/params_convert.hpp"
 #include "plant/urdf_chain.hpp"
+#include "support/robots.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -23,10 +24,7 @@ namespace {
 using namespace tauq::model;
 using tauq::fx::q16;
 
-template <int N>
-ChainParams<double, N> robot(const char* name) {
-    return tauq::plant::to_params<N>(tauq::plant::load_chain(std::string("plant/robots/") + name + ".urdf"));
-}
+using tauq::test::robot;
 
 template <int N>
 VecN<double, N> random_q(const ChainParams<double, N>& p, std::mt19937& rng) {
