@@ -209,6 +209,25 @@ bool options_valid(const IkOptions<S>& o) {
            o.damping >= S(0) && o.damping_min >= S(0) && o.max_step > S(0) && o.min_step >= S(0);
 }
 
+// Applies one damped least-squares step towards the error e (limits
+// clamped); false, with res.status set, when the iteration must stop.
+template <typename S, int N, int R>
+bool advance(const ChainParams<S, N>& p, const Eigen::Matrix<S, R, N>& J, const Eigen::Matrix<S, R, 1>& e,
+             const IkOptions<S>& options, IkResult<S, N>& res) {
+    VecN<S, N> dq;
+    if (!dls_step<S, N, R>(p, J, e, res.q, options, dq)) {
+        res.status = IkStatus::kSingular;
+        return false;
+    }
+    if (max_abs(dq) <= options.min_step) {
+        res.status = IkStatus::kStalled;
+        return false;
+    }
+    res.q = clamp_to_limits(p, VecN<S, N>(res.q + dq));
+    ++res.iterations;
+    return true;
+}
+
 }  // namespace detail
 
 // Joint positions that put the end-effector origin at `target` (base frame),
@@ -237,17 +256,7 @@ IkResult<S, N> ik_position(const ChainParams<S, N>& p, const detail::NonDeducedT
             return res;
         }
         const Eigen::Matrix<S, 3, N> jv = jacobian(p, poses).template topRows<3>();
-        VecN<S, N> dq;
-        if (!detail::dls_step<S, N, 3>(p, jv, e, res.q, options, dq)) {
-            res.status = IkStatus::kSingular;
-            return res;
-        }
-        if (detail::max_abs(dq) <= options.min_step) {
-            res.status = IkStatus::kStalled;
-            return res;
-        }
-        res.q = detail::clamp_to_limits(p, VecN<S, N>(res.q + dq));
-        ++res.iterations;
+        if (!detail::advance<S, N, 3>(p, jv, e, options, res)) return res;
     }
 }
 
@@ -288,17 +297,7 @@ IkResult<S, N> ik_pose(const ChainParams<S, N>& p, const detail::NonDeducedT<Vec
         Eigen::Matrix<S, 6, 1> e;
         e.template head<3>() = ep;
         e.template tail<3>() = eo * w;
-        VecN<S, N> dq;
-        if (!detail::dls_step<S, N, 6>(p, J, e, res.q, options, dq)) {
-            res.status = IkStatus::kSingular;
-            return res;
-        }
-        if (detail::max_abs(dq) <= options.min_step) {
-            res.status = IkStatus::kStalled;
-            return res;
-        }
-        res.q = detail::clamp_to_limits(p, VecN<S, N>(res.q + dq));
-        ++res.iterations;
+        if (!detail::advance<S, N, 6>(p, J, e, options, res)) return res;
     }
 }
 
