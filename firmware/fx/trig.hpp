@@ -64,13 +64,18 @@ struct SinCos {
     Fixed<F> cos;
 };
 
-// Both at the cost of one angle conversion.
+// sin and cos of a binary angle (2^32 = one turn).
 template <int F>
-constexpr SinCos<F> sincos(Fixed<F> x) {
-    const uint32_t bam = to_binary_angle(x);
+constexpr SinCos<F> sincos_bam(uint32_t bam) {
     return {Fixed<F>::from_raw(static_cast<int32_t>(detail::round_shift(detail::sin_bam_q30(bam), 30 - F))),
             Fixed<F>::from_raw(static_cast<int32_t>(
                 detail::round_shift(detail::sin_bam_q30(bam + (uint32_t{1} << 30)), 30 - F)))};
+}
+
+// Both at the cost of one angle conversion.
+template <int F>
+constexpr SinCos<F> sincos(Fixed<F> x) {
+    return sincos_bam<F>(to_binary_angle(x));
 }
 
 // Angle of (x, y) in (-pi, pi]; atan2(0, 0) = 0.

@@ -45,6 +45,13 @@ SinCos<fx::Fixed<F>> sincos_of(fx::Fixed<F> x) {
     return {r.sin, r.cos};
 }
 
+inline double atan2_of(double y, double x) { return std::atan2(y, x); }
+inline float atan2_of(float y, float x) { return std::atan2(y, x); }
+template <int F>
+fx::Fixed<F> atan2_of(fx::Fixed<F> y, fx::Fixed<F> x) {
+    return fx::atan2(y, x);
+}
+
 // Rotation by angle (given as sin, cos) about a unit axis (Rodrigues).
 template <typename S>
 Mat3<S> axis_rotation(const Vec3<S>& a, SinCos<S> sc) {
