@@ -100,14 +100,15 @@ constexpr bool product_less(T a, T b, T c, T d) {
 }
 
 // The smallest tick count whose duration is at least `seconds` (>= 0) at
-// rate_hz; fixed point: exact on the raw value.
+// rate_hz; fixed point: exact on the raw value; floating point: within a
+// millionth of a tick, so that 0.4 / 0.5 * 1000 is 800 ticks and not 801.
 template <typename T>
 constexpr int64_t ceil_ticks(T seconds, uint32_t rate_hz) {
     if constexpr (kIsFixed<T>) {
         const int64_t scaled = int64_t{seconds.raw()} * rate_hz;
         return (scaled + (int64_t{1} << T::kFracBits) - 1) >> T::kFracBits;
     } else {
-        return static_cast<int64_t>(std::ceil(static_cast<double>(seconds) * rate_hz));
+        return static_cast<int64_t>(std::ceil(static_cast<double>(seconds) * rate_hz - 1e-6));
     }
 }
 
