@@ -1,0 +1,27 @@
+// Message type byte of the frame header. Wire format: never renumber.
+// 0x0_: commands host -> firmware; 0x1_: per-tick traffic; 0x2_: replies.
+#pragma once
+
+#include <cstdint>
+
+namespace tauq::proto {
+
+enum class MsgType : uint8_t {
+    kHello = 0x01,       // both ways: handshake (version, DOF, tick rate, robot id)
+    kConfigure = 0x02,   // host -> fw: controller kind + gains
+    kTrajectory = 0x03,  // host -> fw: generator kind + parameters
+    kStart = 0x04,
+    kStop = 0x05,
+    kReset = 0x06,
+    kSensor = 0x10,     // plant -> fw: tick, encoder counts, status bits
+    kActuator = 0x11,   // fw -> plant: echoed seq, torques, state, fault
+    kTelemetry = 0x12,  // fw -> host: q, qd, references, torques, error, state
+    kAck = 0x20,        // fw -> host: command accepted
+    kNack = 0x21,       // fw -> host: command refused, with an Error code
+};
+
+constexpr bool is_known_type(uint8_t t) {
+    return (t >= 0x01 && t <= 0x06) || (t >= 0x10 && t <= 0x12) || t == 0x20 || t == 0x21;
+}
+
+}  // namespace tauq::proto
