@@ -1,0 +1,90 @@
+#include "proto/endpoint.hpp"
+
+#include "tauq/hal/hal.hpp"
+
+namespace tauq::proto {
+
+Endpoint::Endpoint() : decoder_(rx_buf_, sizeof rx_buf_) {}
+
+void Endpoint::count_error(Error e) {
+    ++counters_.rx_rejected;
+    switch (e) {
+        case Error::kOverrun: ++counters_.rx_overrun; break;
+        case Error::kCobsCode:
+        case Error::kCobsZero:
+        case Error::kNonCanonical: ++counters_.rx_cobs; break;
+        case Error::kTruncated: ++counters_.rx_truncated; break;
+        case Error::kBadCrc: ++counters_.rx_bad_crc; break;
+        case Error::kWrongVersion: ++counters_.rx_wrong_version; break;
+        case Error::kWrongLength: ++counters_.rx_wrong_length; break;
+        case Error::kUnknownType: ++counters_.rx_unknown_type; break;
+        default: ++counters_.rx_bad_payload; break;
+    }
+}
+
+RxEvent Endpoint::on_frame(Message* out) {
+    const Error e = decode_message(decoder_.frame(), decoder_.size(), out);
+    if (e != Error::kNone) {
+        rx_error_ = e;
+        // The header (and its seq) is trustworthy once the CRC passed.
+        rx_seq_valid_ = e != Error::kTruncated && e != Error::kBadCrc;
+        count_error(e);
+        return RxEvent::kRejected;
+    }
+    if (out->type == MsgType::kHello) rx_seq_.restart();
+    seq_event_ = rx_seq_.observe(out->seq);
+    if (seq_event_ == SeqEvent::kDuplicate || seq_event_ == SeqEvent::kStale) return RxEvent::kRepeat;
+    ++counters_.rx_messages;
+    return RxEvent::kMessage;
+}
+
+RxEvent Endpoint::feed(uint8_t byte, Message* out) {
+    switch (decoder_.push(byte)) {
+        case CobsDecoder::Event::kNone: return RxEvent::kNone;
+        case CobsDecoder::Event::kEmpty: ++counters_.rx_empty; return RxEvent::kNone;
+        case CobsDecoder::Event::kError:
+            rx_error_ = decoder_.error();
+            rx_seq_valid_ = false;
+            count_error(rx_error_);
+            return RxEvent::kRejected;
+        case CobsDecoder::Event::kFrame: return on_frame(out);
+    }
+    return RxEvent::kNone;
+}
+
+RxEvent Endpoint::poll(Message* out) {
+    for (;;) {
+        if (chunk_pos_ == chunk_len_) {
+            chunk_len_ = hal::link_read(chunk_, sizeof chunk_);
+            chunk_pos_ = 0;
+            if (chunk_len_ == 0) return RxEvent::kNone;
+        }
+        while (chunk_pos_ < chunk_len_) {
+            const RxEvent ev = feed(chunk_[chunk_pos_++], out);
+            if (ev != RxEvent::kNone) return ev;
+        }
+    }
+}
+
+bool Endpoint::send(Message* m) {
+    m->seq = tx_seq_;
+    const std::size_t n = encode_message(*m, tx_buf_, sizeof tx_buf_);
+    if (n == 0) {
+        ++counters_.tx_failed;
+        return false;
+    }
+    ++tx_seq_;  // a numbered frame that fails on the link shows as a gap at the peer
+    std::size_t done = 0;
+    while (done < n) {
+        const std::size_t k = hal::link_write(tx_buf_ + done, n - done);
+        if (k == 0) {
+            ++counters_.tx_failed;
+            return false;
+        }
+        done += k;
+    }
+    ++counters_.tx_frames;
+    return true;
+}
+
+}  // namespace tauq::proto
