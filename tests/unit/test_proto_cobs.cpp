@@ -38,7 +38,7 @@ void round_trip(const uint8_t* data, std::size_t n) {
     std::size_t len = 0;
     assert_int_equal(static_cast<int>(cobs_decode(enc, m, dec, sizeof dec, &len)), 0);
     assert_int_equal(len, n);
-    assert_memory_equal(dec, data, n ? n : 1);
+    if (n) assert_memory_equal(dec, data, n);
     Error err;
     assert_int_equal(static_cast<int>(stream_decode(enc, m, dec, n, &len, &err)), static_cast<int>(Event::kFrame));
     assert_int_equal(len, n);
@@ -142,7 +142,7 @@ void test_edge_case_round_trips(void**) {
 }
 
 void test_encoder_refuses_small_buffer(void**) {
-    uint8_t d[300], enc[300];
+    uint8_t d[300], enc[301];
     std::memset(d, 0x55, sizeof d);
     assert_int_equal(cobs_encode(d, 300, enc, 301), 0);  // needs 302
     assert_int_equal(cobs_encode(d, 300, enc, 0), 0);

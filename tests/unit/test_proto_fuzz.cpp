@@ -165,7 +165,7 @@ void test_fuzz_decoder(void**) {
     tauq::test::StreamStats stats;
     const unsigned long kIterations = 200000;
     unsigned long clean = 0, wire_mut = 0, crc_mut = 0, noise = 0, crc_mut_accepted = 0;
-    uint8_t w[kStream];
+    uint8_t w[kStream + 1];  // + the closing delimiter
     for (unsigned long it = 0; it < kIterations; ++it) {
         const Message m = random_message(r);
         std::size_t n = encode_message(m, w, sizeof w);
