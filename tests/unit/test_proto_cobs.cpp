@@ -72,45 +72,35 @@ void test_wikipedia_short_examples(void**) {
     expect_encoding(d6, sizeof d6, e6, sizeof e6);
 }
 
-// Wikipedia examples 7-11: ramps around the 254-byte block boundary.
+// Wikipedia examples 7-11: ramps around the 254-byte block boundary, each
+// spelled as prefix bytes, a ramp first, first+1, ..., and suffix bytes.
+struct RampSpec {
+    uint8_t pre[2], npre;
+    int first, n;
+    uint8_t post[2], npost;
+};
+
+std::size_t build(const RampSpec& s, uint8_t* out) {
+    std::size_t k = 0;
+    for (int i = 0; i < s.npre; ++i) out[k++] = s.pre[i];
+    for (int i = 0; i < s.n; ++i) out[k++] = static_cast<uint8_t>(s.first + i);
+    for (int i = 0; i < s.npost; ++i) out[k++] = s.post[i];
+    return k;
+}
+
 void test_wikipedia_long_examples(void**) {
-    uint8_t d[256], e[260];
-    // 7: 01..FE -> FF 01..FE
-    for (int i = 0; i < 254; ++i) d[i] = static_cast<uint8_t>(i + 1);
-    e[0] = 0xFF;
-    std::memcpy(e + 1, d, 254);
-    expect_encoding(d, 254, e, 255);
-    // 8: 00 01..FE -> 01 FF 01..FE
-    d[0] = 0;
-    for (int i = 1; i < 255; ++i) d[i] = static_cast<uint8_t>(i);
-    e[0] = 0x01;
-    e[1] = 0xFF;
-    std::memcpy(e + 2, d + 1, 254);
-    expect_encoding(d, 255, e, 256);
-    // 9: 01..FF -> FF 01..FE 02 FF
-    for (int i = 0; i < 255; ++i) d[i] = static_cast<uint8_t>(i + 1);
-    e[0] = 0xFF;
-    std::memcpy(e + 1, d, 254);
-    e[255] = 0x02;
-    e[256] = 0xFF;
-    expect_encoding(d, 255, e, 257);
-    // 10: 02..FF 00 -> FF 02..FF 01 01
-    for (int i = 0; i < 254; ++i) d[i] = static_cast<uint8_t>(i + 2);
-    d[254] = 0;
-    e[0] = 0xFF;
-    std::memcpy(e + 1, d, 254);
-    e[255] = 0x01;
-    e[256] = 0x01;
-    expect_encoding(d, 255, e, 257);
-    // 11: 03..FF 00 01 -> FE 03..FF 02 01
-    for (int i = 0; i < 253; ++i) d[i] = static_cast<uint8_t>(i + 3);
-    d[253] = 0;
-    d[254] = 1;
-    e[0] = 0xFE;
-    std::memcpy(e + 1, d, 253);
-    e[254] = 0x02;
-    e[255] = 0x01;
-    expect_encoding(d, 255, e, 256);
+    const RampSpec cases[][2] = {
+        {{{}, 0, 1, 254, {}, 0}, {{0xFF}, 1, 1, 254, {}, 0}},                   // 7: 01..FE
+        {{{0x00}, 1, 1, 254, {}, 0}, {{0x01, 0xFF}, 2, 1, 254, {}, 0}},         // 8: 00 01..FE
+        {{{}, 0, 1, 255, {}, 0}, {{0xFF}, 1, 1, 254, {0x02, 0xFF}, 2}},         // 9: 01..FF
+        {{{}, 0, 2, 254, {0x00}, 1}, {{0xFF}, 1, 2, 254, {0x01, 0x01}, 2}},     // 10: 02..FF 00
+        {{{}, 0, 3, 253, {0x00, 0x01}, 2}, {{0xFE}, 1, 3, 253, {0x02, 0x01}, 2}},  // 11: 03..FF 00 01
+    };
+    for (const auto& c : cases) {
+        uint8_t d[300], e[300];
+        const std::size_t n = build(c[0], d), m = build(c[1], e);
+        expect_encoding(d, n, e, m);
+    }
 }
 
 void test_edge_case_round_trips(void**) {
