@@ -75,9 +75,10 @@ UNIT_TESTS := $(patsubst tests/unit/%.cpp,%,$(wildcard tests/unit/test_*.cpp))
 TEST_LINK_test_selftest := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
 TEST_LINK_test_sil_hal := $(HAL_SIL_SRC)
 TEST_LINK_test_no_alloc := $(FW_SELFTEST_SRC) $(HAL_MOCK_SRC)
-# Wire protocol (firmware/proto): the codec, and the endpoint bound to the HAL link.
-FW_PROTO_SRC := firmware/proto/cobs.cpp firmware/proto/frame.cpp firmware/proto/messages.cpp firmware/proto/endpoint.cpp
-FW_PROTO_CODEC_SRC := $(filter-out %/endpoint.cpp,$(FW_PROTO_SRC))
+# Wire protocol (firmware/proto): the codec and endpoint, and the endpoint's HAL link binding.
+FW_PROTO_SRC := firmware/proto/cobs.cpp firmware/proto/frame.cpp firmware/proto/messages.cpp firmware/proto/endpoint.cpp \
+	firmware/proto/endpoint_hal.cpp
+FW_PROTO_CODEC_SRC := $(filter-out %/endpoint_hal.cpp,$(FW_PROTO_SRC))
 TEST_LINK_test_proto_cobs := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_frame := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_fuzz := $(FW_PROTO_CODEC_SRC)

@@ -1,7 +1,5 @@
 #include "proto/endpoint.hpp"
 
-#include "tauq/hal/hal.hpp"
-
 namespace tauq::proto {
 
 Endpoint::Endpoint() : decoder_(rx_buf_, sizeof rx_buf_) {}
@@ -52,39 +50,15 @@ RxEvent Endpoint::feed(uint8_t byte, Message* out) {
     return RxEvent::kNone;
 }
 
-RxEvent Endpoint::poll(Message* out) {
-    for (;;) {
-        if (chunk_pos_ == chunk_len_) {
-            chunk_len_ = hal::link_read(chunk_, sizeof chunk_);
-            chunk_pos_ = 0;
-            if (chunk_len_ == 0) return RxEvent::kNone;
-        }
-        while (chunk_pos_ < chunk_len_) {
-            const RxEvent ev = feed(chunk_[chunk_pos_++], out);
-            if (ev != RxEvent::kNone) return ev;
-        }
-    }
-}
-
-bool Endpoint::send(Message* m) {
+std::size_t Endpoint::encode_next(Message* m) {
     m->seq = tx_seq_;
     const std::size_t n = encode_message(*m, tx_buf_, sizeof tx_buf_);
     if (n == 0) {
         ++counters_.tx_failed;
-        return false;
+        return 0;
     }
-    ++tx_seq_;  // a numbered frame that fails on the link shows as a gap at the peer
-    std::size_t done = 0;
-    while (done < n) {
-        const std::size_t k = hal::link_write(tx_buf_ + done, n - done);
-        if (k == 0) {
-            ++counters_.tx_failed;
-            return false;
-        }
-        done += k;
-    }
-    ++counters_.tx_frames;
-    return true;
+    ++tx_seq_;  // a numbered frame that then fails on the link shows as a gap at the peer
+    return n;
 }
 
 }  // namespace tauq::proto

@@ -1,7 +1,9 @@
-// One end of the wire protocol over the HAL byte link: bytes from
-// hal::link_read go through the COBS decoder, the frame check and the payload
-// parse, and come out as whole messages; outgoing messages get this end's
-// sequence numbers and go to hal::link_write. Fixed buffers, no heap.
+// One end of the wire protocol: received bytes go through the COBS decoder,
+// the frame check and the payload parse, and come out as whole messages;
+// outgoing messages get this end's sequence numbers. Fixed buffers, no heap.
+// The core (feed, encode_next; endpoint.cpp) needs no HAL, so a host program
+// (the PIL runner on a socket) can use it; poll/send bind it to
+// hal::link_read/link_write (endpoint_hal.cpp).
 //
 // Receive policy: a HELLO restarts sequence tracking (the peer may have
 // restarted); duplicates and stale repeats are counted and not delivered;
@@ -47,11 +49,18 @@ public:
 
     // Feeds one received byte (any transport).
     RxEvent feed(uint8_t byte, Message* out);
+    // Stamps m->seq with the next sequence number and encodes the wire frame
+    // into the transmit buffer (tx_data()); returns its length, or 0 (counted
+    // in tx_failed, number not spent) if m cannot be encoded.
+    std::size_t encode_next(Message* m);
+    const uint8_t* tx_data() const { return tx_buf_; }
+
+    // HAL binding (endpoint_hal.cpp).
     // Reads hal::link_read until a frame event or the link runs dry; bytes
     // after a completed frame are kept for the next call.
     RxEvent poll(Message* out);
-    // Stamps m->seq with the next sequence number and writes the frame to
-    // hal::link_write; false (counted) if it could not be sent whole.
+    // encode_next, then hal::link_write until the frame is written whole;
+    // false (counted) if it could not be encoded or the link refused bytes.
     bool send(Message* m);
 
     const EndpointCounters& counters() const { return counters_; }

@@ -3,7 +3,7 @@
 // endpoints. Checks delivery of whole messages across read chunking and
 // partial writes, sequence gap/duplicate/stale detection with counters, the
 // HELLO resync, rejection (and counting) of bad frames with the header seq
-// kept for a NACK, and resynchronisation after garbage.
+// kept for a NACK, resynchronisation after garbage, and the HAL-free core.
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
@@ -105,6 +105,27 @@ void test_link_refusing_bytes_counts_tx_failure(void**) {
     g_write_max = 1000;
     assert_false(tx.send(&m));
     assert_int_equal(tx.counters().tx_failed, 2);
+    assert_int_equal(tx.next_tx_seq(), 1);  // nothing was framed: number not spent
+}
+
+// The HAL-free core, as a host program would use it on a socket.
+void test_core_without_the_hal_link(void**) {
+    wire_reset();
+    Endpoint a, b;
+    Message got;
+    for (uint32_t k = 0; k < 3; ++k) {
+        Message m = sensor(k);
+        const std::size_t n = a.encode_next(&m);
+        assert_true(n > 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const RxEvent ev = b.feed(a.tx_data()[i], &got);
+            assert_int_equal(static_cast<int>(ev), static_cast<int>(i + 1 == n ? RxEvent::kMessage : RxEvent::kNone));
+        }
+        assert_int_equal(got.seq, k);
+        assert_int_equal(got.sensor.counts[1], static_cast<int32_t>(k * 10 + 1) - 1000);
+    }
+    assert_int_equal(g_tail, 0);  // the HAL link was not touched
+    assert_int_equal(b.counters().rx_messages, 3);
 }
 
 // Frame with an explicit seq, straight onto the wire.
@@ -197,6 +218,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_messages_cross_chunked_reads_and_partial_writes),
         cmocka_unit_test(test_link_refusing_bytes_counts_tx_failure),
+        cmocka_unit_test(test_core_without_the_hal_link),
         cmocka_unit_test(test_sequence_gaps_duplicates_stale_and_hello_resync),
         cmocka_unit_test(test_rejected_frames_are_counted_and_resynchronised),
     };
