@@ -1,7 +1,7 @@
 // Deterministic fuzzing of the receive path (COBS decoder -> frame check ->
 // payload parse) with a fixed-seed xorshift: random valid messages, then
 // byte-level mutations of the wire bytes (bit flips, random bytes, inserted
-// and deleted bytes, cuts, splices), mutations of the decoded frame with the
+// and deleted bytes, cuts, repeated tails), mutations of the decoded frame with the
 // CRC recomputed (so they reach the header and payload checks), and pure
 // noise. Invariants (tests/support/proto_stream_check.hpp): no write past the
 // receive buffer, and every accepted message re-encodes to the exact bytes it
@@ -11,6 +11,7 @@
 #include <initializer_list>
 
 #include "proto/crc16.hpp"
+#include "proto/endpoint.hpp"
 #include "proto/messages.hpp"
 #include "support/proto_stream_check.hpp"
 #include "support/cmocka.hpp"
@@ -121,7 +122,7 @@ std::size_t mutate_wire(XorShift& r, uint8_t* w, std::size_t n) {
                 --n;
                 break;
             case 4: n = at; break;  // cut
-            default:  // splice: repeat a tail segment
+            default:  // splice: repeat the tail from `at` until the stream buffer is full
                 for (std::size_t i = at; i < n && n < kStream; ++i) w[n++] = w[i];
                 break;
         }
@@ -215,11 +216,60 @@ void test_fuzz_decoder(void**) {
         assert_true(stats.rejected[static_cast<uint8_t>(e)] > 0);
 }
 
+// One long-lived endpoint takes a stream of clean and mutated frames: every
+// non-empty chunk ending at a 0x00 gives exactly one event (message, rejected
+// or repeat), and the counters add up to the events: nothing is lost silently.
+void test_fuzz_endpoint_accounts_for_every_frame(void**) {
+    XorShift r{0x5EED0F00DCAFEull};
+    Endpoint ep;
+    const unsigned long kIterations = 50000;
+    unsigned long chunks = 0, messages = 0, rejected = 0, repeats = 0;
+    uint8_t w[kStream + 1];
+    for (unsigned long it = 0; it < kIterations; ++it) {
+        Message m = random_message(r);
+        m.seq = static_cast<uint16_t>(it - r.below(3));  // mostly in order, some repeats and gaps
+        std::size_t n = encode_message(m, w, sizeof w);
+        if (r.below(2)) n = mutate_wire(r, w, n);
+        w[n++] = 0;
+        bool in_chunk = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (w[i] != 0) in_chunk = true;
+            Message got;
+            const RxEvent ev = ep.feed(w[i], &got);
+            if (w[i] != 0) {
+                assert_int_equal(static_cast<int>(ev), static_cast<int>(RxEvent::kNone));
+                continue;
+            }
+            if (!in_chunk) {
+                assert_int_equal(static_cast<int>(ev), static_cast<int>(RxEvent::kNone));
+                continue;
+            }
+            in_chunk = false;
+            ++chunks;
+            messages += ev == RxEvent::kMessage;
+            rejected += ev == RxEvent::kRejected;
+            repeats += ev == RxEvent::kRepeat;
+            assert_true(ev != RxEvent::kNone);
+        }
+    }
+    const EndpointCounters& c = ep.counters();
+    assert_int_equal(messages + rejected + repeats, chunks);
+    assert_int_equal(c.rx_messages, messages);
+    assert_int_equal(c.rx_rejected, rejected);
+    assert_int_equal(ep.rx_seq().duplicates() + ep.rx_seq().stale(), repeats);
+    assert_int_equal(c.rx_overrun + c.rx_cobs + c.rx_truncated + c.rx_bad_crc + c.rx_wrong_version + c.rx_wrong_length +
+                         c.rx_unknown_type + c.rx_bad_payload, c.rx_rejected);
+    std::printf("# endpoint fuzz: %lu iterations, %lu frames: %lu delivered (%u gaps, %u lost), %lu rejected, "
+                "%lu repeats dropped (%u duplicate, %u stale)\n", kIterations, chunks, messages, ep.rx_seq().gaps(),
+                ep.rx_seq().lost(), rejected, repeats, ep.rx_seq().duplicates(), ep.rx_seq().stale());
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fuzz_decoder),
+        cmocka_unit_test(test_fuzz_endpoint_accounts_for_every_frame),
     };
     return cmocka_run_group_tests_name("proto fuzz", tests, nullptr, nullptr);
 }
