@@ -104,8 +104,8 @@ TEST_LIBS_test_model_dh := $(URDF_LIBS)
 TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
 
-# tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand
-TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*_command.cpp)
+# tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
+TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp)
 TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
@@ -263,6 +263,7 @@ TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
+	check:cli.tauq_traj:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_traj.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"

@@ -1,5 +1,6 @@
 // `tauq model`: see model_command.hpp.
 #include "host/cli/model_command.hpp"
+#include "host/cli/number_list.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration (EIGEN_NO_MALLOC,
 // so only fixed-size Eigen types below; run-time sizes live in std::vector).
@@ -308,36 +309,17 @@ std::string resolve_robot(const std::string& robot) {
 std::vector<double> parse_joint_values(const std::string& option, const std::string& text, const plant::Chain& chain,
                                        bool allow_empty) {
     const size_t n = static_cast<size_t>(chain.dof());
-    const bool blank = text.find_first_not_of(" \t") == std::string::npos;
-    if (blank && allow_empty) return std::vector<double>(n, 0.0);
-
-    std::vector<std::string> items;
-    if (!blank) {
-        size_t start = 0;
-        while (true) {
-            const size_t comma = text.find(',', start);
-            items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-            if (comma == std::string::npos) break;
-            start = comma + 1;
-        }
-    }
+    const std::vector<std::string> items = split_list(text);
+    if (items.empty() && allow_empty) return std::vector<double>(n, 0.0);
     if (items.size() != n) {
         throw InputError(option + " expects " + std::to_string(n) + " values for " + chain.name + ", got " +
                          std::to_string(items.size()) + " (one per joint, comma-separated: " +
                          join(chain.joint_names, ", ") + ")");
     }
     std::vector<double> values;
-    for (size_t i = 0; i < n; ++i) {
-        const std::string label = option + ": value " + std::to_string(i + 1) + " (joint " + chain.joint_names[i] + ")";
-        const size_t b = items[i].find_first_not_of(" \t");
-        if (b == std::string::npos) throw InputError(label + " is empty");
-        const std::string item = items[i].substr(b, items[i].find_last_not_of(" \t") - b + 1);
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0') throw InputError(label + ": '" + item + "' is not a number");
-        if (!std::isfinite(v)) throw InputError(label + ": '" + item + "' is not a finite number");
-        values.push_back(v);
-    }
+    for (size_t i = 0; i < n; ++i)
+        values.push_back(parse_number(option + ": value " + std::to_string(i + 1) + " (joint " + chain.joint_names[i] + ")",
+                                      items[i]));
     return values;
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli/input_error.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace CLI {
@@ -27,12 +28,6 @@ namespace tauq::cli {
 
 // Registers the `model` subcommand on the tauq application.
 void add_model_command(CLI::App& app);
-
-// Bad command-line input (the CLI turns it into exit status 2).
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 enum class Scalar { kDouble, kFloat, kFixed };
 

@@ -1,0 +1,78 @@
+# Shared by the tests/cli/test_tauq_*.sh scripts: where tauq is, a scratch
+# directory, and the check helpers (one line per check; the caller prints
+# "$passed passed, $failed failed" at the end). Source it after `set -euo
+# pipefail` with NAME set to the script's name.
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+tauq=${TAUQ:-$root/build/host/bin/tauq}
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+if [ ! -x "$tauq" ]; then
+    echo "$NAME: $tauq not built" >&2
+    exit 1
+fi
+
+passed=0
+failed=0
+pass() {
+    passed=$((passed + 1))
+    printf 'ok      %s\n' "$1"
+}
+fail() {
+    failed=$((failed + 1))
+    printf 'FAILED  %s\n' "$1"
+    if [ -n "${2:-}" ]; then printf '%s\n' "$2" | sed 's/^/    /'; fi
+}
+
+# run ARGS...: runs tauq (from a neutral directory), sets rc, leaves
+# stdout / stderr in $tmp/out / $tmp/err.
+run() {
+    set +e
+    (cd "$tmp" && "$tauq" "$@") >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    set -e
+}
+
+# expect_error NAME PATTERN ARGS...: exit 2, empty stdout, stderr matches
+# the (grep -E, case-insensitive) PATTERN.
+expect_error() {
+    local name=$1 pattern=$2
+    shift 2
+    run "$@"
+    local problem=""
+    [ "$rc" -eq 2 ] || problem+="exit status $rc, expected 2; "
+    [ ! -s "$tmp/out" ] || problem+="stdout not empty; "
+    grep -Eqi -- "$pattern" "$tmp/err" || problem+="stderr does not match /$pattern/; "
+    if [ -z "$problem" ]; then
+        pass "$name: exit 2, no stdout, stderr: $(head -c 160 "$tmp/err" | tr '\n' ' ')"
+    else
+        fail "$name: $problem" "$(printf 'args: %s\nstdout:\n%s\nstderr:\n%s' "$*" "$(head -20 "$tmp/out")" "$(cat "$tmp/err")")"
+    fi
+}
+
+# expect_ok NAME ARGS...: exit 0, nothing on stderr; stdout in $tmp/out.
+expect_ok() {
+    local name=$1
+    shift
+    run "$@"
+    if [ "$rc" -eq 0 ] && [ ! -s "$tmp/err" ]; then
+        return 0
+    fi
+    fail "$name: exit status $rc" "$(printf 'args: %s\nstderr:\n%s' "$*" "$(cat "$tmp/err")")"
+    return 1
+}
+
+# check_py NAME SCRIPT ARGS...: runs a Python check; its last output line
+# goes into the report, a non-zero exit fails the check.
+check_py() {
+    local name=$1 script=$2
+    shift 2
+    local msg
+    set +e
+    msg=$("$py" - "$@" <<<"$script" 2>&1)
+    local prc=$?
+    set -e
+    if [ "$prc" -eq 0 ]; then pass "$name: ${msg##*$'\n'}"; else fail "$name" "$msg"; fi
+}
+
