@@ -197,7 +197,7 @@ $(GEN)/robots/%.gen.hpp: plant/robots/%.urdf $(BUILD)/host/bin/gen_robot_params
 
 # Runs the firmware model code on the host: rebuilt when that code changes.
 $(BUILD)/host/bin/gen_selftest_model_vectors: host/tools/gen_selftest_model_vectors.cpp host/tools/generated_header.hpp $(FX_TABLES) $(ROBOT_TABLES) \
-		$(wildcard firmware/model/*.hpp firmware/fx/*.hpp) | $(DEPS_STAMP)
+		$(wildcard firmware/model/*.hpp firmware/fx/*.hpp firmware/traj/*.hpp) firmware/app/selftest_traj_cases.hpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $(FW_RULES) $< -o $@
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "app/selftest_model_vectors.gen.hpp"
+#include "app/selftest_traj_cases.hpp"
 #include "app/selftest_vectors.gen.hpp"
 #include "app/text_out.hpp"
 #include "fx/eigen.hpp"
@@ -147,6 +148,32 @@ void check_model(SelftestResult& r) {
     g.finish(r);
 }
 
+// The trajectory generators: an S-curve joint move and seed 000's circle,
+// bit-exact against the host build and within 8 LSB of double.
+void check_traj(SelftestResult& r) {
+    namespace mv = selftest_model_vectors;
+    namespace tc = traj_cases;
+    Group g("traj Q16 (bit-exact vs host, 8 LSB vs double)");
+    fx::clear_status();
+    const traj::JointMove<q16, 3> joint = tc::scurve_move<q16>();
+    const traj::CartesianMove<q16> circle = tc::seed_circle<q16>();
+    for (int s = 0; s < tc::kSamples; ++s) {
+        q16 a[9], b[9];
+        tc::joint_values(joint, tc::kSampleTicks[s], a);
+        tc::circle_values(circle, tc::kSampleTicks[s], b);
+        for (int i = 0; i < 9; ++i) {
+            const auto& ja = mv::kTrajScurve[9 * s + i];
+            const auto& cb = mv::kTrajCircle[9 * s + i];
+            g.expect(a[i].raw(), ja.exact, 0);
+            g.expect(a[i].raw(), ja.reference, ja.tol);
+            g.expect(b[i].raw(), cb.exact, 0);
+            g.expect(b[i].raw(), cb.reference, cb.tol);
+        }
+    }
+    g.expect_true(fx::status() == 0);
+    g.finish(r);
+}
+
 }  // namespace
 
 SelftestResult run_selftest() {
@@ -159,6 +186,7 @@ SelftestResult run_selftest() {
     check_sqrt(r);
     check_solve(r);
     check_model(r);
+    check_traj(r);
     put("self-test: ");
     put_int(r.passed);
     put(" passed, ");

@@ -20,6 +20,10 @@ struct IsFixed<Fixed<F>> : std::true_type {};
 template <typename T>
 inline constexpr bool kIsFixed = IsFixed<T>::value;
 
+// 2 pi for the floating-point branches of generic code (newlib's strict
+// C++17 headers have no M_PI); fixed point uses binary angles instead.
+inline constexpr double kTwoPi = 6.283185307179586476925;
+
 namespace detail {
 
 // num / den rounded to nearest (ties away from zero), den > 0.

@@ -38,7 +38,7 @@ model::SinCos<S> sincos_turns(PreciseT<S> s) {
         const auto sc = fx::sincos_bam<S::kFracBits>(bam);
         return {sc.sin, sc.cos};
     } else {
-        return model::sincos_of(static_cast<S>(2 * M_PI * static_cast<double>(s)));
+        return model::sincos_of(static_cast<S>(fx::kTwoPi * static_cast<double>(s)));
     }
 }
 
@@ -99,7 +99,7 @@ public:
         if constexpr (fx::kIsFixed<S>) {
             length_ = fx::mul_as<S>(fx::Fixed<28>::from_raw(1686629713), r);  // 2 pi in Q3.28
         } else {
-            length_ = static_cast<S>(2 * M_PI) * r;
+            length_ = static_cast<S>(fx::kTwoPi) * r;
         }
         return TrajError::kOk;
     }

@@ -67,10 +67,10 @@ private:
             w = fx::mul_as<S>(f, fx::Fixed<28>::from_raw(1686629713));  // 2 pi in Q3.28
         } else {
             const double cycles = static_cast<double>(f) * static_cast<double>(k) / rate_;
-            const double angle = 2 * M_PI * (cycles - std::floor(cycles)) + static_cast<double>(p_.phase[i]);
+            const double angle = fx::kTwoPi * (cycles - std::floor(cycles)) + static_cast<double>(p_.phase[i]);
             sn = static_cast<S>(std::sin(angle));
             cs = static_cast<S>(std::cos(angle));
-            w = static_cast<S>(2 * M_PI * static_cast<double>(f));
+            w = static_cast<S>(fx::kTwoPi * static_cast<double>(f));
         }
     }
 

@@ -1,6 +1,7 @@
-// Writes the model part of the firmware self-test: iiwa14 RNEA and rrr3 M(q)
-// in Q16.16 computed here on the host by the same firmware code (the target
-// must reproduce them bit for bit: host and image run identical integer
+// Writes the model and trajectory part of the firmware self-test: iiwa14
+// RNEA, rrr3 M(q), an S-curve joint move and seed 000's circle in Q16.16
+// computed here on the host by the same firmware code (the target must
+// reproduce them bit for bit: host and image run identical integer
 // arithmetic), and the double results with a tolerance (fixed vs double).
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include "generated_header.hpp"
 
 #include "fx/eigen.hpp"
+#include "app/selftest_traj_cases.hpp"
 #include "model/dynamics.hpp"
 #include "robots/iiwa14.gen.hpp"
 #include "robots/rrr3.gen.hpp"
@@ -29,11 +31,18 @@ VecN<double, N> as_double(const VecN<q16, N>& v) {
     return v.unaryExpr([](q16 x) { return x.to_double(); });
 }
 
-void emit(std::FILE* out, const char* name, const int32_t* exact, const double* ref, int n) {
+bool g_out_of_tolerance = false;
+
+void emit(std::FILE* out, const char* name, const int32_t* exact, const double* ref, int n, double min_tol = 64.0) {
     std::fprintf(out, "constexpr ModelCase %s[] = {\n", name);
     for (int i = 0; i < n; ++i) {
         const double ref_lsb = ref[i] * 65536;
-        const long tol = std::lround(std::fmax(64.0, std::fabs(ref_lsb) * 1e-3));
+        const long tol = std::lround(std::fmax(min_tol, std::fabs(ref_lsb) * 1e-3));
+        if (std::fabs(exact[i] - ref_lsb) > tol) {
+            std::fprintf(stderr, "%s[%d]: Q16 %ld vs double %.1f LSB beyond %ld\n", name, i, static_cast<long>(exact[i]),
+                         ref_lsb, tol);
+            g_out_of_tolerance = true;
+        }
         std::fprintf(out, "    {%ld, %ld, %ld},\n", static_cast<long>(exact[i]), std::lround(ref_lsb), tol);
     }
     std::fprintf(out, "};\n");
@@ -79,6 +88,31 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) exact[3 * i + j] = M_f(i, j).raw(), ref[3 * i + j] = M_d(i, j);
     emit(out, "kRrr3Mass", exact, ref, 9);
+
+    // Trajectories: 9 values at each sample tick; Q16 within 8 LSB of double.
+    namespace tc = tauq::app::traj_cases;
+    int32_t traj_exact[tc::kSamples * 9];
+    double traj_ref[tc::kSamples * 9];
+    const auto joint_f = tc::scurve_move<q16>();
+    const auto joint_d = tc::scurve_move<double>();
+    const auto circle_f = tc::seed_circle<q16>();
+    const auto circle_d = tc::seed_circle<double>();
+    for (int pass = 0; pass < 2; ++pass) {
+        for (int s = 0; s < tc::kSamples; ++s) {
+            q16 f[9];
+            double d[9];
+            if (pass == 0) {
+                tc::joint_values(joint_f, tc::kSampleTicks[s], f);
+                tc::joint_values(joint_d, tc::kSampleTicks[s], d);
+            } else {
+                tc::circle_values(circle_f, tc::kSampleTicks[s], f);
+                tc::circle_values(circle_d, tc::kSampleTicks[s], d);
+            }
+            for (int i = 0; i < 9; ++i) traj_exact[9 * s + i] = f[i].raw(), traj_ref[9 * s + i] = d[i];
+        }
+        emit(out, pass == 0 ? "kTrajScurve" : "kTrajCircle", traj_exact, traj_ref, tc::kSamples * 9, 8.0);
+    }
     std::fprintf(out, "}  // namespace tauq::app::selftest_model_vectors\n");
+    if (g_out_of_tolerance) return 1;
     return std::fclose(out) == 0 ? 0 : 1;
 }
