@@ -12,6 +12,9 @@
 #include "model/dynamics.hpp"
 #include "robots/iiwa14.gen.hpp"
 #include "robots/rrr3.gen.hpp"
+#include "traj/cartesian_path.hpp"
+#include "traj/sinusoid.hpp"
+#include "traj/waypoints.hpp"
 #include "support/cmocka.hpp"
 
 namespace {
@@ -111,6 +114,44 @@ void test_model_algorithms_do_not_allocate(void**) {
     assert_true(sd != 0);
 }
 
+// Planning and sampling every trajectory generator.
+template <typename S>
+S run_traj() {
+    using namespace tauq::traj;
+    using tauq::model::VecN;
+    JointLimits<S, 3> lim;
+    for (int i = 0; i < 3; ++i) lim.v[i] = S(1), lim.a[i] = S(2), lim.j[i] = S(8);
+    S sink(0);
+    for (ProfileKind kind : {ProfileKind::kTrapezoid, ProfileKind::kCubic, ProfileKind::kQuintic, ProfileKind::kSCurve}) {
+        JointMove<S, 3> m;
+        m.configure(VecN<S, 3>::Zero(), VecN<S, 3>(S(1), S(-1), S(2)), lim, kind, 1000);
+        for (Tick k = 0; k <= m.duration(); k += 97) sink += m.sample(k).qdd(2);
+    }
+    Waypoint<S, 3> pts[2];
+    pts[0].q = VecN<S, 3>::Zero();
+    pts[0].hold = 100;
+    pts[1].q = VecN<S, 3>::Ones();
+    WaypointPath<S, 3> w;
+    w.configure(pts, 2, lim, ProfileKind::kTrapezoid, 1000);
+    SineParams<S, 3> sp;
+    sp.amplitude[0] = S(1), sp.freq_hz[0] = S(2);
+    Sinusoid<S, 3> sine;
+    sine.configure(sp, 1000);
+    CartesianMove<S> c;
+    c.path.configure_circle(tauq::model::Vec3<S>(S(1) / S(2), S(0), S(1) / S(2)), S(1) / S(10));
+    plan_trapezoid_accel(c.path.length(), S(1), 1000, 4000, c.profile);
+    for (Tick k = 0; k <= 4000; k += 101) sink += w.sample(k).q(0) + sine.sample(k).qd(0) + c.sample(k).a(2);
+    return sink;
+}
+
+void test_trajectories_do_not_allocate(void**) {
+    const unsigned long before = g_allocations;
+    const q16 f = run_traj<q16>();
+    const double d = run_traj<double>();
+    assert_int_equal(g_allocations - before, 0);
+    assert_true(f.raw() != 0 && d != 0);
+}
+
 }  // namespace
 
 int main() {
@@ -118,6 +159,7 @@ int main() {
         cmocka_unit_test(test_counter_counts),
         cmocka_unit_test(test_firmware_math_and_selftest_do_not_allocate),
         cmocka_unit_test(test_model_algorithms_do_not_allocate),
+        cmocka_unit_test(test_trajectories_do_not_allocate),
     };
     return cmocka_run_group_tests_name("no allocation", tests, nullptr, nullptr);
 }
