@@ -87,7 +87,7 @@ TEST_LINK_test_proto_endpoint := $(FW_PROTO_SRC)
 # Tests of host-only code (the URDF loader, the KDL oracle): built with
 # exceptions and linked with their libraries.
 HOST_CODE_TESTS := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables \
-	test_model_dh test_model_ik
+	test_model_dh test_model_ik test_traj_kdl
 KDL_SUPPORT := tests/support/kdl_chain.cpp
 TEST_LINK_test_urdf_chain := $(PLANT_SRC) $(KDL_SUPPORT)
 TEST_LIBS_test_urdf_chain := $(URDF_LIBS) -lorocos-kdl
@@ -103,6 +103,7 @@ TEST_LINK_test_model_dh := $(PLANT_SRC)
 TEST_LIBS_test_model_dh := $(URDF_LIBS)
 TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
+TEST_LIBS_test_traj_kdl := -lorocos-kdl
 
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp)

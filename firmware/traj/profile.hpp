@@ -219,7 +219,14 @@ TrajError plan_min_time(ProfileKind kind, S distance, const Limits<S>& lim, uint
             !detail::to_ticks(ta > S(0) ? ta : S(0), rate_hz, ka) || !detail::to_ticks(tv > S(0) ? tv : S(0), rate_hz, kv))
             return TrajError::kOutOfRange;
         if (jerk && kj < 1) kj = 1;
-        if (!jerk && ka < 1) ka = 1;
+        if (!jerk) {
+            // Trapezoid: the cruise speed is set by Ka + Kv >= (ta + tv) rate alone,
+            // so round that sum up once (total at most 2 ticks over the optimum).
+            int64_t rest = 0;
+            if (ka < 1) ka = 1;
+            if (!detail::to_ticks(ta + (tv > S(0) ? tv : S(0)), rate_hz, rest)) return TrajError::kOutOfRange;
+            kv = rest > ka ? rest - ka : 0;
+        }
         if (4 * kj + 2 * ka + kv > detail::kMaxTicks) return TrajError::kOutOfRange;
         e = p.set_scurve(static_cast<Tick>(kj), static_cast<Tick>(ka), static_cast<Tick>(kv));
     }
