@@ -1,0 +1,100 @@
+// Joint positions and rates from encoder counts: q = 2 pi counts / cpr
+// (revolute, counts per revolution) or counts / cpm (prismatic, counts per
+// metre), multi-turn counts from the HAL; q' from the difference of
+// successive samples through a first-order low-pass (Tustin, cutoff fc):
+//   x_k = rate (c_k - c_{k-1}) converted like q,
+//   v_k = a v_{k-1} + (1 - a)/2 (x_k + x_{k-1}),  a = (2 tau rate - 1) / (2 tau rate + 1),
+//   tau = 1 / (2 pi fc).
+// In fixed point q and x are each one exact integer division (nothing is
+// carried from tick to tick), so a joint at rest reads exactly its encoder
+// position. Scales are integers because a 2^20-count encoder has 166886
+// counts per rad, more than Q16.16 holds.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/generic.hpp"
+#include "model/spatial.hpp"
+
+namespace tauq::app {
+
+enum class EstimatorStatus : uint8_t { kOk = 0, kBadScale, kBadCutoff, kBadRate };
+
+struct EncoderScale {
+    int32_t counts = 1 << 20;  // per revolution (revolute) or per metre (prismatic), > 0
+    bool revolute = true;
+};
+
+namespace detail {
+
+// counts -> rad or m, one rounding.
+template <typename S>
+S counts_to_units(int64_t counts, EncoderScale e) {
+    if constexpr (fx::kIsFixed<S>) {
+        constexpr int kF = S::kFracBits;
+        constexpr int64_t kLimit = int64_t{1} << 31;  // keeps the products inside int64
+        const int64_t c = counts > kLimit ? kLimit : (counts < -kLimit ? -kLimit : counts);
+        if (e.revolute) {
+            constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
+            return S::from_raw(fx::detail::saturate(
+                fx::detail::div_round(c * kTwoPiQ28, int64_t{e.counts} << (28 - kF))));
+        }
+        return S::from_raw(fx::detail::saturate(fx::detail::div_round(c * (int64_t{1} << kF), e.counts)));
+    } else {
+        const double scale = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
+        return static_cast<S>(static_cast<double>(counts) * scale);
+    }
+}
+
+}  // namespace detail
+
+template <typename S, int N>
+class JointEstimator {
+public:
+    using Vec = model::VecN<S, N>;
+
+    // cutoff_hz > 0 and below the Nyquist rate.
+    EstimatorStatus configure(const EncoderScale (&scale)[N], S cutoff_hz, uint32_t rate_hz) {
+        if (rate_hz == 0 || rate_hz > 65535) return EstimatorStatus::kBadRate;
+        for (int i = 0; i < N; ++i)
+            if (scale[i].counts <= 0) return EstimatorStatus::kBadScale;
+        if (!(cutoff_hz > S(0)) || !fx::is_finite(cutoff_hz) || !(cutoff_hz < S(static_cast<int>(rate_hz / 2))))
+            return EstimatorStatus::kBadCutoff;
+        // 2 tau rate = rate / (pi fc)
+        const S two_tau_rate = S(static_cast<int>(rate_hz)) / (fx::ratio<S>(314159265, 100000000) * cutoff_hz);
+        a_ = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
+        half_b_ = (S(1) - a_) / S(2);
+        for (int i = 0; i < N; ++i) scale_[i] = scale[i];
+        rate_ = rate_hz;
+        primed_ = false;
+        return EstimatorStatus::kOk;
+    }
+
+    // Forget the history: the next update starts at rest.
+    void reset() { primed_ = false; }
+
+    void update(const int32_t (&counts)[N]) {
+        for (int i = 0; i < N; ++i) {
+            q_(i) = detail::counts_to_units<S>(counts[i], scale_[i]);
+            const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
+            const S x = detail::counts_to_units<S>(step * rate_, scale_[i]);
+            qd_(i) = primed_ ? a_ * qd_(i) + half_b_ * (x + x_prev_(i)) : S(0);
+            x_prev_(i) = x;
+            last_[i] = counts[i];
+        }
+        primed_ = true;
+    }
+
+    const Vec& q() const { return q_; }
+    const Vec& qd() const { return qd_; }
+
+private:
+    EncoderScale scale_[N] = {};
+    Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), x_prev_ = Vec::Zero();
+    S a_{0}, half_b_{0};
+    int32_t last_[N] = {};
+    uint32_t rate_ = 1000;
+    bool primed_ = false;
+};
+
+}  // namespace tauq::app
