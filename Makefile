@@ -95,7 +95,8 @@ TEST_LINK_test_model_dh := $(PLANT_SRC)
 TEST_LIBS_test_model_dh := $(URDF_LIBS)
 TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
-PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/ode_plant.cpp plant/reference_plant.cpp
+PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/ode_plant.cpp plant/reference_plant.cpp \
+	plant/plant_backend.cpp
 HOST_CODE_TESTS += test_plant_ode
 TEST_LINK_test_plant_ode := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_ode := $(URDF_LIBS) $(shell pkg-config --libs ode)

@@ -16,6 +16,7 @@
 #include "model/kinematics.hpp"
 #include "plant/ode_plant.hpp"
 #include "plant/payload.hpp"
+#include "plant/plant_backend.hpp"
 #include "plant/reference_plant.hpp"
 #include "plant/urdf_chain.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
@@ -111,7 +112,7 @@ Comparison closed_loop(const char* robot, const VecN<double, N>& q0, const VecN<
     }
     assert_int_equal(ode.saturated_ticks(), 0);
     const Comparison c{std::sqrt(sum2 / ticks), max_err, ode_wall / 2.0};
-    printf("[plant] %s closed loop ODE vs RK4 over 2 s: joint RMS %.4f mrad, max %.4f mrad; ODE %.2f ms per simulated s\n",
+    printf("[plant] %s closed loop ODE vs RK4 over 2 s: joint RMS %.4f mrad (mm), max %.4f mrad (mm); ODE %.2f ms per simulated s\n",
            robot, c.rms_rad * 1e3, c.max_rad * 1e3, c.wall_s_per_sim_s * 1e3);
     return c;
 }
@@ -127,6 +128,15 @@ void test_closed_loop_iiwa14(void** /*state*/) {
     q0 << 0.2, 0.7, -0.3, -1.0, 0.4, 0.6, 0.1;
     amp << 0.4, -0.3, 0.4, 0.3, -0.4, 0.3, 0.5;
     const Comparison c = closed_loop<7>("iiwa14", q0, amp);
+    assert_true(c.rms_rad <= 1e-3);
+}
+
+// Prismatic joints too (ODE sliders; the rate behind a turning link).
+void test_closed_loop_rprp4(void** /*state*/) {
+    VecN<double, 4> q0, amp;
+    q0 << 0.2, 0.5, 0.3, 0.4;
+    amp << 0.5, 0.2, -0.6, 0.15;
+    const Comparison c = closed_loop<4>("rprp4", q0, amp);
     assert_true(c.rms_rad <= 1e-3);
 }
 
@@ -401,6 +411,36 @@ void test_brake_holds(void** /*state*/) {
     }
 }
 
+// The HAL backend: Q16.16 torques in, the plant's counts out, disable and brake.
+void test_backend(void** /*state*/) {
+    const Chain chain = chain_of("rrr3");
+    OdePlant ode(chain);
+    const VecN<double, 3> q0(0.3, 0.8, -0.5);
+    ode.reset(q0.data());
+    plant::PlantBackend backend(ode);
+    assert_int_equal(backend.joint_count(), 3);
+    const VecN<double, 3> g = model::gravity(plant::to_params<3>(chain), q0);
+    int32_t raw[3];
+    for (int i = 0; i < 3; ++i) raw[i] = static_cast<int32_t>(std::lround(g(i) * 65536));
+    backend.apply_torques(raw, 3);
+    for (int i = 0; i < 3; ++i) assert_true(std::fabs(backend.torques()[static_cast<size_t>(i)] - g(i)) <= 1.0 / 65536);
+    for (int k = 0; k < 100; ++k) backend.tick();
+    int32_t counts[4] = {0, 0, 0, 77};
+    backend.read_encoders(counts, 4);  // n beyond the joints: the rest untouched
+    for (int i = 0; i < 3; ++i) assert_int_equal(counts[i], ode.encoders()[static_cast<size_t>(i)]);
+    assert_int_equal(counts[3], 77);
+    assert_true((vec<3>(ode.q()) - q0).cwiseAbs().maxCoeff() < 1e-4);  // Q16 rounding of g only
+    backend.set_brake(true);
+    assert_true(ode.brake());
+    backend.set_brake(false);
+    backend.disable();
+    backend.apply_torques(raw, 3);  // ignored while disabled
+    assert_true(backend.torques()[0] == 0 && backend.torques()[1] == 0);
+    backend.enable();
+    backend.apply_torques(raw, 3);
+    assert_true(backend.torques()[1] != 0);
+}
+
 void test_bad_options(void** /*state*/) {
     const Chain chain = chain_of("rrr3");
     PlantOptions opts;
@@ -429,6 +469,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_closed_loop_rrr3),
         cmocka_unit_test(test_closed_loop_iiwa14),
+        cmocka_unit_test(test_closed_loop_rprp4),
         cmocka_unit_test(test_energy_drift_rrr3),
         cmocka_unit_test(test_energy_drift_iiwa14),
         cmocka_unit_test(test_static_gravity_hold),
@@ -440,6 +481,7 @@ int main() {
         cmocka_unit_test(test_determinism),
         cmocka_unit_test(test_friction_loses_energy),
         cmocka_unit_test(test_brake_holds),
+        cmocka_unit_test(test_backend),
         cmocka_unit_test(test_bad_options),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
