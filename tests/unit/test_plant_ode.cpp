@@ -312,6 +312,38 @@ void test_encoder_multi_turn(void** /*state*/) {
     assert_true(max_diff < 1e-3);
 }
 
+// Sensor noise: zero-mean, the configured standard deviation in counts,
+// reproducible from the seed, different for another seed.
+void test_encoder_noise(void** /*state*/) {
+    PlantOptions opts;
+    opts.noise_counts = 4;
+    opts.seed = 7;
+    const Chain chain = chain_of("rrr3");
+    const double q0[3] = {0.3, 0.8, -0.5};
+    auto samples = [&](uint64_t seed) {
+        opts.seed = seed;
+        ReferencePlant ref(chain, opts);
+        ref.reset(q0);
+        ref.set_brake(true);  // state frozen: only noise moves the counts
+        std::vector<double> dev;
+        const double zero[3] = {};
+        for (int k = 0; k < 4000; ++k) {
+            ref.step(zero, 3);
+            dev.push_back(ref.encoders()[1] - q0[1] * ref.counts_per_unit(1));
+        }
+        return dev;
+    };
+    const std::vector<double> a = samples(7), b = samples(7), c = samples(8);
+    double mean = 0, var = 0;
+    for (double d : a) mean += d / a.size();
+    for (double d : a) var += (d - mean) * (d - mean) / a.size();
+    printf("[plant] encoder noise 4 counts: mean %.3f, std %.3f counts\n", mean, std::sqrt(var));
+    assert_true(std::fabs(mean) < 0.3);
+    assert_true(std::fabs(std::sqrt(var) - 4) < 0.3);  // rounding adds 1/12 count² of variance
+    assert_true(a == b);
+    assert_false(a == c);
+}
+
 void test_effort_clamp(void** /*state*/) {
     const Chain chain = chain_of("iiwa14");
     OdePlant ode(chain);
@@ -477,6 +509,7 @@ int main() {
         cmocka_unit_test(test_payload),
         cmocka_unit_test(test_encoder_rounding),
         cmocka_unit_test(test_encoder_multi_turn),
+        cmocka_unit_test(test_encoder_noise),
         cmocka_unit_test(test_effort_clamp),
         cmocka_unit_test(test_determinism),
         cmocka_unit_test(test_friction_loses_energy),
