@@ -17,35 +17,12 @@
 #include <system_error>
 #include <utility>
 
+#include "plant/mat3.hpp"
+
 namespace tauq::plant {
 namespace {
 
-using Vec3 = std::array<double, 3>;
-using Mat3 = std::array<Vec3, 3>;  // row-major
-
-constexpr Mat3 kIdentity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 scale(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-Vec3 mul(const Mat3& m, const Vec3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
-
-Mat3 mul(const Mat3& a, const Mat3& b) {
-    Mat3 c{};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
-    return c;
-}
-
-Mat3 transpose(const Mat3& a) {
-    Mat3 t{};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) t[i][j] = a[j][i];
-    return t;
-}
+using namespace mat3;  // NOLINT: local arithmetic helpers
 
 // R I Rᵀ, made exactly symmetric (rounding would leave it a few ulp off).
 Mat3 rotate_tensor(const Mat3& r, const Mat3& tensor) {

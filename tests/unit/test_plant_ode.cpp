@@ -435,7 +435,7 @@ void test_brake_holds(void** /*state*/) {
         pl->set_brake(true);
         for (int k = 0; k < 1000; ++k) pl->step(zero.data(), 3);
         const double held = (vec<3>(pl->q()) - q0).cwiseAbs().maxCoeff();
-        printf("[plant] brake on, 1 s under gravity: drift %.2e rad\n", held);
+        printf("[plant] %s brake on, 1 s under gravity: drift %.2e rad\n", pl == &ode ? "ODE" : "RK4", held);
         assert_true(held < 1e-4);
         pl->set_brake(false);
         for (int k = 0; k < 100; ++k) pl->step(zero.data(), 3);
