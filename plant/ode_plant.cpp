@@ -2,6 +2,7 @@
 
 #include <ode/ode.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -55,6 +56,7 @@ struct OdePlant::Impl {
     std::vector<double> rate_before;  // joint rates before the last substep
     std::vector<Mat3> inertia;        // body frame, about the COM
     std::vector<Vec3> omega_before;   // world angular velocity one substep ago
+    bool fresh = true;                // no substep since reset: stagger_start due
     Vec3 ee_in_body{};           // ee origin in the last body's (COM) frame
 
     ~Impl() { destroy(); }
@@ -137,12 +139,12 @@ void OdePlant::reset(const double* q0, const double* qd0) {
         pos = add(pos, mul(rot, load(jp.xyz)));
         rot = mul(rot, load(jp.rot));
         const Vec3 axis_w = mul(rot, axis);  // the joint axis does not move with the joint
-        v = add(v, cross(w, sub(pos, prev_pos)));
+        if (!s.revolute[i]) pos = add(pos, scale(q_[i], axis_w));
+        v = add(v, cross(w, sub(pos, prev_pos)));  // link i's origin carried by link i-1
         if (s.revolute[i]) {
             rot = mul(rot, axis_rotation(axis, q_[i]));
             w = add(w, scale(qd_[i], axis_w));
         } else {
-            pos = add(pos, scale(q_[i], axis_w));
             v = add(v, scale(qd_[i], axis_w));
         }
         prev_pos = pos;
@@ -179,6 +181,7 @@ void OdePlant::reset(const double* q0, const double* qd0) {
         s.joints.push_back(joint);
         parent = body;
     }
+    s.fresh = true;
     s.ee_in_body = sub(load(chain_.ee_xyz), load(chain_.joints.back().com));
     apply_motors();
 }
@@ -198,11 +201,11 @@ void OdePlant::set_brake(bool engaged) {
 }
 
 // The gyroscopic torque −ω × (I ω) of every body, explicit, at the angular
-// velocity extrapolated to the middle of the coming substep,
-// ω + ½(ω − ω_before). Why not ODE's own term: its implicit form dissipates
-// (iiwa14 passive swing lost 2.2e-3 of Σ m·g·l in 2 s at 4 substeps) and the
-// plain explicit form at ω gains about as much; the midpoint is second order
-// (1.7e-4, and 4× less at half the step).
+// velocity of the instant the positions are at, ω + ½(ω − ω_before) (ODE's
+// velocities are half a substep behind, see stagger_start). Why not ODE's
+// own term: its implicit form dissipates (iiwa14 passive swing lost 2.2e-3
+// of Σ m·g·l in 2 s at 4 substeps) and the plain explicit form at ω gains
+// about as much; this one is second order.
 void OdePlant::add_gyroscopic_torques() {
     Impl& s = *impl_;
     for (size_t b = 0; b < s.bodies.size(); ++b) {
@@ -219,23 +222,73 @@ void OdePlant::add_gyroscopic_torques() {
     }
 }
 
+// Joint torques, viscous friction and the ee wrench for the substep starting at t.
+void OdePlant::add_forces(double t) {
+    const Impl& s = *impl_;
+    for (size_t i = 0; i < s.joints.size(); ++i) {
+        s.add_force(i, applied_[i] - viscous(static_cast<int>(i)) * s.rate(i));
+    }
+    if (wrench_active(t)) {
+        const EeWrench& e = opts_.wrench;
+        dBodyID last = s.bodies.back();
+        dVector3 ee;
+        dBodyGetRelPointPos(last, s.ee_in_body[0], s.ee_in_body[1], s.ee_in_body[2], ee);
+        dBodyAddForceAtPos(last, e.force[0], e.force[1], e.force[2], ee[0], ee[1], ee[2]);
+        dBodyAddTorque(last, e.moment[0], e.moment[1], e.moment[2]);
+    }
+}
+
+// ODE's semi-implicit Euler is a leapfrog in disguise: it moves positions by
+// h·v_new, so body velocities live half a substep behind the positions.
+// Starting it from v(0) instead of v(−h/2) would leave a constant O(h)
+// offset of (h/2)·a(0) in every rate (2e-3 rad/s on a fast iiwa14 start,
+// 0.7 mrad of drift in 0.3 s). So before the first substep after a reset:
+// a trial half step under the first tick's forces gives (h/2)·a(0) per body,
+// the pose is put back and the velocities set to v(0) − (h/2)·a(0).
+void OdePlant::stagger_start() {
+    Impl& s = *impl_;
+    const size_t n = s.bodies.size();
+    std::vector<Vec3> pos(n), v0(n), w0(n);
+    std::vector<std::array<dReal, 4>> quat(n);
+    for (size_t b = 0; b < n; ++b) {
+        const dReal* p = dBodyGetPosition(s.bodies[b]);
+        const dReal* qt = dBodyGetQuaternion(s.bodies[b]);
+        const dReal* v = dBodyGetLinearVel(s.bodies[b]);
+        const dReal* w = dBodyGetAngularVel(s.bodies[b]);
+        pos[b] = {p[0], p[1], p[2]};
+        quat[b] = {qt[0], qt[1], qt[2], qt[3]};
+        v0[b] = {v[0], v[1], v[2]};
+        w0[b] = {w[0], w[1], w[2]};
+    }
+    add_forces(time());
+    add_gyroscopic_torques();
+    dWorldStep(s.world, 0.5 * substep());
+    for (size_t b = 0; b < n; ++b) {
+        const dReal* v = dBodyGetLinearVel(s.bodies[b]);
+        const dReal* w = dBodyGetAngularVel(s.bodies[b]);
+        const Vec3 dv = sub({v[0], v[1], v[2]}, v0[b]), dw = sub({w[0], w[1], w[2]}, w0[b]);
+        dBodySetPosition(s.bodies[b], pos[b][0], pos[b][1], pos[b][2]);
+        dBodySetQuaternion(s.bodies[b], quat[b].data());
+        const Vec3 v_half = sub(v0[b], dv), w_half = sub(w0[b], dw);
+        dBodySetLinearVel(s.bodies[b], v_half[0], v_half[1], v_half[2]);
+        dBodySetAngularVel(s.bodies[b], w_half[0], w_half[1], w_half[2]);
+        // History for the gyroscopic extrapolation: it must give ω(0) at the first substep.
+        s.omega_before[b] = sub(w0[b], scale(3.0, dw));
+    }
+    for (size_t i = 0; i < s.joints.size(); ++i) {
+        if (s.revolute[i]) s.last_angle[i] = dJointGetHingeAngle(s.joints[i]);  // ~0, put back
+    }
+    s.fresh = false;
+}
+
 void OdePlant::step(const double* tau, int n) {
     clamp_torques(tau, n);
     Impl& s = *impl_;
+    if (s.fresh) stagger_start();
     const double h = substep();
     const double t0 = time();
-    dBodyID last = s.bodies.back();
     for (int k = 0; k < opts_.substeps; ++k) {
-        for (size_t i = 0; i < s.joints.size(); ++i) {
-            s.add_force(i, applied_[i] - viscous(static_cast<int>(i)) * s.rate(i));
-        }
-        if (wrench_active(t0 + k * h)) {
-            const EeWrench& e = opts_.wrench;
-            dVector3 ee;
-            dBodyGetRelPointPos(last, s.ee_in_body[0], s.ee_in_body[1], s.ee_in_body[2], ee);
-            dBodyAddForceAtPos(last, e.force[0], e.force[1], e.force[2], ee[0], ee[1], ee[2]);
-            dBodyAddTorque(last, e.moment[0], e.moment[1], e.moment[2]);
-        }
+        add_forces(t0 + k * h);
         add_gyroscopic_torques();
         if (k == opts_.substeps - 1) {
             for (size_t i = 0; i < s.joints.size(); ++i) s.rate_before[i] = s.rate(i);
@@ -252,10 +305,9 @@ void OdePlant::step(const double* tau, int n) {
     for (size_t i = 0; i < s.joints.size(); ++i) {
         const double moved = s.revolute[i] ? s.turned[i] : dJointGetSliderPosition(s.joints[i]);
         q_[i] = s.q0[i] + moved;
-        // ODE's semi-implicit Euler moves q by h·v_new: v_new is the rate at
-        // the middle of the last substep. Half a substep of its acceleration
-        // more gives the rate at the tick instant, to O(h²) (O(h) raw: the
-        // energy of (q, v_new) wanders by ~h·|q̇ᵀτ_g|).
+        // The rates ODE holds are half a substep old (see stagger_start): half
+        // a substep of their change more gives the rate at the tick instant,
+        // to O(h²) (raw, the energy of (q, v) wanders by O(h)).
         const double v = s.rate(i);
         qd_[i] = v + 0.5 * (v - s.rate_before[i]);
     }

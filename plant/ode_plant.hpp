@@ -50,6 +50,8 @@ private:
     struct Impl;
     void apply_motors();
     void add_gyroscopic_torques();
+    void add_forces(double t);
+    void stagger_start();
     std::unique_ptr<Impl> impl_;
 };
 

@@ -174,6 +174,37 @@ void test_energy_drift_iiwa14(void** /*state*/) {
     swing_both<7>("iiwa14", q0);
 }
 
+// reset(q0, qd0) with joint rates: the ODE bodies start with the right
+// velocities (their free motion follows the reference plant's).
+template <int N>
+double free_motion_difference(const char* robot, const VecN<double, N>& q0, const VecN<double, N>& qd0) {
+    const Chain chain = chain_of(robot);
+    OdePlant ode(chain);
+    ReferencePlant ref(chain);
+    ode.reset(q0.data(), qd0.data());
+    ref.reset(q0.data(), qd0.data());
+    const VecN<double, N> zero = VecN<double, N>::Zero();
+    double diff = 0;
+    for (int k = 0; k < 300; ++k) {
+        ode.step(zero.data(), N);
+        ref.step(zero.data(), N);
+        diff = std::max(diff, (vec<N>(ode.q()) - vec<N>(ref.q())).cwiseAbs().maxCoeff());
+    }
+    printf("[plant] %s free motion from q0, qd0 over 0.3 s: ODE vs RK4 max %.3e rad (m)\n", robot, diff);
+    return diff;
+}
+
+void test_initial_velocity(void** /*state*/) {
+    VecN<double, 7> q7, qd7;
+    q7 << 0.2, 0.7, -0.3, -1.0, 0.4, 0.6, 0.1;
+    qd7 << 0.5, -0.4, 0.8, 0.3, -1.0, 0.7, 1.2;
+    assert_true(free_motion_difference<7>("iiwa14", q7, qd7) < 1e-4);
+    VecN<double, 4> q4, qd4;
+    q4 << 0.2, 0.5, 0.3, 0.4;
+    qd4 << 0.8, 0.2, -0.6, -0.3;
+    assert_true(free_motion_difference<4>("rprp4", q4, qd4) < 1e-4);
+}
+
 // Holding torques from the model (gravity, optionally against an ee wrench)
 // keep the arm still: max |q − q0| over `seconds`.
 template <int N>
@@ -362,7 +393,8 @@ void test_effort_clamp(void** /*state*/) {
     }
 }
 
-// Friction, noise and a wrench on: two ODE runs are bit-identical.
+// Friction, noise and a wrench on: two ODE runs are bit-identical, from
+// fresh plants or from one plant reset.
 void test_determinism(void** /*state*/) {
     PlantOptions opts;
     opts.viscous = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
@@ -374,8 +406,10 @@ void test_determinism(void** /*state*/) {
     const model::ChainParams<double, 7> p = plant::to_params<7>(chain);
     VecN<double, 7> q0;
     q0 << 0.2, 0.7, -0.3, -1.0, 0.4, 0.6, 0.1;
-    auto run = [&](std::vector<double>& qs, std::vector<int32_t>& counts) {
-        OdePlant ode(chain, opts);
+    auto run = [&](std::vector<double>& qs, std::vector<int32_t>& counts, OdePlant* reuse) {
+        std::unique_ptr<OdePlant> own;
+        if (reuse == nullptr) own = std::make_unique<OdePlant>(chain, opts);
+        OdePlant& ode = reuse != nullptr ? *reuse : *own;
         ode.reset(q0.data());
         for (int k = 0; k < 800; ++k) {
             const VecN<double, 7> q = vec<7>(ode.q());
@@ -385,13 +419,20 @@ void test_determinism(void** /*state*/) {
             counts.insert(counts.end(), ode.encoders().begin(), ode.encoders().end());
         }
     };
-    std::vector<double> qa, qb;
-    std::vector<int32_t> ca, cb;
-    run(qa, ca);
-    run(qb, cb);
+    OdePlant reused(chain, opts);
+    std::vector<double> qa, qb, qc;
+    std::vector<int32_t> ca, cb, cc;
+    run(qa, ca, nullptr);
+    run(qb, cb, nullptr);
+    run(qc, cc, &reused);
+    qc.clear(), cc.clear();
+    run(qc, cc, &reused);  // after a reset, the same object repeats too
     assert_int_equal(qa.size(), qb.size());
+    assert_int_equal(qa.size(), qc.size());
     assert_memory_equal(qa.data(), qb.data(), qa.size() * sizeof(double));
     assert_memory_equal(ca.data(), cb.data(), ca.size() * sizeof(int32_t));
+    assert_memory_equal(qa.data(), qc.data(), qa.size() * sizeof(double));
+    assert_memory_equal(ca.data(), cc.data(), ca.size() * sizeof(int32_t));
     // Noise is on: counts differ from the noiseless rounding somewhere.
     OdePlant clean(chain);
     bool differs = false;
@@ -504,6 +545,7 @@ int main() {
         cmocka_unit_test(test_closed_loop_rprp4),
         cmocka_unit_test(test_energy_drift_rrr3),
         cmocka_unit_test(test_energy_drift_iiwa14),
+        cmocka_unit_test(test_initial_velocity),
         cmocka_unit_test(test_static_gravity_hold),
         cmocka_unit_test(test_ee_wrench_hold),
         cmocka_unit_test(test_payload),
