@@ -21,9 +21,12 @@
 // effort limits), viscous friction −b·q̇ and the ee wrench are re-applied
 // before every substep (ODE clears force accumulators each step). Coulomb
 // friction and the brake are a zero-velocity joint motor with FMax = the
-// friction force / the brake torque. The gyroscopic torques are added
-// explicitly at a midpoint angular velocity (ODE's implicit term dissipates
-// energy), and q̇ is reported at the tick instant (see step()).
+// friction force / the brake torque.
+// ODE's stepper is a leapfrog with velocities half a substep behind the
+// positions; the plant respects that: it starts the velocities half a
+// substep back (stagger_start), adds the gyroscopic torques itself at the
+// positions' instant (ODE's implicit term dissipates energy), and reports q̇
+// at the tick instant. See docs/plant.md for the measurements behind each.
 //
 // ODE is initialized once per process (dInitODE2 on first use, dCloseODE at
 // exit) and per thread (dAllocateODEDataForThread), so plants may run on
