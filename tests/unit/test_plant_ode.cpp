@@ -466,6 +466,31 @@ void test_friction_loses_energy(void** /*state*/) {
     assert_true(std::fabs(lost_ov - lost_rv) < 0.05 * lost_rv);  // same viscous model
 }
 
+// Coulomb friction is stiction too: on rrr3's vertical joint 1 (no gravity
+// load; joints 2 and 3 held by the model's gravity torque) a torque below
+// the friction level moves nothing, one above it accelerates the joint.
+void test_coulomb_stiction(void** /*state*/) {
+    const Chain chain = chain_of("rrr3");
+    const model::ChainParams<double, 3> p = plant::to_params<3>(chain);
+    PlantOptions opts;
+    opts.coulomb = {5, 0, 0};
+    OdePlant ode(chain, opts);
+    const VecN<double, 3> q0(0, 0.4, 0.3);
+    auto run = [&](double tau1) {
+        ode.reset(q0.data());
+        for (int k = 0; k < 500; ++k) {
+            VecN<double, 3> tau = model::gravity(p, vec<3>(ode.q()));
+            tau(0) = tau1;
+            ode.step(tau.data(), 3);
+        }
+        return ode.q()[0];
+    };
+    const double below = run(4.5), above = run(6.0);
+    printf("[plant] Coulomb 5 N·m on rrr3 joint 1, 0.5 s: 4.5 N·m moves it %.2e rad, 6 N·m %.3f rad\n", below, above);
+    assert_true(std::fabs(below) < 1e-6);
+    assert_true(above > 1e-3);
+}
+
 void test_brake_holds(void** /*state*/) {
     const Chain chain = chain_of("rrr3");
     const VecN<double, 3> q0(0.3, 0.8, -0.5), zero = VecN<double, 3>::Zero();
@@ -555,6 +580,7 @@ int main() {
         cmocka_unit_test(test_effort_clamp),
         cmocka_unit_test(test_determinism),
         cmocka_unit_test(test_friction_loses_energy),
+        cmocka_unit_test(test_coulomb_stiction),
         cmocka_unit_test(test_brake_holds),
         cmocka_unit_test(test_backend),
         cmocka_unit_test(test_bad_options),
