@@ -50,14 +50,14 @@ struct OdePlant::Impl {
     std::vector<dBodyID> bodies;
     std::vector<dJointID> joints;
     std::vector<bool> revolute;
-    std::vector<double> q0;      // attach pose: ODE's zero
-    std::vector<double> turned;  // accumulated hinge angle since attach
-    std::vector<double> last_angle;
+    std::vector<double> q0;           // attach pose: ODE's zero
+    std::vector<double> turned;       // accumulated hinge angle since attach
+    std::vector<double> last_angle;   // hinge angle after the last substep
     std::vector<double> rate_before;  // joint rates before the last substep
     std::vector<Mat3> inertia;        // body frame, about the COM
     std::vector<Vec3> omega_before;   // world angular velocity one substep ago
     bool fresh = true;                // no substep since reset: stagger_start due
-    Vec3 ee_in_body{};           // ee origin in the last body's (COM) frame
+    Vec3 ee_in_body{};                // ee origin in the last body's (COM) frame
 
     ~Impl() { destroy(); }
     void destroy() {
@@ -129,7 +129,7 @@ void OdePlant::reset(const double* q0, const double* qd0) {
     s.turned.assign(n, 0.0);
     s.last_angle.assign(n, 0.0);
     s.rate_before.assign(n, 0.0);
-    Mat3 rot{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    Mat3 rot = kIdentity;
     Vec3 pos{}, w{}, v{};  // link frame pose and its origin's velocity, world
     Vec3 prev_pos{};
     dBodyID parent = nullptr;
