@@ -97,9 +97,11 @@ TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
 PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/ode_plant.cpp plant/reference_plant.cpp \
 	plant/plant_backend.cpp
-HOST_CODE_TESTS += test_plant_ode
+HOST_CODE_TESTS += test_plant_ode test_plant_io
 TEST_LINK_test_plant_ode := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_ode := $(URDF_LIBS) $(shell pkg-config --libs ode)
+TEST_LINK_test_plant_io := $(PLANT_SRC) $(PLANT_ODE_SRC)
+TEST_LIBS_test_plant_io := $(URDF_LIBS) $(shell pkg-config --libs ode)
 
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*_command.cpp)
