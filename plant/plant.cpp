@@ -39,7 +39,7 @@ void Plant::begin_reset(const double* q0, const double* qd0) {
     std::fill(applied_.begin(), applied_.end(), 0.0);
     std::fill(saturated_.begin(), saturated_.end(), false);
     ticks_ = saturated_ticks_ = 0;
-    brake_ = false;
+    brake_ = diverged_ = false;
     std::vector<bool> revolute;
     for (const auto& j : chain_.joints) revolute.push_back(j.type == model::JointType::kRevolute);
     encoders_.configure(revolute, opts_);  // reseeds the noise: runs repeat exactly
@@ -64,6 +64,7 @@ void Plant::clamp_torques(const double* tau, int n) {
 
 void Plant::end_tick() {
     ++ticks_;
+    for (size_t i = 0; i < q_.size(); ++i) diverged_ = diverged_ || !std::isfinite(q_[i]) || !std::isfinite(qd_[i]);
     encoders_.sample(q_);
 }
 

@@ -51,6 +51,10 @@ public:
     const std::vector<bool>& saturated() const { return saturated_; }
     uint64_t saturated_ticks() const { return saturated_ticks_; }
 
+    // The state has gone non-finite (the integration blew up) at some tick
+    // since reset; encoders then read 0 for the NaN joints, so check this.
+    bool diverged() const { return diverged_; }
+
     // Torque actually applied in the last tick (after the clamp), per joint.
     const std::vector<double>& applied() const { return applied_; }
 
@@ -64,7 +68,7 @@ protected:
     // Tick bookkeeping shared by the plants.
     void begin_reset(const double* q0, const double* qd0);
     void clamp_torques(const double* tau, int n);  // fills applied_, saturated_
-    void end_tick();                               // ticks_++, encoder sample
+    void end_tick();                               // ticks_++, divergence check, encoder sample
     bool wrench_active(double t) const { return t >= opts_.wrench.t_start && t < opts_.wrench.t_end; }
     double viscous(int i) const { return opts_.viscous.empty() ? 0.0 : opts_.viscous[static_cast<size_t>(i)]; }
     double coulomb(int i) const { return opts_.coulomb.empty() ? 0.0 : opts_.coulomb[static_cast<size_t>(i)]; }
@@ -76,6 +80,7 @@ protected:
     std::vector<bool> saturated_;
     uint64_t ticks_ = 0, saturated_ticks_ = 0;
     bool brake_ = false;
+    bool diverged_ = false;
     Encoders encoders_;
 };
 

@@ -118,6 +118,22 @@ void test_backend(void** /*state*/) {
     assert_true(backend.torques()[1] != 0);
 }
 
+// A blown-up integration is reported: RK4 with 10 s steps on rrr3 under
+// full torque overflows to inf/NaN within a few ticks.
+void test_divergence_reported(void** /*state*/) {
+    PlantOptions opts;
+    opts.control_period = 10;
+    opts.substeps = 1;
+    ReferencePlant ref(chain_of("rrr3"), opts);
+    const double q0[3] = {0.3, 0.8, -0.5}, tau[3] = {9000, -9000, 9000};
+    ref.reset(q0);
+    assert_false(ref.diverged());
+    for (int k = 0; k < 50 && !ref.diverged(); ++k) ref.step(tau, 3);
+    assert_true(ref.diverged());
+    ref.reset(q0);
+    assert_false(ref.diverged());
+}
+
 void test_bad_options(void** /*state*/) {
     const Chain chain = chain_of("rrr3");
     PlantOptions opts;
@@ -148,6 +164,7 @@ int main() {
         cmocka_unit_test(test_encoder_noise),
         cmocka_unit_test(test_effort_clamp),
         cmocka_unit_test(test_backend),
+        cmocka_unit_test(test_divergence_reported),
         cmocka_unit_test(test_bad_options),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
