@@ -104,6 +104,14 @@ TEST_LIBS_test_model_dh := $(URDF_LIBS)
 TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
 TEST_LIBS_test_traj_kdl := -lorocos-kdl
+ODE_LIBS := -lode
+PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/ode_plant.cpp plant/reference_plant.cpp \
+	plant/plant_backend.cpp
+HOST_CODE_TESTS += test_plant_ode test_plant_io
+TEST_LINK_test_plant_ode := $(PLANT_SRC) $(PLANT_ODE_SRC)
+TEST_LIBS_test_plant_ode := $(URDF_LIBS) $(ODE_LIBS)
+TEST_LINK_test_plant_io := $(PLANT_SRC) $(PLANT_ODE_SRC)
+TEST_LIBS_test_plant_io := $(URDF_LIBS) $(ODE_LIBS)
 
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp)
