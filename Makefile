@@ -18,7 +18,7 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev libcli11-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -103,6 +103,13 @@ TEST_LINK_test_model_dh := $(PLANT_SRC)
 TEST_LIBS_test_model_dh := $(URDF_LIBS)
 TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
+
+# Scenarios (host/scenario/): YAML loader, validation and expect: bounds.
+SCENARIO_SRC := $(wildcard host/scenario/*.cpp)
+SCENARIO_LIBS := -lyaml-cpp
+HOST_CODE_TESTS += test_scenario_loader
+TEST_LINK_test_scenario_loader := $(SCENARIO_SRC) $(PLANT_SRC)
+TEST_LIBS_test_scenario_loader := $(URDF_LIBS) $(SCENARIO_LIBS)
 
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*_command.cpp)
@@ -207,9 +214,9 @@ $(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
 
 # ---------------------------------------------------------------------------
 # Host programs
-$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC))
+$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC))
 	@mkdir -p $(@D)
-	$(HOST_CXX) $^ $(URDF_LIBS) -o $@
+	$(HOST_CXX) $^ $(URDF_LIBS) $(SCENARIO_LIBS) -o $@
 
 $(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_SIL_SRC))
 	@mkdir -p $(@D)
@@ -263,6 +270,7 @@ TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
+	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "host/cli/model_command.hpp"
+#include "host/cli/scenario_command.hpp"
 
 namespace {
 
@@ -27,6 +28,7 @@ constexpr int kErrorStatus = 2;
 
 void add_commands(CLI::App& app) {
     tauq::cli::add_model_command(app);
+    tauq::cli::add_scenario_command(app);
     // Later: add_sil_command(app), add_traj_command(app), add_gains_command(app), ...
 }
 

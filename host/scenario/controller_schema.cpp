@@ -1,0 +1,113 @@
+// The `controller:` section: see controller_schema.hpp and
+// docs/scenario-format.md (the table of kinds and gains).
+#include "host/scenario/controller_schema.hpp"
+
+#include "host/scenario/joint_fields.hpp"
+
+namespace tauq::scenario {
+namespace {
+
+// Gains are per joint (DOF entries) or per task axis (3, or 6 with
+// orientation); one number always stands for every entry.
+struct Reader {
+    MapReader& r;
+    Controller& c;
+    size_t joints;
+    size_t task;
+
+    void read(const char* key, size_t n, double lo, bool strict, bool required) {
+        const std::optional<Field> f = required ? std::optional<Field>(r.require(key)) : r.get(key);
+        if (f) c.gains[key] = gain(*f, n, lo, strict);
+    }
+    void joint(const char* key, bool required = true) { read(key, joints, 0, false, required); }
+    void axis(const char* key, bool required = true) { read(key, task, 0, false, required); }
+
+    // Either explicit gains or a design from (wn, zeta) of size n; never both.
+    void gains_or_design(size_t n, const std::vector<const char*>& needed, const std::vector<const char*>& optional) {
+        const bool design = r.has("wn") || r.has("zeta");
+        const bool explicit_gains = r.has(needed.front());
+        if (design && explicit_gains) {
+            Field at = *r.get(needed.front());
+            at.fail(std::string("give either ") + needed.front() + "/" + needed.back() +
+                    " or wn/zeta, not both");
+        }
+        if (design) {
+            read("wn", n, 0, true, true);
+            read("zeta", n, 0, false, true);
+            return;
+        }
+        if (!explicit_gains) {
+            Field(r.self().node(), r.self().path() + "." + needed.front(), &r.self().file())
+                .fail(std::string("missing required field (give ") + needed.front() + "/" + needed.back() +
+                      ", or wn and zeta)");
+        }
+        for (const char* k : needed) read(k, n, 0, false, true);
+        for (const char* k : optional) read(k, n, 0, false, false);
+    }
+};
+
+void read_orientation(MapReader& r, Controller& c) {
+    if (const auto f = r.get("orientation")) c.orientation = f->boolean();
+}
+
+}  // namespace
+
+const std::vector<std::string>& controller_kinds() {
+    static const std::vector<std::string> kinds{"pid",      "p",         "pd",         "pd_gravity",     "computed_torque",
+                                                "clik",     "js_id_ik",  "os_id",      "impedance",      "task_jt",
+                                                "task_pinv", "task_dpinv", "task_nullspace"};
+    return kinds;
+}
+
+Controller read_controller(const Field& f, const plant::Chain& chain) {
+    MapReader r(f);
+    Controller c;
+    c.kind = r.require("kind").one_of(controller_kinds());
+    const size_t n = static_cast<size_t>(chain.dof());
+    if (c.kind == "os_id" || c.kind == "clik" || c.kind == "js_id_ik") read_orientation(r, c);
+    Reader g{r, c, n, c.orientation ? size_t{6} : size_t{3}};
+
+    if (c.kind == "p") {
+        g.joint("kp");
+    } else if (c.kind == "pd" || c.kind == "pd_gravity") {
+        g.joint("kp");
+        g.joint("kd");
+    } else if (c.kind == "pid") {
+        g.gains_or_design(n, {"kp", "kd"}, {"ki"});
+        if (const auto ff = r.get("feedforward")) c.feedforward = ff->boolean();
+    } else if (c.kind == "computed_torque") {
+        c.variant = "full";
+        if (const auto v = r.get("variant")) c.variant = v->one_of({"full", "gravity", "decentralized"});
+        g.gains_or_design(n, {"kp", "kd"}, {});
+    } else if (c.kind == "clik" || c.kind == "js_id_ik") {
+        c.loop = c.kind == "clik" ? "closed" : "open";
+        if (const auto l = r.get("loop")) c.loop = l->one_of({"open", "closed"});
+        g.gains_or_design(n, {"kp", "kd"}, {});
+        // Closed-loop IK corrects the task error; open-loop IK has no task gains.
+        if (c.loop == "closed") {
+            g.axis("kp_task");
+            g.axis("kd_task");
+        }
+    } else if (c.kind == "os_id") {
+        g.gains_or_design(g.task, {"kp", "kd"}, {});
+        g.read("kn", 1, 0, false, false);
+        g.read("vmax", 1, 0, true, false);
+    } else if (c.kind == "impedance") {
+        g.read("md", g.task, 0, true, false);
+        if (!c.has("md")) c.gains["md"] = Gain{{1.0}};
+        g.gains_or_design(g.task, {"kp", "kd"}, {});
+    } else {  // task_jt, task_pinv, task_dpinv, task_nullspace
+        g.axis("kp_task");
+        g.joint("kd", false);
+        if (c.kind == "task_dpinv") g.read("lambda", 1, 0, true, true);
+        if (c.kind == "task_nullspace") {
+            c.rest = joint_positions(r.require("rest"), chain);
+            g.read("k_rest", 1, 0, false, false);
+            if (!c.has("k_rest")) c.gains["k_rest"] = Gain{{1.0}};
+        }
+    }
+    r.finish("controller kind '" + c.kind + "'");
+    return c;
+}
+
+}  // namespace tauq::scenario

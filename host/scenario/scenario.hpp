@@ -1,0 +1,170 @@
+// A SIL scenario as plain data: what host/scenario/scenario_loader.cpp reads
+// from a YAML file (docs/scenario-format.md) after validation. SI units,
+// radians; joint vectors have the robot's DOF entries; times in seconds as
+// written (the runner turns them into ticks). Nothing here is interpreted:
+// solving an `ee` initial state by IK, designing gains from wn / zeta and
+// running the reference are the runner's and the controllers' work.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plant/urdf_chain.hpp"
+
+namespace tauq::scenario {
+
+enum class Scalar { kFixed, kDouble, kFloat };
+const char* scalar_name(Scalar s);  // "fixed", "double", "float"
+
+using Vec3 = std::array<double, 3>;
+constexpr double kForever = std::numeric_limits<double>::infinity();
+
+// Where the arm starts: joint values, or an end-effector position that the
+// runner solves by IK (from ik_guess, default the zero configuration).
+struct Initial {
+    std::vector<double> q;                 // given, or empty when ee is
+    std::optional<Vec3> ee;                // m, base frame
+    std::vector<double> ik_guess;          // optional IK starting point for ee
+    std::vector<double> qd;                // default zeros
+};
+
+// A gain as written: one value for every joint / task axis, or one per entry.
+struct Gain {
+    std::vector<double> values;  // 1 entry (broadcast) or one per joint / axis
+    double at(size_t i) const { return values.size() == 1 ? values[0] : values.at(i); }
+};
+
+struct Controller {
+    std::string kind;     // pid, p, pd, pd_gravity, computed_torque, clik, js_id_ik, os_id, impedance, task_*
+    std::string variant;  // computed_torque: full | gravity | decentralized; else empty
+    std::string loop;     // clik / js_id_ik: open | closed; else empty
+    bool feedforward = false;  // pid: add the model feedforward (seed 002 eq. 7)
+    bool orientation = false;  // os_id / clik / js_id_ik: 6-D task (position + orientation)
+    std::map<std::string, Gain> gains;        // name -> value (kp, kd, wn, zeta, kp_task, kn, vmax, ...)
+    std::vector<double> rest;                  // task_nullspace: resting posture (DOF entries), else empty
+
+    bool has(const std::string& gain) const { return gains.count(gain) != 0; }
+};
+
+// Time-law limits of joint moves and waypoints (per joint; absent = none).
+struct MoveLimits {
+    std::optional<Gain> vmax, amax, jmax;
+};
+
+struct WaypointSpec {
+    std::vector<double> q;
+    double hold_s = 0;                  // at rest there after arriving
+    std::optional<double> duration_s;   // of the move into this point (default: minimum time)
+};
+
+enum class ReferenceKind { kStep, kJointMove, kWaypoints, kSinusoid, kLine, kCircle };
+const char* reference_name(ReferenceKind k);  // "step", "joint_move", ...
+
+struct Reference {
+    ReferenceKind kind = ReferenceKind::kStep;
+    double start_s = 0;  // the reference holds the initial state until then
+
+    // step: exactly one of q / ee. joint_move: q is `to`.
+    std::vector<double> q;
+    std::optional<Vec3> ee;
+
+    // joint_move, waypoints, line, circle
+    std::string profile = "trapezoid";  // trapezoid | cubic | quintic | scurve (scurve: joint only)
+    MoveLimits limits;                  // joint_move / waypoints
+    std::optional<double> duration_s;   // joint_move (optional), line / circle (required)
+
+    // waypoints
+    double initial_hold_s = 0;
+    std::vector<WaypointSpec> points;
+
+    // sinusoid: q_des = offset + amplitude sin(2 pi freq t + phase); offset defaults to the initial q
+    std::vector<double> offset, amplitude, freq_hz, phase;
+
+    // line / circle
+    std::optional<Vec3> from;    // default: the end effector at start_s
+    std::optional<Vec3> to;      // line
+    std::optional<double> radius;  // circle: centre from + radius * y, normal x (seed 000) ...
+    std::optional<Vec3> centre;    // ... or an explicit centre (radius = |from - centre|)
+    std::optional<Vec3> normal;    // with centre; default x
+    std::optional<double> accel_time_s;  // trapezoid: blend time ...
+    std::optional<double> amax;          // ... or peak path acceleration, m/s²
+};
+
+struct PlantOptions {
+    int substeps = 4;                    // ODE steps per control tick
+    std::vector<double> viscous;         // N·m·s/rad per joint, default zeros
+    std::vector<double> coulomb;         // N·m per joint, default zeros
+    double payload_kg = 0;               // point mass at the end effector
+    int64_t counts_per_rev = int64_t{1} << 20;  // revolute encoders
+    int64_t counts_per_m = int64_t{1} << 20;    // prismatic encoders
+    double noise_counts = 0;             // standard deviation of encoder noise
+    uint64_t seed = 1;                   // of every random draw in the plant
+    bool brake = false;                  // the arm has a holding brake
+};
+
+enum class SensorKind { kEncoders, kIdeal };
+
+struct Sensors {
+    SensorKind kind = SensorKind::kEncoders;  // ideal: the plant's q and q' (as in the seeds)
+    double cutoff_hz = 200;                   // encoders: low-pass of the velocity difference
+};
+
+struct Disturbance {
+    std::string kind;            // ee_force (3 values, N, base frame) | joint_torque (DOF values, N·m)
+    std::vector<double> value;
+    double start_s = 0;
+    double end_s = kForever;     // exclusive
+};
+
+struct Fault {
+    std::string kind;                     // see fault_kinds()
+    double t_s = 0;
+    std::optional<int> joint;             // 1-based
+    std::map<std::string, double> params;  // free-form, interpreted by the fault injector
+};
+
+// The fault kinds `faults:` accepts (issue 10 item 2).
+const std::vector<std::string>& fault_kinds();
+bool fault_needs_joint(const std::string& kind);
+
+// One `expect:` bound.
+enum class BoundKind { kMax, kMin, kBetween, kEquals, kIncludes, kNone };
+
+struct Expectation {
+    std::string metric;
+    BoundKind kind = BoundKind::kMax;
+    // kMax / kMin / kBetween: bounds per entry (1 = every entry, or one per joint);
+    // kMax uses hi, kMin lo, kBetween both.
+    std::vector<double> lo, hi;
+    std::string state;               // kEquals (final_state)
+    std::vector<std::string> codes;  // kIncludes (faults)
+    int line = 0, column = 0;        // in the scenario file, for reports
+};
+
+struct Scenario {
+    std::string file;       // as given to the loader
+    std::string name;       // default: the file's stem
+    std::string robot;      // as written
+    std::string urdf_path;  // resolved
+    plant::Chain chain;     // loaded from urdf_path
+    int dof = 0;
+    uint32_t rate_hz = 1000;
+    double duration_s = 0;
+    int64_t ticks = 0;      // duration_s * rate_hz
+    Scalar scalar = Scalar::kFixed;
+    Initial initial;
+    Controller controller;
+    Reference reference;
+    PlantOptions plant;
+    Sensors sensors;
+    std::vector<Disturbance> disturbances;
+    std::vector<Fault> faults;
+    std::vector<Expectation> expect;
+};
+
+}  // namespace tauq::scenario
