@@ -97,12 +97,15 @@ Controller read_controller(const Field& f, const plant::Chain& chain) {
         if (!c.has("md")) c.gains["md"] = Gain{{1.0}};
         g.gains_or_design(g.task, {"kp", "kd"}, {});
     } else {  // task_jt, task_pinv, task_dpinv, task_nullspace
+        // Seed 003: q'_des from the task error, tracked by an inner joint PD (kp, kd).
         g.axis("kp_task");
+        g.joint("kp", false);
         g.joint("kd", false);
         if (c.kind == "task_dpinv") g.read("lambda", 1, 0, true, true);
         if (c.kind == "task_nullspace") {
+            g.read("lambda", 1, 0, false, false);
             c.rest = joint_positions(r.require("rest"), chain);
-            g.read("k_rest", 1, 0, false, false);
+            g.joint("k_rest", false);
             if (!c.has("k_rest")) c.gains["k_rest"] = Gain{{1.0}};
         }
     }

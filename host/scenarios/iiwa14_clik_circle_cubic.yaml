@@ -1,0 +1,26 @@
+# Seed 000 (iiwa14, 1 kHz): the seed's circle (r = 0.1 m, centre p0 + r y, in the y-z plane) with a cubic profile,
+# joint-space inverse dynamics (K_P = 100, K_D = 20) fed by closed-loop second-order IK.
+# The seed: (open loop only); goal for tauq: RMS EE error <= 1 mm.
+name: iiwa14_clik_circle_cubic
+robot: iiwa14
+rate_hz: 1000
+duration_s: 7
+initial:
+  q: [0, 0.6, 0, -1.2, 0, 0.9, 0]
+controller:
+  kind: clik
+  loop: closed
+  kp: 100
+  kd: 20
+  kp_task: 400
+  kd_task: 40
+reference:
+  start_s: 0.5
+  kind: circle
+  radius: 0.1
+  profile: cubic
+  duration_s: 5
+sensors:
+  kind: ideal
+expect:
+  rms_ee_error_m: {max: 0.001}

@@ -1,0 +1,27 @@
+# Seed 000 (iiwa14, 1 kHz): a straight line of 0.18 m with a trapezoid profile,
+# joint-space inverse dynamics (K_P = 100, K_D = 20) fed by closed-loop second-order IK.
+# The seed: (open loop only); goal for tauq: RMS EE error <= 1 mm.
+name: iiwa14_clik_line_trap
+robot: iiwa14
+rate_hz: 1000
+duration_s: 6
+initial:
+  q: [0, 0.6, 0, -1.2, 0, 0.9, 0]
+controller:
+  kind: clik
+  loop: closed
+  kp: 100
+  kd: 20
+  kp_task: 400
+  kd_task: 40
+reference:
+  start_s: 0.5
+  kind: line
+  to: [0.68, 0.15, 0.60]
+  profile: trapezoid
+  duration_s: 4
+  accel_time_s: 1
+sensors:
+  kind: ideal
+expect:
+  rms_ee_error_m: {max: 0.001}

@@ -1,0 +1,28 @@
+# Seed 000 (iiwa14, 1 kHz): the seed's circle (r = 0.1 m, centre p0 + r y, in the y-z plane) with a cubic profile,
+# operational-space inverse dynamics with orientation (K_Pp = K_Po = 400,
+# K_Dp = K_Do = 80) and null-space damping.
+# The seed: a mean error "< 0.002 mm" (plots suggest mm); goal for tauq in fixed
+# point: RMS EE error <= 0.2 mm, max <= 1 mm.
+name: iiwa14_os_circle_cubic
+robot: iiwa14
+rate_hz: 1000
+duration_s: 7
+initial:
+  q: [0, 0.6, 0, -1.2, 0, 0.9, 0]
+controller:
+  kind: os_id
+  orientation: true
+  kp: 400
+  kd: 80
+  kn: 2
+reference:
+  start_s: 0.5
+  kind: circle
+  radius: 0.1
+  profile: cubic
+  duration_s: 5
+sensors:
+  kind: ideal
+expect:
+  rms_ee_error_m: {max: 0.0002}
+  max_ee_error_m: {max: 0.001}

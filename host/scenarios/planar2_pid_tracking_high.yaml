@@ -1,0 +1,22 @@
+# Seed 003 (planar2): sinusoidal targets (joint 1 at 2 Hz, joint 2 at 0.5 Hz) from
+# [-pi, 0] with PID, gains x 10 (kp = (60, 30), kd = (10, 6), ki = (0.1, 0.1)).
+# The seed: only the model-based controller tracks well; higher gains bring the others close.
+name: planar2_pid_tracking_high
+robot: planar2
+duration_s: 5
+initial:
+  q: [-pi, 0]
+controller:
+  kind: pid
+  kp: [600, 300]
+  ki: [1.0, 1.0]
+  kd: [100, 60]
+reference:
+  kind: sinusoid
+  offset: [-pi, 0]
+  amplitude: [0.5, 0.5]
+  freq_hz: [2, 0.5]
+sensors:
+  kind: ideal
+expect:
+  rms_joint_error_rad: {min: 0}
