@@ -36,26 +36,24 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
 }
 
 std::optional<double> parse_number(const std::string& text) {
-    std::string s;
-    for (const char c : text) {
-        if (c != ' ' && c != '\t') s += c;
-    }
+    // Blanks may surround '*' and '/', never split a factor ("1 2" is no number).
+    const auto trim = [](const std::string& t) {
+        const size_t b = t.find_first_not_of(" \t");
+        return b == std::string::npos ? std::string() : t.substr(b, t.find_last_not_of(" \t") - b + 1);
+    };
+    std::string s = trim(text);
     double sign = 1;
-    if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
-        // "-pi/2" is -(pi/2); "-2" stays a number for strtod.
-        if (s.size() > 1 && !(s[1] >= '0' && s[1] <= '9') && s[1] != '.') {
-            sign = s[0] == '-' ? -1 : 1;
-            s.erase(0, 1);
-        }
+    // "-pi/2" is -(pi/2); "-2" stays a number for strtod.
+    if (s.size() > 1 && (s[0] == '-' || s[0] == '+') && !(s[1] >= '0' && s[1] <= '9') && s[1] != '.') {
+        sign = s[0] == '-' ? -1 : 1;
+        s.erase(0, 1);
     }
     double value = 1;
     char op = '*';
     size_t start = 0;
-    bool any = false;
     for (size_t i = 0; i <= s.size(); ++i) {
         if (i < s.size() && s[i] != '*' && s[i] != '/') continue;
-        // A '*' or '/' right after an exponent marker cannot happen in a number, so no ambiguity.
-        const std::optional<double> f = factor(s.substr(start, i - start));
+        const std::optional<double> f = factor(trim(s.substr(start, i - start)));
         if (!f) return std::nullopt;
         if (op == '/') {
             if (*f == 0) return std::nullopt;
@@ -63,11 +61,10 @@ std::optional<double> parse_number(const std::string& text) {
         } else {
             value *= *f;
         }
-        any = true;
         if (i < s.size()) op = s[i];
         start = i + 1;
     }
-    if (!any || !std::isfinite(value)) return std::nullopt;
+    if (!std::isfinite(value)) return std::nullopt;
     return sign * value;
 }
 
