@@ -20,7 +20,8 @@ std::string reference_detail(const scenario::Reference& r) {
     std::string d = scenario::reference_name(r.kind);
     switch (r.kind) {
         case scenario::ReferenceKind::kStep: return d + (r.ee ? " (ee)" : " (q)");
-        case scenario::ReferenceKind::kWaypoints: return d + " (" + std::to_string(r.points.size()) + " points, " + r.profile + ")";
+        case scenario::ReferenceKind::kWaypoints:
+            return d + " (" + std::to_string(r.points.size()) + " points, " + r.profile + ")";
         case scenario::ReferenceKind::kSinusoid: return d;
         default: return d + " (" + r.profile + ")";
     }
@@ -40,8 +41,8 @@ void check_files(const std::vector<std::string>& files) {
         }
     }
     if (bad != 0) {
-        std::cerr << "tauq scenario check: " << bad << " of " << files.size() << " file" << (files.size() == 1 ? "" : "s")
-                  << " invalid\n";
+        std::cerr << "tauq scenario check: " << bad << " of " << files.size() << " file"
+                  << (files.size() == 1 ? "" : "s") << " invalid\n";
         throw CLI::RuntimeError(kInvalidStatus);
     }
     std::cout << out.str();
@@ -58,15 +59,17 @@ std::string scenario_summary(const scenario::Scenario& s) {
     std::snprintf(dur, sizeof dur, "%g s", s.duration_s);
     return s.file + ": " + s.name + ": robot " + s.robot + " (" + std::to_string(s.dof) + " DOF), controller " +
            controller + ", reference " + reference_detail(s.reference) + ", " + dur + " at " +
-           std::to_string(s.rate_hz) + " Hz = " + std::to_string(s.ticks) + " ticks, " + scenario::scalar_name(s.scalar);
+           std::to_string(s.rate_hz) + " Hz = " + std::to_string(s.ticks) + " ticks, " +
+           scenario::scalar_name(s.scalar);
 }
 
 void add_scenario_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("scenario", "scenario files (docs/scenario-format.md)");
     cmd->require_subcommand(1);
-    CLI::App* check = cmd->add_subcommand(
-        "check", "validate scenario files and print one summary line per file; errors as FILE:LINE:COL: "
-                 "field '...': ..., exit status 2");
+    CLI::App* check =
+        cmd->add_subcommand("check",
+                            "validate scenario files and print one summary line per file; errors as FILE:LINE:COL: "
+                            "field '...': ..., exit status 2");
     auto files = std::make_shared<std::vector<std::string>>();
     check->add_option("FILE", *files, "scenario YAML files")->required();
     check->callback([files] { check_files(*files); });

@@ -28,8 +28,7 @@ struct Reader {
         const bool explicit_gains = r.has(needed.front());
         if (design && explicit_gains) {
             Field at = *r.get(needed.front());
-            at.fail(std::string("give either ") + needed.front() + "/" + needed.back() +
-                    " or wn/zeta, not both");
+            at.fail(std::string("give either ") + needed.front() + "/" + needed.back() + " or wn/zeta, not both");
         }
         if (design) {
             read("wn", n, 0, true, true);
@@ -53,9 +52,9 @@ void read_orientation(MapReader& r, Controller& c) {
 }  // namespace
 
 const std::vector<std::string>& controller_kinds() {
-    static const std::vector<std::string> kinds{"pid",      "p",         "pd",         "pd_gravity",     "computed_torque",
-                                                "clik",     "js_id_ik",  "os_id",      "impedance",      "task_jt",
-                                                "task_pinv", "task_dpinv", "task_nullspace"};
+    static const std::vector<std::string> kinds{
+        "pid",   "p",         "pd",      "pd_gravity", "computed_torque", "clik",          "js_id_ik",
+        "os_id", "impedance", "task_jt", "task_pinv",  "task_dpinv",      "task_nullspace"};
     return kinds;
 }
 

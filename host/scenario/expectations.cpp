@@ -10,12 +10,6 @@
 namespace tauq::scenario {
 namespace {
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
 std::string metric_list() {
     std::string list;
     for (const MetricInfo& m : metric_catalog()) list += (list.empty() ? "" : ", ") + std::string(m.name);
@@ -37,7 +31,9 @@ void between(const Field& f, const MetricInfo& m, int dof, Expectation& e) {
         const std::vector<double> v = f.numbers(2);
         e.lo = {v[0]};
         e.hi = {v[1]};
-        if (v[0] > v[1]) f.fail("expected [low, high] with low <= high, got [" + num(v[0]) + ", " + num(v[1]) + "]");
+        if (v[0] > v[1])
+            f.fail("expected [low, high] with low <= high, got [" + format_number(v[0]) + ", " + format_number(v[1]) +
+                   "]");
         return;
     }
     if (m.shape != MetricShape::kPerJoint) f.fail("expected [low, high] (" + std::string(m.name) + " is one value)");
@@ -75,7 +71,8 @@ void numeric_bound(const Field& f, const MetricInfo& m, int dof, Expectation& e)
         if (e.lo.size() == 1) e.lo.assign(n, e.lo[0]);
         if (e.hi.size() == 1) e.hi.assign(n, e.hi[0]);
         for (size_t i = 0; i < n; ++i) {
-            if (e.lo[i] > e.hi[i]) mn->fail("min " + num(e.lo[i]) + " is above max " + num(e.hi[i]));
+            if (e.lo[i] > e.hi[i])
+                mn->fail("min " + format_number(e.lo[i]) + " is above max " + format_number(e.hi[i]));
         }
     }
 }
@@ -120,9 +117,9 @@ bool within(const Expectation& e, size_t i, double v) {
 std::string bound_text(const Expectation& e, size_t i) {
     const auto at = [i](const std::vector<double>& b) { return b.size() == 1 ? b[0] : b[i]; };
     switch (e.kind) {
-        case BoundKind::kMax: return "max " + num(at(e.hi));
-        case BoundKind::kMin: return "min " + num(at(e.lo));
-        default: return "between " + num(at(e.lo)) + " and " + num(at(e.hi));
+        case BoundKind::kMax: return "max " + format_number(at(e.hi));
+        case BoundKind::kMin: return "min " + format_number(at(e.lo));
+        default: return "between " + format_number(at(e.lo)) + " and " + format_number(at(e.hi));
     }
 }
 
@@ -145,7 +142,7 @@ void check_numbers(const Expectation& e, const Metrics& m, std::vector<CheckResu
     const bool per_joint = info != nullptr && info->shape == MetricShape::kPerJoint;
     for (size_t i = 0; i < v.size(); ++i) {
         const std::string label = per_joint ? e.metric + " q" + std::to_string(i + 1) : e.metric;
-        out.push_back(result(within(e, i, v[i]), label + " = " + num(v[i]) + " (" + bound_text(e, i) + ")"));
+        out.push_back(result(within(e, i, v[i]), label + " = " + format_number(v[i]) + " (" + bound_text(e, i) + ")"));
     }
 }
 
@@ -181,15 +178,15 @@ std::vector<CheckResult> evaluate(const std::vector<Expectation>& expect, const 
     for (const Expectation& e : expect) {
         switch (e.kind) {
             case BoundKind::kEquals:
-                out.push_back(result(m.final_state == e.state, "final_state = " +
-                                                                  (m.final_state.empty() ? "(none)" : m.final_state) +
-                                                                  " (expected " + e.state + ")"));
+                out.push_back(result(m.final_state == e.state,
+                                     "final_state = " + (m.final_state.empty() ? "(none)" : m.final_state) +
+                                         " (expected " + e.state + ")"));
                 break;
             case BoundKind::kNone: {
                 std::string latched;
                 for (const std::string& c : m.faults) latched += (latched.empty() ? "" : ", ") + c;
-                out.push_back(result(m.faults.empty(), "faults: " + (latched.empty() ? "none" : latched) +
-                                                           " (expected none)"));
+                out.push_back(
+                    result(m.faults.empty(), "faults: " + (latched.empty() ? "none" : latched) + " (expected none)"));
                 break;
             }
             case BoundKind::kIncludes:

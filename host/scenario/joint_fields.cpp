@@ -6,12 +6,6 @@
 namespace tauq::scenario {
 namespace {
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
 const char* unit(const plant::Chain& chain, size_t i) {
     return chain.joints[i].type == model::JointType::kPrismatic ? "m" : "rad";
 }
@@ -41,7 +35,7 @@ std::vector<double> joint_values_at_least(const Field& f, const plant::Chain& ch
     for (size_t i = 0; i < v.size(); ++i) {
         if (v[i] >= lo) continue;
         const Field at = f.is_sequence() ? f.items()[i] : f;
-        at.fail(joint_label(chain, i) + ": must be at least " + num(lo) + ", got " + num(v[i]));
+        at.fail(joint_label(chain, i) + ": must be at least " + format_number(lo) + ", got " + format_number(v[i]));
     }
     return v;
 }
@@ -51,8 +45,9 @@ void check_joint_limits(const Field& f, const plant::Chain& chain, const std::ve
         const auto& j = chain.joints[i];
         if (q[i] >= j.q_min && q[i] <= j.q_max) continue;
         const Field at = f.is_sequence() && i < f.node().size() ? f.items()[i] : f;
-        at.fail(joint_label(chain, i) + " = " + num(q[i]) + " " + unit(chain, i) + " is outside its limits [" +
-                num(j.q_min) + ", " + num(j.q_max) + "] " + unit(chain, i));
+        at.fail(joint_label(chain, i) + " = " + format_number(q[i]) + " " + unit(chain, i) +
+                " is outside its limits [" + format_number(j.q_min) + ", " + format_number(j.q_max) + "] " +
+                unit(chain, i));
     }
 }
 
@@ -80,7 +75,8 @@ Gain gain(const Field& f, size_t n, double lo, bool strict) {
         const double v = g.values[i];
         if (strict ? v > lo : v >= lo) continue;
         const Field at = f.is_sequence() ? f.items()[i] : f;
-        at.fail(std::string("must be ") + (strict ? "greater than " : "at least ") + num(lo) + ", got " + num(v));
+        at.fail(std::string("must be ") + (strict ? "greater than " : "at least ") + format_number(lo) + ", got " +
+                format_number(v));
     }
     return g;
 }

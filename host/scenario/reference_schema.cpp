@@ -46,10 +46,8 @@ void read_path_timing(MapReader& r, Reference& ref) {
     if (blend) {
         ref.accel_time_s = blend->positive();
         if (*ref.accel_time_s > *ref.duration_s / 2) {
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "must be at most half of duration_s (%g s), got %g s", *ref.duration_s / 2,
-                          *ref.accel_time_s);
-            blend->fail(buf);
+            blend->fail("must be at most half of duration_s (" + format_number(*ref.duration_s / 2) + " s), got " +
+                        format_number(*ref.accel_time_s) + " s");
         }
     }
     if (amax) ref.amax = amax->positive();
@@ -104,10 +102,8 @@ Reference read_reference(const Field& f, const plant::Chain& chain, const std::v
     if (const auto s = r.get("start_s")) {
         ref.start_s = s->number_at_least(0);
         if (ref.start_s >= duration_s) {
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "must be before the end of the run (duration_s %g s), got %g s", duration_s,
-                          ref.start_s);
-            s->fail(buf);
+            s->fail("must be before the end of the run (duration_s " + format_number(duration_s) + " s), got " +
+                    format_number(ref.start_s) + " s");
         }
     }
     if (kind == "step") {

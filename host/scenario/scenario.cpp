@@ -28,15 +28,16 @@ const char* reference_name(ReferenceKind k) {
 
 const std::vector<std::string>& fault_kinds() {
     static const std::vector<std::string> kinds{
-        "encoder_stuck", "encoder_jump",   "encoder_noise",  "encoder_dropout", "torque_loss",
-        "torque_weak",   "actuator_saturation", "impact_force", "payload_change", "frame_drop",
-        "frame_corrupt", "frame_delay",    "frame_duplicate"};
+        "encoder_stuck", "encoder_jump",        "encoder_noise",  "encoder_dropout", "torque_loss",
+        "torque_weak",   "actuator_saturation", "impact_force",   "payload_change",  "frame_drop",
+        "frame_corrupt", "frame_delay",         "frame_duplicate"};
     return kinds;
 }
 
 bool fault_needs_joint(const std::string& kind) {
-    static const std::vector<std::string> per_joint{"encoder_stuck", "encoder_jump", "encoder_noise", "encoder_dropout",
-                                                    "torque_loss",   "torque_weak",  "actuator_saturation"};
+    static const std::vector<std::string> per_joint{"encoder_stuck",      "encoder_jump", "encoder_noise",
+                                                    "encoder_dropout",    "torque_loss",  "torque_weak",
+                                                    "actuator_saturation"};
     return std::find(per_joint.begin(), per_joint.end(), kind) != per_joint.end();
 }
 

@@ -27,10 +27,10 @@ constexpr double kForever = std::numeric_limits<double>::infinity();
 // Where the arm starts: joint values, or an end-effector position that the
 // runner solves by IK (from ik_guess, default the zero configuration).
 struct Initial {
-    std::vector<double> q;                 // given, or empty when ee is
-    std::optional<Vec3> ee;                // m, base frame
-    std::vector<double> ik_guess;          // optional IK starting point for ee
-    std::vector<double> qd;                // default zeros
+    std::vector<double> q;         // given, or empty when ee is
+    std::optional<Vec3> ee;        // m, base frame
+    std::vector<double> ik_guess;  // optional IK starting point for ee
+    std::vector<double> qd;        // default zeros
 };
 
 // A gain as written: one value for every joint / task axis, or one per entry.
@@ -40,13 +40,13 @@ struct Gain {
 };
 
 struct Controller {
-    std::string kind;     // pid, p, pd, pd_gravity, computed_torque, clik, js_id_ik, os_id, impedance, task_*
-    std::string variant;  // computed_torque: full | gravity | decentralized; else empty
-    std::string loop;     // clik / js_id_ik: open | closed; else empty
+    std::string kind;          // pid, p, pd, pd_gravity, computed_torque, clik, js_id_ik, os_id, impedance, task_*
+    std::string variant;       // computed_torque: full | gravity | decentralized; else empty
+    std::string loop;          // clik / js_id_ik: open | closed; else empty
     bool feedforward = false;  // pid: add the model feedforward (seed 002 eq. 7)
     bool orientation = false;  // os_id / clik / js_id_ik: 6-D task (position + orientation)
-    std::map<std::string, Gain> gains;        // name -> value (kp, kd, wn, zeta, kp_task, kn, vmax, ...)
-    std::vector<double> rest;                  // task_nullspace: resting posture (DOF entries), else empty
+    std::map<std::string, Gain> gains;  // name -> value (kp, kd, wn, zeta, kp_task, kn, vmax, ...)
+    std::vector<double> rest;           // task_nullspace: resting posture (DOF entries), else empty
 
     bool has(const std::string& gain) const { return gains.count(gain) != 0; }
 };
@@ -58,8 +58,8 @@ struct MoveLimits {
 
 struct WaypointSpec {
     std::vector<double> q;
-    double hold_s = 0;                  // at rest there after arriving
-    std::optional<double> duration_s;   // of the move into this point (default: minimum time)
+    double hold_s = 0;                 // at rest there after arriving
+    std::optional<double> duration_s;  // of the move into this point (default: minimum time)
 };
 
 enum class ReferenceKind { kStep, kJointMove, kWaypoints, kSinusoid, kLine, kCircle };
@@ -86,25 +86,25 @@ struct Reference {
     std::vector<double> offset, amplitude, freq_hz, phase;
 
     // line / circle
-    std::optional<Vec3> from;    // default: the end effector at start_s
-    std::optional<Vec3> to;      // line
-    std::optional<double> radius;  // circle: centre from + radius * y, normal x (seed 000) ...
-    std::optional<Vec3> centre;    // ... or an explicit centre (radius = |from - centre|)
-    std::optional<Vec3> normal;    // with centre; default x
+    std::optional<Vec3> from;            // default: the end effector at start_s
+    std::optional<Vec3> to;              // line
+    std::optional<double> radius;        // circle: centre from + radius * y, normal x (seed 000) ...
+    std::optional<Vec3> centre;          // ... or an explicit centre (radius = |from - centre|)
+    std::optional<Vec3> normal;          // with centre; default x
     std::optional<double> accel_time_s;  // trapezoid: blend time ...
     std::optional<double> amax;          // ... or peak path acceleration, m/s²
 };
 
 struct PlantOptions {
-    int substeps = 4;                    // ODE steps per control tick
-    std::vector<double> viscous;         // N·m·s/rad per joint, default zeros
-    std::vector<double> coulomb;         // N·m per joint, default zeros
-    double payload_kg = 0;               // point mass at the end effector
+    int substeps = 4;                           // ODE steps per control tick
+    std::vector<double> viscous;                // N·m·s/rad per joint, default zeros
+    std::vector<double> coulomb;                // N·m per joint, default zeros
+    double payload_kg = 0;                      // point mass at the end effector
     int64_t counts_per_rev = int64_t{1} << 20;  // revolute encoders
     int64_t counts_per_m = int64_t{1} << 20;    // prismatic encoders
-    double noise_counts = 0;             // standard deviation of encoder noise
-    uint64_t seed = 1;                   // of every random draw in the plant
-    bool brake = false;                  // the arm has a holding brake
+    double noise_counts = 0;                    // standard deviation of encoder noise
+    uint64_t seed = 1;                          // of every random draw in the plant
+    bool brake = false;                         // the arm has a holding brake
 };
 
 enum class SensorKind { kEncoders, kIdeal };
@@ -115,16 +115,16 @@ struct Sensors {
 };
 
 struct Disturbance {
-    std::string kind;            // ee_force (3 values, N, base frame) | joint_torque (DOF values, N·m)
+    std::string kind;  // ee_force (3 values, N, base frame) | joint_torque (DOF values, N·m)
     std::vector<double> value;
     double start_s = 0;
-    double end_s = kForever;     // exclusive
+    double end_s = kForever;  // exclusive
 };
 
 struct Fault {
-    std::string kind;                     // see fault_kinds()
+    std::string kind;  // see fault_kinds()
     double t_s = 0;
-    std::optional<int> joint;             // 1-based
+    std::optional<int> joint;              // 1-based
     std::map<std::string, double> params;  // free-form, interpreted by the fault injector
 };
 
@@ -155,7 +155,7 @@ struct Scenario {
     int dof = 0;
     uint32_t rate_hz = 1000;
     double duration_s = 0;
-    int64_t ticks = 0;      // duration_s * rate_hz
+    int64_t ticks = 0;  // duration_s * rate_hz
     Scalar scalar = Scalar::kFixed;
     Initial initial;
     Controller controller;

@@ -21,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 // A scenario name becomes a directory name in `tauq suite` output.
 void check_name(const Field& f, const std::string& name) {
     const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
@@ -119,8 +113,8 @@ Sensors read_sensors(const Field& f, uint32_t rate_hz) {
         const double nyquist = rate_hz / 2.0;
         if (s.cutoff_hz >= nyquist) {
             const Field at = r.has("cutoff_hz") ? *r.get("cutoff_hz") : f;
-            at.fail("cutoff_hz " + num(s.cutoff_hz) + " Hz must be below half the control rate (" + num(nyquist) +
-                    " Hz)");
+            at.fail("cutoff_hz " + format_number(s.cutoff_hz) + " Hz must be below half the control rate (" +
+                    format_number(nyquist) + " Hz)");
         }
     }
     r.finish("sensors kind '" + kind + "'");
@@ -138,7 +132,8 @@ std::vector<Disturbance> read_disturbances(const Field& f, const plant::Chain& c
         if (const auto s = r.get("start_s")) d.start_s = s->number_at_least(0);
         if (const auto e = r.get("end_s")) {
             d.end_s = e->number();
-            if (!(d.end_s > d.start_s)) e->fail("must be after start_s (" + num(d.start_s) + " s), got " + num(d.end_s));
+            if (!(d.end_s > d.start_s))
+                e->fail("must be after start_s (" + format_number(d.start_s) + " s), got " + format_number(d.end_s));
         }
         r.finish("disturbance kind '" + d.kind + "'");
         out.push_back(d);
@@ -154,7 +149,7 @@ std::vector<Fault> read_faults(const Field& f, const plant::Chain& chain, double
         fault.kind = r.require("kind").one_of(fault_kinds());
         const Field t = r.require("t_s");
         fault.t_s = t.number_at_least(0);
-        if (fault.t_s > duration_s) t.fail("must be within the run (duration_s " + num(duration_s) + " s)");
+        if (fault.t_s > duration_s) t.fail("must be within the run (duration_s " + format_number(duration_s) + " s)");
         const std::optional<Field> joint = fault_needs_joint(fault.kind) ? r.require("joint") : r.get("joint");
         if (joint) fault.joint = static_cast<int>(joint->integer(1, chain.dof()));
         if (const auto p = r.get("params")) {

@@ -23,7 +23,6 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options = {})
 // The same from text; `display_name` stands for the file in messages and
 // gives the default name (its stem). A relative URDF path in `robot` is
 // taken relative to display_name's directory.
-Scenario load_scenario_text(const std::string& text, const std::string& display_name,
-                            const LoadOptions& options = {});
+Scenario load_scenario_text(const std::string& text, const std::string& display_name, const LoadOptions& options = {});
 
 }  // namespace tauq::scenario

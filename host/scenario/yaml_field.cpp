@@ -35,6 +35,12 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
     return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
 }
 
+std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 std::optional<double> parse_number(const std::string& text) {
     // Blanks may surround '*' and '/', never split a factor ("1 2" is no number).
     const auto trim = [](const std::string& t) {
@@ -90,21 +96,13 @@ double Field::number() const {
 
 double Field::number_at_least(double lo) const {
     const double v = number();
-    if (v < lo) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "must be at least %g, got %g", lo, v);
-        fail(buf);
-    }
+    if (v < lo) fail("must be at least " + format_number(lo) + ", got " + format_number(v));
     return v;
 }
 
 double Field::positive() const {
     const double v = number();
-    if (!(v > 0)) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "must be positive, got %g", v);
-        fail(buf);
-    }
+    if (!(v > 0)) fail("must be positive, got " + format_number(v));
     return v;
 }
 
@@ -209,8 +207,8 @@ void MapReader::finish(const std::string& context) {
         if (asked_.count(k)) continue;
         const std::string path = map_.path().empty() ? k : map_.path() + "." + k;
         Field(it->first, path, &map_.file())
-            .fail("unknown field" + (context.empty() ? std::string() : " for " + context) + " (fields: " + join(asked_) +
-                  ")");
+            .fail("unknown field" + (context.empty() ? std::string() : " for " + context) +
+                  " (fields: " + join(asked_) + ")");
     }
 }
 

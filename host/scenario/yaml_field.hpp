@@ -27,13 +27,17 @@ public:
 // "FILE:LINE:COL: " for a yaml-cpp mark (0-based inside yaml-cpp).
 std::string location(const std::string& file, const YAML::Mark& mark);
 
+// A number as messages and reports show it (%g: six significant digits).
+std::string format_number(double v);
+
 // A number in a scenario: a YAML number, or a product / quotient of numbers
 // and `pi` ("-pi/2", "3*pi/4", "0.5*pi"). Returns nothing if `text` is not one.
 std::optional<double> parse_number(const std::string& text);
 
 class Field {
 public:
-    Field(YAML::Node node, std::string path, const std::string* file) : node_(node), path_(std::move(path)), file_(file) {}
+    Field(YAML::Node node, std::string path, const std::string* file)
+        : node_(node), path_(std::move(path)), file_(file) {}
 
     const YAML::Node& node() const { return node_; }
     const std::string& path() const { return path_; }
@@ -47,15 +51,15 @@ public:
     bool is_scalar() const { return node_.IsScalar(); }
 
     // Typed values; each fails with "expected ..., got ..." otherwise.
-    double number() const;                           // finite
-    double number_at_least(double lo) const;         // >= lo
-    double positive() const;                         // > 0
-    int64_t integer(int64_t lo, int64_t hi) const;   // whole number in [lo, hi]
+    double number() const;                          // finite
+    double number_at_least(double lo) const;        // >= lo
+    double positive() const;                        // > 0
+    int64_t integer(int64_t lo, int64_t hi) const;  // whole number in [lo, hi]
     bool boolean() const;
     std::string string() const;
     std::string one_of(const std::vector<std::string>& choices) const;  // a string among choices
-    std::vector<double> numbers(size_t n) const;     // a list of exactly n numbers (n == 0: any length >= 1)
-    std::vector<Field> items() const;                // the elements of a list
+    std::vector<double> numbers(size_t n) const;  // a list of exactly n numbers (n == 0: any length >= 1)
+    std::vector<Field> items() const;             // the elements of a list
 
     // "what is in the node", for messages: "a map", "a list", "'abc'", "nothing".
     std::string describe() const;

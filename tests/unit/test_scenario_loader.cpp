@@ -32,26 +32,34 @@ sc::LoadOptions options() {
 
 // A valid scenario; the error cases change one line of it.
 const char* kBase =
-    "robot: rrr3\n"                         // 1
-    "duration_s: 1\n"                       // 2
-    "initial:\n"                            // 3
-    "  q: [0, 0, 0]\n"                      // 4
-    "controller:\n"                         // 5
-    "  kind: pd\n"                          // 6
-    "  kp: 1\n"                             // 7
-    "  kd: 1\n"                             // 8
-    "reference:\n"                          // 9
-    "  kind: step\n"                        // 10
-    "  q: [0, 0, 0]\n";                     // 11
+    "robot: rrr3\n"      // 1
+    "duration_s: 1\n"    // 2
+    "initial:\n"         // 3
+    "  q: [0, 0, 0]\n"   // 4
+    "controller:\n"      // 5
+    "  kind: pd\n"       // 6
+    "  kp: 1\n"          // 7
+    "  kd: 1\n"          // 8
+    "reference:\n"       // 9
+    "  kind: step\n"     // 10
+    "  q: [0, 0, 0]\n";  // 11
 
 sc::Scenario load(const std::string& text, const std::string& name = "dir/t.yaml") {
     return sc::load_scenario_text(text, name, options());
 }
 
-// The message of the ScenarioError that loading `text` throws ("" if none).
+// The message of the ScenarioError that loading `text` (or the file `path`) throws ("" if none).
 std::string error_of(const std::string& text) {
     try {
         load(text);
+    } catch (const sc::ScenarioError& e) {
+        return e.what();
+    }
+    return "";
+}
+std::string error_of_file(const std::string& path) {
+    try {
+        sc::load_scenario(path, options());
     } catch (const sc::ScenarioError& e) {
         return e.what();
     }
@@ -67,15 +75,11 @@ std::string replace(std::string text, const std::string& from, const std::string
     return text.replace(at, from.size(), to);
 }
 
-// Counts mismatches so that one run shows them all.
-int g_mismatches = 0;
-void expect_error(const std::string& text, const std::string& message) {
-    const std::string got = error_of(text);
-    if (got != message) {
-        std::fprintf(stderr, "expected: %s\n     got: %s\n", message.c_str(), got.c_str());
-        ++g_mismatches;
-    }
-}
+// A scenario text and the exact message loading it must give.
+struct ErrorCase {
+    std::string text;
+    std::string message;
+};
 
 // ---------------------------------------------------------------------------
 
@@ -158,12 +162,15 @@ void defaults_applied(void** /*state*/) {
     assert_true(s.controller.gains.at("kp").at(2) == 1);  // a scalar gain applies to every joint
 
     // Kind-specific defaults.
-    const sc::Scenario c = load(replace(replace(kBase, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: clik\n  wn: 5\n  zeta: 1\n  kp_task: 10\n  kd_task: 2\n"),
-                                        "  kind: step\n  q: [0, 0, 0]\n", "  kind: line\n  to: [1, 0, 1]\n  duration_s: 0.5\n"));
+    const sc::Scenario c =
+        load(replace(replace(kBase, "  kind: pd\n  kp: 1\n  kd: 1\n",
+                             "  kind: clik\n  wn: 5\n  zeta: 1\n  kp_task: 10\n  kd_task: 2\n"),
+                     "  kind: step\n  q: [0, 0, 0]\n", "  kind: line\n  to: [1, 0, 1]\n  duration_s: 0.5\n"));
     assert_string_equal(c.controller.loop.c_str(), "closed");
     assert_false(c.reference.from.has_value());
     assert_false(c.reference.accel_time_s.has_value());
-    const sc::Scenario i = load(replace(kBase, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: impedance\n  kp: 100\n  kd: 20\n"));
+    const sc::Scenario i =
+        load(replace(kBase, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: impedance\n  kp: 100\n  kd: 20\n"));
     assert_true(i.controller.gains.at("md").at(0) == 1);
     const sc::Scenario n = load(replace(kBase, "  q: [0, 0, 0]\ncontroller", "  ee: [1, 0, 1]\ncontroller"));
     assert_true(n.initial.ee.has_value() && n.initial.q.empty());
@@ -229,94 +236,104 @@ void numbers_with_pi(void** /*state*/) {
 // key or value (1-based line:column).
 void error_messages(void** /*state*/) {
     const std::string b = kBase;
-    // Unknown key (at the key), with the allowed fields.
-    expect_error(b + "colour: red\n",
-                 "dir/t.yaml:12:1: field 'colour': unknown field for a scenario (fields: controller, description, "
-                 "disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, "
-                 "sensors)");
-    expect_error(replace(b, "  kd: 1\n", "  kd: 1\n  ki: 3\n"),
-                 "dir/t.yaml:9:3: field 'controller.ki': unknown field for controller kind 'pd' (fields: kd, kind, kp)");
-    // Wrong type.
-    expect_error(replace(b, "duration_s: 1", "duration_s: soon"),
-                 "dir/t.yaml:2:13: field 'duration_s': expected a number (decimal, or a product/quotient with pi such "
-                 "as -pi/2), got 'soon'");
-    expect_error(replace(b, "  q: [0, 0, 0]\ncontroller", "  q: 0\ncontroller"),
-                 "dir/t.yaml:4:6: field 'initial.q': expected a list of 3 numbers (one per joint of rrr3), got '0'");
-    expect_error(replace(b, "reference:\n", "sensors: ideal\nreference:\n"),
-                 "dir/t.yaml:9:10: field 'sensors': expected a map, got 'ideal'");
-    // Out of range.
-    expect_error(replace(b, "duration_s: 1", "duration_s: -1"),
-                 "dir/t.yaml:2:13: field 'duration_s': must be positive, got -1");
-    expect_error(b + "rate_hz: 0\n", "dir/t.yaml:12:10: field 'rate_hz': must be in [1, 65535], got '0'");
-    expect_error(replace(b, "duration_s: 1", "duration_s: 0.0005"),
-                 "dir/t.yaml:2:13: field 'duration_s': is not a whole number of control periods at 1000 Hz");
-    expect_error(replace(b, "  kp: 1\n", "  kp: [1, -2, 1]\n"),
-                 "dir/t.yaml:7:11: field 'controller.kp[1]': must be at least 0, got -2");
-    // Wrong list length against the robot's DOF.
-    expect_error(replace(b, "  q: [0, 0, 0]\ncontroller", "  q: [0, 0]\ncontroller"),
-                 "dir/t.yaml:4:6: field 'initial.q': expected 3 values (one per joint of rrr3), got 2");
-    expect_error(replace(b, "  kd: 1\n", "  kd: [1, 1, 1, 1]\n"),
-                 "dir/t.yaml:8:7: field 'controller.kd': expected 3 values, got 4");
-    // Outside the joint limits (at the element).
-    expect_error(replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: step\n  q: [0, 7, 0]\n"),
-                 "dir/t.yaml:11:10: field 'reference.q[1]': joint 2 (rrr3_joint_2) = 7 rad is outside its limits "
-                 "[-6.28319, 6.28319] rad");
-    // Unknown kind.
-    expect_error(replace(b, "  kind: pd\n", "  kind: lqr\n"),
-                 "dir/t.yaml:6:9: field 'controller.kind': unknown value 'lqr' (one of: pid, p, pd, pd_gravity, "
-                 "computed_torque, clik, js_id_ik, os_id, impedance, task_jt, task_pinv, task_dpinv, task_nullspace)");
-    expect_error(b + "faults:\n  - {kind: gremlin, t_s: 0}\n",
-                 "dir/t.yaml:13:12: field 'faults[0].kind': unknown value 'gremlin' (one of: encoder_stuck, "
-                 "encoder_jump, encoder_noise, encoder_dropout, torque_loss, torque_weak, actuator_saturation, "
-                 "impact_force, payload_change, frame_drop, frame_corrupt, frame_delay, frame_duplicate)");
-    // Missing required field (at the enclosing map).
-    expect_error(replace(b, "  kd: 1\n", ""), "dir/t.yaml:6:3: field 'controller.kd': missing required field");
-    expect_error(replace(b, "robot: rrr3\n", ""), "dir/t.yaml:1:1: field 'robot': missing required field");
-    expect_error(b + "faults:\n  - {kind: torque_loss, t_s: 0.5}\n",
-                 "dir/t.yaml:13:5: field 'faults[0].joint': missing required field");
-    expect_error(replace(b, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: pid\n  wn: 3\n"),
-                 "dir/t.yaml:6:3: field 'controller.zeta': missing required field");
-    // Contradictions.
-    expect_error(replace(b, "  kd: 1\n", "  kd: 1\n  wn: 2\n").replace(b.find("kind: pd"), 8, "kind: pid"),
-                 "dir/t.yaml:7:7: field 'controller.kp': give either kp/kd or wn/zeta, not both");
-    // Unknown metric, bad bound shapes.
-    expect_error(b + "expect:\n  happiness: {min: 1}\n",
-                 "dir/t.yaml:13:3: field 'expect.happiness': unknown metric (metrics: rms_joint_error_rad, "
-                 "max_joint_error_rad, overshoot_pct, peak_torque_nm, stopping_distance, settling_time_s, "
-                 "rms_ee_error_m, max_ee_error_m, final_ee_error_m, peak_ee_speed_mps, time_to_within_1mm_s, "
-                 "time_to_within_3mm_s, torque_saturation_ticks, fault_detection_ticks, real_time_factor, "
-                 "wall_time_s, final_state, faults)");
-    expect_error(b + "expect:\n  rms_ee_error_m: {max: [1, 2, 3]}\n",
-                 "dir/t.yaml:13:25: field 'expect.rms_ee_error_m.max': expected a number (rms_ee_error_m is one value)");
-    expect_error(b + "expect:\n  overshoot_pct: {max: [1, 2]}\n",
-                 "dir/t.yaml:13:24: field 'expect.overshoot_pct.max': expected 3 values, got 2");
-    expect_error(b + "expect:\n  overshoot_pct: {below: 1}\n",
-                 "dir/t.yaml:13:19: field 'expect.overshoot_pct.below': unknown field for a bound (max, min, between) "
-                 "(fields: between, max, min)");
-    expect_error(b + "expect:\n  final_state: asleep\n",
-                 "dir/t.yaml:13:16: field 'expect.final_state': unknown value 'asleep' (one of: boot, idle, run, "
-                 "stopping, stopped, fault)");
-    // Duplicate key, empty value, unknown robot, syntax.
-    expect_error(b + "duration_s: 2\n", "dir/t.yaml:12:1: field 'duration_s': duplicate key");
-    expect_error(replace(b, "  kd: 1\n", "  kd:\n"), "dir/t.yaml:8:3: field 'controller.kd': has no value");
-    expect_error(replace(b, "robot: rrr3", "robot: r2d2"),
-                 "dir/t.yaml:1:8: field 'robot': unknown robot 'r2d2': not a built-in robot (rrr3, planar2, rprp4, "
-                 "omni3, iiwa14) and no file dir/r2d2");
-    expect_error(replace(b, "  q: [0, 0, 0]\ncontroller", "  q: [0, 0, 0\ncontroller"),
-                 "dir/t.yaml:5:11: YAML syntax: end of sequence flow not found");
-    // Cross-field checks.
-    expect_error(b + "disturbances:\n  - {kind: ee_force, value: [1, 0, 0], start_s: 2, end_s: 1}\n",
-                 "dir/t.yaml:13:59: field 'disturbances[0].end_s': must be after start_s (2 s), got 1");
-    expect_error(replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: step\n  q: [0, 0, 0]\n  start_s: 1\n"),
-                 "dir/t.yaml:12:12: field 'reference.start_s': must be before the end of the run (duration_s 1 s), "
-                 "got 1 s");
-    expect_error(replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: joint_move\n  to: [1, 1, 1]\n  vmax: 1\n"),
-                 "dir/t.yaml:10:3: field 'reference.amax': missing required field (a trapezoid move without "
-                 "duration_s needs vmax, amax)");
-    expect_error(b + "sensors: {kind: encoders, cutoff_hz: 600}\n",
-                 "dir/t.yaml:12:38: field 'sensors.cutoff_hz': cutoff_hz 600 Hz must be below half the control rate "
-                 "(500 Hz)");
-    assert_int_equal(g_mismatches, 0);
+    const ErrorCase cases[] = {
+        // Unknown key (at the key), with the allowed fields.
+        {b + "colour: red\n",
+         "dir/t.yaml:12:1: field 'colour': unknown field for a scenario (fields: controller, description, "
+         "disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, "
+         "sensors)"},
+        {replace(b, "  kd: 1\n", "  kd: 1\n  ki: 3\n"),
+         "dir/t.yaml:9:3: field 'controller.ki': unknown field for controller kind 'pd' (fields: kd, kind, kp)"},
+        // Wrong type.
+        {replace(b, "duration_s: 1", "duration_s: soon"),
+         "dir/t.yaml:2:13: field 'duration_s': expected a number (decimal, or a product/quotient with pi such "
+         "as -pi/2), got 'soon'"},
+        {replace(b, "  q: [0, 0, 0]\ncontroller", "  q: 0\ncontroller"),
+         "dir/t.yaml:4:6: field 'initial.q': expected a list of 3 numbers (one per joint of rrr3), got '0'"},
+        {replace(b, "reference:\n", "sensors: ideal\nreference:\n"),
+         "dir/t.yaml:9:10: field 'sensors': expected a map, got 'ideal'"},
+        // Out of range.
+        {replace(b, "duration_s: 1", "duration_s: -1"),
+         "dir/t.yaml:2:13: field 'duration_s': must be positive, got -1"},
+        {b + "rate_hz: 0\n", "dir/t.yaml:12:10: field 'rate_hz': must be in [1, 65535], got '0'"},
+        {replace(b, "duration_s: 1", "duration_s: 0.0005"),
+         "dir/t.yaml:2:13: field 'duration_s': is not a whole number of control periods at 1000 Hz"},
+        {replace(b, "  kp: 1\n", "  kp: [1, -2, 1]\n"),
+         "dir/t.yaml:7:11: field 'controller.kp[1]': must be at least 0, got -2"},
+        // Wrong list length against the robot's DOF.
+        {replace(b, "  q: [0, 0, 0]\ncontroller", "  q: [0, 0]\ncontroller"),
+         "dir/t.yaml:4:6: field 'initial.q': expected 3 values (one per joint of rrr3), got 2"},
+        {replace(b, "  kd: 1\n", "  kd: [1, 1, 1, 1]\n"),
+         "dir/t.yaml:8:7: field 'controller.kd': expected 3 values, got 4"},
+        // Outside the joint limits (at the element).
+        {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: step\n  q: [0, 7, 0]\n"),
+         "dir/t.yaml:11:10: field 'reference.q[1]': joint 2 (rrr3_joint_2) = 7 rad is outside its limits "
+         "[-6.28319, 6.28319] rad"},
+        // Unknown kind.
+        {replace(b, "  kind: pd\n", "  kind: lqr\n"),
+         "dir/t.yaml:6:9: field 'controller.kind': unknown value 'lqr' (one of: pid, p, pd, pd_gravity, "
+         "computed_torque, clik, js_id_ik, os_id, impedance, task_jt, task_pinv, task_dpinv, task_nullspace)"},
+        {b + "faults:\n  - {kind: gremlin, t_s: 0}\n",
+         "dir/t.yaml:13:12: field 'faults[0].kind': unknown value 'gremlin' (one of: encoder_stuck, "
+         "encoder_jump, encoder_noise, encoder_dropout, torque_loss, torque_weak, actuator_saturation, "
+         "impact_force, payload_change, frame_drop, frame_corrupt, frame_delay, frame_duplicate)"},
+        // Missing required field (at the enclosing map).
+        {replace(b, "  kd: 1\n", ""), "dir/t.yaml:6:3: field 'controller.kd': missing required field"},
+        {replace(b, "robot: rrr3\n", ""), "dir/t.yaml:1:1: field 'robot': missing required field"},
+        {b + "faults:\n  - {kind: torque_loss, t_s: 0.5}\n",
+         "dir/t.yaml:13:5: field 'faults[0].joint': missing required field"},
+        {replace(b, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: pid\n  wn: 3\n"),
+         "dir/t.yaml:6:3: field 'controller.zeta': missing required field"},
+        // Contradictions.
+        {replace(b, "  kd: 1\n", "  kd: 1\n  wn: 2\n").replace(b.find("kind: pd"), 8, "kind: pid"),
+         "dir/t.yaml:7:7: field 'controller.kp': give either kp/kd or wn/zeta, not both"},
+        // Unknown metric, bad bound shapes.
+        {b + "expect:\n  happiness: {min: 1}\n",
+         "dir/t.yaml:13:3: field 'expect.happiness': unknown metric (metrics: rms_joint_error_rad, "
+         "max_joint_error_rad, overshoot_pct, peak_torque_nm, stopping_distance, settling_time_s, "
+         "rms_ee_error_m, max_ee_error_m, final_ee_error_m, peak_ee_speed_mps, time_to_within_1mm_s, "
+         "time_to_within_3mm_s, torque_saturation_ticks, fault_detection_ticks, real_time_factor, "
+         "wall_time_s, final_state, faults)"},
+        {b + "expect:\n  rms_ee_error_m: {max: [1, 2, 3]}\n",
+         "dir/t.yaml:13:25: field 'expect.rms_ee_error_m.max': expected a number (rms_ee_error_m is one value)"},
+        {b + "expect:\n  overshoot_pct: {max: [1, 2]}\n",
+         "dir/t.yaml:13:24: field 'expect.overshoot_pct.max': expected 3 values, got 2"},
+        {b + "expect:\n  overshoot_pct: {below: 1}\n",
+         "dir/t.yaml:13:19: field 'expect.overshoot_pct.below': unknown field for a bound (max, min, between) "
+         "(fields: between, max, min)"},
+        {b + "expect:\n  final_state: asleep\n",
+         "dir/t.yaml:13:16: field 'expect.final_state': unknown value 'asleep' (one of: boot, idle, run, "
+         "stopping, stopped, fault)"},
+        // Duplicate key, empty value, unknown robot, syntax.
+        {b + "duration_s: 2\n", "dir/t.yaml:12:1: field 'duration_s': duplicate key"},
+        {replace(b, "  kd: 1\n", "  kd:\n"), "dir/t.yaml:8:3: field 'controller.kd': has no value"},
+        {replace(b, "robot: rrr3", "robot: r2d2"),
+         "dir/t.yaml:1:8: field 'robot': unknown robot 'r2d2': not a built-in robot (rrr3, planar2, rprp4, "
+         "omni3, iiwa14) and no file dir/r2d2"},
+        {replace(b, "  q: [0, 0, 0]\ncontroller", "  q: [0, 0, 0\ncontroller"),
+         "dir/t.yaml:5:11: YAML syntax: end of sequence flow not found"},
+        // Cross-field checks.
+        {b + "disturbances:\n  - {kind: ee_force, value: [1, 0, 0], start_s: 2, end_s: 1}\n",
+         "dir/t.yaml:13:59: field 'disturbances[0].end_s': must be after start_s (2 s), got 1"},
+        {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: step\n  q: [0, 0, 0]\n  start_s: 1\n"),
+         "dir/t.yaml:12:12: field 'reference.start_s': must be before the end of the run (duration_s 1 s), "
+         "got 1 s"},
+        {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: joint_move\n  to: [1, 1, 1]\n  vmax: 1\n"),
+         "dir/t.yaml:10:3: field 'reference.amax': missing required field (a trapezoid move without "
+         "duration_s needs vmax, amax)"},
+        {b + "sensors: {kind: encoders, cutoff_hz: 600}\n",
+         "dir/t.yaml:12:38: field 'sensors.cutoff_hz': cutoff_hz 600 Hz must be below half the control rate "
+         "(500 Hz)"},
+    };
+    int mismatches = 0;
+    for (const ErrorCase& c : cases) {
+        const std::string got = error_of(c.text);
+        if (got == c.message) continue;
+        std::fprintf(stderr, "expected: %s\n     got: %s\n", c.message.c_str(), got.c_str());
+        ++mismatches;
+    }
+    std::printf("# %zu error cases\n", sizeof cases / sizeof cases[0]);
+    assert_int_equal(mismatches, 0);
 }
 
 void loading_a_file(void** /*state*/) {
@@ -331,23 +348,13 @@ void loading_a_file(void** /*state*/) {
         std::fclose(f);
     }
     const auto before = fs::last_write_time(file);
-    std::string message;
-    try {
-        sc::load_scenario(file.string(), options());
-    } catch (const sc::ScenarioError& e) {
-        message = e.what();
-    }
-    assert_string_equal(message.c_str(), (file.string() + ":2:13: field 'duration_s': must be positive, got -3").c_str());
+    const std::string want = file.string() + ":2:13: field 'duration_s': must be positive, got -3";
+    assert_string_equal(error_of_file(file.string()).c_str(), want.c_str());
     // Loading writes nothing: the directory holds only the file, unchanged.
     assert_true(fs::last_write_time(file) == before);
     assert_int_equal(static_cast<int>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())), 1);
-    message.clear();
-    try {
-        sc::load_scenario((dir / "missing.yaml").string(), options());
-    } catch (const sc::ScenarioError& e) {
-        message = e.what();
-    }
-    assert_string_equal(message.c_str(), ((dir / "missing.yaml").string() + ": cannot open the scenario file").c_str());
+    const std::string missing = (dir / "missing.yaml").string();
+    assert_string_equal(error_of_file(missing).c_str(), (missing + ": cannot open the scenario file").c_str());
     fs::remove_all(dir);
 }
 
@@ -361,8 +368,8 @@ void expectations_pass_and_fail(void** /*state*/) {
                                 "  final_state: {equals: stopped}\n"
                                 "  faults: {none: true}\n");
     sc::Metrics m;
-    m.values["rms_joint_error_rad"] = {0.005, 0.025, 0.03};   // joint 2 fails
-    m.values["overshoot_pct"] = {0.5, 2, 4};                  // joint 3 fails (below 5)
+    m.values["rms_joint_error_rad"] = {0.005, 0.025, 0.03};  // joint 2 fails
+    m.values["overshoot_pct"] = {0.5, 2, 4};                 // joint 3 fails (below 5)
     m.values["settling_time_s"] = {0.3};
     m.final_state = "fault";
     m.faults = {"following_error"};
@@ -370,20 +377,16 @@ void expectations_pass_and_fail(void** /*state*/) {
     std::vector<std::string> lines;
     for (const sc::CheckResult& c : r) lines.push_back(c.line);
     const std::vector<std::string> want{
-        "PASS rms_joint_error_rad q1 = 0.005 (max 0.01)",
-        "FAIL rms_joint_error_rad q2 = 0.025 (max 0.02)",
-        "PASS rms_joint_error_rad q3 = 0.03 (max 0.03)",
-        "PASS overshoot_pct q1 = 0.5 (between 0 and 1)",
-        "PASS overshoot_pct q2 = 2 (between 0 and 2)",
-        "FAIL overshoot_pct q3 = 4 (between 5 and 10)",
-        "PASS settling_time_s = 0.3 (between 0.1 and 0.5)",
-        "FAIL peak_ee_speed_mps: not measured (max 5)",
-        "FAIL final_state = fault (expected stopped)",
-        "FAIL faults: following_error (expected none)",
+        "PASS rms_joint_error_rad q1 = 0.005 (max 0.01)",   "FAIL rms_joint_error_rad q2 = 0.025 (max 0.02)",
+        "PASS rms_joint_error_rad q3 = 0.03 (max 0.03)",    "PASS overshoot_pct q1 = 0.5 (between 0 and 1)",
+        "PASS overshoot_pct q2 = 2 (between 0 and 2)",      "FAIL overshoot_pct q3 = 4 (between 5 and 10)",
+        "PASS settling_time_s = 0.3 (between 0.1 and 0.5)", "FAIL peak_ee_speed_mps: not measured (max 5)",
+        "FAIL final_state = fault (expected stopped)",      "FAIL faults: following_error (expected none)",
     };
     assert_int_equal(static_cast<int>(lines.size()), static_cast<int>(want.size()));
     for (size_t i = 0; i < want.size(); ++i) {
-        if (lines[i] != want[i]) std::fprintf(stderr, "line %zu: '%s', expected '%s'\n", i, lines[i].c_str(), want[i].c_str());
+        if (lines[i] != want[i])
+            std::fprintf(stderr, "line %zu: '%s', expected '%s'\n", i, lines[i].c_str(), want[i].c_str());
         assert_string_equal(lines[i].c_str(), want[i].c_str());
     }
     assert_false(sc::all_pass(r));
@@ -411,14 +414,10 @@ void expectations_pass_and_fail(void** /*state*/) {
 
 int main() {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(every_example_loads),
-        cmocka_unit_test(seed_values_read_back),
-        cmocka_unit_test(defaults_applied),
-        cmocka_unit_test(full_sections),
-        cmocka_unit_test(numbers_with_pi),
-        cmocka_unit_test(error_messages),
-        cmocka_unit_test(loading_a_file),
-        cmocka_unit_test(expectations_pass_and_fail),
+        cmocka_unit_test(every_example_loads), cmocka_unit_test(seed_values_read_back),
+        cmocka_unit_test(defaults_applied),    cmocka_unit_test(full_sections),
+        cmocka_unit_test(numbers_with_pi),     cmocka_unit_test(error_messages),
+        cmocka_unit_test(loading_a_file),      cmocka_unit_test(expectations_pass_and_fail),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
