@@ -10,27 +10,8 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-tauq=${TAUQ:-$root/build/host/bin/tauq}
 py=/usr/bin/python3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-if [ ! -x "$tauq" ]; then
-    echo "test_tauq_model: $tauq not built" >&2
-    exit 1
-fi
-
-passed=0
-failed=0
-pass() {
-    passed=$((passed + 1))
-    printf 'ok      %s\n' "$1"
-}
-fail() {
-    failed=$((failed + 1))
-    printf 'FAILED  %s\n' "$1"
-    if [ -n "${2:-}" ]; then printf '%s\n' "$2" | sed 's/^/    /'; fi
-}
+source "$root/tests/cli/lib.sh"
 
 # run ARGS...: runs tauq (from a neutral directory), sets rc, leaves
 # stdout / stderr in $tmp/out / $tmp/err.
@@ -268,8 +249,8 @@ TAUQ_ROBOTS_DIR=$tmp/empty expect_error "built-in missing from TAUQ_ROBOTS_DIR" 
 expect_error "bad --scalar" "--scalar" model rrr3 --q "$Q" --scalar long
 expect_error "missing --q" "--q is required" model rrr3
 expect_error "missing ROBOT" "ROBOT is required" model --q 0
-expect_error "no command" "a command is required \(commands: model\)"
-expect_error "unknown command" "unknown command 'frobnicate' \(commands: model\)" frobnicate
+expect_error "no command" "a command is required \(commands: model[,)]"
+expect_error "unknown command" "unknown command 'frobnicate' \(commands: model[,)]" frobnicate
 
 # --- help, version, table ----------------------------------------------------
 if expect_ok "tauq --help" --help && grep -q "model" "$tmp/out"; then pass "tauq --help: exit 0, lists model"; else

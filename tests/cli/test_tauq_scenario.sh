@@ -9,26 +9,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-tauq=${TAUQ:-$root/build/host/bin/tauq}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-if [ ! -x "$tauq" ]; then
-    echo "test_tauq_scenario: $tauq not built" >&2
-    exit 1
-fi
-
-passed=0
-failed=0
-pass() {
-    passed=$((passed + 1))
-    printf 'ok      %s\n' "$1"
-}
-fail() {
-    failed=$((failed + 1))
-    printf 'FAILED  %s\n' "$1"
-    if [ -n "${2:-}" ]; then printf '%s\n' "$2" | sed 's/^/    /'; fi
-}
+source "$root/tests/cli/lib.sh"
 
 # run ARGS...: runs tauq in $tmp/work; rc, $tmp/out, $tmp/err.
 mkdir -p "$tmp/work"
@@ -137,5 +118,4 @@ fi
 run scenario check --help
 if [ "$rc" -eq 0 ] && grep -q "FILE" "$tmp/out"; then pass "scenario check --help"; else fail "scenario check --help: exit $rc"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
