@@ -21,13 +21,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr int64_t kMaxTicks = 2147483647;
+
 // A scenario name becomes a directory name in `tauq suite` output.
 void check_name(const Field& f, const std::string& name) {
     const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
                c == '.';
     }) && name[0] != '.';
-    if (!ok) f.fail("'" + name + "' is not a valid name (letters, digits, '_', '-', '.'; not starting with '.')");
+    if (!ok) {
+        f.fail("'" + name + "' is not a valid name (letters, digits, '_', '-', '.'; not starting with '.')" +
+               (f.node().IsMap() ? "; it comes from the file name, give name:" : ""));
+    }
 }
 
 plant::Chain load_robot(const Field& f, const std::string& robot, const std::string& display_name,
@@ -175,8 +180,12 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     MapReader r(top);
 
     s.name = fs::path(display_name).stem().string();
-    if (const auto n = r.get("name")) s.name = n->string();
-    check_name(r.has("name") ? *r.get("name") : top, s.name);
+    if (const auto n = r.get("name")) {
+        s.name = n->string();
+        check_name(*n, s.name);
+    } else {
+        check_name(Field(root, "name", &s.file), s.name);  // the file's stem: say so
+    }
     if (const auto d = r.get("description")) d->string();
 
     const Field robot = r.require("robot");
@@ -192,6 +201,11 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     s.ticks = std::llround(ticks);
     if (std::fabs(ticks - static_cast<double>(s.ticks)) > 1e-6 * std::max(1.0, ticks)) {
         dur.fail("is not a whole number of control periods at " + std::to_string(s.rate_hz) + " Hz");
+    }
+    // Tick counters are 32-bit signed in the firmware and the logs.
+    if (s.ticks > kMaxTicks) {
+        dur.fail("is too long: " + std::to_string(s.ticks) + " ticks at " + std::to_string(s.rate_hz) +
+                 " Hz (at most " + std::to_string(kMaxTicks) + ")");
     }
     if (const auto f = r.get("scalar")) {
         const std::string sc = f->one_of({"fixed", "double", "float"});
@@ -220,12 +234,18 @@ const std::vector<std::string>& builtin_robot_names() {
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& display_name, const LoadOptions& options) {
-    YAML::Node root;
+    std::vector<YAML::Node> docs;
     try {
-        root = YAML::Load(text);
+        docs = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
         throw ScenarioError(location(display_name, e.mark) + "YAML syntax: " + e.msg);
     }
+    // A second document would be ignored silently by YAML::Load: refuse it.
+    if (docs.size() > 1) {
+        throw ScenarioError(location(display_name, docs[1].Mark()) +
+                            "a second YAML document ('---'); a scenario file holds one");
+    }
+    const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
     if (!root.IsDefined() || root.IsNull()) throw ScenarioError(display_name + ": empty scenario file");
     try {
         return read_scenario(root, display_name, options);

@@ -49,9 +49,9 @@ sc::Scenario load(const std::string& text, const std::string& name = "dir/t.yaml
 }
 
 // The message of the ScenarioError that loading `text` (or the file `path`) throws ("" if none).
-std::string error_of(const std::string& text) {
+std::string error_of(const std::string& text, const std::string& name = "dir/t.yaml") {
     try {
-        load(text);
+        load(text, name);
     } catch (const sc::ScenarioError& e) {
         return e.what();
     }
@@ -142,6 +142,10 @@ void seed_values_read_back(void** /*state*/) {
 void defaults_applied(void** /*state*/) {
     const sc::Scenario s = load(kBase, "some/dir/my_case.yaml");
     assert_string_equal(s.name.c_str(), "my_case");
+    assert_string_equal(error_of(kBase, "x/my case.yaml").c_str(),
+                        "x/my case.yaml:1:1: field 'name': 'my case' is not a valid name (letters, digits, '_', '-', "
+                        "'.'; not starting with '.'); it comes from the file name, give name:");
+    assert_string_equal(error_of("", "x/e.yaml").c_str(), "x/e.yaml: empty scenario file");
     assert_string_equal(s.robot.c_str(), "rrr3");
     assert_int_equal(s.dof, 3);
     assert_int_equal(s.rate_hz, 1000);
@@ -321,6 +325,13 @@ void error_messages(void** /*state*/) {
         {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: joint_move\n  to: [1, 1, 1]\n  vmax: 1\n"),
          "dir/t.yaml:10:3: field 'reference.amax': missing required field (a trapezoid move without "
          "duration_s needs vmax, amax)"},
+        {b + "---\nrobot: rrr3\n",
+         "dir/t.yaml:13:1: a second YAML document ('---'); a scenario file holds one"},
+        {replace(b, "duration_s: 1", "duration_s: 3000000"),
+         "dir/t.yaml:2:13: field 'duration_s': is too long: 3000000000 ticks at 1000 Hz (at most 2147483647)"},
+        {b + "name: my case\n",
+         "dir/t.yaml:12:7: field 'name': 'my case' is not a valid name (letters, digits, '_', '-', '.'; not "
+         "starting with '.')"},
         {b + "sensors: {kind: encoders, cutoff_hz: 600}\n",
          "dir/t.yaml:12:38: field 'sensors.cutoff_hz': cutoff_hz 600 Hz must be below half the control rate "
          "(500 Hz)"},
