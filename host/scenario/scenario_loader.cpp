@@ -226,6 +226,31 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     return s;
 }
 
+// Where content and document markers stand, line by line (1-based; 0: none).
+struct TextShape {
+    int first_content_line = 0;
+    int second_document_line = 0;
+};
+
+TextShape text_shape(const std::string& text) {
+    TextShape shape;
+    std::istringstream lines(text);
+    std::string line;
+    for (int n = 1; std::getline(lines, line); ++n) {
+        // A "---" at column 1 always starts a document, even after a block scalar.
+        const bool marker =
+            line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+        if (marker && shape.first_content_line != 0) {
+            shape.second_document_line = n;
+            return shape;
+        }
+        const size_t b = line.find_first_not_of(" \t\r");
+        const bool content = b != std::string::npos && line[b] != '#' && !(b == 0 && line[0] == '%') && !marker;
+        if (content && shape.first_content_line == 0) shape.first_content_line = n;
+    }
+    return shape;
+}
+
 }  // namespace
 
 const std::vector<std::string>& builtin_robot_names() {
@@ -234,18 +259,25 @@ const std::vector<std::string>& builtin_robot_names() {
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& display_name, const LoadOptions& options) {
-    std::vector<YAML::Node> docs;
+    // YAML::Load, not LoadAll: yaml-cpp 0.7's LoadAll never returns (and
+    // allocates without end) on a stray ',' at block level (yaml-cpp #1040).
+    YAML::Node root;
     try {
-        docs = YAML::LoadAll(text);
+        root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
         throw ScenarioError(location(display_name, e.mark) + "YAML syntax: " + e.msg);
     }
-    // A second document would be ignored silently by YAML::Load: refuse it.
-    if (docs.size() > 1) {
-        throw ScenarioError(location(display_name, docs[1].Mark()) +
-                            "a second YAML document ('---'); a scenario file holds one");
+    const TextShape shape = text_shape(text);
+    // YAML::Load reads the first document only: refuse a second one.
+    if (shape.second_document_line != 0) {
+        throw ScenarioError(display_name + ":" + std::to_string(shape.second_document_line) +
+                            ":1: a second YAML document ('---'); a scenario file holds one");
     }
-    const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+    // On some malformed input (a ',' outside brackets) yaml-cpp gives nothing, no error.
+    if ((!root.IsDefined() || root.IsNull()) && shape.first_content_line != 0) {
+        throw ScenarioError(display_name + ":" + std::to_string(shape.first_content_line) +
+                            ":1: YAML syntax: no document could be read from here (a ',' outside brackets?)");
+    }
     if (!root.IsDefined() || root.IsNull()) throw ScenarioError(display_name + ": empty scenario file");
     try {
         return read_scenario(root, display_name, options);

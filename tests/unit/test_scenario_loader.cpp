@@ -325,8 +325,9 @@ void error_messages(void** /*state*/) {
         {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: joint_move\n  to: [1, 1, 1]\n  vmax: 1\n"),
          "dir/t.yaml:10:3: field 'reference.amax': missing required field (a trapezoid move without "
          "duration_s needs vmax, amax)"},
-        {b + "---\nrobot: rrr3\n",
-         "dir/t.yaml:13:1: a second YAML document ('---'); a scenario file holds one"},
+        {b + "---\nrobot: rrr3\n", "dir/t.yaml:12:1: a second YAML document ('---'); a scenario file holds one"},
+        {"# a comment\n, robot: rrr3\n",
+         "dir/t.yaml:2:1: YAML syntax: no document could be read from here (a ',' outside brackets?)"},
         {replace(b, "duration_s: 1", "duration_s: 3000000"),
          "dir/t.yaml:2:13: field 'duration_s': is too long: 3000000000 ticks at 1000 Hz (at most 2147483647)"},
         {b + "name: my case\n",
@@ -421,14 +422,61 @@ void expectations_pass_and_fail(void** /*state*/) {
     assert_string_equal(fr[1].line.c_str(), "FAIL faults lack watchdog");
 }
 
+// Mutated examples (a character deleted, replaced by YAML punctuation, or a
+// line doubled) must load or fail with a ScenarioError, never anything else.
+void mutations_give_scenario_errors(void** /*state*/) {
+    const char punct[] = ":-[]{},#&*!|>'\"%@` \n0.";
+    uint32_t rng = 12345;
+    const auto next = [&rng] { return rng = rng * 1664525u + 1013904223u; };
+    int loaded = 0, rejected = 0;
+    for (const auto& entry : fs::directory_iterator("host/scenarios")) {
+        if (entry.path().extension() != ".yaml") continue;
+        std::FILE* f = std::fopen(entry.path().c_str(), "rb");
+        assert_non_null(f);
+        std::string text;
+        char buf[4096];
+        for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+        std::fclose(f);
+        for (int i = 0; i < 40; ++i) {
+            std::string m = text;
+            const size_t at = next() % m.size();
+            switch (next() % 3) {
+                case 0: m.erase(at, 1); break;
+                case 1: m[at] = punct[next() % (sizeof punct - 1)]; break;
+                default: {
+                    const size_t start = m.rfind('\n', at) == std::string::npos ? 0 : m.rfind('\n', at) + 1;
+                    const size_t end = m.find('\n', at);
+                    m.insert(start, m.substr(start, end == std::string::npos ? std::string::npos : end - start + 1));
+                }
+            }
+            try {
+                load(m, entry.path().string());
+                ++loaded;
+            } catch (const sc::ScenarioError&) {
+                ++rejected;
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "%s, mutation %d: not a ScenarioError: %s\n", entry.path().c_str(), i, e.what());
+                fail();
+            }
+        }
+    }
+    std::printf("# mutations: %d still load, %d rejected with a ScenarioError\n", loaded, rejected);
+    assert_true(rejected > 0);
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(every_example_loads), cmocka_unit_test(seed_values_read_back),
-        cmocka_unit_test(defaults_applied),    cmocka_unit_test(full_sections),
-        cmocka_unit_test(numbers_with_pi),     cmocka_unit_test(error_messages),
-        cmocka_unit_test(loading_a_file),      cmocka_unit_test(expectations_pass_and_fail),
+        cmocka_unit_test(every_example_loads),
+        cmocka_unit_test(seed_values_read_back),
+        cmocka_unit_test(defaults_applied),
+        cmocka_unit_test(full_sections),
+        cmocka_unit_test(numbers_with_pi),
+        cmocka_unit_test(error_messages),
+        cmocka_unit_test(loading_a_file),
+        cmocka_unit_test(expectations_pass_and_fail),
+        cmocka_unit_test(mutations_give_scenario_errors),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
