@@ -13,15 +13,6 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 py=/usr/bin/python3
 source "$root/tests/cli/lib.sh"
 
-# run ARGS...: runs tauq (from a neutral directory), sets rc, leaves
-# stdout / stderr in $tmp/out / $tmp/err.
-run() {
-    set +e
-    (cd "$tmp" && "$tauq" "$@") >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    set -e
-}
-
 # expect_error NAME PATTERN ARGS...: exit 2, empty stdout, stderr matches
 # the (grep -E, case-insensitive) PATTERN.
 expect_error() {

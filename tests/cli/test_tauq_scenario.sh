@@ -11,14 +11,9 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 source "$root/tests/cli/lib.sh"
 
-# run ARGS...: runs tauq in $tmp/work; rc, $tmp/out, $tmp/err.
-mkdir -p "$tmp/work"
-run() {
-    set +e
-    (cd "$tmp/work" && "$tauq" "$@") >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    set -e
-}
+# tauq runs in $work, which no check may change.
+work=$tmp/work
+mkdir -p "$work"
 
 # expect_error NAME EXACT_FIRST_STDERR_LINE ARGS...: exit 2, empty stdout,
 # the first stderr line exactly as given, and the work directory unchanged.
@@ -26,14 +21,14 @@ expect_error() {
     local name=$1 want=$2
     shift 2
     local before
-    before=$(ls -la "$tmp/work" | md5sum)
+    before=$(ls -la "$work" | md5sum)
     run "$@"
     local problem="" first
     first=$(head -1 "$tmp/err")
     [ "$rc" -eq 2 ] || problem+="exit status $rc, expected 2; "
     [ ! -s "$tmp/out" ] || problem+="stdout not empty; "
     [ "$first" = "$want" ] || problem+="stderr line 1 is not the expected message; "
-    [ "$(ls -la "$tmp/work" | md5sum)" = "$before" ] || problem+="files written; "
+    [ "$(ls -la "$work" | md5sum)" = "$before" ] || problem+="files written; "
     if [ -z "$problem" ]; then
         pass "$name: $first"
     else
