@@ -146,6 +146,12 @@ void defaults_applied(void** /*state*/) {
                         "x/my case.yaml:1:1: field 'name': 'my case' is not a valid name (letters, digits, '_', '-', "
                         "'.'; not starting with '.'); it comes from the file name, give name:");
     assert_string_equal(error_of("", "x/e.yaml").c_str(), "x/e.yaml: empty scenario file");
+    // A URDF path instead of a built-in name: relative to the scenario file's directory.
+    const sc::Scenario u =
+        load(replace(kBase, "robot: rrr3", "robot: ../../plant/robots/omni3.urdf"), "host/scenarios/by_path.yaml");
+    assert_string_equal(u.urdf_path.c_str(), "host/scenarios/../../plant/robots/omni3.urdf");
+    assert_int_equal(u.dof, 3);
+    assert_string_equal(u.chain.name.c_str(), "omni3");
     assert_string_equal(s.robot.c_str(), "rrr3");
     assert_int_equal(s.dof, 3);
     assert_int_equal(s.rate_hz, 1000);
