@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "host/cli/model_command.hpp"
+#include "host/cli/scenario_command.hpp"
 #include "host/cli/traj_command.hpp"
 
 namespace {
@@ -29,7 +30,8 @@ constexpr int kErrorStatus = 2;
 void add_commands(CLI::App& app) {
     tauq::cli::add_model_command(app);
     tauq::cli::add_traj_command(app);
-    // Later: add_sil_command(app), add_traj_command(app), add_gains_command(app), ...
+    tauq::cli::add_scenario_command(app);
+    // Later: add_sil_command(app), add_gains_command(app), ...
 }
 
 // "tauq" or "tauq model": the command the message is about.

@@ -1,7 +1,7 @@
 # Shared by the tests/cli/test_tauq_*.sh scripts: where tauq is, a scratch
 # directory, and the check helpers (one line per check; the caller prints
-# "$passed passed, $failed failed" at the end). Source it after `set -euo
-# pipefail` with NAME set to the script's name.
+# finish at the end: "N passed, M failed", non-zero if any failed). Source it
+# after `set -euo pipefail` with NAME set to the script's name.
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 tauq=${TAUQ:-$root/build/host/bin/tauq}
 py=/usr/bin/python3
@@ -25,11 +25,11 @@ fail() {
     if [ -n "${2:-}" ]; then printf '%s\n' "$2" | sed 's/^/    /'; fi
 }
 
-# run ARGS...: runs tauq (from a neutral directory), sets rc, leaves
-# stdout / stderr in $tmp/out / $tmp/err.
+# run ARGS...: runs tauq in the neutral directory ${work:-$tmp}, sets rc,
+# leaves stdout / stderr in $tmp/out / $tmp/err.
 run() {
     set +e
-    (cd "$tmp" && "$tauq" "$@") >"$tmp/out" 2>"$tmp/err"
+    (cd "${work:-$tmp}" && "$tauq" "$@") >"$tmp/out" 2>"$tmp/err"
     rc=$?
     set -e
 }
@@ -76,3 +76,8 @@ check_py() {
     if [ "$prc" -eq 0 ]; then pass "$name: ${msg##*$'\n'}"; else fail "$name" "$msg"; fi
 }
 
+# The closing line; exits non-zero if any check failed.
+finish() {
+    echo "$passed passed, $failed failed"
+    [ "$failed" -eq 0 ]
+}

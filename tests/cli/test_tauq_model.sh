@@ -232,5 +232,4 @@ else
     fail "rrr3 fixed table: no saturation line" "$(head -5 "$tmp/out")"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -126,5 +126,4 @@ else
     fail "traj joint --help" "$(head -5 "$tmp/out")"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
