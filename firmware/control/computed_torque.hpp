@@ -1,0 +1,83 @@
+// Computed torque (joint-space inverse dynamics), seed 001 joint space (a)-(c):
+//   y   = qdd_ref + K_D (qd_ref - qd) + K_P (q_ref - q)
+//   kFull:          tau = M(q) y + C(q, qd) qd + g(q)     (decoupled: e'' + K_D e' + K_P e = 0)
+//   kGravityOnly:   tau = M(q) y + g(q)                   (C qd left as a coupling disturbance)
+//   kDecentralized: tau = D y + C(q, qd) qd + g(q),  D constant diagonal:
+//                   diag M(q = 0) (seed 001's D_average, off-diagonal dropped)
+//                   when mass_diag is all zero, else mass_diag (> 0)
+// then the effort limits. Gains from wn, zeta: second_order_gains()
+// (K_P = wn^2, K_D = 2 zeta wn), in 1/s^2 and 1/s (y is an acceleration).
+#pragma once
+
+#include "control/gain_design.hpp"
+#include "control/status.hpp"
+#include "control/torque_limit.hpp"
+#include "control/types.hpp"
+#include "model/dynamics.hpp"
+
+namespace tauq::control {
+
+enum class ComputedTorqueVariant : uint8_t { kFull = 0, kGravityOnly = 1, kDecentralized = 2 };
+
+template <typename S, int N>
+struct ComputedTorqueConfig {
+    ComputedTorqueVariant variant;
+    model::VecN<S, N> kp;         // 1/s^2, >= 0
+    model::VecN<S, N> kd;         // 1/s, >= 0
+    model::VecN<S, N> mass_diag;  // kDecentralized: all 0 -> diag M(0); else each > 0 (kg m^2)
+    model::VecN<S, N> tau_max;    // effort limits, > 0
+    const model::ChainParams<S, N>* model;  // required; must outlive the controller
+};
+
+template <typename S, int N>
+class ComputedTorque {
+public:
+    ControlStatus configure(const ComputedTorqueConfig<S, N>& c) {
+        if (!detail::all_nonnegative(c.kp) || !detail::all_nonnegative(c.kd) || !detail::all_finite(c.kp) ||
+            !detail::all_finite(c.kd))
+            return ControlStatus::kInvalidGain;
+        if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
+        if (c.model == nullptr) return ControlStatus::kMissingModel;
+        model::VecN<S, N> d = c.mass_diag;
+        if (c.variant == ComputedTorqueVariant::kDecentralized) {
+            if (d == model::VecN<S, N>::Zero()) d = mass_diagonal_at_zero(*c.model);
+            if (!detail::all_positive(d) || !detail::all_finite(d)) return ControlStatus::kInvalidModel;
+        }
+        cfg_ = c;
+        cfg_.mass_diag = d;
+        return ControlStatus::kOk;
+    }
+
+    TorqueCommand<S, N> update(const JointState<S, N>& s, const JointReference<S, N>& r) const {
+        const model::ChainParams<S, N>& p = *cfg_.model;
+        model::VecN<S, N> y;
+        for (int i = 0; i < N; ++i)
+            y(i) = r.qdd(i) + cfg_.kd(i) * (r.qd(i) - s.qd(i)) + cfg_.kp(i) * (r.q(i) - s.q(i));
+        model::VecN<S, N> tau;
+        const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
+        switch (cfg_.variant) {
+            case ComputedTorqueVariant::kFull: {
+                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
+                tau = m * y + model::rnea(p, s.q, s.qd, zero);
+                break;
+            }
+            case ComputedTorqueVariant::kGravityOnly: {
+                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
+                tau = m * y + model::gravity(p, s.q);
+                break;
+            }
+            case ComputedTorqueVariant::kDecentralized:
+                tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, zero);
+                break;
+        }
+        return limit_torque(tau, cfg_.tau_max);
+    }
+
+    // The configuration in use; for kDecentralized, mass_diag holds the D used.
+    const ComputedTorqueConfig<S, N>& config() const { return cfg_; }
+
+private:
+    ComputedTorqueConfig<S, N> cfg_{};
+};
+
+}  // namespace tauq::control
