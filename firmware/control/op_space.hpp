@@ -1,0 +1,116 @@
+// Operational-space inverse dynamics, end-effector position only, for
+// 3-joint arms (seed 001 operational space (a)-(c), seed 002 Q7):
+//   x~  = x_d - x(q),  x~' = xd_d - J_p qd
+//   y_x = xdd_d + K_D x~' + K_P' x~
+//   qdd = J_p^-1 (y_x - J_p' qd),  tau = limit(M(q) qdd + C(q, qd) qd + g(q))
+// which decouples the task error: x~'' + K_D x~' + K_P' x~ = 0 (perfect model,
+// away from singularities). Velocity-limiting heuristic (seed 001 (c)), on
+// when v_max > 0: K_P'_i = min(K_P_i, K_D_i v_max / |x~|), so that the
+// approach speed K_P'/K_D |x~| does not exceed v_max.
+//
+// J_p^-1 by the closed-form 3x3 inverse (adjugate / determinant); a
+// determinant below det_min (|det J_p|, m^3) is a singularity: the command is
+// then gravity + C qd only and `singular` is set.
+#pragma once
+
+#include "control/status.hpp"
+#include "control/torque_limit.hpp"
+#include "control/types.hpp"
+#include "model/dynamics.hpp"
+#include "model/ik.hpp"  // detail::stable_norm
+
+namespace tauq::control {
+
+template <typename S>
+struct TaskReference3 {
+    model::Vec3<S> x;    // m, base frame
+    model::Vec3<S> xd;   // m/s
+    model::Vec3<S> xdd;  // m/s^2
+};
+
+template <typename S, int N>
+struct OpSpaceCommand {
+    TorqueCommand<S, N> torque;
+    bool singular;  // J_p was (nearly) singular: only C qd + g applied
+};
+
+template <typename S>
+struct OpSpaceConfig {
+    model::Vec3<S> kp;          // 1/s^2, >= 0
+    model::Vec3<S> kd;          // 1/s, >= 0
+    S v_max;                    // m/s; 0 = no velocity limiting, else > 0
+    S det_min;                  // |det J_p| below this counts as singular, m^3, >= 0
+    model::VecN<S, 3> tau_max;  // > 0
+    const model::ChainParams<S, 3>* model;  // required
+};
+
+namespace detail {
+
+// tau = M (J_p^-1 (y_x - J_p' qd)) + C qd + g, or C qd + g at a singularity.
+template <typename S>
+OpSpaceCommand<S, 3> op_space_position_torque(const model::ChainParams<S, 3>& p, const JointState<S, 3>& s,
+                                              const model::Mat3<S>& jp, const model::Vec3<S>& y_x, S det_min,
+                                              const model::VecN<S, 3>& tau_max) {
+    const model::VecN<S, 3> zero = model::VecN<S, 3>::Zero();
+    const model::VecN<S, 3> bias = model::rnea(p, s.q, s.qd, zero);
+    const S det = jp.determinant();
+    const S abs_det = det < S(0) ? S(-det) : det;
+    if (!(abs_det > det_min)) return {limit_torque(bias, tau_max), true};
+    const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, s.q, s.qd);
+    const model::Vec3<S> rhs = y_x - jdqd.template head<3>();
+    const model::Mat3<S> jinv = jp.inverse();
+    const model::VecN<S, 3> qdd = jinv * rhs;
+    const Eigen::Matrix<S, 3, 3> m = model::mass_matrix(p, s.q);
+    const model::VecN<S, 3> tau = m * qdd + bias;
+    return {limit_torque(tau, tau_max), false};
+}
+
+}  // namespace detail
+
+template <typename S>
+class OpSpacePosition {
+public:
+    ControlStatus configure(const OpSpaceConfig<S>& c) {
+        if (!detail::all_nonnegative(c.kp) || !detail::all_nonnegative(c.kd) || !detail::all_finite(c.kp) ||
+            !detail::all_finite(c.kd))
+            return ControlStatus::kInvalidGain;
+        if (!detail::nonnegative(c.v_max) || !detail::finite(c.v_max) || !detail::nonnegative(c.det_min) ||
+            !detail::all_positive(c.tau_max))
+            return ControlStatus::kInvalidLimit;
+        if (c.model == nullptr) return ControlStatus::kMissingModel;
+        cfg_ = c;
+        return ControlStatus::kOk;
+    }
+
+    OpSpaceCommand<S, 3> update(const JointState<S, 3>& s, const TaskReference3<S>& r) const {
+        const model::ChainParams<S, 3>& p = *cfg_.model;
+        const model::ChainPoses<S, 3> poses = model::forward_kinematics(p, s.q);
+        const Eigen::Matrix<S, 6, 3> j = model::jacobian(p, poses);
+        const model::Mat3<S> jp = j.template topRows<3>();
+        const model::Vec3<S> e = r.x - poses.ee_pos;
+        const model::Vec3<S> ed = r.xd - jp * s.qd;
+        const model::Vec3<S> kp = effective_kp(e);
+        const model::Vec3<S> y = r.xdd + cfg_.kd.cwiseProduct(ed) + kp.cwiseProduct(e);
+        return detail::op_space_position_torque(p, s, jp, y, cfg_.det_min, cfg_.tau_max);
+    }
+
+    // K_P' of the velocity-limiting heuristic for a task error e.
+    model::Vec3<S> effective_kp(const model::Vec3<S>& e) const {
+        model::Vec3<S> kp = cfg_.kp;
+        if (cfg_.v_max > S(0)) {
+            const S norm = model::detail::stable_norm(e);
+            for (int i = 0; i < 3; ++i) {
+                // kd v_max / |e| < kp  <=>  kd v_max < kp |e| (no division when not limiting)
+                if (cfg_.kd(i) * cfg_.v_max < kp(i) * norm) kp(i) = cfg_.kd(i) * cfg_.v_max / norm;
+            }
+        }
+        return kp;
+    }
+
+    const OpSpaceConfig<S>& config() const { return cfg_; }
+
+private:
+    OpSpaceConfig<S> cfg_{};
+};
+
+}  // namespace tauq::control
