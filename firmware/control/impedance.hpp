@@ -24,7 +24,7 @@ struct ImpedanceConfig {
 
 // M_D, and K_D, K_P from wn > 0, zeta >= 0 on each axis.
 template <typename S>
-ControlStatus impedance_gains(const model::Vec3<S>& md, S wn, S zeta, ImpedanceConfig<S>& out) {
+ControlStatus impedance_gains(const model::detail::NonDeducedT<model::Vec3<S>>& md, S wn, S zeta, ImpedanceConfig<S>& out) {
     SecondOrderGains<S> g{};
     const ControlStatus st = second_order_gains(wn, zeta, g);
     if (st != ControlStatus::kOk) return st;
