@@ -33,9 +33,7 @@ template <typename S, int N>
 class ComputedTorque {
 public:
     ControlStatus configure(const ComputedTorqueConfig<S, N>& c) {
-        if (!detail::all_nonnegative(c.kp) || !detail::all_nonnegative(c.kd) || !detail::all_finite(c.kp) ||
-            !detail::all_finite(c.kd))
-            return ControlStatus::kInvalidGain;
+        if (!detail::valid_gains(c.kp, c.kd)) return ControlStatus::kInvalidGain;
         if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
         if (c.model == nullptr) return ControlStatus::kMissingModel;
         model::VecN<S, N> d = c.mass_diag;

@@ -40,9 +40,7 @@ class Impedance {
 public:
     ControlStatus configure(const ImpedanceConfig<S>& c) {
         if (!detail::all_positive(c.md) || !detail::all_finite(c.md)) return ControlStatus::kInvalidGain;
-        if (!detail::all_nonnegative(c.kd) || !detail::all_nonnegative(c.kp) || !detail::all_finite(c.kd) ||
-            !detail::all_finite(c.kp))
-            return ControlStatus::kInvalidGain;
+        if (!detail::valid_gains(c.kp, c.kd)) return ControlStatus::kInvalidGain;
         // The law is op-space inverse dynamics with gains K/M_D: reuse it.
         OpSpaceConfig<S> os{c.kp.cwiseQuotient(c.md), c.kd.cwiseQuotient(c.md), S(0), c.det_min, c.tau_max, c.model};
         OpSpacePosition<S> inner;

@@ -71,9 +71,7 @@ template <typename S>
 class OpSpacePosition {
 public:
     ControlStatus configure(const OpSpaceConfig<S>& c) {
-        if (!detail::all_nonnegative(c.kp) || !detail::all_nonnegative(c.kd) || !detail::all_finite(c.kp) ||
-            !detail::all_finite(c.kd))
-            return ControlStatus::kInvalidGain;
+        if (!detail::valid_gains(c.kp, c.kd)) return ControlStatus::kInvalidGain;
         if (!detail::nonnegative(c.v_max) || !detail::finite(c.v_max) || !detail::nonnegative(c.det_min) ||
             !detail::all_positive(c.tau_max))
             return ControlStatus::kInvalidLimit;

@@ -24,9 +24,7 @@ template <typename S, int N>
 class Pd {
 public:
     ControlStatus configure(const PdConfig<S, N>& c) {
-        if (!detail::all_nonnegative(c.kp) || !detail::all_nonnegative(c.kd) || !detail::all_finite(c.kp) ||
-            !detail::all_finite(c.kd))
-            return ControlStatus::kInvalidGain;
+        if (!detail::valid_gains(c.kp, c.kd)) return ControlStatus::kInvalidGain;
         if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
         if (c.gravity_compensation && c.model == nullptr) return ControlStatus::kMissingModel;
         cfg_ = c;

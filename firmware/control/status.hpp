@@ -54,5 +54,11 @@ bool all_finite(const model::VecN<S, N>& v) {
     return true;
 }
 
+// Both gain vectors finite and >= 0 (the check of every PD-shaped law).
+template <typename S, int N>
+bool valid_gains(const model::VecN<S, N>& kp, const model::VecN<S, N>& kd) {
+    return all_nonnegative(kp) && all_nonnegative(kd) && all_finite(kp) && all_finite(kd);
+}
+
 }  // namespace detail
 }  // namespace tauq::control

@@ -14,6 +14,7 @@
 #include "model/params_convert.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "support/rk4_plant.hpp"
+#include "support/to_q16.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -193,7 +194,6 @@ void test_invalid_config_untouched(void**) {
 // to the largest |tau_double| of the state. Gains wn = 4 pi, zeta = 1.
 void test_q16_vs_double(void**) {
     using F3 = tauq::model::VecN<q16, 3>;
-    auto to_f = [](const V3& v) { return F3(q16::from_double(v(0)), q16::from_double(v(1)), q16::from_double(v(2))); };
     SecondOrderGains<double> g{};
     second_order_gains(kWn, 1.0, g);
     const F3 kpf = F3::Constant(q16::from_double(g.kp)), kdf = F3::Constant(q16::from_double(g.kd));
@@ -213,9 +213,9 @@ void test_q16_vs_double(void**) {
             const V3 q(M_PI * u(rng), M_PI * u(rng), M_PI * u(rng)), qd(2 * u(rng), 2 * u(rng), 2 * u(rng));
             const V3 qr = q + 0.2 * V3(u(rng), u(rng), u(rng));
             const JointReference<double, 3> rd = JointReference<double, 3>::hold(qr);
-            const JointReference<q16, 3> rf = JointReference<q16, 3>::hold(to_f(qr));
+            const JointReference<q16, 3> rf = JointReference<q16, 3>::hold(tauq::test::to_q16(qr));
             const V3 td = cd.update({q, qd}, rd).tau;
-            const F3 tf = cf.update({to_f(q), to_f(qd)}, rf).tau;
+            const F3 tf = cf.update({tauq::test::to_q16(q), tauq::test::to_q16(qd)}, rf).tau;
             double err = 0;
             for (int j = 0; j < 3; ++j) err = std::fmax(err, std::fabs(tf(j).to_double() - td(j)));
             worst = std::fmax(worst, err / td.cwiseAbs().maxCoeff());

@@ -13,6 +13,7 @@
 #include "fx/eigen.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "support/rk4_plant.hpp"
+#include "support/to_q16.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -150,11 +151,10 @@ void test_singular_and_invalid(void**) {
 // errors of +-0.1 m, v_max = 5: worst |dtau| relative to max |tau_double|.
 void test_q16_vs_double(void**) {
     using F3 = tauq::model::VecN<q16, 3>;
-    auto to_f = [](const V3& v) { return F3(q16::from_double(v(0)), q16::from_double(v(1)), q16::from_double(v(2))); };
     OpSpacePosition<double> od;
     od.configure(os_config(5.0));
     OpSpacePosition<q16> of;
-    assert_int_equal(of.configure({to_f(od.config().kp), to_f(od.config().kd), q16(5), q16::from_double(1e-3),
+    assert_int_equal(of.configure({tauq::test::to_q16(od.config().kp), tauq::test::to_q16(od.config().kd), q16(5), q16::from_double(1e-3),
                                    F3::Constant(q16(30000)), &tauq::robots::rrr3::q16_raw::kParamsQ16}),
                      ControlStatus::kOk);
     std::mt19937 rng(3);
@@ -169,7 +169,7 @@ void test_q16_vs_double(void**) {
         ++n;
         const V3 x = tauq::model::forward_kinematics(kRrr3, q).ee_pos + 0.1 * V3(u(rng), u(rng), u(rng));
         const OpSpaceCommand<double, 3> cd = od.update({q, qd}, {x, V3::Zero(), V3::Zero()});
-        const OpSpaceCommand<q16, 3> cf = of.update({to_f(q), to_f(qd)}, {to_f(x), F3::Zero(), F3::Zero()});
+        const OpSpaceCommand<q16, 3> cf = of.update({tauq::test::to_q16(q), tauq::test::to_q16(qd)}, {tauq::test::to_q16(x), F3::Zero(), F3::Zero()});
         assert_false(cf.singular);
         double err = 0;
         for (int a = 0; a < 3; ++a) err = std::fmax(err, std::fabs(cf.torque.tau(a).to_double() - cd.torque.tau(a)));

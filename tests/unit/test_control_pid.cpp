@@ -8,6 +8,7 @@
 #include "control/pid.hpp"
 #include "control/torque_limit.hpp"
 #include "fx/eigen.hpp"
+#include "support/to_q16.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -248,10 +249,9 @@ void test_q16_vs_double(void**) {
     cd.kt = V3::Constant(5);
     cd.anti_windup = AntiWindup::kBackCalculation;
     cd.ff_vel = V3(0.01, 0.02, 0.005);
-    auto to_f = [](const V3& v) { return F3(q16::from_double(v(0)), q16::from_double(v(1)), q16::from_double(v(2))); };
-    PidConfig<q16, 3> cf{to_f(cd.kp), to_f(cd.ki), to_f(cd.kd), to_f(cd.tf), cd.rate_hz,
-                         cd.anti_windup, to_f(cd.kt), to_f(cd.i_max), to_f(cd.tau_max), to_f(cd.ff_vel),
-                         to_f(cd.ff_acc)};
+    PidConfig<q16, 3> cf{tauq::test::to_q16(cd.kp), tauq::test::to_q16(cd.ki), tauq::test::to_q16(cd.kd), tauq::test::to_q16(cd.tf), cd.rate_hz,
+                         cd.anti_windup, tauq::test::to_q16(cd.kt), tauq::test::to_q16(cd.i_max), tauq::test::to_q16(cd.tau_max), tauq::test::to_q16(cd.ff_vel),
+                         tauq::test::to_q16(cd.ff_acc)};
     Pid<double, 3> pd;
     Pid<q16, 3> pf;
     assert_int_equal(pd.configure(cd), ControlStatus::kOk);
@@ -267,9 +267,9 @@ void test_q16_vs_double(void**) {
             qm(j) = 0.5 * std::sin(2 * (t - 0.05) + j) + (k > 1000 ? 0.3 : 0.0);  // lag, then a disturbance
         }
         const JointReference<double, 3> rd{qr, qdr, V3::Zero(), V3::Zero()};
-        const JointReference<q16, 3> rf{to_f(qr), to_f(qdr), F3::Zero(), F3::Zero()};
+        const JointReference<q16, 3> rf{tauq::test::to_q16(qr), tauq::test::to_q16(qdr), F3::Zero(), F3::Zero()};
         const V3 ud = pd.update({qm, V3::Zero()}, rd).tau;
-        const F3 uf = pf.update({to_f(qm), F3::Zero()}, rf).tau;
+        const F3 uf = pf.update({tauq::test::to_q16(qm), F3::Zero()}, rf).tau;
         for (int j = 0; j < 3; ++j) {
             worst = std::fmax(worst, std::fabs(uf(j).to_double() - ud(j)));
             peak = std::fmax(peak, std::fabs(ud(j)));

@@ -12,45 +12,10 @@
 #include "model/dynamics.hpp"
 #include "robots/iiwa14.gen.hpp"
 #include "robots/rrr3.gen.hpp"
+#include "support/count_allocations.hpp"
 #include "support/cmocka.hpp"
 
-namespace {
-unsigned long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-    ++g_allocations;
-    void* p = std::malloc(n ? n : 1);
-    if (!p) std::abort();
-    return p;
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-#if !defined(__SANITIZE_ADDRESS__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t n) {
-    ++g_allocations;
-    return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t m) {
-    ++g_allocations;
-    return __libc_calloc(n, m);
-}
-void* realloc(void* p, std::size_t n) {
-    ++g_allocations;
-    return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-#endif
+using tauq::test::g_allocations;
 
 namespace {
 
