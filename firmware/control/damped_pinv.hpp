@@ -1,0 +1,79 @@
+// Damped pseudoinverse of a task Jacobian J (R x N, R <= 6, N <= 7) applied
+// to a vector, and the null-space projector, with damping that grows near
+// singularities (Nakamura & Hanafusa 1986):
+//   J^+ v      = J^T (J J^T + lambda^2 1)^-1 v
+//   lambda^2   = lambda_min^2 + lambda_max^2 (1 - (w / w0)^2)  when w < w0,
+//                lambda_min^2 otherwise;  w = sqrt(det(J J^T)) (Yoshikawa)
+//   (1 - J^+ J) z = z - J^+ (J z)
+// lambda_min = lambda_max = 0 gives the plain pseudoinverse (J of full row
+// rank required). The R x R system is solved by LLT; it failing (rank lost
+// with too little damping) is reported, never divided through.
+// Works for every scalar; sums of products through model::detail::Acc.
+#pragma once
+
+#include "control/status.hpp"
+#include "model/manipulability.hpp"
+
+namespace tauq::control {
+
+template <typename S>
+struct DampingConfig {
+    S w0;          // manipulability below which damping is added (units of w), >= 0
+    S lambda_max;  // damping at w = 0 (task units), >= 0
+    S lambda_min;  // always-on floor, >= 0
+};
+
+namespace detail {
+
+template <typename S>
+bool valid_damping(const DampingConfig<S>& d) {
+    return nonnegative(d.w0) && nonnegative(d.lambda_max) && nonnegative(d.lambda_min) && finite(d.w0) &&
+           finite(d.lambda_max) && finite(d.lambda_min);
+}
+
+}  // namespace detail
+
+// lambda^2 for the task Jacobian j under the schedule d.
+template <typename S, int R, int N>
+S damping_squared(const Eigen::Matrix<S, R, N>& j, const DampingConfig<S>& d) {
+    S l2 = d.lambda_min * d.lambda_min;
+    if (d.w0 > S(0) && d.lambda_max > S(0)) {
+        const S w = model::detail::yoshikawa<S, R, N>(j);
+        if (w < d.w0) {
+            const S ratio = w / d.w0;
+            l2 = l2 + d.lambda_max * d.lambda_max * (S(1) - ratio * ratio);
+        }
+    }
+    return l2;
+}
+
+// out = J^+ v with damping lambda2; false (out untouched) if J J^T + lambda2 1
+// is not positive definite.
+template <typename S, int R, int N>
+bool damped_pinv_apply(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R, 1>& v, S lambda2,
+                       model::VecN<S, N>& out) {
+    Eigen::Matrix<S, R, R> a = model::detail::gram_rows<S, R, N>(j);
+    for (int r = 0; r < R; ++r) a(r, r) = a(r, r) + lambda2;
+    const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(a);
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::Matrix<S, R, 1> y = llt.solve(v);
+    for (int i = 0; i < N; ++i) {
+        model::detail::Acc<S> acc;
+        for (int r = 0; r < R; ++r) acc.add(j(r, i), y(r));
+        out(i) = acc.get();
+    }
+    return true;
+}
+
+// out = (1 - J^+ J) z (J^+ damped as above); false if the solve failed.
+template <typename S, int R, int N>
+bool null_space_project(const Eigen::Matrix<S, R, N>& j, const model::VecN<S, N>& z, S lambda2,
+                        model::VecN<S, N>& out) {
+    const Eigen::Matrix<S, R, 1> jz = j * z;
+    model::VecN<S, N> back;
+    if (!damped_pinv_apply(j, jz, lambda2, back)) return false;
+    out = z - back;
+    return true;
+}
+
+}  // namespace tauq::control

@@ -1,0 +1,91 @@
+// Operational-space inverse dynamics with orientation, for redundant arms
+// (seed 000 section 4, the iiwa):
+//   x~  = [p_d - p;  e_o],  e_o = 1/2 sum_k n_k x n_dk (rotation vector for
+//         small errors; Siciliano et al. eq. 3.85, model::detail::orientation_error)
+//   x~' = [pd_d - J_v qd;  w_d - J_w qd]
+//   y   = xdd_d - J' qd + K_D x~' + K_P x~                      (6-vector)
+//   tau = limit(B (J^+ y + (1 - J^+ J) z) + C qd + g)
+//   z   = K_null (q_rest - q) - K_n qd                          (null-space posture)
+// J^+ the damped pseudoinverse of control/damped_pinv.hpp (damping grows as
+// the manipulability falls below w0). An LLT failure (no damping at a
+// singularity) gives tau = limit(C qd + g) and `singular`.
+#pragma once
+
+#include "control/damped_pinv.hpp"
+#include "control/op_space.hpp"  // OpSpaceCommand
+#include "control/status.hpp"
+#include "control/torque_limit.hpp"
+#include "control/types.hpp"
+#include "model/dynamics.hpp"
+#include "model/ik.hpp"  // detail::orientation_error
+
+namespace tauq::control {
+
+template <typename S>
+using Vec6 = Eigen::Matrix<S, 6, 1>;
+
+template <typename S>
+struct PoseReference {
+    model::Vec3<S> p;    // m
+    model::Mat3<S> r;    // base <- desired end-effector frame
+    Vec6<S> v;           // [linear m/s; angular rad/s]
+    Vec6<S> a;           // [linear m/s^2; angular rad/s^2]
+};
+
+template <typename S, int N>
+struct OpSpacePoseConfig {
+    Vec6<S> kp;               // [position 1/s^2 x3; orientation 1/s^2 x3], >= 0
+    Vec6<S> kd;               // 1/s, >= 0
+    DampingConfig<S> damping;
+    model::VecN<S, N> q_rest;  // null-space posture target, rad
+    S k_null;                  // posture gain, 1/s^2, >= 0
+    S k_null_damping;          // K_n, 1/s, >= 0
+    model::VecN<S, N> tau_max;  // > 0
+    const model::ChainParams<S, N>* model;  // required
+};
+
+template <typename S, int N>
+class OpSpacePose {
+public:
+    ControlStatus configure(const OpSpacePoseConfig<S, N>& c) {
+        if (!detail::valid_gains(c.kp, c.kd) || !detail::nonnegative(c.k_null) ||
+            !detail::nonnegative(c.k_null_damping) || !detail::finite(c.k_null) || !detail::finite(c.k_null_damping) ||
+            !detail::valid_damping(c.damping))
+            return ControlStatus::kInvalidGain;
+        if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
+        if (c.model == nullptr) return ControlStatus::kMissingModel;
+        cfg_ = c;
+        return ControlStatus::kOk;
+    }
+
+    OpSpaceCommand<S, N> update(const JointState<S, N>& s, const PoseReference<S>& r) const {
+        const model::ChainParams<S, N>& p = *cfg_.model;
+        const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
+        const model::VecN<S, N> bias = model::rnea(p, s.q, s.qd, zero);
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, s.q);
+        const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
+        Vec6<S> e;
+        e.template head<3>() = r.p - poses.ee_pos;
+        e.template tail<3>() = model::detail::orientation_error(poses.ee_rot, r.r);
+        const Vec6<S> jqd = j * s.qd;
+        const Vec6<S> ed = r.v - jqd;
+        const Vec6<S> jdqd = model::jdot_qdot(p, s.q, s.qd);
+        const Vec6<S> y = r.a - jdqd + cfg_.kd.cwiseProduct(ed) + cfg_.kp.cwiseProduct(e);
+        const S l2 = damping_squared(j, cfg_.damping);
+        model::VecN<S, N> qdd, z_null;
+        const model::VecN<S, N> z = (cfg_.q_rest - s.q) * cfg_.k_null - s.qd * cfg_.k_null_damping;
+        if (!damped_pinv_apply(j, y, l2, qdd) || !null_space_project(j, z, l2, z_null))
+            return {limit_torque(bias, cfg_.tau_max), true};
+        const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
+        const model::VecN<S, N> acc = qdd + z_null;
+        const model::VecN<S, N> tau = m * acc + bias;
+        return {limit_torque(tau, cfg_.tau_max), false};
+    }
+
+    const OpSpacePoseConfig<S, N>& config() const { return cfg_; }
+
+private:
+    OpSpacePoseConfig<S, N> cfg_{};
+};
+
+}  // namespace tauq::control
