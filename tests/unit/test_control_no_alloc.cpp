@@ -4,12 +4,16 @@
 #include <vector>
 
 #include "control/computed_torque.hpp"
+#include "control/diff_ik.hpp"
 #include "control/gain_design.hpp"
 #include "control/impedance.hpp"
 #include "control/op_space.hpp"
+#include "control/op_space_pose.hpp"
 #include "control/pd.hpp"
 #include "control/pid.hpp"
+#include "control/task_space.hpp"
 #include "fx/eigen.hpp"
+#include "robots/iiwa14.gen.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "support/count_allocations.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
@@ -64,16 +68,44 @@ S run_all(const tauq::model::ChainParams<S, 3>& p) {
     Impedance<S> imp;
     imp.configure(ic);
     sink = sink + imp.update(s, tr).torque.tau(1);
+    TaskSpaceController<S, 3> ts;
+    ts.configure({TaskSpaceMethod::kNullSpace, S(2), {S(1) / S(10), S(1) / S(10), S(0)}, V::Zero(), S(1),
+                  V::Constant(S(10)), &p});
+    sink = sink + ts.update(s.q, tr).qd(0);
+    SecondOrderIk<S, 3> ik;
+    ik.configure({true, S(100), S(20), {S(1) / S(10), S(1) / S(10), S(1) / S(100)}, 1000}, &p);
+    ik.reset(s.q, s.qd);
+    JointReference<S, 3> out;
+    for (int k = 0; k < 3; ++k) ik.step(tr, out);
+    sink = sink + out.qdd(0);
     return sink;
+}
+
+// The 7-joint pose controller on iiwa14.
+template <typename S>
+S run_pose(const tauq::model::ChainParams<S, 7>& p) {
+    using V = tauq::model::VecN<S, 7>;
+    using V6 = Vec6<S>;
+    OpSpacePose<S, 7> c;
+    c.configure({V6::Constant(S(100)), V6::Constant(S(20)), {S(1) / S(50), S(1) / S(20), S(1) / S(100)}, V::Zero(),
+                 S(10), S(5), V::Constant(S(300)), &p});
+    V q = V::Zero();
+    q(1) = S(1) / S(2);
+    q(3) = S(-1);
+    const PoseReference<S> r{tauq::model::Vec3<S>(S(0), S(0), S(1)), tauq::model::Mat3<S>::Identity(), V6::Zero(),
+                             V6::Zero()};
+    return c.update({q, V::Zero()}, r).torque.tau(1);
 }
 
 void test_controllers_do_not_allocate(void**) {
     const unsigned long before = g_allocations;
     const double sd = run_all(tauq::robots::rrr3::kParams);
     const q16 sf = run_all(tauq::robots::rrr3::q16_raw::kParamsQ16);
+    const double pd = run_pose(tauq::robots::iiwa14::kParams);
+    const q16 pf = run_pose(tauq::robots::iiwa14::q16_raw::kParamsQ16);
     const unsigned long during = g_allocations - before;
     assert_int_equal(during, 0);
-    assert_true(sd != 0 && sf.raw() != 0);
+    assert_true(sd != 0 && sf.raw() != 0 && pd != 0 && pf.raw() != 0);
 }
 
 }  // namespace

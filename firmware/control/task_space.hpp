@@ -1,0 +1,90 @@
+// Task-space kinematic controllers (seed 003 section 2.6): from the
+// end-effector position error e = x_d - x(q) to a joint velocity command
+// qd_cmd for an inner joint loop (e.g. PID or computed torque tracking it):
+//   kTranspose:            qd = K J_v^T e                        (JacTrans)
+//   kPseudoinverse:        qd = J_v^+ (xd_d + K e),  lambda = 0     (JacPseudo)
+//   kDampedPseudoinverse:  the same with the damping schedule       (JacDPseudo)
+//   kNullSpace:            damped, + (1 - J_v^+ J_v) K_null (q_rest - q)  (JacNullSpace)
+// then |qd_i| <= qd_max_i (same clamp helper as the torque limits; bit i of
+// `saturated`). With the pseudoinverse and perfect velocity tracking, e
+// decays as e' = -K e. An LLT failure (rank lost, no damping) gives qd = 0
+// and `singular`.
+#pragma once
+
+#include "control/damped_pinv.hpp"
+#include "control/op_space.hpp"  // TaskReference3
+#include "control/status.hpp"
+#include "control/torque_limit.hpp"
+#include "model/kinematics.hpp"
+
+namespace tauq::control {
+
+enum class TaskSpaceMethod : uint8_t {
+    kTranspose = 0,
+    kPseudoinverse = 1,
+    kDampedPseudoinverse = 2,
+    kNullSpace = 3,
+};
+
+template <typename S, int N>
+struct TaskSpaceConfig {
+    TaskSpaceMethod method;
+    S gain;                     // K: 1/s (pseudoinverse), rad/(m s) (transpose), > 0
+    DampingConfig<S> damping;   // kDampedPseudoinverse, kNullSpace
+    model::VecN<S, N> q_rest;   // kNullSpace: resting posture, rad
+    S k_null;                   // kNullSpace: 1/s, >= 0
+    model::VecN<S, N> qd_max;   // velocity limits, > 0
+    const model::ChainParams<S, N>* model;  // required
+};
+
+template <typename S, int N>
+struct VelocityCommand {
+    model::VecN<S, N> qd;  // rad/s
+    uint32_t saturated;    // bit i: joint i clamped to qd_max
+    bool singular;
+};
+
+template <typename S, int N>
+class TaskSpaceController {
+public:
+    ControlStatus configure(const TaskSpaceConfig<S, N>& c) {
+        if (!detail::positive(c.gain) || !detail::finite(c.gain) || !detail::nonnegative(c.k_null) ||
+            !detail::finite(c.k_null) || !detail::valid_damping(c.damping))
+            return ControlStatus::kInvalidGain;
+        if (!detail::all_positive(c.qd_max)) return ControlStatus::kInvalidLimit;
+        if (c.model == nullptr) return ControlStatus::kMissingModel;
+        cfg_ = c;
+        return ControlStatus::kOk;
+    }
+
+    VelocityCommand<S, N> update(const model::VecN<S, N>& q, const TaskReference3<S>& r) const {
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(*cfg_.model, q);
+        const Eigen::Matrix<S, 6, N> j = model::jacobian(*cfg_.model, poses);
+        const Eigen::Matrix<S, 3, N> jv = j.template topRows<3>();
+        const model::Vec3<S> e = r.x - poses.ee_pos;
+        model::VecN<S, N> qd = model::VecN<S, N>::Zero();
+        if (cfg_.method == TaskSpaceMethod::kTranspose) {
+            const model::Vec3<S> ke = e * cfg_.gain;
+            qd = jv.transpose() * ke;
+        } else {
+            const S l2 = cfg_.method == TaskSpaceMethod::kPseudoinverse ? S(0) : damping_squared(jv, cfg_.damping);
+            const model::Vec3<S> v = r.xd + e * cfg_.gain;
+            if (!damped_pinv_apply(jv, v, l2, qd)) return {model::VecN<S, N>::Zero(), 0u, true};
+            if (cfg_.method == TaskSpaceMethod::kNullSpace) {
+                const model::VecN<S, N> z = (cfg_.q_rest - q) * cfg_.k_null;
+                model::VecN<S, N> zn;
+                if (!null_space_project(jv, z, l2, zn)) return {model::VecN<S, N>::Zero(), 0u, true};
+                qd = qd + zn;
+            }
+        }
+        const TorqueCommand<S, N> lim = limit_torque(qd, cfg_.qd_max);
+        return {lim.tau, lim.saturated, false};
+    }
+
+    const TaskSpaceConfig<S, N>& config() const { return cfg_; }
+
+private:
+    TaskSpaceConfig<S, N> cfg_{};
+};
+
+}  // namespace tauq::control
