@@ -255,6 +255,7 @@ TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
+	check:cli.tauq_gains:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_gains.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli/gains_command.hpp"
 #include "host/cli/model_command.hpp"
 
 namespace {
@@ -27,7 +28,8 @@ constexpr int kErrorStatus = 2;
 
 void add_commands(CLI::App& app) {
     tauq::cli::add_model_command(app);
-    // Later: add_sil_command(app), add_traj_command(app), add_gains_command(app), ...
+    tauq::cli::add_gains_command(app);
+    // Later: add_sil_command(app), add_traj_command(app), ...
 }
 
 // "tauq" or "tauq model": the command the message is about.

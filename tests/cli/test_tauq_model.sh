@@ -268,8 +268,8 @@ TAUQ_ROBOTS_DIR=$tmp/empty expect_error "built-in missing from TAUQ_ROBOTS_DIR" 
 expect_error "bad --scalar" "--scalar" model rrr3 --q "$Q" --scalar long
 expect_error "missing --q" "--q is required" model rrr3
 expect_error "missing ROBOT" "ROBOT is required" model --q 0
-expect_error "no command" "a command is required \(commands: model\)"
-expect_error "unknown command" "unknown command 'frobnicate' \(commands: model\)" frobnicate
+expect_error "no command" "a command is required \(commands: model[,)]"
+expect_error "unknown command" "unknown command 'frobnicate' \(commands: model[,)]" frobnicate
 
 # --- help, version, table ----------------------------------------------------
 if expect_ok "tauq --help" --help && grep -q "model" "$tmp/out"; then pass "tauq --help: exit 0, lists model"; else
