@@ -8,6 +8,7 @@
 #include "control/pid.hpp"
 #include "control/torque_limit.hpp"
 #include "fx/eigen.hpp"
+#include "robots/iiwa14.gen.hpp"
 #include "support/to_q16.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
@@ -231,6 +232,10 @@ void test_torque_limit_helper(void**) {
     assert_int_equal(t.saturated, 0x3);
     const TorqueCommand<double, 3> z = limit_torque(V3(4, -6, -1), V3(4, 6, 1));  // on the limit: not clamped
     assert_int_equal(z.saturated, 0);
+    // The robot description's effort limits: iiwa14's datasheet values.
+    const tauq::model::VecN<double, 7> e = effort_limits(tauq::robots::iiwa14::kParams);
+    const double want[7] = {320, 320, 176, 176, 110, 40, 40};
+    for (int i = 0; i < 7; ++i) assert_true(e(i) == want[i]);
 }
 
 // Q16.16 against double: 3 joints tracking a sine with measurement lag,
