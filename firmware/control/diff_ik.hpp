@@ -1,6 +1,8 @@
 // Second-order differential inverse kinematics: joint references (q_d, qd_d,
 // qdd_d) for a joint-space inverse-dynamics controller from a Cartesian
-// position path (seed 000 section 3), for N joints (3-row position task):
+// path (seed 000 section 3), for N joints: step() for a position path (3-row
+// task), step_pose() for a pose path (6 rows; orientation error
+// e_o = 1/2 sum n_k x n_dk, angular velocity / acceleration references):
 //   open loop (as in the seed):  qdd_d = J^+(q_d) (xdd_d - J'(q_d, qd_d) qd_d)
 //   closed loop (CLIK):          qdd_d = J^+ (xdd_d + K_D (xd_d - J qd_d)
 //                                              + K_P (x_d - x(q_d)) - J' qd_d)
@@ -12,7 +14,8 @@
 #pragma once
 
 #include "control/damped_pinv.hpp"
-#include "control/op_space.hpp"  // TaskReference3
+#include "control/op_space.hpp"       // TaskReference3
+#include "control/op_space_pose.hpp"  // PoseReference, Vec6
 #include "control/status.hpp"
 #include "control/types.hpp"
 #include "model/dynamics.hpp"
@@ -26,6 +29,7 @@ struct DiffIkConfig {
     S kd;                    // 1/s, >= 0 (closed loop)
     DampingConfig<S> damping;
     int32_t rate_hz;         // > 0
+    S k_null_damping = S(0); // redundant arms: qdd += (1 - J^+ J)(-K_n qd_d), damps self-motion, 1/s, >= 0
 };
 
 template <typename S, int N>
@@ -33,7 +37,8 @@ class SecondOrderIk {
 public:
     ControlStatus configure(const DiffIkConfig<S>& c, const model::ChainParams<S, N>* p) {
         if (!detail::nonnegative(c.kp) || !detail::nonnegative(c.kd) || !detail::finite(c.kp) ||
-            !detail::finite(c.kd) || !detail::valid_damping(c.damping))
+            !detail::finite(c.kd) || !detail::valid_damping(c.damping) || !detail::nonnegative(c.k_null_damping) ||
+            !detail::finite(c.k_null_damping))
             return ControlStatus::kInvalidGain;
         if (c.rate_hz <= 0) return ControlStatus::kInvalidTimeStep;
         if (p == nullptr) return ControlStatus::kMissingModel;
@@ -66,9 +71,44 @@ public:
             const model::Vec3<S> ex = r.x - poses.ee_pos;
             a = a + ev * cfg_.kd + ex * cfg_.kp;
         }
+        return advance(jv, a, out);
+    }
+
+    // The same for a pose path: r.p, r.r, r.v = [linear; angular], r.a likewise.
+    bool step_pose(const PoseReference<S>& r, JointReference<S, N>& out) {
+        const model::ChainParams<S, N>& p = *model_;
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q_);
+        const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
+        const Vec6<S> jdqd = model::jdot_qdot(p, q_, qd_);
+        Vec6<S> a = r.a - jdqd;
+        if (cfg_.closed_loop) {
+            const Vec6<S> v = j * qd_;
+            const Vec6<S> ev = r.v - v;
+            Vec6<S> ex;
+            ex.template head<3>() = r.p - poses.ee_pos;
+            ex.template tail<3>() = model::detail::orientation_error(poses.ee_rot, r.r);
+            a = a + ev * cfg_.kd + ex * cfg_.kp;
+        }
+        return advance(j, a, out);
+    }
+
+    const model::VecN<S, N>& q() const { return q_; }
+    const model::VecN<S, N>& qd() const { return qd_; }
+
+private:
+    // qdd = J^+ a; out = this tick's reference; then integrate.
+    template <int R>
+    bool advance(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R, 1>& a, JointReference<S, N>& out) {
         model::VecN<S, N> qdd;
         const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
-        bool ok = damped_pinv_apply(jv, a, damping_squared(jv, cfg_.damping), qdd);
+        const S l2 = damping_squared(j, cfg_.damping);
+        bool ok = damped_pinv_apply(j, a, l2, qdd);
+        if (ok && cfg_.k_null_damping > S(0)) {
+            const model::VecN<S, N> z = qd_ * S(-cfg_.k_null_damping);
+            model::VecN<S, N> zn;
+            ok = null_space_project(j, z, l2, zn);
+            if (ok) qdd = qdd + zn;
+        }
         if (!ok) qdd = zero;
         out = {q_, qd_, qdd, zero};
         qd_ = qd_ + qdd * dt_;
@@ -76,10 +116,6 @@ public:
         return ok;
     }
 
-    const model::VecN<S, N>& q() const { return q_; }
-    const model::VecN<S, N>& qd() const { return qd_; }
-
-private:
     DiffIkConfig<S> cfg_{};
     const model::ChainParams<S, N>* model_ = nullptr;
     S dt_ = S(0);

@@ -170,6 +170,52 @@ void test_second_order_ik_drift_vs_clik(void**) {
     assert_true(open.final_error > 10 * clik.final_error);
 }
 
+// iiwa14: a 0.15 m circle at 0.5 Hz with the orientation held, 6-D task
+// (step_pose), self-motion damped (K_n = 10/s): position and orientation
+// error of the reference itself.
+struct PoseRun {
+    double max_position, max_orientation;
+};
+
+PoseRun run_pose_circle(bool closed_loop) {
+    const VN<7> q0 = (VN<7>() << 0.1, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0).finished();
+    const tauq::model::ChainPoses<double, 7> p0 = tauq::model::forward_kinematics(kIiwa, q0);
+    const double rho = 0.15, w = M_PI;
+    const V3 centre = p0.ee_pos - V3(rho, 0, 0);
+    SecondOrderIk<double, 7> ik;
+    const double wn = 20;
+    ik.configure({closed_loop, wn * wn, 2 * wn, {0, 0, 0}, 1000, 10.0}, &kIiwa);
+    Vec6<double> v0 = Vec6<double>::Zero();
+    v0(1) = rho * w;
+    VN<7> qd0;
+    damped_pinv_apply(tauq::model::jacobian(kIiwa, q0), v0, 0.0, qd0);
+    ik.reset(q0, qd0);
+    PoseRun r{0, 0};
+    for (int k = 0; k < 5000; ++k) {
+        const double t = k * 1e-3, c = std::cos(w * t), s = std::sin(w * t);
+        PoseReference<double> ref{centre + rho * V3(c, s, 0), p0.ee_rot, Vec6<double>::Zero(), Vec6<double>::Zero()};
+        ref.v.head<3>() = V3(-rho * w * s, rho * w * c, 0);
+        ref.a.head<3>() = V3(-rho * w * w * c, -rho * w * w * s, 0);
+        JointReference<double, 7> out;
+        assert_true(ik.step_pose(ref, out));
+        const tauq::model::ChainPoses<double, 7> p = tauq::model::forward_kinematics(kIiwa, out.q);
+        r.max_position = std::fmax(r.max_position, (p.ee_pos - ref.p).norm());
+        r.max_orientation =
+            std::fmax(r.max_orientation, tauq::model::detail::orientation_error(p.ee_rot, ref.r).norm());
+    }
+    return r;
+}
+
+void test_second_order_pose_ik(void**) {
+    const PoseRun open = run_pose_circle(false), clik = run_pose_circle(true);
+    print_message("iiwa14 pose IK on a 0.15 m circle, orientation held, 5 s: open loop max %.2e m / %.2e rad, "
+                  "CLIK max %.2e m / %.2e rad\n",
+                  open.max_position, open.max_orientation, clik.max_position, clik.max_orientation);
+    assert_true(clik.max_position < 5e-4);
+    assert_true(clik.max_orientation < 1e-3);
+    assert_true(open.max_position > 5 * clik.max_position);
+}
+
 // Q16.16 vs double: kinematic controllers at one state (all four methods).
 void test_q16_vs_double(void**) {
     using tauq::test::to_q16;
@@ -203,6 +249,7 @@ int main() {
         cmocka_unit_test(test_null_space_iiwa14),
         cmocka_unit_test(test_invalid),
         cmocka_unit_test(test_second_order_ik_drift_vs_clik),
+        cmocka_unit_test(test_second_order_pose_ik),
         cmocka_unit_test(test_q16_vs_double),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
