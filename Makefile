@@ -280,6 +280,7 @@ TEST_ENTRIES := \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
 	check:cli.tauq_traj:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_traj.sh" \
+	check:cli.tauq_gains:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_gains.sh" \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
