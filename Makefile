@@ -112,6 +112,10 @@ TEST_LINK_test_plant_ode := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_ode := $(URDF_LIBS) $(ODE_LIBS)
 TEST_LINK_test_plant_io := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_io := $(URDF_LIBS) $(ODE_LIBS)
+# The firmware application through the SIL HAL on the plant.
+HOST_CODE_TESTS += test_app_loop
+TEST_LINK_test_app_loop := $(PLANT_SRC) $(PLANT_ODE_SRC) $(HAL_SIL_SRC)
+TEST_LIBS_test_app_loop := $(URDF_LIBS) $(ODE_LIBS)
 
 # Scenarios (host/scenario/): YAML loader, validation and expect: bounds.
 SCENARIO_SRC := $(wildcard host/scenario/*.cpp)

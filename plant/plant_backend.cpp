@@ -16,6 +16,12 @@ void PlantBackend::read_encoders(int32_t* counts, unsigned n) const {
     for (unsigned j = 0; j < n && j < c.size(); ++j) counts[j] = c[j];
 }
 
+bool PlantBackend::read_velocities(int32_t* rate_raw, unsigned n) const {
+    const std::vector<double>& qd = plant_.qd();
+    for (unsigned j = 0; j < n && j < qd.size(); ++j) rate_raw[j] = to_counts(std::ldexp(qd[j], hal::kTorqueFracBits));
+    return true;
+}
+
 void PlantBackend::apply_torques(const int32_t* torque_raw, unsigned n) {
     if (disabled_) return;
     for (unsigned j = 0; j < n && j < tau_.size(); ++j) tau_[j] = std::ldexp(torque_raw[j], -hal::kTorqueFracBits);

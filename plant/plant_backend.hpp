@@ -26,7 +26,9 @@ public:
     void disable() override;
     void set_brake(bool engaged) override;
 
-    void enable() { disabled_ = false; }
+    void enable() override { disabled_ = false; }
+    // The plant's joint rates (the seeds' ideal sensors), raw Q16.16.
+    bool read_velocities(int32_t* rate_raw, unsigned n) const override;
     bool disabled() const { return disabled_; }
 
     // One control tick of the plant under the held torques.

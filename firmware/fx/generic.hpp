@@ -116,6 +116,27 @@ constexpr int64_t ceil_ticks(T seconds, uint32_t rate_hz) {
     }
 }
 
+// A value as raw Q16.16 (the wire format: value * 65536), rounded and
+// saturated, and back.
+template <typename T>
+int32_t to_raw_q16(T x) {
+    if constexpr (kIsFixed<T>) {
+        return convert<Fixed<16>>(x).raw();
+    } else {
+        const double v = std::round(static_cast<double>(x) * 65536.0);
+        if (!(v == v)) return 0;
+        return v >= 2147483647.0 ? detail::kRawMax : (v <= -2147483648.0 ? detail::kRawMin : static_cast<int32_t>(v));
+    }
+}
+template <typename T>
+T from_raw_q16(int32_t raw) {
+    if constexpr (kIsFixed<T>) {
+        return convert<T>(Fixed<16>::from_raw(raw));
+    } else {
+        return static_cast<T>(static_cast<double>(raw) / 65536.0);
+    }
+}
+
 // False for NaN and infinities (fixed point has neither).
 template <typename T>
 constexpr bool is_finite(T x) {

@@ -53,7 +53,9 @@ Status command_torques(const int32_t* torque_raw, unsigned n) {
     return Status::kOk;
 }
 
+Status read_velocities(int32_t*, unsigned) { return Status::kNotReady; }
 void motors_disable() { function_called(); }
+void motors_enable() { function_called(); }
 void set_brake(bool engaged) { check_expected(engaged); }
 void watchdog_kick() {}
 bool estop_active() { return false; }

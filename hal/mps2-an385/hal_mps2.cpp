@@ -35,8 +35,12 @@ Status command_torques(const int32_t* torque_raw, unsigned n) {
     return Status::kOk;
 }
 
+// No velocity sensor: rates come from the encoders.
+Status read_velocities(int32_t*, unsigned) { return Status::kNotReady; }
+
 // No power stage to open: the board has no motors.
 void motors_disable() {}
+void motors_enable() {}
 
 // No brake hardware on this board.
 void set_brake(bool) {}

@@ -18,6 +18,13 @@ public:
     // Raw Q16.16 N·m per joint; the backend clamps to its actuator limits.
     virtual void apply_torques(const int32_t* torque_raw, unsigned n) = 0;
     virtual void disable() = 0;
+    virtual void enable() {}
+    // Joint rates, raw Q16.16 (rad/s, m/s); false: no velocity sensor.
+    virtual bool read_velocities(int32_t* rate_raw, unsigned n) const {
+        (void)rate_raw;
+        (void)n;
+        return false;
+    }
     virtual void set_brake(bool engaged) = 0;
 };
 

@@ -47,6 +47,13 @@ Status command_torques(const int32_t* torque_raw, unsigned n) {
     return Status::kOk;
 }
 
+Status read_velocities(int32_t* rate_raw, unsigned n) {
+    if (rate_raw == nullptr || n > joint_count()) return Status::kBadArgument;
+    return g_sil.backend->read_velocities(rate_raw, n) ? Status::kOk : Status::kNotReady;
+}
+void motors_enable() {
+    if (g_sil.backend) g_sil.backend->enable();
+}
 void motors_disable() {
     if (g_sil.backend) g_sil.backend->disable();
 }

@@ -37,11 +37,15 @@ uint32_t now_ticks();
 unsigned joint_count();
 // Raw encoder counts (multi-turn, unwrapped) for joints 0..n-1.
 Status read_encoders(int32_t* counts, unsigned n);
+// Joint rates for joints 0..n-1, raw Q16.16 rad/s (m/s), where the binding has
+// a velocity sensor (the SIL plant's ideal sensors); kNotReady where it has none.
+Status read_velocities(int32_t* rate_raw, unsigned n);
 // Torque command for joints 0..n-1, raw Q16.16 N·m; the binding clamps to the
 // actuator's limits. Takes effect until the next call or motors_disable().
 Status command_torques(const int32_t* torque_raw, unsigned n);
-// Zero torque and open the power stage.
+// Zero torque and open the power stage; motors_enable() closes it again.
 void motors_disable();
+void motors_enable();
 
 // --- brake, watchdog, e-stop --------------------------------------------------
 void set_brake(bool engaged);

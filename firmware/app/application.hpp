@@ -1,0 +1,309 @@
+// The firmware application: commands from the host, and the control tick.
+//
+// handle(): one message from the host (HELLO, CONFIGURE, TRAJECTORY, START,
+// STOP, RESET) -> the reply to send (HELLO back, ACK or NACK with an error
+// code). A refused command changes nothing.
+//
+// tick(): encoders -> joint estimate (filtered difference, or the plant's
+// rates with ideal sensors) -> in RUN: reference sample -> controller ->
+// effort limits -> motors; otherwise zero torque. Every state change is
+// explicit: IDLE (after boot or RESET) -> START -> RUN -> STOP -> STOPPED
+// (torque off, brake on) -> RESET -> IDLE. The full supervisor (limits,
+// plausibility, faults) is issue 10's; here the torque limits only.
+//
+// Everything is fixed-size; nothing allocates; the same code runs in SIL
+// (host HAL bound to the plant) and on the board.
+#pragma once
+
+#include <cstdint>
+
+#include "app/commands.hpp"
+#include "app/controller_bank.hpp"
+#include "app/joint_estimator.hpp"
+#include "app/reference_source.hpp"
+#include "fx/generic.hpp"
+#include "proto/error.hpp"
+#include "proto/messages.hpp"
+#include "tauq/hal/hal.hpp"
+
+namespace tauq::app {
+
+constexpr uint8_t kProtocolVersion = 1;
+
+template <typename S, int N>
+class Application {
+public:
+    using Vec = model::VecN<S, N>;
+
+    Application(const model::ChainParams<S, N>& robot, uint32_t rate_hz, uint32_t robot_id)
+        : robot_(robot), rate_(rate_hz), robot_id_(robot_id), bank_(robot, rate_hz), reference_(rate_hz) {
+        for (int i = 0; i < N; ++i) scale_[i].revolute = robot.joints[i].type != model::JointType::kPrismatic;
+        cutoff_ = S(rate_hz >= 800 ? 200 : static_cast<int>(rate_hz / 4));  // default: 200 Hz, below Nyquist
+        estimator_.configure(scale_, cutoff_, rate_hz);
+    }
+
+    State state() const { return state_; }
+
+    // --- commands ------------------------------------------------------------
+    // Fills *reply (type, payload; the endpoint stamps seq) for message `in`.
+    void handle(const proto::Message& in, proto::Message* reply) {
+        proto::Error e = proto::Error::kNone;
+        switch (in.type) {
+            case proto::MsgType::kHello:
+                reply->type = proto::MsgType::kHello;
+                reply->hello = {kProtocolVersion, static_cast<uint8_t>(N), rate_, robot_id_};
+                return;
+            case proto::MsgType::kConfigure: e = configure(in.configure.params); break;
+            case proto::MsgType::kTrajectory: e = trajectory(in.trajectory.params); break;
+            case proto::MsgType::kStart: e = start(); break;
+            case proto::MsgType::kStop: e = stop(in.stop.category); break;
+            case proto::MsgType::kReset: e = reset(); break;
+            default: e = proto::Error::kUnknownKind; break;  // not a command
+        }
+        if (e == proto::Error::kNone) {
+            reply->type = proto::MsgType::kAck;
+            reply->ack.acked_seq = in.seq;
+        } else {
+            reply->type = proto::MsgType::kNack;
+            reply->nack.acked_seq = in.seq;
+            reply->nack.error = static_cast<uint8_t>(e);
+        }
+    }
+
+    // --- the control tick --------------------------------------------------------
+    void tick() {
+        int32_t counts[N];
+        if (hal::read_encoders(counts, N) == hal::Status::kOk) estimator_.update(counts);
+        q_ = estimator_.q();
+        qd_ = estimator_.qd();
+        if (ideal_rates_) {
+            int32_t rates[N];
+            if (hal::read_velocities(rates, N) == hal::Status::kOk)
+                for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
+        }
+        if (state_ == State::kRun) {
+            ref_ = reference_.sample(run_ticks_);
+            const control::TorqueCommand<S, N> cmd = bank_.update({q_, qd_}, ref_);
+            tau_ = cmd.tau;
+            saturated_ = cmd.saturated;
+            for (int i = 0; i < N; ++i) tau_raw_[i] = fx::to_raw_q16(tau_(i));
+            hal::command_torques(tau_raw_, N);
+            ++run_ticks_;
+        } else {
+            ref_ = control::JointReference<S, N>::hold(q_);
+            tau_.setZero();
+            saturated_ = 0;
+            for (int i = 0; i < N; ++i) tau_raw_[i] = 0;
+            if (state_ == State::kIdle) hal::command_torques(tau_raw_, N);
+        }
+        ++ticks_;
+    }
+
+    // TELEMETRY of the last tick when one is due (every `telemetry_every_` ticks).
+    bool telemetry(proto::Message* out) const {
+        if (telemetry_every_ == 0 || ticks_ % telemetry_every_ != 0) return false;
+        out->type = proto::MsgType::kTelemetry;
+        proto::Telemetry& t = out->telemetry;
+        t.tick = ticks_;
+        t.n = N;
+        t.state = static_cast<uint8_t>(state_);
+        t.fault = 0;
+        S e2(0);
+        for (int i = 0; i < N; ++i) {
+            t.q[i] = fx::to_raw_q16(q_(i));
+            t.qd[i] = fx::to_raw_q16(qd_(i));
+            t.q_des[i] = fx::to_raw_q16(ref_.q(i));
+            t.qd_des[i] = fx::to_raw_q16(ref_.qd(i));
+            t.tau[i] = tau_raw_[i];
+            const S e = ref_.q(i) - q_(i);
+            e2 = e2 + e * e;
+        }
+        using std::sqrt;
+        t.e_norm = fx::to_raw_q16(sqrt(e2));
+        return true;
+    }
+
+    // For the SIL runner's log (the firmware itself only sends telemetry).
+    const Vec& q() const { return q_; }
+    const Vec& qd() const { return qd_; }
+    const control::JointReference<S, N>& reference() const { return ref_; }
+    const Vec& tau() const { return tau_; }
+    const int32_t (&tau_raw() const)[N] { return tau_raw_; }
+    uint32_t saturated() const { return saturated_; }
+    uint32_t ticks() const { return ticks_; }
+
+private:
+    static bool read_vec(const proto::ParamBlock& b, int offset, Vec& out) {
+        if (b.count < offset + N) return false;
+        for (int i = 0; i < N; ++i) out(i) = fx::from_raw_q16<S>(b.values[offset + i]);
+        return true;
+    }
+    static bool read_limits(const proto::ParamBlock& b, int offset, traj::JointLimits<S, N>& lim) {
+        if (b.count != offset + 3 * N) return false;
+        for (int i = 0; i < N; ++i) {
+            lim.v[i] = fx::from_raw_q16<S>(b.values[offset + i]);
+            lim.a[i] = fx::from_raw_q16<S>(b.values[offset + N + i]);
+            lim.j[i] = fx::from_raw_q16<S>(b.values[offset + 2 * N + i]);
+        }
+        return true;
+    }
+    bool stopped_or_idle() const { return state_ == State::kIdle || state_ == State::kStopped; }
+
+    proto::Error configure(const proto::ParamBlock& b) {
+        StagedGains<S, N>& g = bank_.staged();
+        Vec v;
+        const auto stage = [&](Vec& dst) {
+            if (b.count != N || !read_vec(b, 0, v)) return proto::Error::kBadPayload;
+            dst = v;
+            return proto::Error::kNone;
+        };
+        switch (static_cast<ConfigItem>(b.kind)) {
+            case ConfigItem::kKp: return stage(g.kp);
+            case ConfigItem::kKi: return stage(g.ki);
+            case ConfigItem::kKd: return stage(g.kd);
+            case ConfigItem::kFilterTime: return stage(g.filter_time);
+            case ConfigItem::kTauMax: return stage(g.tau_max);
+            case ConfigItem::kFfVel: return stage(g.ff_vel);
+            case ConfigItem::kFfAcc: return stage(g.ff_acc);
+            case ConfigItem::kMassDiag: return stage(g.mass_diag);
+            case ConfigItem::kBackCalc: return stage(g.back_calc);
+            case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
+            case ConfigItem::kEncoders: {
+                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (b.count != N) return proto::Error::kBadPayload;
+                EncoderScale scale[N];
+                for (int i = 0; i < N; ++i) scale[i] = {b.values[i], scale_[i].revolute};
+                if (estimator_.configure(scale, cutoff_, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
+                for (int i = 0; i < N; ++i) scale_[i] = scale[i];
+                return proto::Error::kNone;
+            }
+            case ConfigItem::kSensors: {
+                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (b.count != 2 || b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
+                const S cutoff = fx::from_raw_q16<S>(b.values[1]);
+                if (estimator_.configure(scale_, cutoff, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
+                cutoff_ = cutoff;
+                ideal_rates_ = b.values[0] == 1;
+                return proto::Error::kNone;
+            }
+            case ConfigItem::kTelemetry:
+                if (b.count != 1 || b.values[0] < 0) return proto::Error::kBadValue;
+                telemetry_every_ = static_cast<uint32_t>(b.values[0]);
+                return proto::Error::kNone;
+            case ConfigItem::kController: {
+                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (b.count != 3 || b.values[0] < 0 || b.values[0] > 255 || b.values[1] < 0 || b.values[1] > 255 ||
+                    b.values[2] < 0 || b.values[2] > 255)
+                    return proto::Error::kBadValue;
+                const auto kind = static_cast<ControllerKind>(b.values[0]);
+                if (kind != ControllerKind::kNone && kind != ControllerKind::kPid && kind != ControllerKind::kPd &&
+                    kind != ControllerKind::kPdGravity && kind != ControllerKind::kComputedTorque)
+                    return proto::Error::kUnknownKind;
+                return bank_.apply(kind, static_cast<uint8_t>(b.values[1]), static_cast<uint8_t>(b.values[2])) ==
+                               control::ControlStatus::kOk
+                           ? proto::Error::kNone
+                           : proto::Error::kBadValue;
+            }
+        }
+        return proto::Error::kUnknownKind;
+    }
+
+    proto::Error trajectory(const proto::ParamBlock& b) {
+        if (!stopped_or_idle()) return proto::Error::kBadState;
+        Vec q;
+        traj::JointLimits<S, N> lim;
+        bool ok = false;
+        switch (static_cast<TrajItem>(b.kind)) {
+            case TrajItem::kHold:
+                ok = b.count == N && read_vec(b, 0, q) && reference_.stage_hold(q);
+                break;
+            case TrajItem::kJointMove:
+                ok = b.count == 2 + 4 * N && b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
+                     read_vec(b, 2, q) && read_limits(b, 2 + N, lim) &&
+                     reference_.stage_joint_move(static_cast<traj::ProfileKind>(b.values[0]),
+                                                 static_cast<traj::Tick>(b.values[1]), q, lim);
+                break;
+            case TrajItem::kSinusoid: {
+                traj::SineParams<S, N> p;
+                ok = b.count == 4 * N;
+                for (int i = 0; ok && i < N; ++i) {
+                    p.offset[i] = fx::from_raw_q16<S>(b.values[i]);
+                    p.amplitude[i] = fx::from_raw_q16<S>(b.values[N + i]);
+                    p.freq_hz[i] = fx::from_raw_q16<S>(b.values[2 * N + i]);
+                    p.phase[i] = fx::from_raw_q16<S>(b.values[3 * N + i]);
+                }
+                ok = ok && reference_.stage_sinusoid(p);
+                break;
+            }
+            case TrajItem::kWaypointsBegin:
+                ok = b.count == 2 + 3 * N && b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
+                     read_limits(b, 2, lim) &&
+                     reference_.stage_waypoints_begin(static_cast<traj::ProfileKind>(b.values[0]),
+                                                      static_cast<traj::Tick>(b.values[1]), lim);
+                break;
+            case TrajItem::kWaypoint:
+                ok = b.count == 2 + N && b.values[0] >= 0 && b.values[1] >= 0 && read_vec(b, 2, q) &&
+                     reference_.stage_waypoint(static_cast<traj::Tick>(b.values[0]),
+                                               static_cast<traj::Tick>(b.values[1]), q);
+                break;
+            case TrajItem::kWaypointsEnd:
+                ok = b.count == 0 && reference_.stage_waypoints_end(q_);
+                break;
+            case TrajItem::kStartDelay:
+                ok = b.count == 1 && b.values[0] >= 0;
+                if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
+                break;
+            default:
+                return proto::Error::kUnknownKind;
+        }
+        return ok ? proto::Error::kNone : proto::Error::kBadValue;
+    }
+
+    proto::Error start() {
+        if (!stopped_or_idle() || bank_.active() == ControllerKind::kNone) return proto::Error::kBadState;
+        if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kBadValue;
+        bank_.reset();
+        run_ticks_ = 0;
+        hal::set_brake(false);
+        hal::motors_enable();
+        state_ = State::kRun;
+        return proto::Error::kNone;
+    }
+
+    proto::Error stop(uint8_t category) {
+        if (category > 1) return proto::Error::kBadValue;
+        if (state_ != State::kRun) return proto::Error::kBadState;
+        // Category 1 (controlled stop before torque off) is the supervisor's
+        // (issue 10); both categories end with torque off and brake on here.
+        hal::motors_disable();
+        hal::set_brake(true);
+        state_ = State::kStopped;
+        return proto::Error::kNone;
+    }
+
+    proto::Error reset() {
+        if (state_ == State::kRun) return proto::Error::kBadState;
+        state_ = State::kIdle;
+        return proto::Error::kNone;
+    }
+
+    const model::ChainParams<S, N>& robot_;
+    uint32_t rate_;
+    uint32_t robot_id_;
+    ControllerBank<S, N> bank_;
+    ReferenceSource<S, N> reference_;
+    JointEstimator<S, N> estimator_;
+    EncoderScale scale_[N];
+    S cutoff_{200};
+    bool ideal_rates_ = false;
+    State state_ = State::kIdle;
+    uint32_t ticks_ = 0;
+    uint64_t run_ticks_ = 0;
+    uint32_t telemetry_every_ = 1;
+    Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), tau_ = Vec::Zero();
+    control::JointReference<S, N> ref_ = control::JointReference<S, N>::hold(Vec::Zero());
+    int32_t tau_raw_[N] = {};
+    uint32_t saturated_ = 0;
+};
+
+}  // namespace tauq::app

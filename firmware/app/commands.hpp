@@ -1,0 +1,69 @@
+// What the application reads from CONFIGURE and TRAJECTORY parameter blocks
+// (proto::ParamBlock: kind byte, count, int32 values). Real quantities are
+// raw Q16.16 in SI units (value * 65536: rad, rad/s, N·m, gains in SI),
+// durations and counts plain int32. Per-joint vectors have exactly the
+// robot's N values. Staging items only store values; an "apply" item
+// validates everything it uses and takes effect atomically, or is NACKed
+// with the firmware's state unchanged. docs/protocol.md lists the layouts.
+#pragma once
+
+#include <cstdint>
+
+namespace tauq::app {
+
+// CONFIGURE kinds.
+enum class ConfigItem : uint8_t {
+    // staged per-joint vectors (N values, raw Q16.16)
+    kKp = 1,             // N·m/rad (pid, pd) or 1/s^2 (computed torque)
+    kKi = 2,             // N·m/(rad s)
+    kKd = 3,             // N·m s/rad or 1/s
+    kFilterTime = 4,     // pid derivative filter time constant, s
+    kTauMax = 5,         // effort limits, N·m (default: the robot's)
+    kFfVel = 6,          // pid velocity feedforward, N·m s/rad
+    kFfAcc = 7,          // pid acceleration feedforward, N·m s^2/rad
+    kMassDiag = 8,       // decentralized computed torque: constant diagonal mass (all 0: diag M(0))
+    kBackCalc = 9,       // pid back-calculation gain 1/Tt, 1/s
+    kIntegratorMax = 10, // pid integrator clamp, N·m
+    // sensing and telemetry
+    kEncoders = 20,      // N values: counts per revolution (revolute) or per metre (prismatic), int32 > 0
+    kSensors = 21,       // [mode: 0 encoders, 1 ideal (plant velocity), cutoff_hz raw Q16.16]
+    kTelemetry = 22,     // [every: send TELEMETRY every k ticks, 0 = never]
+    // apply the staged gains to a controller: [ControllerKind, variant, anti-windup]
+    kController = 40,
+};
+
+enum class ControllerKind : uint8_t {
+    kNone = 0,            // zero torque
+    kPid = 1,             // control/pid.hpp (variant unused; anti-windup 0 back-calculation, 1 conditional)
+    kPd = 2,              // control/pd.hpp (kd = 0: P)
+    kPdGravity = 3,       // PD + g(q)
+    kComputedTorque = 4,  // control/computed_torque.hpp (variant 0 full, 1 gravity only, 2 decentralized)
+};
+
+// TRAJECTORY kinds. The reference starts at the START command (tick 0).
+enum class TrajItem : uint8_t {
+    kHold = 1,            // [q: N]: step to q and hold it
+    kJointMove = 2,       // [profile, duration ticks (0: minimum time), q1: N, vmax: N, amax: N, jmax: N]
+    kSinusoid = 3,        // [offset: N, amplitude: N, freq_hz: N, phase: N]
+    kWaypointsBegin = 4,  // [profile, start hold ticks, vmax: N, amax: N, jmax: N]; point 0 = the arm's q at START
+    kWaypoint = 5,        // [hold ticks, duration ticks (0: minimum time), q: N]
+    kWaypointsEnd = 6,    // []: plans the staged points (NACK if any segment is invalid)
+    kStartDelay = 7,      // [ticks]: hold the start position this long before the reference begins
+};
+
+// Supervisor states as reported in ACTUATOR / TELEMETRY (issue 10 adds STOPPING).
+enum class State : uint8_t { kBoot = 0, kIdle = 1, kRun = 2, kStopping = 3, kStopped = 4, kFault = 5 };
+
+constexpr const char* state_name(State s) {
+    switch (s) {
+        case State::kBoot: return "boot";
+        case State::kIdle: return "idle";
+        case State::kRun: return "run";
+        case State::kStopping: return "stopping";
+        case State::kStopped: return "stopped";
+        case State::kFault: return "fault";
+    }
+    return "unknown";
+}
+
+}  // namespace tauq::app

@@ -1,0 +1,100 @@
+// The application's controllers: gains staged by CONFIGURE items, applied to
+// one controller kind at a time. apply() configures the chosen controller
+// from the staged values; if that controller refuses them, the one running
+// keeps running unchanged.
+#pragma once
+
+#include <cstdint>
+
+#include "app/commands.hpp"
+#include "control/computed_torque.hpp"
+#include "control/pd.hpp"
+#include "control/pid.hpp"
+#include "control/status.hpp"
+#include "control/torque_limit.hpp"
+
+namespace tauq::app {
+
+template <typename S, int N>
+struct StagedGains {
+    using Vec = model::VecN<S, N>;
+    Vec kp = Vec::Zero(), ki = Vec::Zero(), kd = Vec::Zero(), filter_time = Vec::Zero();
+    Vec tau_max = Vec::Zero(), ff_vel = Vec::Zero(), ff_acc = Vec::Zero(), mass_diag = Vec::Zero();
+    Vec back_calc = Vec::Zero(), integrator_max = Vec::Zero();
+};
+
+template <typename S, int N>
+class ControllerBank {
+public:
+    using Vec = model::VecN<S, N>;
+
+    ControllerBank(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {
+        staged_.tau_max = control::effort_limits(robot);
+        staged_.integrator_max = staged_.tau_max;
+        staged_.filter_time = Vec::Constant(S(2) / S(static_cast<int>(rate_hz)));
+    }
+
+    StagedGains<S, N>& staged() { return staged_; }
+    ControllerKind active() const { return kind_; }
+
+    control::ControlStatus apply(ControllerKind kind, uint8_t variant, uint8_t anti_windup) {
+        const StagedGains<S, N>& g = staged_;
+        control::ControlStatus st = control::ControlStatus::kOk;
+        switch (kind) {
+            case ControllerKind::kNone:
+                break;
+            case ControllerKind::kPid: {
+                if (anti_windup > 1) return control::ControlStatus::kInvalidGain;
+                control::PidConfig<S, N> c = control::pid_defaults<S, N>(static_cast<int32_t>(rate_), S(1));
+                c.kp = g.kp, c.ki = g.ki, c.kd = g.kd, c.tf = g.filter_time, c.kt = g.back_calc;
+                c.i_max = g.integrator_max, c.tau_max = g.tau_max, c.ff_vel = g.ff_vel, c.ff_acc = g.ff_acc;
+                c.anti_windup = anti_windup == 0 ? control::AntiWindup::kBackCalculation : control::AntiWindup::kConditional;
+                control::Pid<S, N> fresh;  // a new controller: no integrator history from an older run
+                st = fresh.configure(c);
+                if (st == control::ControlStatus::kOk) pid_ = fresh;
+                break;
+            }
+            case ControllerKind::kPd:
+            case ControllerKind::kPdGravity: {
+                const control::PdConfig<S, N> c{g.kp, g.kd, kind == ControllerKind::kPdGravity, g.tau_max, &robot_};
+                st = pd_.configure(c);
+                break;
+            }
+            case ControllerKind::kComputedTorque: {
+                if (variant > 2) return control::ControlStatus::kInvalidGain;
+                const control::ComputedTorqueConfig<S, N> c{static_cast<control::ComputedTorqueVariant>(variant), g.kp,
+                                                           g.kd, g.mass_diag, g.tau_max, &robot_};
+                st = ct_.configure(c);
+                break;
+            }
+            default:
+                return control::ControlStatus::kInvalidGain;
+        }
+        if (st == control::ControlStatus::kOk) kind_ = kind;
+        return st;
+    }
+
+    // The integrator and filters back to rest (START, RESET).
+    void reset() { pid_.reset(); }
+
+    control::TorqueCommand<S, N> update(const control::JointState<S, N>& s, const control::JointReference<S, N>& r) {
+        switch (kind_) {
+            case ControllerKind::kPid: return pid_.update(s, r);
+            case ControllerKind::kPd:
+            case ControllerKind::kPdGravity: return pd_.update(s, r);
+            case ControllerKind::kComputedTorque: return ct_.update(s, r);
+            default: return {Vec::Zero(), 0};
+        }
+    }
+
+private:
+    const model::ChainParams<S, N>& robot_;
+    uint32_t rate_;
+    StagedGains<S, N> staged_;
+    ControllerKind kind_ = ControllerKind::kNone;
+    control::Pid<S, N> pid_;
+    control::Pd<S, N> pd_;
+    control::ComputedTorque<S, N> ct_;
+};
+
+}  // namespace tauq::app
