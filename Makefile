@@ -120,6 +120,12 @@ HOST_CODE_TESTS += test_scenario_loader
 TEST_LINK_test_scenario_loader := $(SCENARIO_SRC) $(PLANT_SRC)
 TEST_LIBS_test_scenario_loader := $(URDF_LIBS) $(SCENARIO_LIBS)
 
+# SIL host side (host/sil/): run log, metrics, metrics.json; `tauq suite`.
+SIL_HOST_SRC := $(wildcard host/sil/*.cpp)
+HOST_CODE_TESTS += test_sil_metrics
+TEST_LINK_test_sil_metrics := $(SIL_HOST_SRC) $(SCENARIO_SRC) $(PLANT_SRC)
+TEST_LIBS_test_sil_metrics := $(URDF_LIBS) $(SCENARIO_LIBS)
+
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp)
 TAUQ := $(BUILD)/host/bin/tauq
@@ -223,7 +229,7 @@ $(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
 
 # ---------------------------------------------------------------------------
 # Host programs
-$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC))
+$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC) $(SIL_HOST_SRC))
 	@mkdir -p $(@D)
 	$(HOST_CXX) $^ $(URDF_LIBS) $(SCENARIO_LIBS) -o $@
 

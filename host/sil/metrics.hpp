@@ -1,0 +1,64 @@
+// The metrics of a SIL run (metrics.json, issue 6 item 7), computed from its
+// log; every definition (units, formulas, edge cases) is in docs/metrics.md.
+// Names are those of host/scenario/metrics.hpp, so `expect:` bounds apply
+// through to_expectation_metrics(). NaN means "not measured" (JSON null).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "host/scenario/expectations.hpp"
+#include "host/sil/run_log.hpp"
+
+namespace tauq::sil {
+
+// What the runner knows about a run besides its log.
+struct RunInfo {
+    std::string scenario, robot, controller, scalar;
+    double duration_s = 0;
+    uint64_t ticks = 0;
+    double wall_time_s = 0;
+    bool step_reference = false;
+    std::vector<double> q_start, q_target;  // step references: the step, per joint
+    std::vector<std::string> faults;        // latched fault codes
+    std::string final_state;                // empty: the state of the last tick
+    uint64_t torque_saturation_ticks = 0;
+};
+
+struct RunMetrics {
+    std::string scenario, robot, controller, scalar;
+    double duration_s = 0;
+    uint64_t ticks = 0;
+    std::vector<double> rms_joint_error_rad, max_joint_error_rad;  // [dof]
+    std::vector<double> overshoot_pct;                             // [dof], step references only (else empty)
+    double settling_time_s = 0;
+    double rms_ee_error_m = 0, max_ee_error_m = 0, final_ee_error_m = 0;
+    double peak_ee_speed_mps = 0;
+    double time_to_within_1mm_s = 0, time_to_within_3mm_s = 0;
+    std::vector<double> peak_torque_nm;  // [dof]
+    uint64_t torque_saturation_ticks = 0;
+    std::string final_state;
+    std::vector<std::string> faults;
+    double wall_time_s = 0, real_time_factor = 0;
+
+    // metrics.json (keys in the order above, NaN -> null), written to
+    // path + ".tmp" and renamed; throws std::runtime_error naming the file.
+    void write_metrics_json(const std::string& path) const;
+};
+
+RunMetrics compute_metrics(const RunLog& log, const RunInfo& info);
+
+// The JSON text write_metrics_json writes.
+std::string metrics_json(const RunMetrics& m);
+
+// Reads metrics.json back (null -> NaN); throws std::runtime_error naming
+// the file when it cannot be read, is not JSON or lacks a key.
+RunMetrics read_metrics_json(const std::string& path);
+
+// The form `expect:` bounds are evaluated on (scenario::evaluate): every
+// measured number under its catalog name; NaN scalars and empty per-joint
+// vectors are left out, so a bound on them fails as "not measured".
+scenario::Metrics to_expectation_metrics(const RunMetrics& m);
+
+}  // namespace tauq::sil
