@@ -20,6 +20,7 @@
 
 #include "host/cli/model_command.hpp"
 #include "host/cli/scenario_command.hpp"
+#include "host/cli/suite_command.hpp"
 #include "host/cli/traj_command.hpp"
 
 namespace {
@@ -31,6 +32,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_model_command(app);
     tauq::cli::add_traj_command(app);
     tauq::cli::add_scenario_command(app);
+    tauq::cli::add_suite_command(app);
     // Later: add_sil_command(app), add_gains_command(app), ...
 }
 

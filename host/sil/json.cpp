@@ -175,6 +175,13 @@ std::string json_number(double v) {
     return buf;
 }
 
+std::string json_numbers(const std::vector<double>& v) {
+    if (v.empty()) return "null";
+    std::string out = "[";
+    for (size_t i = 0; i < v.size(); ++i) out += (i == 0 ? "" : ", ") + json_number(v[i]);
+    return out + "]";
+}
+
 std::string json_quote(const std::string& s) {
     std::string out = "\"";
     for (const char ch : s) {

@@ -28,6 +28,8 @@ JsonValue parse_json(const std::string& text, const std::string& source);
 
 // "1.2345678901234567" (%.17g, round-trips); NaN and infinities -> "null".
 std::string json_number(double v);
+// "[a, b, ...]" of json_number; an empty vector (not measured) -> "null".
+std::string json_numbers(const std::vector<double>& v);
 // A quoted, escaped JSON string.
 std::string json_quote(const std::string& s);
 

@@ -12,13 +12,6 @@
 namespace tauq::sil {
 namespace {
 
-std::string numbers(const std::vector<double>& v) {
-    if (v.empty()) return "null";
-    std::string out = "[";
-    for (size_t i = 0; i < v.size(); ++i) out += (i == 0 ? "" : ", ") + json_number(v[i]);
-    return out + "]";
-}
-
 std::string strings(const std::vector<std::string>& v) {
     std::string out = "[";
     for (size_t i = 0; i < v.size(); ++i) out += (i == 0 ? "" : ", ") + json_quote(v[i]);
@@ -73,9 +66,9 @@ std::string metrics_json(const RunMetrics& m) {
       << "  \"scalar\": " << json_quote(m.scalar) << ",\n"
       << "  \"duration_s\": " << json_number(m.duration_s) << ",\n"
       << "  \"ticks\": " << m.ticks << ",\n"
-      << "  \"rms_joint_error_rad\": " << numbers(m.rms_joint_error_rad) << ",\n"
-      << "  \"max_joint_error_rad\": " << numbers(m.max_joint_error_rad) << ",\n"
-      << "  \"overshoot_pct\": " << numbers(m.overshoot_pct) << ",\n"
+      << "  \"rms_joint_error_rad\": " << json_numbers(m.rms_joint_error_rad) << ",\n"
+      << "  \"max_joint_error_rad\": " << json_numbers(m.max_joint_error_rad) << ",\n"
+      << "  \"overshoot_pct\": " << json_numbers(m.overshoot_pct) << ",\n"
       << "  \"settling_time_s\": " << json_number(m.settling_time_s) << ",\n"
       << "  \"rms_ee_error_m\": " << json_number(m.rms_ee_error_m) << ",\n"
       << "  \"max_ee_error_m\": " << json_number(m.max_ee_error_m) << ",\n"
@@ -83,7 +76,7 @@ std::string metrics_json(const RunMetrics& m) {
       << "  \"peak_ee_speed_mps\": " << json_number(m.peak_ee_speed_mps) << ",\n"
       << "  \"time_to_within_1mm_s\": " << json_number(m.time_to_within_1mm_s) << ",\n"
       << "  \"time_to_within_3mm_s\": " << json_number(m.time_to_within_3mm_s) << ",\n"
-      << "  \"peak_torque_nm\": " << numbers(m.peak_torque_nm) << ",\n"
+      << "  \"peak_torque_nm\": " << json_numbers(m.peak_torque_nm) << ",\n"
       << "  \"torque_saturation_ticks\": " << m.torque_saturation_ticks << ",\n"
       << "  \"final_state\": " << json_quote(m.final_state) << ",\n"
       << "  \"faults\": " << strings(m.faults) << ",\n"
