@@ -21,6 +21,8 @@
 #include "host/cli/gains_command.hpp"
 #include "host/cli/model_command.hpp"
 #include "host/cli/scenario_command.hpp"
+#include "host/cli/sil_command.hpp"
+#include "host/cli/suite_command.hpp"
 #include "host/cli/traj_command.hpp"
 
 namespace {
@@ -33,7 +35,8 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_traj_command(app);
     tauq::cli::add_gains_command(app);
     tauq::cli::add_scenario_command(app);
-    // Later: add_sil_command(app), ...
+    tauq::cli::add_sil_command(app);
+    tauq::cli::add_suite_command(app);
 }
 
 // "tauq" or "tauq model": the command the message is about.
