@@ -233,9 +233,11 @@ $(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
 
 # ---------------------------------------------------------------------------
 # Host programs
-$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC) $(SIL_HOST_SRC))
+# The SIL runner (host/runner/): the firmware application, its protocol and the SIL HAL on the ODE plant.
+RUNNER_SRC := $(wildcard host/runner/*.cpp) $(FW_PROTO_SRC) $(HAL_SIL_SRC) $(PLANT_ODE_SRC)
+$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC) $(SIL_HOST_SRC) $(RUNNER_SRC))
 	@mkdir -p $(@D)
-	$(HOST_CXX) $^ $(URDF_LIBS) $(SCENARIO_LIBS) -o $@
+	$(HOST_CXX) $^ $(URDF_LIBS) $(SCENARIO_LIBS) $(ODE_LIBS) -o $@
 
 $(HOST_SELFTEST): $(call obj,$(BUILD)/host,$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_SIL_SRC))
 	@mkdir -p $(@D)
