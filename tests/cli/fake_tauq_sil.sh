@@ -20,7 +20,9 @@ echo "$file -o $dir $*" >"$dir/args.txt"
 
 touch "$dir/running"
 trap 'rm -f "$dir/running"' EXIT
-ls "$dir"/../*/running 2>/dev/null | wc -l >>"$dir/../concurrency.log"
+shopt -s nullglob
+markers=("$dir"/../*/running)
+echo "${#markers[@]}" >>"$dir/../concurrency.log"
 sleep 0.3
 
 rms=0.001
