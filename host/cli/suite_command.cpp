@@ -130,8 +130,7 @@ void judge(const scenario::Scenario& s, const fs::path& dir, const ChildResult& 
         row.error = std::string(e.what()) + " (exit status " + std::to_string(c.exit_status) + ")";
         return;
     }
-    if (!row.metrics->robot.empty()) row.robot = row.metrics->robot;
-    if (!row.metrics->controller.empty()) row.controller = row.metrics->controller;
+    // Robot and controller as the scenario names them (like `tauq scenario check`); the scalar the run used.
     if (!row.metrics->scalar.empty()) row.scalar = row.metrics->scalar;
     for (const scenario::CheckResult& r : scenario::evaluate(s.expect, sil::to_expectation_metrics(*row.metrics))) {
         if (!r.pass) row.failures.push_back(r.line);

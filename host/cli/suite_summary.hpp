@@ -17,7 +17,7 @@ const char* outcome_name(RunOutcome o);  // "pass", "FAIL", "error"
 struct SuiteRow {
     std::string name;  // the file's stem = the output directory OUT/<name>
     std::string file;
-    std::string robot, controller, scalar;  // from the scenario (metrics.json when it has them)
+    std::string robot, controller, scalar;  // from the scenario; scalar from metrics.json when read
     RunOutcome outcome = RunOutcome::kError;
     int exit_status = -1;              // of `tauq sil`, -1 when it did not exit
     double wall_s = 0;                 // of the child process
