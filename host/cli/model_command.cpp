@@ -1,6 +1,7 @@
 // `tauq model`: see model_command.hpp.
 #include "host/cli/model_command.hpp"
 #include "host/cli/number_list.hpp"
+#include "host/sil/json.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration (EIGEN_NO_MALLOC,
 // so only fixed-size Eigen types below; run-time sizes live in std::vector).
@@ -191,25 +192,9 @@ std::vector<std::string> joint_columns(const ModelReport& r, const char* first) 
 // ---------------------------------------------------------------------------
 // JSON
 
-std::string json_num(double v) { return std::isfinite(v) ? fmt("%.17g", v) : "null"; }
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (const char ch : s) {
-        const unsigned char c = static_cast<unsigned char>(ch);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += ch;
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += ch;
-        }
-    }
-    return out + "\"";
-}
+// The JSON writers metrics.json uses (host/sil/json.hpp).
+std::string json_num(double v) { return sil::json_number(v); }
+std::string json_string(const std::string& s) { return sil::json_quote(s); }
 
 template <typename Range>
 std::string json_array(const Range& values) {
