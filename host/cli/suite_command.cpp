@@ -222,6 +222,7 @@ void add_suite_command(CLI::App& app) {
     cmd->add_option("--scalar", o->scalar, "fixed, double or float for every run (default: each scenario's)");
     cmd->add_option("--timeout", o->timeout_s, "seconds a run may take before it is killed (an error)")
         ->default_val(600);
+    cmd->footer("Test hook: $TAUQ_SIL_COMMAND, if set, is run instead of `tauq sil` (docs/suite.md).");
     cmd->callback([o] { run_suite(*o); });
 }
 
