@@ -4,7 +4,8 @@
 // tau ln(step / band), with the 2 % and the 1 mrad band), a sinusoidal
 // tracking error (RMS A / sqrt 2), an end effector at constant speed
 // (peak speed, time to within 1 mm / 3 mm), NaN handling, the JSON round
-// trip, the expect: conversion, and the atomic CSV / JSON writes.
+// trip and the JSON reader, the expect: conversion, and the atomic CSV /
+// JSON writes.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +19,7 @@
 
 #include <unistd.h>
 
+#include "host/sil/json.hpp"
 #include "host/sil/metrics.hpp"
 #include "host/sil/run_log.hpp"
 
@@ -331,6 +333,30 @@ void json_round_trip(void** /*state*/) {
     }
 }
 
+// The JSON reader on what other writers produce (the fake sil's shell
+// heredoc, Python's json.dump): escapes, nesting, literals; and its errors.
+void json_parser(void** /*state*/) {
+    const sil::JsonValue v = sil::parse_json(
+        " {\"a\": [1, -2.5e-3, null, true, false], \"s\": \"q\\\"\\\\\\n\\u00b7\", \"o\": {\"k\": []}} ", "text");
+    const sil::JsonValue* a = v.find("a");
+    assert_non_null(a);
+    assert_int_equal(static_cast<int>(a->items.size()), 5);
+    assert_true(a->items[1].number == -2.5e-3 && a->items[2].kind == sil::JsonValue::Kind::kNull);
+    assert_true(a->items[3].boolean && !a->items[4].boolean && a->items[4].kind == sil::JsonValue::Kind::kBool);
+    assert_string_equal(v.find("s")->string.c_str(), "q\"\\\n\u00b7");
+    assert_true(v.find("o")->find("k")->items.empty() && v.find("missing") == nullptr);
+    assert_string_equal(sil::json_quote("q\"\\\n").c_str(), "\"q\\\"\\\\\\n\"");
+    for (const char* bad : {"", "[1,", "{\"a\" 1}", "[1] 2", "[nan]", "\"open"}) {
+        try {
+            sil::parse_json(bad, "bad.json");
+            std::fprintf(stderr, "accepted: %s\n", bad);
+            fail();
+        } catch (const std::runtime_error& e) {
+            assert_non_null(std::strstr(e.what(), "bad.json: JSON error at byte"));
+        }
+    }
+}
+
 // log.csv: the header of the contract, %.9g doubles, integer tau_raw, NaN
 // columns, atomic write, and an error naming the file it could not write.
 void csv_written_atomically(void** /*state*/) {
@@ -377,7 +403,7 @@ int main() {
         cmocka_unit_test(underdamped_step),     cmocka_unit_test(first_order_settling),
         cmocka_unit_test(sinusoid_tracking),    cmocka_unit_test(ee_constant_speed),
         cmocka_unit_test(nan_handling),         cmocka_unit_test(json_round_trip),
-        cmocka_unit_test(csv_written_atomically),
+        cmocka_unit_test(json_parser),          cmocka_unit_test(csv_written_atomically),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
