@@ -130,8 +130,7 @@ void judge(const scenario::Scenario& s, const fs::path& dir, const ChildResult& 
         row.error = std::string(e.what()) + " (exit status " + std::to_string(c.exit_status) + ")";
         return;
     }
-    if (!row.metrics->robot.empty()) row.robot = row.metrics->robot;
-    if (!row.metrics->controller.empty()) row.controller = row.metrics->controller;
+    // Robot and controller as the scenario names them (like `tauq scenario check`); the scalar the run used.
     if (!row.metrics->scalar.empty()) row.scalar = row.metrics->scalar;
     for (const scenario::CheckResult& r : scenario::evaluate(s.expect, sil::to_expectation_metrics(*row.metrics))) {
         if (!r.pass) row.failures.push_back(r.line);
@@ -223,6 +222,7 @@ void add_suite_command(CLI::App& app) {
     cmd->add_option("--scalar", o->scalar, "fixed, double or float for every run (default: each scenario's)");
     cmd->add_option("--timeout", o->timeout_s, "seconds a run may take before it is killed (an error)")
         ->default_val(600);
+    cmd->footer("Test hook: $TAUQ_SIL_COMMAND, if set, is run instead of `tauq sil` (docs/suite.md).");
     cmd->callback([o] { run_suite(*o); });
 }
 
