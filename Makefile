@@ -295,6 +295,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_gains:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_gains.sh" \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
+	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"

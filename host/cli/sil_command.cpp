@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "host/cli/input_error.hpp"
+#include "host/cli/model_command.hpp"
 #include "host/runner/sil_runner.hpp"
 #include "host/scenario/expectations.hpp"
 #include "host/scenario/scenario_loader.hpp"
@@ -41,8 +42,12 @@ void show_progress(double fraction) {
 }
 
 void run(const SilOptions& o) {
-    const scenario::Scenario sc = scenario::load_scenario(o.file);
-    const scenario::Scalar scalar = o.scalar.empty() ? sc.scalar : parse_scalar(o.scalar);
+    const bool given = !o.scalar.empty();
+    const scenario::Scalar chosen = given ? parse_scalar(o.scalar) : scenario::Scalar::kFixed;
+    scenario::LoadOptions options;
+    options.robots_dir = robots_dir();
+    const scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    const scenario::Scalar scalar = given ? chosen : sc.scalar;
     const fs::path dir = o.out.empty() ? fs::path("out") / sc.name : fs::path(o.out);
     const bool tty = isatty(STDERR_FILENO) != 0 && sc.ticks >= 20000;
     const runner::SilResult r = runner::run_sil(sc, scalar, tty ? show_progress : nullptr);

@@ -3,7 +3,8 @@
 // quintic joint move (seed 001's q0 -> qf) with the error dynamics of its
 // gains, in double and in Q16.16, from encoder counts; commands that are
 // malformed or arrive in the wrong state are NACKed and change nothing;
-// STOP turns the torque off and engages the brake.
+// STOP turns the torque off and engages the brake. The firmware tick
+// allocates nothing (counting allocator around every tick).
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "plant/plant_backend.hpp"
 #include "plant/reference_plant.hpp"
 #include "sil/sil.hpp"
+#include "support/count_allocations.hpp"
 #include "support/robots.hpp"
 #include "support/traj_samples.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
@@ -92,14 +94,18 @@ void run_computed_torque(double& worst, double& final_err) {
     assert_true(acked(a, command(proto::MsgType::kStart)));
     assert_int_equal(static_cast<int>(a.state()), static_cast<int>(app::State::kRun));
     worst = 0;
+    unsigned long firmware_allocations = 0;
     for (int k = 0; k < 2500; ++k) {
-        a.tick();
+        const unsigned long before = test::g_allocations;
+        a.tick();  // the firmware's control tick: must not allocate
+        firmware_allocations += test::g_allocations - before;
         backend.tick();
         for (int i = 0; i < 3; ++i) {
             const double want = test::to_d(a.reference().q(i));
             worst = std::fmax(worst, std::fabs(plant.q()[static_cast<size_t>(i)] - want));
         }
     }
+    assert_int_equal(firmware_allocations, 0);
     final_err = 0;
     for (int i = 0; i < 3; ++i) final_err = std::fmax(final_err, std::fabs(plant.q()[static_cast<size_t>(i)] - kQf[static_cast<size_t>(i)]));
     hal::sil::bind(nullptr);

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Tests of `tauq sil` (host/cli/sil_command.cpp, host/runner/) through the
+# built binary: seed 001's joint-space step (full computed torque) meets its
+# expectations from the scenario file in fixed point and in double, the two
+# scalars agree on the metrics, a run is deterministic (the same log bit for
+# bit), outputs are complete files, and bad input exits 2 naming the
+# problem with nothing written.
+#   TAUQ=/path/to/tauq tests/cli/test_tauq_sil.sh
+set -euo pipefail
+
+NAME=test_tauq_sil
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
+
+scen=$root/host/scenarios
+
+for scalar in fixed double; do
+    if expect_ok "rrr3_js_full $scalar" sil "$scen/rrr3_js_full.yaml" -o "$tmp/full_$scalar" --scalar $scalar; then
+        if grep -q "expect: [0-9]* passed, 0 failed" "$tmp/out" && [ -s "$tmp/full_$scalar/log.csv" ] &&
+            [ -s "$tmp/full_$scalar/metrics.json" ] && ! ls "$tmp/full_$scalar"/*.tmp >/dev/null 2>&1; then
+            pass "rrr3_js_full $scalar: $(head -c 200 "$tmp/out")"
+        else
+            fail "rrr3_js_full $scalar: summary or files" "$(cat "$tmp/out")"
+        fi
+    fi
+done
+
+check_py "fixed vs double metrics (rrr3_js_full)" '
+import json, sys
+f = json.load(open(sys.argv[1])); d = json.load(open(sys.argv[2]))
+assert f["scalar"] == "fixed" and d["scalar"] == "double"
+worst = 0.0
+for key in ("rms_joint_error_rad", "max_joint_error_rad", "peak_torque_nm"):
+    for a, b in zip(f[key], d[key]):
+        worst = max(worst, abs(a - b) / max(abs(b), 1e-9))
+assert abs(f["settling_time_s"] - d["settling_time_s"]) <= 0.002, (f["settling_time_s"], d["settling_time_s"])
+assert worst < 1e-3, worst
+print("relative difference of rms/max joint error and peak torque %.1e (bound 1e-3); settling %.3f vs %.3f s"
+      % (worst, f["settling_time_s"], d["settling_time_s"]))' "$tmp/full_fixed/metrics.json" "$tmp/full_double/metrics.json"
+
+if expect_ok "repeat" sil "$scen/rrr3_js_full.yaml" -o "$tmp/full_again"; then
+    if cmp -s "$tmp/full_fixed/log.csv" "$tmp/full_again/log.csv"; then
+        pass "deterministic: a second fixed-point run writes the same log.csv bit for bit"
+    else
+        fail "deterministic: the logs of two identical runs differ"
+    fi
+fi
+
+check_py "log.csv columns and tau_raw" '
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+cols = ["t"] + [p + str(i) for p in ("q", "qd", "q_des", "qd_des", "tau", "tau_raw") for i in (1, 2, 3)] + \
+       ["x", "y", "z", "x_des", "y_des", "z_des", "e_norm", "state"]
+assert list(rows[0].keys()) == cols, list(rows[0].keys())
+assert len(rows) == 3000, len(rows)
+for r in rows[:50]:
+    for i in (1, 2, 3):
+        b = float(r["tau%d" % i])  # printed with 9 significant digits
+        assert abs(int(r["tau_raw%d" % i]) / 65536.0 - b) <= 1e-8 * max(1.0, abs(b))
+assert rows[-1]["state"] == "run"
+print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$tmp/full_fixed/log.csv"
+
+for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id planar2_pdg_setpoint rrr3_js_move_scurve; do
+    if expect_ok "$s" sil "$scen/$s.yaml" -o "$tmp/$s"; then
+        if grep -q "expect: [0-9]* passed, 0 failed" "$tmp/out"; then
+            pass "$s: $(head -c 160 "$tmp/out")"
+        else
+            fail "$s: an expectation failed" "$(cat "$tmp/out")"
+        fi
+    fi
+done
+
+# --- errors ------------------------------------------------------------------
+mkdir -p "$tmp/w"
+expect_error "missing file" "cannot open" sil "$tmp/none.yaml" -o "$tmp/w/none"
+expect_error "unsupported controller" "not supported by tauq sil yet" sil "$scen/rrr3_os_a.yaml" -o "$tmp/w/os"
+expect_error "bad scalar" "--scalar" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/bad" --scalar half
+printf 'robot: rrr3\nduration_s: 1\ninitial: {q: [0, 0, 0]}\ncontroller: {kind: pd, kp: 10, kd: 1}\nreference: {kind: step, q: [0, 0, 9]}\n' >"$tmp/limits.yaml"
+expect_error "step outside the joint limits" "limits|outside" sil "$tmp/limits.yaml" -o "$tmp/w/limits"
+if [ -z "$(ls -A "$tmp/w")" ]; then
+    pass "failed runs wrote nothing"
+else
+    fail "failed runs left files" "$(ls -R "$tmp/w")"
+fi
+
+finish
