@@ -151,7 +151,7 @@ help:
 	@echo "make           host build: tools, self-test, unit tests"
 	@echo "make firmware  cross-compiled Cortex-M3 image $(SELFTEST_ELF)"
 	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
-	@echo "make run       run the firmware self-test on the host (SIL HAL) and in QEMU; results in $(OUT)/"
+	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
@@ -306,12 +306,14 @@ test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
 test-unit: $(HOST_TEST_BINS)
 	@tests/run_suite.sh $(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t))
 
-run: $(HOST_SELFTEST) $(SELFTEST_ELF)
+run: $(HOST_SELFTEST) $(SELFTEST_ELF) $(TAUQ)
 	@mkdir -p $(OUT)/selftest
 	@echo "== firmware self-test on the host (SIL HAL) -> $(OUT)/selftest/sil.txt"
 	@$(HOST_SELFTEST) | tee $(OUT)/selftest/sil.txt
 	@echo "== firmware self-test in QEMU mps2-an385 -> $(OUT)/selftest/qemu.txt"
 	@tests/target/run_qemu.sh $(SELFTEST_ELF) 60 | tee $(OUT)/selftest/qemu.txt
+	@echo "== SIL suite: every host/scenarios/*.yaml -> $(OUT)/<scenario>/, $(OUT)/summary.md"
+	@$(TAUQ) suite host/scenarios -o $(OUT)
 
 clean:
 	rm -rf $(BUILD) $(OUT)
