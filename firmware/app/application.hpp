@@ -36,7 +36,7 @@ public:
     using Vec = model::VecN<S, N>;
 
     Application(const model::ChainParams<S, N>& robot, uint32_t rate_hz, uint32_t robot_id)
-        : robot_(robot), rate_(rate_hz), robot_id_(robot_id), bank_(robot, rate_hz), reference_(rate_hz) {
+        : robot_(robot), rate_(rate_hz), robot_id_(robot_id), bank_(robot, rate_hz), reference_(robot, rate_hz) {
         for (int i = 0; i < N; ++i) scale_[i].revolute = robot.joints[i].type != model::JointType::kPrismatic;
         cutoff_ = S(rate_hz >= 800 ? 200 : static_cast<int>(rate_hz / 4));  // default: 200 Hz, below Nyquist
         estimator_.configure(scale_, cutoff_, rate_hz);
@@ -82,8 +82,18 @@ public:
                 for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
         }
         if (state_ == State::kRun) {
-            ref_ = reference_.sample(run_ticks_);
-            const control::TorqueCommand<S, N> cmd = bank_.update({q_, qd_}, ref_);
+            control::TorqueCommand<S, N> cmd;
+            if (is_task_space(bank_.active())) {
+                const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
+                cmd = bank_.update_task({q_, qd_}, pose);
+                ref_ = control::JointReference<S, N>::hold(q_);
+                const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
+                using std::sqrt;
+                e_task_ = sqrt(e.dot(e));
+            } else {
+                ref_ = reference_.sample(run_ticks_);
+                cmd = bank_.update({q_, qd_}, ref_);
+            }
             tau_ = cmd.tau;
             saturated_ = cmd.saturated;
             for (int i = 0; i < N; ++i) tau_raw_[i] = fx::to_raw_q16(tau_(i));
@@ -119,7 +129,7 @@ public:
             e2 = e2 + e * e;
         }
         using std::sqrt;
-        t.e_norm = fx::to_raw_q16(sqrt(e2));
+        t.e_norm = fx::to_raw_q16(is_task_space(bank_.active()) ? e_task_ : S(sqrt(e2)));
         return true;
     }
 
@@ -168,6 +178,25 @@ private:
             case ConfigItem::kMassDiag: return stage(g.mass_diag);
             case ConfigItem::kBackCalc: return stage(g.back_calc);
             case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
+            case ConfigItem::kTaskKp:
+            case ConfigItem::kTaskKd: {
+                if (b.count != 3 && b.count != 6) return proto::Error::kBadPayload;
+                control::Vec6<S>& dst = static_cast<ConfigItem>(b.kind) == ConfigItem::kTaskKp ? g.task_kp : g.task_kd;
+                for (int i = 0; i < 6; ++i) dst(i) = fx::from_raw_q16<S>(b.values[b.count == 6 ? i : i % 3]);
+                return proto::Error::kNone;
+            }
+            case ConfigItem::kTaskVmax:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                g.task_vmax = fx::from_raw_q16<S>(b.values[0]);
+                return proto::Error::kNone;
+            case ConfigItem::kTaskMd:
+                if (b.count != 3) return proto::Error::kBadPayload;
+                for (int i = 0; i < 3; ++i) g.task_md(i) = fx::from_raw_q16<S>(b.values[i]);
+                return proto::Error::kNone;
+            case ConfigItem::kNullDamping:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                g.null_damping = fx::from_raw_q16<S>(b.values[0]);
+                return proto::Error::kNone;
             case ConfigItem::kEncoders: {
                 if (!stopped_or_idle()) return proto::Error::kBadState;
                 if (b.count != N) return proto::Error::kBadPayload;
@@ -196,9 +225,7 @@ private:
                     b.values[2] < 0 || b.values[2] > 255)
                     return proto::Error::kBadValue;
                 const auto kind = static_cast<ControllerKind>(b.values[0]);
-                if (kind != ControllerKind::kNone && kind != ControllerKind::kPid && kind != ControllerKind::kPd &&
-                    kind != ControllerKind::kPdGravity && kind != ControllerKind::kComputedTorque)
-                    return proto::Error::kUnknownKind;
+                if (b.values[0] > static_cast<int32_t>(ControllerKind::kImpedance)) return proto::Error::kUnknownKind;
                 return bank_.apply(kind, static_cast<uint8_t>(b.values[1]), static_cast<uint8_t>(b.values[2])) ==
                                control::ControlStatus::kOk
                            ? proto::Error::kNone
@@ -249,6 +276,31 @@ private:
             case TrajItem::kWaypointsEnd:
                 ok = b.count == 0 && reference_.stage_waypoints_end(q_);
                 break;
+            case TrajItem::kEeHold: {
+                model::Vec3<S> x;
+                ok = b.count == 3;
+                for (int i = 0; ok && i < 3; ++i) x(i) = fx::from_raw_q16<S>(b.values[i]);
+                ok = ok && reference_.stage_ee_hold(x);
+                break;
+            }
+            case TrajItem::kLine:
+            case TrajItem::kCircle: {
+                const bool circle = static_cast<TrajItem>(b.kind) == TrajItem::kCircle;
+                ok = b.count == (circle ? 11 : 7) && b.values[0] >= 0 && b.values[0] <= 2 && b.values[1] > 0 &&
+                     b.values[2] >= 0;
+                if (!ok) break;
+                const auto v3 = [&](int at) {
+                    return model::Vec3<S>(fx::from_raw_q16<S>(b.values[at]), fx::from_raw_q16<S>(b.values[at + 1]),
+                                          fx::from_raw_q16<S>(b.values[at + 2]));
+                };
+                const model::Vec3<S> zero = model::Vec3<S>::Zero();
+                ok = reference_.stage_path(circle, static_cast<traj::ProfileKind>(b.values[0]),
+                                           static_cast<traj::Tick>(b.values[1]), static_cast<traj::Tick>(b.values[2]),
+                                           fx::from_raw_q16<S>(b.values[3]), circle ? zero : v3(4),
+                                           circle ? fx::from_raw_q16<S>(b.values[4]) : S(0), circle ? v3(5) : zero,
+                                           circle ? v3(8) : zero);
+                break;
+            }
             case TrajItem::kStartDelay:
                 ok = b.count == 1 && b.values[0] >= 0;
                 if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
@@ -261,6 +313,10 @@ private:
 
     proto::Error start() {
         if (!stopped_or_idle() || bank_.active() == ControllerKind::kNone) return proto::Error::kBadState;
+        // A task-space controller follows an end-effector reference, a joint-space one a joint reference.
+        const bool task = is_task_space(bank_.active());
+        if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())
+            return proto::Error::kBadState;
         if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kBadValue;
         bank_.reset();
         run_ticks_ = 0;
@@ -304,6 +360,7 @@ private:
     control::JointReference<S, N> ref_ = control::JointReference<S, N>::hold(Vec::Zero());
     int32_t tau_raw_[N] = {};
     uint32_t saturated_ = 0;
+    S e_task_{0};
 };
 
 }  // namespace tauq::app

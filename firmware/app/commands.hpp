@@ -28,6 +28,12 @@ enum class ConfigItem : uint8_t {
     kEncoders = 20,      // N values: counts per revolution (revolute) or per metre (prismatic), int32 > 0
     kSensors = 21,       // [mode: 0 encoders, 1 ideal (plant velocity), cutoff_hz raw Q16.16]
     kTelemetry = 22,     // [every: send TELEMETRY every k ticks, 0 = never]
+    // task-space controllers (raw Q16.16)
+    kTaskKp = 30,        // 3 (position) or 6 (position, orientation) values, 1/s^2 (impedance: N/m)
+    kTaskKd = 31,        // 1/s (impedance: N s/m)
+    kTaskVmax = 32,      // [v]: op-space velocity limit, m/s (0: none)
+    kTaskMd = 33,        // impedance: desired apparent mass per axis, kg (3 values)
+    kNullDamping = 34,   // [kn]: null-space joint damping of the pose controller, 1/s
     // apply the staged gains to a controller: [ControllerKind, variant, anti-windup]
     kController = 40,
 };
@@ -38,7 +44,11 @@ enum class ControllerKind : uint8_t {
     kPd = 2,              // control/pd.hpp (kd = 0: P)
     kPdGravity = 3,       // PD + g(q)
     kComputedTorque = 4,  // control/computed_torque.hpp (variant 0 full, 1 gravity only, 2 decentralized)
+    kOpSpace = 5,         // operational-space inverse dynamics: position (3 joints), pose with null space (6+ joints)
+    kImpedance = 6,       // control/impedance.hpp (3 joints)
 };
+
+constexpr bool is_task_space(ControllerKind k) { return k == ControllerKind::kOpSpace || k == ControllerKind::kImpedance; }
 
 // TRAJECTORY kinds. The reference starts at the START command (tick 0).
 enum class TrajItem : uint8_t {
@@ -49,6 +59,10 @@ enum class TrajItem : uint8_t {
     kWaypoint = 5,        // [hold ticks, duration ticks (0: minimum time), q: N]
     kWaypointsEnd = 6,    // []: plans the staged points (NACK if any segment is invalid)
     kStartDelay = 7,      // [ticks]: hold the start position this long before the reference begins
+    // end-effector references (task-space controllers), from the EE pose at START, orientation held
+    kEeHold = 8,          // [x: 3]: step to an EE position and hold it, m
+    kLine = 9,            // [profile, duration ticks, accel ticks (trapezoid; 0: from amax), amax m/s^2, to: 3]
+    kCircle = 10,         // [profile, duration ticks, accel ticks, amax, radius (0: centre given), centre: 3, normal: 3]
 };
 
 // Supervisor states as reported in ACTUATOR / TELEMETRY (issue 10 adds STOPPING).

@@ -8,10 +8,14 @@
 
 #include "app/commands.hpp"
 #include "control/computed_torque.hpp"
+#include "control/impedance.hpp"
+#include "control/op_space.hpp"
+#include "control/op_space_pose.hpp"
 #include "control/pd.hpp"
 #include "control/pid.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
+#include "fx/generic.hpp"
 
 namespace tauq::app {
 
@@ -21,6 +25,10 @@ struct StagedGains {
     Vec kp = Vec::Zero(), ki = Vec::Zero(), kd = Vec::Zero(), filter_time = Vec::Zero();
     Vec tau_max = Vec::Zero(), ff_vel = Vec::Zero(), ff_acc = Vec::Zero(), mass_diag = Vec::Zero();
     Vec back_calc = Vec::Zero(), integrator_max = Vec::Zero();
+    control::Vec6<S> task_kp = control::Vec6<S>::Zero(), task_kd = control::Vec6<S>::Zero();
+    model::Vec3<S> task_md = model::Vec3<S>::Ones();
+    S task_vmax{0};
+    S null_damping{0};
 };
 
 template <typename S, int N>
@@ -67,11 +75,55 @@ public:
                 st = ct_.configure(c);
                 break;
             }
+            case ControllerKind::kOpSpace:
+                st = apply_op_space();
+                break;
+            case ControllerKind::kImpedance:
+                if constexpr (N == 3) {
+                    const control::ImpedanceConfig<S> c{g.task_md, g.task_kd.template head<3>(), g.task_kp.template head<3>(),
+                                                        kDetMin(), g.tau_max, &robot_};
+                    st = imp_.configure(c);
+                } else {
+                    return control::ControlStatus::kInvalidModel;  // 3-joint arms only
+                }
+                break;
             default:
                 return control::ControlStatus::kInvalidGain;
         }
         if (st == control::ControlStatus::kOk) kind_ = kind;
         return st;
+    }
+
+    // Task-space controllers: torque for an end-effector pose reference.
+    control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r) {
+        if constexpr (N == 3) {
+            const control::TaskReference3<S> t{r.p, r.v.template head<3>(), r.a.template head<3>()};
+            if (kind_ == ControllerKind::kOpSpace) return osp_.update(s, t).torque;
+            if (kind_ == ControllerKind::kImpedance) return imp_.update(s, t).torque;
+        } else if constexpr (N >= 6) {
+            if (kind_ == ControllerKind::kOpSpace) return pose_.update(s, r).torque;
+        }
+        return {Vec::Zero(), 0};
+    }
+
+    // |det J_p| below this is singular for the 3-joint position controllers, m^3.
+    static S kDetMin() { return fx::ratio<S>(1, 10000); }
+
+    control::ControlStatus apply_op_space() {
+        const StagedGains<S, N>& g = staged_;
+        if constexpr (N == 3) {
+            const control::OpSpaceConfig<S> c{g.task_kp.template head<3>(), g.task_kd.template head<3>(), g.task_vmax,
+                                              kDetMin(), g.tau_max, &robot_};
+            return osp_.configure(c);
+        } else if constexpr (N >= 6) {
+            // Damping grows below manipulability 0.02 to 0.05, floor 0.001 (docs/controllers.md).
+            const control::DampingConfig<S> d{fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
+            const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, d, Vec::Zero(), S(0), g.null_damping,
+                                                     g.tau_max, &robot_};
+            return pose_.configure(c);
+        } else {
+            return control::ControlStatus::kInvalidModel;
+        }
     }
 
     // The integrator and filters back to rest (START, RESET).
@@ -95,6 +147,9 @@ private:
     control::Pid<S, N> pid_;
     control::Pd<S, N> pd_;
     control::ComputedTorque<S, N> ct_;
+    control::OpSpacePosition<S> osp_;
+    control::Impedance<S> imp_;
+    control::OpSpacePose<S, N> pose_;
 };
 
 }  // namespace tauq::app

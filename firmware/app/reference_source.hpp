@@ -7,7 +7,10 @@
 #include <cstdint>
 
 #include "app/commands.hpp"
+#include "control/op_space_pose.hpp"
 #include "control/types.hpp"
+#include "model/kinematics.hpp"
+#include "traj/cartesian_path.hpp"
 #include "traj/joint_move.hpp"
 #include "traj/sinusoid.hpp"
 #include "traj/waypoints.hpp"
@@ -20,9 +23,28 @@ public:
     using Vec = model::VecN<S, N>;
     static constexpr int kMaxPoints = 16;
 
-    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints };
+    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle };
 
-    explicit ReferenceSource(uint32_t rate_hz) : rate_(rate_hz) {}
+    ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
+
+    // End-effector references: poses for task-space controllers.
+    bool cartesian() const { return request_ == Kind::kEeHold || request_ == Kind::kLine || request_ == Kind::kCircle; }
+
+    bool stage_ee_hold(const model::Vec3<S>& x) {
+        request_ = Kind::kEeHold;
+        ee_target_ = x;
+        return true;
+    }
+    // Line to `to`, or circle (radius > 0: the seed's circle; else about centre / normal),
+    // driven by a profile of `duration` ticks (trapezoid: accel_ticks, or amax when 0).
+    bool stage_path(bool circle, traj::ProfileKind profile, traj::Tick duration, traj::Tick accel_ticks, S amax,
+                    const model::Vec3<S>& to, S radius, const model::Vec3<S>& centre, const model::Vec3<S>& normal) {
+        if (profile == traj::ProfileKind::kSCurve || !valid_profile(profile) || duration == 0) return false;
+        request_ = circle ? Kind::kCircle : Kind::kLine;
+        profile_ = profile, duration_ = duration, accel_ticks_ = accel_ticks, amax_ = amax;
+        ee_target_ = to, radius_ = radius, centre_ = centre, normal_ = normal;
+        return true;
+    }
 
     // --- staging (TRAJECTORY items); false: the values are refused --------
     bool stage_hold(const Vec& q) {
@@ -75,6 +97,11 @@ public:
     // --- START: plan from the measured position --------------------------
     traj::TrajError begin(const Vec& q_now) {
         start_q_ = q_now;
+        {
+            const model::ChainPoses<S, N> pose = model::forward_kinematics(robot_, q_now);
+            start_p_ = pose.ee_pos;
+            start_r_ = pose.ee_rot;
+        }
         switch (request_) {
             case Kind::kNone:
             case Kind::kHold:
@@ -97,9 +124,49 @@ public:
                 if (e != traj::TrajError::kOk) return e;
                 break;
             }
+            case Kind::kEeHold:
+            case Kind::kLine:
+            case Kind::kCircle: {
+                if (request_ == Kind::kEeHold) break;
+                traj::CartesianMove<S> m;
+                m.rate_hz = rate_;
+                traj::TrajError e = request_ == Kind::kLine ? m.path.configure_line(start_p_, ee_target_)
+                                    : radius_ > S(0)       ? m.path.configure_circle(start_p_, radius_)
+                                                           : m.path.configure_circle(start_p_, centre_, normal_);
+                if (e != traj::TrajError::kOk) return e;
+                m.path.set_orientation(start_r_);
+                if (profile_ == traj::ProfileKind::kTrapezoid) {
+                    e = accel_ticks_ > 0 ? m.profile.set_trapezoid(duration_, accel_ticks_)
+                                         : traj::plan_trapezoid_accel(m.path.length(), amax_, rate_, duration_, m.profile);
+                } else {
+                    e = profile_ == traj::ProfileKind::kCubic ? m.profile.set_cubic(duration_)
+                                                              : m.profile.set_quintic(duration_);
+                }
+                if (e != traj::TrajError::kOk) return e;
+                cart_ = m;
+                break;
+            }
         }
         active_ = request_;
         return traj::TrajError::kOk;
+    }
+
+    // The end-effector pose reference at tick k since START (Cartesian kinds).
+    control::PoseReference<S> sample_pose(uint64_t k) const {
+        control::PoseReference<S> out{start_p_, start_r_, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
+        if (k < delay_) return out;
+        if (active_ == Kind::kEeHold) {
+            out.p = ee_target_;
+            return out;
+        }
+        if (active_ != Kind::kLine && active_ != Kind::kCircle) return out;
+        const uint64_t t = k - delay_;
+        const traj::CartesianSample<S> c = cart_.sample(t > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<traj::Tick>(t));
+        out.p = c.p;
+        out.r = c.r;
+        out.v << c.v, c.omega;
+        out.a << c.a, c.alpha;
+        return out;
     }
 
     // The reference at tick k since START.
@@ -124,8 +191,15 @@ private:
                p == traj::ProfileKind::kQuintic || p == traj::ProfileKind::kSCurve;
     }
 
+    const model::ChainParams<S, N>& robot_;
     uint32_t rate_;
     Kind request_ = Kind::kNone, active_ = Kind::kNone;
+    model::Vec3<S> ee_target_ = model::Vec3<S>::Zero(), centre_ = model::Vec3<S>::Zero(), normal_ = model::Vec3<S>::Zero();
+    model::Vec3<S> start_p_ = model::Vec3<S>::Zero();
+    model::Mat3<S> start_r_ = model::Mat3<S>::Identity();
+    traj::Tick accel_ticks_ = 0;
+    S amax_{0}, radius_{0};
+    traj::CartesianMove<S> cart_;
     Vec hold_q_ = Vec::Zero(), target_ = Vec::Zero(), start_q_ = Vec::Zero();
     traj::ProfileKind profile_ = traj::ProfileKind::kTrapezoid;
     traj::Tick duration_ = 0, delay_ = 0;

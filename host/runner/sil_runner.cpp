@@ -8,12 +8,14 @@
 #include "model/kinematics.hpp"
 #include "model/params_convert.hpp"
 #include "proto/endpoint.hpp"
+#include "traj/cartesian_path.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "plant/ode_plant.hpp"
@@ -67,6 +69,36 @@ int32_t raw(double v) {
 }
 int32_t ticks_of(double seconds, uint32_t rate) { return static_cast<int32_t>(std::llround(seconds * rate)); }
 
+// The plant behind the HAL, plus joint torques that act on the arm whatever
+// the firmware commands (scenario `disturbances: joint_torque`).
+class DisturbedBackend final : public hal::sil::Backend {
+public:
+    DisturbedBackend(plant::PlantBackend& inner, const plant::Plant& plant, std::vector<scenario::Disturbance> loads)
+        : inner_(inner), plant_(plant), loads_(std::move(loads)) {}
+    unsigned joint_count() const override { return inner_.joint_count(); }
+    void read_encoders(int32_t* counts, unsigned n) const override { inner_.read_encoders(counts, n); }
+    bool read_velocities(int32_t* rate_raw, unsigned n) const override { return inner_.read_velocities(rate_raw, n); }
+    void apply_torques(const int32_t* torque_raw, unsigned n) override {
+        int32_t sum[hal::kMaxJoints] = {};
+        const double t = plant_.time();
+        for (unsigned j = 0; j < n && j < hal::kMaxJoints; ++j) {
+            double extra = 0;
+            for (const scenario::Disturbance& d : loads_)
+                if (t >= d.start_s && t < d.end_s) extra += d.value[j];
+            sum[j] = static_cast<int32_t>(torque_raw[j] + std::llround(extra * 65536.0));
+        }
+        inner_.apply_torques(sum, n);
+    }
+    void disable() override { inner_.disable(); }
+    void enable() override { inner_.enable(); }
+    void set_brake(bool engaged) override { inner_.set_brake(engaged); }
+
+private:
+    plant::PlantBackend& inner_;
+    const plant::Plant& plant_;
+    std::vector<scenario::Disturbance> loads_;
+};
+
 // ---------------------------------------------------------------------------
 
 template <typename S, int N>
@@ -86,9 +118,13 @@ public:
         plant::OdePlant plant(body, opts);
         plant.reset(q0_.data(), qd0_.empty() ? nullptr : qd0_.data());
         plant::PlantBackend backend(plant);
+        std::vector<scenario::Disturbance> loads;
+        for (const scenario::Disturbance& d : sc_.disturbances)
+            if (d.kind == "joint_torque") loads.push_back(d);
+        DisturbedBackend disturbed(backend, plant, loads);
         MemoryLink link;
         link_ = &link;
-        hal::sil::bind(&backend);
+        hal::sil::bind(&disturbed);
         hal::sil::bind_link(&link);
         hal::sil::set_tick_hz(sc_.rate_hz);
         struct Unbind {
@@ -131,7 +167,7 @@ public:
             state = r.state;
             if (app_->saturated() != 0) ++saturated_ticks;
             ee(pd, r.q, r.x);
-            ee(pd, r.q_des, r.x_des);
+            ee_reference(pd, k, r);
             result.log.add(r);
             backend.tick();
             if (plant.diverged()) throw std::runtime_error("the plant diverged at t = " + std::to_string(r.t) + " s");
@@ -147,7 +183,7 @@ public:
         info.duration_s = sc_.duration_s;
         info.ticks = static_cast<uint64_t>(sc_.ticks);
         info.wall_time_s = wall;
-        info.step_reference = sc_.reference.kind == scenario::ReferenceKind::kStep;
+        info.step_reference = sc_.reference.kind == scenario::ReferenceKind::kStep && !step_target_.empty();
         if (info.step_reference) {
             info.q_start = q0_;
             info.q_target = step_target_;
@@ -201,8 +237,9 @@ private:
         o.coulomb = sc_.plant.coulomb;
         int forces = 0;
         for (const scenario::Disturbance& d : sc_.disturbances) {
+            if (d.kind == "joint_torque") continue;  // DisturbedBackend
             if (d.kind != "ee_force")
-                throw std::runtime_error("disturbance '" + d.kind + "' is not supported by tauq sil yet (ee_force is)");
+                throw std::runtime_error("disturbance '" + d.kind + "' is not supported by tauq sil yet");
             if (++forces > 1) throw std::runtime_error("tauq sil supports one ee_force disturbance per run");
             for (int i = 0; i < 3; ++i) o.wrench.force[i] = d.value[static_cast<size_t>(i)];
             o.wrench.t_start = d.start_s;
@@ -351,10 +388,44 @@ private:
                 stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
                 stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
             }
+        } else if (kind == "os_id" || kind == "impedance") {
+            if (N != 3 && !(kind == "os_id" && N >= 6))
+                throw std::runtime_error(kind + " runs on 3-joint arms" + (kind == "os_id" ? " or arms of 6+ joints" : ""));
+            ck = kind == "os_id" ? app::ControllerKind::kOpSpace : app::ControllerKind::kImpedance;
+            task_ = true;
+            const scenario::Gain md = c.has("md") ? gain("md") : scenario::Gain{{1}};
+            std::vector<double> kp, kd;
+            for (size_t i = 0; i < 6; ++i) {
+                const double m = kind == "impedance" ? md.at(i % 3 < md.values.size() ? i % 3 : 0) : 1.0;
+                if (c.has("wn")) {
+                    control::SecondOrderGains<double> g{};
+                    const size_t k = i < gain("wn").values.size() ? i : 0;
+                    if (control::second_order_gains(gain("wn").at(k), c.has("zeta") ? gain("zeta").at(k) : 1.0, g) !=
+                        control::ControlStatus::kOk)
+                        throw std::runtime_error("controller.wn / zeta must be positive");
+                    kp.push_back(m * g.kp);
+                    kd.push_back(m * g.kd);
+                } else {
+                    kp.push_back(gain("kp").at(i < gain("kp").values.size() ? i : 0));
+                    kd.push_back(gain("kd").at(i < gain("kd").values.size() ? i : 0));
+                }
+            }
+            std::vector<int32_t> kpr, kdr;
+            for (size_t i = 0; i < 6; ++i) kpr.push_back(raw(kp[i])), kdr.push_back(raw(kd[i]));
+            stage(ConfigItem::kTaskKp, kpr, "task kp");
+            stage(ConfigItem::kTaskKd, kdr, "task kd");
+            if (kind == "impedance") {
+                std::vector<int32_t> m;
+                for (size_t i = 0; i < 3; ++i) m.push_back(raw(md.at(i < md.values.size() ? i : 0)));
+                stage(ConfigItem::kTaskMd, m, "md");
+            } else {
+                stage(ConfigItem::kTaskVmax, {raw(c.has("vmax") ? gain("vmax").at(0) : 0)}, "vmax");
+                stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
+            }
         } else {
             throw std::runtime_error("controller kind '" + kind +
                                      "' is not supported by tauq sil yet (supported: pid, p, pd, pd_gravity, "
-                                     "computed_torque)");
+                                     "computed_torque, os_id, impedance)");
         }
         send(block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kController), {int32_t(ck), variant, anti_windup}),
              "CONFIGURE controller " + kind);
@@ -417,8 +488,21 @@ private:
         if (r.start_s > 0) traj(TrajItem::kStartDelay, {ticks_of(r.start_s, rate)}, "start delay");
         switch (r.kind) {
             case scenario::ReferenceKind::kStep: {
+                if (task_) {
+                    if (!r.ee) throw std::runtime_error("reference.q: a task-space controller needs reference.ee");
+                    ee_hold_ = *r.ee;
+                    traj(TrajItem::kEeHold, {raw((*r.ee)[0]), raw((*r.ee)[1]), raw((*r.ee)[2])}, "step ee");
+                    break;
+                }
                 step_target_ = r.ee ? solve_ik(pd, *r.ee, q0_, "reference.ee") : r.q;
                 traj(TrajItem::kHold, per_joint(step_target_), "step");
+                break;
+            }
+            case scenario::ReferenceKind::kLine:
+            case scenario::ReferenceKind::kCircle: {
+                if (!task_) throw std::runtime_error("reference." + std::string(scenario::reference_name(r.kind)) +
+                                                     ": needs a task-space controller (os_id, impedance)");
+                cartesian_path(pd);
                 break;
             }
             case scenario::ReferenceKind::kJointMove: {
@@ -457,6 +541,74 @@ private:
         }
     }
 
+    // The line or circle: to the firmware, and its double twin for the log's x_des.
+    void cartesian_path(const model::ChainParams<double, N>& pd) {
+        const scenario::Reference& r = sc_.reference;
+        const uint32_t rate = sc_.rate_hz;
+        double start[3];
+        ee(pd, q0_, start);
+        if (r.from && std::hypot((*r.from)[0] - start[0], (*r.from)[1] - start[1], (*r.from)[2] - start[2]) > 1e-3)
+            throw std::runtime_error("reference.from must be the end effector's start position (" +
+                                     std::to_string(start[0]) + ", " + std::to_string(start[1]) + ", " +
+                                     std::to_string(start[2]) + ")");
+        const int profile = profile_index(r.profile);
+        if (profile == 3) throw std::runtime_error("reference.profile: scurve is for joint moves");
+        const int32_t duration = ticks_of(*r.duration_s, rate);
+        const int32_t accel = r.accel_time_s ? ticks_of(*r.accel_time_s, rate) : 0;
+        const double amax = r.amax ? *r.amax : 0;
+        const bool circle = r.kind == scenario::ReferenceKind::kCircle;
+        const model::Vec3<double> p0(start[0], start[1], start[2]);
+        traj::CartesianMove<double> m;
+        m.rate_hz = rate;
+        std::vector<int32_t> v = {profile, duration, accel, raw(amax)};
+        traj::TrajError e;
+        if (!circle) {
+            const model::Vec3<double> to((*r.to)[0], (*r.to)[1], (*r.to)[2]);
+            for (int i = 0; i < 3; ++i) v.push_back(raw(to(i)));
+            e = m.path.configure_line(p0, to);
+        } else {
+            const scenario::Vec3 c = r.centre ? *r.centre : scenario::Vec3{0, 0, 0};
+            const scenario::Vec3 n = r.normal ? *r.normal : scenario::Vec3{1, 0, 0};
+            v.push_back(raw(r.centre ? 0.0 : *r.radius));
+            for (double x : c) v.push_back(raw(x));
+            for (double x : n) v.push_back(raw(x));
+            e = r.centre ? m.path.configure_circle(p0, model::Vec3<double>(c[0], c[1], c[2]),
+                                                   model::Vec3<double>(n[0], n[1], n[2]))
+                         : m.path.configure_circle(p0, *r.radius);
+        }
+        if (e != traj::TrajError::kOk) throw std::runtime_error(std::string("reference: ") + traj::error_name(e));
+        if (profile == 0) {
+            e = accel > 0 ? m.profile.set_trapezoid(static_cast<traj::Tick>(duration), static_cast<traj::Tick>(accel))
+                          : traj::plan_trapezoid_accel(m.path.length(), amax, rate, static_cast<traj::Tick>(duration),
+                                                       m.profile);
+        } else {
+            e = profile == 1 ? m.profile.set_cubic(static_cast<traj::Tick>(duration))
+                             : m.profile.set_quintic(static_cast<traj::Tick>(duration));
+        }
+        if (e != traj::TrajError::kOk) throw std::runtime_error(std::string("reference profile: ") + traj::error_name(e));
+        traj(circle ? TrajItem::kCircle : TrajItem::kLine, v, circle ? "circle" : "line");
+        mirror_ = std::make_unique<traj::CartesianMove<double>>(m);
+    }
+
+    // x_des of tick k: the Cartesian reference (its double twin), else FK(q_des).
+    void ee_reference(const model::ChainParams<double, N>& pd, int64_t k, sil::TickRecord& r) const {
+        const int64_t delay = ticks_of(sc_.reference.start_s, sc_.rate_hz);
+        if (ee_hold_ || mirror_) {
+            double start[3];
+            ee(pd, q0_, start);
+            for (int i = 0; i < 3; ++i) r.x_des[i] = start[i];
+            if (k < delay) return;
+            if (ee_hold_) {
+                for (int i = 0; i < 3; ++i) r.x_des[i] = (*ee_hold_)[static_cast<size_t>(i)];
+            } else {
+                const traj::CartesianSample<double> c = mirror_->sample(static_cast<traj::Tick>(k - delay));
+                for (int i = 0; i < 3; ++i) r.x_des[i] = c.p(i);
+            }
+            return;
+        }
+        ee(pd, r.q_des, r.x_des);
+    }
+
     static void ee(const model::ChainParams<double, N>& pd, const std::vector<double>& q, double (&x)[3]) {
         model::VecN<double, N> v;
         for (int i = 0; i < N; ++i) v(i) = q[static_cast<size_t>(i)];
@@ -468,6 +620,9 @@ private:
     scenario::Scalar scalar_;
     std::vector<double> q0_, qd0_, step_target_;
     std::vector<std::string> notes_;
+    bool task_ = false;
+    std::optional<scenario::Vec3> ee_hold_;
+    std::unique_ptr<traj::CartesianMove<double>> mirror_;
     MemoryLink* link_ = nullptr;
     app::Application<S, N>* app_ = nullptr;
     proto::Endpoint host_, fw_;

@@ -59,7 +59,8 @@ for r in rows[:50]:
 assert rows[-1]["state"] == "run"
 print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$tmp/full_fixed/log.csv"
 
-for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id planar2_pdg_setpoint rrr3_js_move_scurve; do
+for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id omni3_js_id_load planar2_pdg_setpoint rrr3_js_move_scurve \
+    rrr3_os_a rrr3_os_vlimit omni3_impedance_over omni3_os_traj_id iiwa14_os_circle_trap; do
     if expect_ok "$s" sil "$scen/$s.yaml" -o "$tmp/$s"; then
         if grep -q "expect: [0-9]* passed, 0 failed" "$tmp/out"; then
             pass "$s: $(head -c 160 "$tmp/out")"
@@ -72,7 +73,7 @@ done
 # --- errors ------------------------------------------------------------------
 mkdir -p "$tmp/w"
 expect_error "missing file" "cannot open" sil "$tmp/none.yaml" -o "$tmp/w/none"
-expect_error "unsupported controller" "not supported by tauq sil yet" sil "$scen/rrr3_os_a.yaml" -o "$tmp/w/os"
+expect_error "unsupported controller" "not supported by tauq sil yet" sil "$scen/planar2_task_jt.yaml" -o "$tmp/w/task"
 expect_error "bad scalar" "--scalar" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/bad" --scalar half
 printf 'robot: rrr3\nduration_s: 1\ninitial: {q: [0, 0, 0]}\ncontroller: {kind: pd, kp: 10, kd: 1}\nreference: {kind: step, q: [0, 0, 9]}\n' >"$tmp/limits.yaml"
 expect_error "step outside the joint limits" "limits|outside" sil "$tmp/limits.yaml" -o "$tmp/w/limits"
