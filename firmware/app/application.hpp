@@ -86,7 +86,8 @@ public:
             if (is_task_space(bank_.active())) {
                 const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
                 cmd = bank_.update_task({q_, qd_}, pose);
-                ref_ = control::JointReference<S, N>::hold(q_);
+                ref_ = bank_.active() == ControllerKind::kIkComputedTorque ? bank_.ik_reference()
+                                                                           : control::JointReference<S, N>::hold(q_);
                 const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
                 using std::sqrt;
                 e_task_ = sqrt(e.dot(e));
@@ -225,7 +226,7 @@ private:
                     b.values[2] < 0 || b.values[2] > 255)
                     return proto::Error::kBadValue;
                 const auto kind = static_cast<ControllerKind>(b.values[0]);
-                if (b.values[0] > static_cast<int32_t>(ControllerKind::kImpedance)) return proto::Error::kUnknownKind;
+                if (b.values[0] > static_cast<int32_t>(ControllerKind::kIkComputedTorque)) return proto::Error::kUnknownKind;
                 return bank_.apply(kind, static_cast<uint8_t>(b.values[1]), static_cast<uint8_t>(b.values[2])) ==
                                control::ControlStatus::kOk
                            ? proto::Error::kNone
@@ -318,7 +319,7 @@ private:
         if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())
             return proto::Error::kBadState;
         if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kBadValue;
-        bank_.reset();
+        bank_.start(q_);
         run_ticks_ = 0;
         hal::set_brake(false);
         hal::motors_enable();

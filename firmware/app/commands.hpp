@@ -46,9 +46,13 @@ enum class ControllerKind : uint8_t {
     kComputedTorque = 4,  // control/computed_torque.hpp (variant 0 full, 1 gravity only, 2 decentralized)
     kOpSpace = 5,         // operational-space inverse dynamics: position (3 joints), pose with null space (6+ joints)
     kImpedance = 6,       // control/impedance.hpp (3 joints)
+    kIkComputedTorque = 7,  // second-order differential IK (variant 0 open loop, 1 CLIK) -> full computed torque
 };
 
-constexpr bool is_task_space(ControllerKind k) { return k == ControllerKind::kOpSpace || k == ControllerKind::kImpedance; }
+// These follow an end-effector reference (the others a joint reference).
+constexpr bool is_task_space(ControllerKind k) {
+    return k == ControllerKind::kOpSpace || k == ControllerKind::kImpedance || k == ControllerKind::kIkComputedTorque;
+}
 
 // TRAJECTORY kinds. The reference starts at the START command (tick 0).
 enum class TrajItem : uint8_t {

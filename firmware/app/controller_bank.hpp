@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "control/computed_torque.hpp"
+#include "control/diff_ik.hpp"
 #include "control/impedance.hpp"
 #include "control/op_space.hpp"
 #include "control/op_space_pose.hpp"
@@ -78,6 +79,19 @@ public:
             case ControllerKind::kOpSpace:
                 st = apply_op_space();
                 break;
+            case ControllerKind::kIkComputedTorque: {
+                if (variant > 1) return control::ControlStatus::kInvalidGain;
+                const control::ComputedTorqueConfig<S, N> c{control::ComputedTorqueVariant::kFull, g.kp, g.kd,
+                                                           g.mass_diag, g.tau_max, &robot_};
+                const control::DiffIkConfig<S> ik{variant == 1, g.task_kp(0), g.task_kd(0), damping(),
+                                                  static_cast<int32_t>(rate_), g.null_damping};
+                control::ComputedTorque<S, N> ct = ct_;
+                control::SecondOrderIk<S, N> fresh;
+                st = ct.configure(c);
+                if (st == control::ControlStatus::kOk) st = fresh.configure(ik, &robot_);
+                if (st == control::ControlStatus::kOk) ct_ = ct, ik_ = fresh;
+                break;
+            }
             case ControllerKind::kImpedance:
                 if constexpr (N == 3) {
                     const control::ImpedanceConfig<S> c{g.task_md, g.task_kd.template head<3>(), g.task_kp.template head<3>(),
@@ -96,6 +110,14 @@ public:
 
     // Task-space controllers: torque for an end-effector pose reference.
     control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r) {
+        if (kind_ == ControllerKind::kIkComputedTorque) {
+            if constexpr (N >= 6) {
+                ik_.step_pose(r, ik_ref_);
+            } else {
+                ik_.step({r.p, r.v.template head<3>(), r.a.template head<3>()}, ik_ref_);
+            }
+            return ct_.update(s, ik_ref_);
+        }
         if constexpr (N == 3) {
             const control::TaskReference3<S> t{r.p, r.v.template head<3>(), r.a.template head<3>()};
             if (kind_ == ControllerKind::kOpSpace) return osp_.update(s, t).torque;
@@ -116,9 +138,7 @@ public:
                                               kDetMin(), g.tau_max, &robot_};
             return osp_.configure(c);
         } else if constexpr (N >= 6) {
-            // Damping grows below manipulability 0.02 to 0.05, floor 0.001 (docs/controllers.md).
-            const control::DampingConfig<S> d{fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
-            const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, d, Vec::Zero(), S(0), g.null_damping,
+            const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, damping(), Vec::Zero(), S(0), g.null_damping,
                                                      g.tau_max, &robot_};
             return pose_.configure(c);
         } else {
@@ -126,8 +146,21 @@ public:
         }
     }
 
-    // The integrator and filters back to rest (START, RESET).
-    void reset() { pid_.reset(); }
+    // Damping of the pseudoinverses: grows below manipulability 0.02 to 0.05,
+    // floor 0.001 (docs/controllers.md).
+    static control::DampingConfig<S> damping() {
+        return {fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
+    }
+
+    // At START: integrators and filters to rest, the IK state at the measured position.
+    void start(const Vec& q) {
+        pid_.reset();
+        ik_.reset(q, Vec::Zero());
+        ik_ref_ = control::JointReference<S, N>::hold(q);
+    }
+
+    // The joint reference the IK produced this tick (kIkComputedTorque).
+    const control::JointReference<S, N>& ik_reference() const { return ik_ref_; }
 
     control::TorqueCommand<S, N> update(const control::JointState<S, N>& s, const control::JointReference<S, N>& r) {
         switch (kind_) {
@@ -150,6 +183,8 @@ private:
     control::OpSpacePosition<S> osp_;
     control::Impedance<S> imp_;
     control::OpSpacePose<S, N> pose_;
+    control::SecondOrderIk<S, N> ik_;
+    control::JointReference<S, N> ik_ref_ = control::JointReference<S, N>::hold(Vec::Zero());
 };
 
 }  // namespace tauq::app

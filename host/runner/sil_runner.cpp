@@ -422,10 +422,20 @@ private:
                 stage(ConfigItem::kTaskVmax, {raw(c.has("vmax") ? gain("vmax").at(0) : 0)}, "vmax");
                 stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
             }
+        } else if (kind == "clik" || kind == "js_id_ik") {
+            ck = app::ControllerKind::kIkComputedTorque;
+            task_ = true;
+            variant = c.loop == "closed" || (c.loop.empty() && kind == "clik") ? 1 : 0;
+            stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
+            stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
+            const double kpt = c.has("kp_task") ? gain("kp_task").at(0) : 0, kdt = c.has("kd_task") ? gain("kd_task").at(0) : 0;
+            stage(ConfigItem::kTaskKp, {raw(kpt), raw(kpt), raw(kpt)}, "kp_task");
+            stage(ConfigItem::kTaskKd, {raw(kdt), raw(kdt), raw(kdt)}, "kd_task");
+            stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
         } else {
             throw std::runtime_error("controller kind '" + kind +
                                      "' is not supported by tauq sil yet (supported: pid, p, pd, pd_gravity, "
-                                     "computed_torque, os_id, impedance)");
+                                     "computed_torque, os_id, impedance, clik, js_id_ik)");
         }
         send(block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kController), {int32_t(ck), variant, anti_windup}),
              "CONFIGURE controller " + kind);

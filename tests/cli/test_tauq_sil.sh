@@ -60,7 +60,7 @@ assert rows[-1]["state"] == "run"
 print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$tmp/full_fixed/log.csv"
 
 for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id omni3_js_id_load planar2_pdg_setpoint rrr3_js_move_scurve \
-    rrr3_os_a rrr3_os_vlimit omni3_impedance_over omni3_os_traj_id iiwa14_os_circle_trap; do
+    rrr3_os_a rrr3_os_vlimit omni3_impedance_over omni3_os_traj_id iiwa14_os_circle_trap iiwa14_clik_line_trap; do
     if expect_ok "$s" sil "$scen/$s.yaml" -o "$tmp/$s"; then
         if grep -q "expect: [0-9]* passed, 0 failed" "$tmp/out"; then
             pass "$s: $(head -c 160 "$tmp/out")"
