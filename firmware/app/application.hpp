@@ -86,8 +86,9 @@ public:
             if (is_task_space(bank_.active())) {
                 const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
                 cmd = bank_.update_task({q_, qd_}, pose);
-                ref_ = bank_.active() == ControllerKind::kIkComputedTorque ? bank_.ik_reference()
-                                                                           : control::JointReference<S, N>::hold(q_);
+                const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
+                                       bank_.active() == ControllerKind::kTaskKinematic;
+                ref_ = joint_ref ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
                 const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
                 using std::sqrt;
                 e_task_ = sqrt(e.dot(e));
@@ -194,6 +195,11 @@ private:
                 if (b.count != 3) return proto::Error::kBadPayload;
                 for (int i = 0; i < 3; ++i) g.task_md(i) = fx::from_raw_q16<S>(b.values[i]);
                 return proto::Error::kNone;
+            case ConfigItem::kRestPose: return stage(g.rest_pose);
+            case ConfigItem::kRestGain:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                g.rest_gain = fx::from_raw_q16<S>(b.values[0]);
+                return proto::Error::kNone;
             case ConfigItem::kNullDamping:
                 if (b.count != 1) return proto::Error::kBadPayload;
                 g.null_damping = fx::from_raw_q16<S>(b.values[0]);
@@ -226,7 +232,7 @@ private:
                     b.values[2] < 0 || b.values[2] > 255)
                     return proto::Error::kBadValue;
                 const auto kind = static_cast<ControllerKind>(b.values[0]);
-                if (b.values[0] > static_cast<int32_t>(ControllerKind::kIkComputedTorque)) return proto::Error::kUnknownKind;
+                if (b.values[0] > static_cast<int32_t>(ControllerKind::kTaskKinematic)) return proto::Error::kUnknownKind;
                 return bank_.apply(kind, static_cast<uint8_t>(b.values[1]), static_cast<uint8_t>(b.values[2])) ==
                                control::ControlStatus::kOk
                            ? proto::Error::kNone

@@ -34,6 +34,8 @@ enum class ConfigItem : uint8_t {
     kTaskVmax = 32,      // [v]: op-space velocity limit, m/s (0: none)
     kTaskMd = 33,        // impedance: desired apparent mass per axis, kg (3 values)
     kNullDamping = 34,   // [kn]: null-space joint damping of the pose controller, 1/s
+    kRestPose = 35,      // N values: task-space null-space resting posture, rad
+    kRestGain = 36,      // [k]: gain toward the resting posture, 1/s
     // apply the staged gains to a controller: [ControllerKind, variant, anti-windup]
     kController = 40,
 };
@@ -47,11 +49,14 @@ enum class ControllerKind : uint8_t {
     kOpSpace = 5,         // operational-space inverse dynamics: position (3 joints), pose with null space (6+ joints)
     kImpedance = 6,       // control/impedance.hpp (3 joints)
     kIkComputedTorque = 7,  // second-order differential IK (variant 0 open loop, 1 CLIK) -> full computed torque
+    kTaskKinematic = 8,     // seed 003 sec. 2.6: J^T / J^+ / damped J^+ / null space (variant 0..3) -> qd_cmd,
+                            // integrated to q_d and tracked by the inner joint PD + gravity (kp, kd)
 };
 
 // These follow an end-effector reference (the others a joint reference).
 constexpr bool is_task_space(ControllerKind k) {
-    return k == ControllerKind::kOpSpace || k == ControllerKind::kImpedance || k == ControllerKind::kIkComputedTorque;
+    return k == ControllerKind::kOpSpace || k == ControllerKind::kImpedance || k == ControllerKind::kIkComputedTorque ||
+           k == ControllerKind::kTaskKinematic;
 }
 
 // TRAJECTORY kinds. The reference starts at the START command (tick 0).

@@ -14,6 +14,7 @@
 #include "control/op_space_pose.hpp"
 #include "control/pd.hpp"
 #include "control/pid.hpp"
+#include "control/task_space.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
 #include "fx/generic.hpp"
@@ -30,6 +31,8 @@ struct StagedGains {
     model::Vec3<S> task_md = model::Vec3<S>::Ones();
     S task_vmax{0};
     S null_damping{0};
+    Vec rest_pose = Vec::Zero();
+    S rest_gain{0};
 };
 
 template <typename S, int N>
@@ -92,6 +95,20 @@ public:
                 if (st == control::ControlStatus::kOk) ct_ = ct, ik_ = fresh;
                 break;
             }
+            case ControllerKind::kTaskKinematic: {
+                if (variant > 3) return control::ControlStatus::kInvalidGain;
+                Vec qd_max;
+                for (int i = 0; i < N; ++i) qd_max(i) = robot_.joints[i].qd_max;
+                const control::TaskSpaceConfig<S, N> t{static_cast<control::TaskSpaceMethod>(variant), g.task_kp(0),
+                                                       damping(), g.rest_pose, g.rest_gain, qd_max, &robot_};
+                const control::PdConfig<S, N> inner{g.kp, g.kd, true, g.tau_max, &robot_};
+                control::TaskSpaceController<S, N> fresh;
+                control::Pd<S, N> pd = pd_;
+                st = fresh.configure(t);
+                if (st == control::ControlStatus::kOk) st = pd.configure(inner);
+                if (st == control::ControlStatus::kOk) task_ = fresh, pd_ = pd;
+                break;
+            }
             case ControllerKind::kImpedance:
                 if constexpr (N == 3) {
                     const control::ImpedanceConfig<S> c{g.task_md, g.task_kd.template head<3>(), g.task_kp.template head<3>(),
@@ -110,6 +127,15 @@ public:
 
     // Task-space controllers: torque for an end-effector pose reference.
     control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r) {
+        if (kind_ == ControllerKind::kTaskKinematic) {
+            // qd_cmd from the task error, integrated into q_d; the inner PD + g tracks (q_d, qd_cmd).
+            const control::VelocityCommand<S, N> v =
+                task_.update(s.q, {r.p, r.v.template head<3>(), r.a.template head<3>()});
+            ik_ref_.q = ik_ref_.q + v.qd / S(static_cast<int>(rate_));
+            ik_ref_.qd = v.qd;
+            ik_ref_.qdd = Vec::Zero();
+            return pd_.update(s, ik_ref_);
+        }
         if (kind_ == ControllerKind::kIkComputedTorque) {
             if constexpr (N >= 6) {
                 ik_.step_pose(r, ik_ref_);
@@ -184,6 +210,7 @@ private:
     control::Impedance<S> imp_;
     control::OpSpacePose<S, N> pose_;
     control::SecondOrderIk<S, N> ik_;
+    control::TaskSpaceController<S, N> task_;
     control::JointReference<S, N> ik_ref_ = control::JointReference<S, N>::hold(Vec::Zero());
 };
 

@@ -432,10 +432,18 @@ private:
             stage(ConfigItem::kTaskKp, {raw(kpt), raw(kpt), raw(kpt)}, "kp_task");
             stage(ConfigItem::kTaskKd, {raw(kdt), raw(kdt), raw(kdt)}, "kd_task");
             stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
+        } else if (kind.rfind("task_", 0) == 0) {
+            ck = app::ControllerKind::kTaskKinematic;
+            task_ = true;
+            variant = kind == "task_jt" ? 0 : kind == "task_pinv" ? 1 : kind == "task_dpinv" ? 2 : 3;
+            stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
+            stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
+            const double k = gain("kp_task").at(0);
+            stage(ConfigItem::kTaskKp, {raw(k), raw(k), raw(k)}, "kp_task");
+            if (!c.rest.empty()) stage(ConfigItem::kRestPose, per_joint(c.rest), "rest");
+            stage(ConfigItem::kRestGain, {raw(c.has("k_rest") ? gain("k_rest").at(0) : 1)}, "k_rest");
         } else {
-            throw std::runtime_error("controller kind '" + kind +
-                                     "' is not supported by tauq sil yet (supported: pid, p, pd, pd_gravity, "
-                                     "computed_torque, os_id, impedance, clik, js_id_ik)");
+            throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
         }
         send(block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kController), {int32_t(ck), variant, anti_windup}),
              "CONFIGURE controller " + kind);

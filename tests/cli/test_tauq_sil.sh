@@ -73,7 +73,8 @@ done
 # --- errors ------------------------------------------------------------------
 mkdir -p "$tmp/w"
 expect_error "missing file" "cannot open" sil "$tmp/none.yaml" -o "$tmp/w/none"
-expect_error "unsupported controller" "not supported by tauq sil yet" sil "$scen/planar2_task_jt.yaml" -o "$tmp/w/task"
+printf 'robot: iiwa14\nduration_s: 1\ninitial: {q: [0, 0.6, 0, -1.2, 0, 0.9, 0]}\ncontroller: {kind: impedance, wn: 10, zeta: 1}\nreference: {kind: step, ee: [0.5, 0, 0.6]}\n' >"$tmp/imp7.yaml"
+expect_error "controller not for this arm" "impedance runs on 3-joint arms" sil "$tmp/imp7.yaml" -o "$tmp/w/imp7"
 expect_error "bad scalar" "--scalar" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/bad" --scalar half
 printf 'robot: rrr3\nduration_s: 1\ninitial: {q: [0, 0, 0]}\ncontroller: {kind: pd, kp: 10, kd: 1}\nreference: {kind: step, q: [0, 0, 9]}\n' >"$tmp/limits.yaml"
 expect_error "step outside the joint limits" "limits|outside" sil "$tmp/limits.yaml" -o "$tmp/w/limits"
