@@ -38,7 +38,7 @@ WARN := -Wall -Wextra -Wshadow -Werror
 FW_RULES := -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE
 
 HOST_CXXFLAGS := -std=c++17 -O2 -g $(WARN) $(INCLUDES)
-ASAN_CXXFLAGS := -std=c++17 -O1 -g $(WARN) $(INCLUDES) \
+ASAN_CXXFLAGS := -std=c++17 -O0 -g1 $(WARN) $(INCLUDES) \
 	-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 ASAN_LDFLAGS := -fsanitize=address,undefined
 
@@ -141,7 +141,14 @@ HOST_SELFTEST := $(BUILD)/host/bin/tauq-selftest
 
 obj = $(patsubst %.cpp,$(1)/%.o,$(2))
 HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
-ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(UNIT_TESTS))
+# Under ASan+UBSan: every test of firmware code and of the host's input
+# parsers; not the host-only oracles and plant tests (URDF loader, KDL,
+# ODE), which would double the build time for code that no target runs,
+# and test_fx_eigen (Eigen numerics of q16: five minutes to compile each time).
+ASAN_SKIP := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables test_model_dh \
+	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen
+ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
+ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
 .PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report
@@ -288,7 +295,7 @@ $(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
 # ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
-	$(foreach t,$(UNIT_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
+	$(foreach t,$(ASAN_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
 	check:selftest.sil:$(HOST_SELFTEST) \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
 	check:cli.tauq_traj:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_traj.sh" \
