@@ -18,6 +18,10 @@ namespace tauq::traj {
 
 using Tick = uint32_t;
 
+// The longest move, in ticks (24 h at 1 kHz is 86.4 million).
+constexpr Tick kMaxTicks = Tick{1} << 31;
+constexpr bool valid_duration(uint64_t ticks) { return ticks != 0 && ticks <= kMaxTicks; }
+
 // The format of s, d1 and d2: the scalar itself for double and float; Q5.27
 // for fixed point (s, d1, d2 stay within +-16 for every profile of traj/).
 template <typename S>
@@ -39,6 +43,16 @@ struct AbscissaSample {
     PreciseT<S> d2{0};  // d^2s/dtau^2
     Tick segment = 0;   // segment length in ticks; 0 when at rest (before/after the move)
 };
+
+// Outside a move of `total` ticks a sample is at rest: s = 0 while nothing is
+// configured (total 0), s = 1 from the last tick on. False inside the move.
+template <typename S>
+bool sample_at_rest(Tick k, Tick total, AbscissaSample<S>& out) {
+    out = AbscissaSample<S>{};
+    if (total != 0 && k < total) return false;
+    if (total != 0) out.s = PreciseT<S>(1);
+    return true;
+}
 
 // from + s * delta
 template <typename S>

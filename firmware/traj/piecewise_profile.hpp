@@ -28,7 +28,7 @@ public:
     // The S-curve with the given segment lengths (Kj = 0: trapezoid).
     TrajError configure(Tick kj, Tick ka, Tick kv) {
         const uint64_t total = 4 * uint64_t{kj} + 2 * uint64_t{ka} + kv;
-        if (total == 0 || total > (uint64_t{1} << 31)) return TrajError::kBadDuration;
+        if (!valid_duration(total)) return TrajError::kBadDuration;
         if (kj == 0 && ka == 0) return TrajError::kBadAccelTime;
         kj_ = kj;
         ka_ = ka;
@@ -51,7 +51,7 @@ public:
 
     // The trapezoid of seed 000 with duration K and acceleration time Kc.
     TrajError configure_trapezoid(Tick k, Tick kc) {
-        if (k == 0 || k > (Tick{1} << 31)) return TrajError::kBadDuration;
+        if (!valid_duration(k)) return TrajError::kBadDuration;
         if (kc == 0 || 2 * uint64_t{kc} > k) return TrajError::kBadAccelTime;
         return configure(0, kc, k - 2 * kc);
     }
@@ -64,11 +64,7 @@ public:
     // s at tick k (0 before, 1 from the last tick on).
     AbscissaSample<S> sample(Tick k) const {
         AbscissaSample<S> out;
-        if (total_ == 0) return out;
-        if (k >= total_) {
-            out.s = P(1);
-            return out;
-        }
+        if (sample_at_rest(k, total_, out)) return out;
         // Second half: s(k) = 1 - s(K - k), ds the same, d2s negated.
         const bool mirrored = 2 * uint64_t{k} > total_;
         const Tick kk = mirrored ? total_ - k : k;

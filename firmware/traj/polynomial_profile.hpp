@@ -20,7 +20,7 @@ public:
 
     TrajError configure_cubic(Tick k, S v0 = S(0), S v1 = S(0)) {
         if (!fx::is_finite(v0) || !fx::is_finite(v1)) return TrajError::kNotFinite;
-        if (k == 0 || k > (Tick{1} << 31)) return TrajError::kBadDuration;
+        if (!valid_duration(k)) return TrajError::kBadDuration;
         const S one(1);
         if (v0 < -one || v0 > one || v1 < -one || v1 > one) return TrajError::kBadBoundaryVelocity;
         const P p0 = fx::convert<P>(v0), p1 = fx::convert<P>(v1);
@@ -33,7 +33,7 @@ public:
     }
 
     TrajError configure_quintic(Tick k) {
-        if (k == 0 || k > (Tick{1} << 31)) return TrajError::kBadDuration;
+        if (!valid_duration(k)) return TrajError::kBadDuration;
         quintic_ = true;
         total_ = k;
         return TrajError::kOk;
@@ -44,11 +44,7 @@ public:
 
     AbscissaSample<S> sample(Tick k) const {
         AbscissaSample<S> out;
-        if (total_ == 0) return out;
-        if (k >= total_) {
-            out.s = P(1);
-            return out;
-        }
+        if (sample_at_rest(k, total_, out)) return out;
         const P u = fx::ratio<P>(k, total_);
         if (quintic_) {
             const P w = u * (P(1) - u);  // u (1 - u), at most 1/4

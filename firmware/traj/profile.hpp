@@ -84,7 +84,7 @@ private:
 
 namespace detail {
 
-constexpr int64_t kMaxTicks = int64_t{1} << 31;
+constexpr int64_t kMaxTicks = traj::kMaxTicks;
 
 // Flags fixed-point overflow during planning without disturbing what the
 // caller had already seen (the sticky flags are restored and extended).

@@ -46,7 +46,7 @@ public:
             g.start = static_cast<Tick>(t);
             g.hold = points[i].hold;
             t += uint64_t{g.move_ticks} + g.hold;
-            if (t > (uint64_t{1} << 31)) return TrajError::kBadDuration;
+            if (t > kMaxTicks) return TrajError::kBadDuration;
         }
         next.count_ = count;
         next.start_q_ = points[0].q;
