@@ -33,12 +33,21 @@ bool valid_damping(const DampingConfig<S>& d) {
 
 }  // namespace detail
 
-// lambda^2 for the task Jacobian j under the schedule d.
+// j with the rows of free_rows zeroed.
 template <typename S, int R, int N>
-S damping_squared(const Eigen::Matrix<S, R, N>& j, const DampingConfig<S>& d) {
+Eigen::Matrix<S, R, N> task_rows(const Eigen::Matrix<S, R, N>& j, uint32_t free_rows) {
+    Eigen::Matrix<S, R, N> out = j;
+    for (int r = 0; r < R; ++r)
+        if (free_rows & (1u << r)) out.row(r).setZero();
+    return out;
+}
+
+// lambda^2 for the task Jacobian j (its rows outside free_rows) under the schedule d.
+template <typename S, int R, int N>
+S damping_squared(const Eigen::Matrix<S, R, N>& j, const DampingConfig<S>& d, uint32_t free_rows = 0) {
     S l2 = d.lambda_min * d.lambda_min;
     if (d.w0 > S(0) && d.lambda_max > S(0)) {
-        const S w = model::detail::yoshikawa<S, R, N>(j);
+        const S w = model::detail::yoshikawa<S, R, N>(task_rows(j, free_rows), free_rows);
         if (w < d.w0) {
             const S ratio = w / d.w0;
             l2 = l2 + d.lambda_max * d.lambda_max * (S(1) - ratio * ratio);
@@ -47,19 +56,25 @@ S damping_squared(const Eigen::Matrix<S, R, N>& j, const DampingConfig<S>& d) {
     return l2;
 }
 
-// out = J^+ v with damping lambda2; false (out untouched) if J J^T + lambda2 1
-// is not positive definite.
+// out = J^+ v with damping lambda2 (over the rows outside free_rows); false
+// (out untouched) if J J^T + lambda2 1 is not positive definite.
 template <typename S, int R, int N>
 bool damped_pinv_apply(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R, 1>& v, S lambda2,
-                       model::VecN<S, N>& out) {
-    Eigen::Matrix<S, R, R> a = model::detail::gram_rows<S, R, N>(j);
-    for (int r = 0; r < R; ++r) a(r, r) = a(r, r) + lambda2;
+                       model::VecN<S, N>& out, uint32_t free_rows = 0) {
+    const Eigen::Matrix<S, R, N> js = task_rows(j, free_rows);
+    Eigen::Matrix<S, R, R> a = model::detail::gram_rows<S, R, N>(js);
+    Eigen::Matrix<S, R, 1> vs = v;
+    for (int r = 0; r < R; ++r) {
+        const bool free = (free_rows & (1u << r)) != 0;
+        a(r, r) = free ? S(1) : a(r, r) + lambda2;
+        if (free) vs(r) = S(0);
+    }
     const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(a);
     if (llt.info() != Eigen::Success) return false;
-    const Eigen::Matrix<S, R, 1> y = llt.solve(v);
+    const Eigen::Matrix<S, R, 1> y = llt.solve(vs);
     for (int i = 0; i < N; ++i) {
         model::detail::Acc<S> acc;
-        for (int r = 0; r < R; ++r) acc.add(j(r, i), y(r));
+        for (int r = 0; r < R; ++r) acc.add(js(r, i), y(r));
         out(i) = acc.get();
     }
     return true;
@@ -68,10 +83,10 @@ bool damped_pinv_apply(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R
 // out = (1 - J^+ J) z (J^+ damped as above); false if the solve failed.
 template <typename S, int R, int N>
 bool null_space_project(const Eigen::Matrix<S, R, N>& j, const model::VecN<S, N>& z, S lambda2,
-                        model::VecN<S, N>& out) {
+                        model::VecN<S, N>& out, uint32_t free_rows = 0) {
     const Eigen::Matrix<S, R, 1> jz = j * z;
     model::VecN<S, N> back;
-    if (!damped_pinv_apply(j, jz, lambda2, back)) return false;
+    if (!damped_pinv_apply(j, jz, lambda2, back, free_rows)) return false;
     out = z - back;
     return true;
 }

@@ -8,7 +8,9 @@
 // then |qd_i| <= qd_max_i (same clamp helper as the torque limits; bit i of
 // `saturated`). With the pseudoinverse and perfect velocity tracking, e
 // decays as e' = -K e. An LLT failure (rank lost, no damping) gives qd = 0
-// and `singular`.
+// and `singular`. free_axes (bit 0 x, 1 y, 2 z) leaves position axes out of
+// the task (damped_pinv.hpp: row selection): a planar arm controls the two
+// axes of its plane; 0 controls all three.
 #pragma once
 
 #include "control/damped_pinv.hpp"
@@ -35,6 +37,7 @@ struct TaskSpaceConfig {
     S k_null;                   // kNullSpace: 1/s, >= 0
     model::VecN<S, N> qd_max;   // velocity limits, > 0
     const model::ChainParams<S, N>* model;  // required
+    uint8_t free_axes;          // bit i: axis i not controlled (0: x, y and z), at most 2 bits of 0..2
 };
 
 template <typename S, int N>
@@ -53,6 +56,7 @@ public:
             return ControlStatus::kInvalidGain;
         if (!detail::all_positive(c.qd_max)) return ControlStatus::kInvalidLimit;
         if (c.model == nullptr) return ControlStatus::kMissingModel;
+        if (c.free_axes >= 7) return ControlStatus::kInvalidGain;  // no axis left, or a bit beyond z
         cfg_ = c;
         return ControlStatus::kOk;
     }
@@ -60,20 +64,22 @@ public:
     VelocityCommand<S, N> update(const model::VecN<S, N>& q, const TaskReference3<S>& r) const {
         const model::ChainPoses<S, N> poses = model::forward_kinematics(*cfg_.model, q);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(*cfg_.model, poses);
-        const Eigen::Matrix<S, 3, N> jv = j.template topRows<3>();
+        const uint32_t free = cfg_.free_axes;
+        const Eigen::Matrix<S, 3, N> jv = task_rows<S, 3, N>(j.template topRows<3>(), free);
         const model::Vec3<S> e = r.x - poses.ee_pos;
         model::VecN<S, N> qd = model::VecN<S, N>::Zero();
         if (cfg_.method == TaskSpaceMethod::kTranspose) {
             const model::Vec3<S> ke = e * cfg_.gain;
-            qd = jv.transpose() * ke;
+            qd = jv.transpose() * ke;  // a free axis has a zero row in jv
         } else {
-            const S l2 = cfg_.method == TaskSpaceMethod::kPseudoinverse ? S(0) : damping_squared(jv, cfg_.damping);
+            const S l2 =
+                cfg_.method == TaskSpaceMethod::kPseudoinverse ? S(0) : damping_squared(jv, cfg_.damping, free);
             const model::Vec3<S> v = r.xd + e * cfg_.gain;
-            if (!damped_pinv_apply(jv, v, l2, qd)) return {model::VecN<S, N>::Zero(), 0u, true};
+            if (!damped_pinv_apply(jv, v, l2, qd, free)) return {model::VecN<S, N>::Zero(), 0u, true};
             if (cfg_.method == TaskSpaceMethod::kNullSpace) {
                 const model::VecN<S, N> z = (cfg_.q_rest - q) * cfg_.k_null;
                 model::VecN<S, N> zn;
-                if (!null_space_project(jv, z, l2, zn)) return {model::VecN<S, N>::Zero(), 0u, true};
+                if (!null_space_project(jv, z, l2, zn, free)) return {model::VecN<S, N>::Zero(), 0u, true};
                 qd = qd + zn;
             }
         }
@@ -84,7 +90,9 @@ public:
     const TaskSpaceConfig<S, N>& config() const { return cfg_; }
 
 private:
-    TaskSpaceConfig<S, N> cfg_{};
+    // Unconfigured: zero gains and no model (update() needs configure() first).
+    TaskSpaceConfig<S, N> cfg_{TaskSpaceMethod::kTranspose, S(0), {S(0), S(0), S(0)}, model::VecN<S, N>::Zero(), S(0),
+                               model::VecN<S, N>::Zero(), nullptr, 0};
 };
 
 }  // namespace tauq::control

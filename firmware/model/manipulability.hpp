@@ -52,8 +52,10 @@ namespace detail {
 // below the rounding noise of the factorisation counts as zero (rank lost):
 // K eps d_max for floating scalars, 0 for fixed point (its noise is
 // absolute, a few LSB; see the header comment).
+// `padded` diagonal entries are unit rows added by the caller (see
+// yoshikawa's free_rows): they are not scaled, so not unscaled either.
 template <typename S, int K>
-S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift) {
+S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift, int padded = 0) {
     using std::sqrt;
     const Eigen::LDLT<Eigen::Matrix<S, K, K>> ldlt(g);
     const Eigen::Matrix<S, K, 1> d = ldlt.vectorD();
@@ -66,7 +68,7 @@ S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift) {
     S w(1);
     for (int k = 0; k < K; ++k) {
         if (!(d(k) > floor)) return S(0);
-        w = w * (sqrt(d(k)) * unscale);
+        w = w * (k < K - padded ? sqrt(d(k)) * unscale : sqrt(d(k)));
     }
     return w;
 }
@@ -108,12 +110,19 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
 }
 
 // sqrt(det(A A^T)) if R <= C, else sqrt(det(A^T A)): the smaller Gram matrix.
+// free_rows (bit r: row r left out; the caller has zeroed it): in A A^T the
+// row's diagonal is set to 1, which leaves the selected rows' determinant;
+// A^T A needs nothing, a zero row adds nothing to it.
 template <typename S, int R, int C>
-S yoshikawa(const Eigen::Matrix<S, R, C>& a) {
+S yoshikawa(const Eigen::Matrix<S, R, C>& a, uint32_t free_rows = 0) {
     const int shift = gram_shift<S, R, C>(a);
     const Eigen::Matrix<S, R, C> as = a * S(1 << shift);
     if constexpr (R <= C) {
-        return sqrt_det_psd<S, R>(gram_rows<S, R, C>(as), shift);
+        Eigen::Matrix<S, R, R> g = gram_rows<S, R, C>(as);
+        int padded = 0;
+        for (int r = 0; r < R; ++r)
+            if (free_rows & (1u << r)) g(r, r) = S(1), ++padded;
+        return sqrt_det_psd<S, R>(g, shift, padded);
     } else {
         const Eigen::Matrix<S, C, R> at = as.transpose();
         return sqrt_det_psd<S, C>(gram_rows<S, C, R>(at), shift);

@@ -70,7 +70,7 @@ S run_all(const tauq::model::ChainParams<S, 3>& p) {
     sink = sink + imp.update(s, tr).torque.tau(1);
     TaskSpaceController<S, 3> ts;
     ts.configure({TaskSpaceMethod::kNullSpace, S(2), {S(1) / S(10), S(1) / S(10), S(0)}, V::Zero(), S(1),
-                  V::Constant(S(10)), &p});
+                  V::Constant(S(10)), &p, 0});
     sink = sink + ts.update(s.q, tr).qd(0);
     SecondOrderIk<S, 3> ik;
     ik.configure({true, S(100), S(20), {S(1) / S(10), S(1) / S(10), S(1) / S(100)}, 1000}, &p);

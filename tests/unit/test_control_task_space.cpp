@@ -9,6 +9,7 @@
 #include "fx/eigen.hpp"
 #include "model/ik.hpp"
 #include "robots/iiwa14.gen.hpp"
+#include "robots/planar2.gen.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "support/to_q16.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
@@ -59,7 +60,7 @@ KinRun run_kinematic(const TaskSpaceController<double, N>& ctl, const VN<N>& q0,
 const VN<3> kRrrQ0(0.2, 0.6, -1.0);
 
 TaskSpaceConfig<double, 3> rrr_config(TaskSpaceMethod m, double gain) {
-    return {m, gain, {0.05, 0.05, 0.0}, VN<3>::Zero(), 0.0, VN<3>::Constant(100), &kRrr3};
+    return {m, gain, {0.05, 0.05, 0.0}, VN<3>::Zero(), 0.0, VN<3>::Constant(100), &kRrr3, 0};
 }
 
 void test_kinematic_controllers_rrr3(void**) {
@@ -98,7 +99,7 @@ void test_null_space_iiwa14(void**) {
     const VN<7> q0 = (VN<7>() << 0.1, 0.5, 0.0, -1.2, 0.0, 0.8, 0.0).finished();
     const V3 target = tauq::model::forward_kinematics(kIiwa, q0).ee_pos + V3(0.1, -0.1, 0.05);
     const VN<7> rest = q0 + (VN<7>() << 0.5, 0, 0.8, 0, -0.5, 0, 0.3).finished();
-    TaskSpaceConfig<double, 7> c{TaskSpaceMethod::kNullSpace, 4, {0, 0, 0}, rest, 2, VN<7>::Constant(10), &kIiwa};
+    TaskSpaceConfig<double, 7> c{TaskSpaceMethod::kNullSpace, 4, {0, 0, 0}, rest, 2, VN<7>::Constant(10), &kIiwa, 0};
     TaskSpaceController<double, 7> ns, plain;
     assert_int_equal(ns.configure(c), ControlStatus::kOk);
     c.method = TaskSpaceMethod::kDampedPseudoinverse;
@@ -109,6 +110,63 @@ void test_null_space_iiwa14(void**) {
                   a.worst_vs_exponential, a.posture_distance, b.posture_distance);
     assert_true(a.worst_vs_exponential < 1e-6);
     assert_true(a.posture_distance < 0.85 * b.posture_distance);
+}
+
+// Row selection: planar2 swings in the x-z plane, so the y row of its
+// position Jacobian is zero and J J^T (3 x 3) is singular; leaving y out
+// (free_axes bit 1) gives the inverse of the 2 x 2 x-z Jacobian, and the
+// task error decays as e0 exp(-K t). rrr3 (3 x 3 Gram, padded) with z left
+// out: the manipulability of the x-y rows.
+void test_free_axes(void**) {
+    const auto& arm = tauq::robots::planar2::kParams;
+    const VN<2> q0(0.5, 0.5);
+    const V3 target(0.8, 0, -1.2);
+    const Eigen::Matrix<double, 6, 2> j = tauq::model::jacobian(arm, q0);
+    Eigen::Matrix2d jxz;
+    jxz << j.row(0), j.row(2);
+    const V3 e = target - tauq::model::forward_kinematics(arm, q0).ee_pos;
+    const VN<2> want = 3 * jxz.inverse() * Eigen::Vector2d(e(0), e(2));
+    const TaskSpaceConfig<double, 2> all{TaskSpaceMethod::kPseudoinverse, 3, {0, 0, 0}, VN<2>::Zero(), 0,
+                                         VN<2>::Constant(100), &arm, 0};
+    TaskSpaceConfig<double, 2> xz = all;
+    xz.free_axes = 2;
+    TaskSpaceController<double, 2> c3, c2;
+    assert_int_equal(c3.configure(all), ControlStatus::kOk);
+    assert_int_equal(c2.configure(xz), ControlStatus::kOk);
+    assert_true(c3.update(q0, {target, V3::Zero(), V3::Zero()}).singular);
+    const VelocityCommand<double, 2> v = c2.update(q0, {target, V3::Zero(), V3::Zero()});
+    assert_false(v.singular);
+    print_message("planar2 pinv, y left out: |qd - K J_xz^-1 e| = %.2e\n", (v.qd - want).norm());
+    assert_true((v.qd - want).norm() < 1e-9);
+    const KinRun r = run_kinematic(c2, q0, target, 3.0);
+    print_message("planar2 pinv, y left out: max |e - e0 exp(-Kt)| %.2e m, |e(3 s)| %.2e m\n", r.worst_vs_exponential,
+                  r.final_error);
+    assert_true(r.worst_vs_exponential < 1e-6);
+    // Damping schedule: w over the selected rows.
+    const DampingConfig<double> d{10.0, 0.1, 0.0};
+    const double w_xz = std::fabs(jxz.determinant());
+    const Eigen::Matrix<double, 3, 2> jv = task_rows<double, 3, 2>(j.topRows<3>(), 2);
+    const double l2 = damping_squared(jv, d, 2), l2_want = 0.01 * (1 - (w_xz / 10) * (w_xz / 10));
+    assert_true(std::fabs(l2 - l2_want) < 1e-12);
+    // The padded 3 x 3 Gram: rrr3 without z.
+    const Eigen::Matrix<double, 6, 3> jr = tauq::model::jacobian(kRrr3, kRrrQ0);
+    const Eigen::Matrix<double, 2, 3> jxy = jr.topRows<2>();
+    const double w_xy = std::sqrt((jxy * jxy.transpose()).determinant());
+    const Eigen::Matrix<double, 3, 3> jr_free = task_rows<double, 3, 3>(jr.topRows<3>(), 4);
+    const double w = tauq::model::detail::yoshikawa<double, 3, 3>(jr_free, 4);
+    using F33 = Eigen::Matrix<q16, 3, 3>;
+    F33 jq;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) jq(row, col) = q16::from_double(jr_free(row, col));
+    const double wq = tauq::model::detail::yoshikawa<q16, 3, 3>(jq, 4).to_double();
+    print_message("rrr3 x-y manipulability %.6f: double %.2e off, Q16 %.2e off\n", w_xy, std::fabs(w - w_xy),
+                  std::fabs(wq - w_xy));
+    assert_true(std::fabs(w - w_xy) < 1e-12 * w_xy);
+    assert_true(std::fabs(wq - w_xy) < 2e-3 * w_xy);
+    // No axis left, or a bit beyond z: refused, the old configuration kept.
+    xz.free_axes = 7;
+    assert_int_equal(c2.configure(xz), ControlStatus::kInvalidGain);
+    assert_int_equal(c2.config().free_axes, 2);
 }
 
 void test_invalid(void**) {
@@ -231,7 +289,7 @@ void test_q16_vs_double(void**) {
         TaskSpaceController<q16, 3> cf;
         const DampingConfig<q16> df{q16::from_double(0.05), q16::from_double(0.05), q16(0)};
         assert_int_equal(cf.configure({m, q16(5), df, F3::Zero(), q16(1), F3::Constant(q16(100)),
-                                       &tauq::robots::rrr3::q16_raw::kParamsQ16}),
+                                       &tauq::robots::rrr3::q16_raw::kParamsQ16, 0}),
                          ControlStatus::kOk);
         const VN<3> qd = cd.update(kRrrQ0, {target, V3::Zero(), V3::Zero()}).qd;
         const F3 qf = cf.update(to_q16(kRrrQ0), {to_q16(V3(target)), F3::Zero(), F3::Zero()}).qd;
@@ -247,6 +305,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_kinematic_controllers_rrr3),
         cmocka_unit_test(test_null_space_iiwa14),
+        cmocka_unit_test(test_free_axes),
         cmocka_unit_test(test_invalid),
         cmocka_unit_test(test_second_order_ik_drift_vs_clik),
         cmocka_unit_test(test_second_order_pose_ik),
