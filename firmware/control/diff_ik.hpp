@@ -7,7 +7,8 @@
 //   closed loop (CLIK):          qdd_d = J^+ (xdd_d + K_D (xd_d - J qd_d)
 //                                              + K_P (x_d - x(q_d)) - J' qd_d)
 // integrated once per tick (semi-implicit Euler: qd_d += qdd_d dt, then
-// q_d += qd_d dt; dt = 1 / rate_hz). The open-loop version accumulates the
+// q_d += qd_d dt; dt = 1 / rate_hz, with the fixed-point remainders carried:
+// control/tick_integrator.hpp). The open-loop version accumulates the
 // integration error as task drift (the seed's "error of some centimeters");
 // CLIK feeds the task error of the reference itself back and removes it.
 // J^+ is the damped pseudoinverse (control/damped_pinv.hpp).
@@ -17,6 +18,7 @@
 #include "control/op_space.hpp"       // TaskReference3
 #include "control/op_space_pose.hpp"  // PoseReference, Vec6
 #include "control/status.hpp"
+#include "control/tick_integrator.hpp"
 #include "control/types.hpp"
 #include "model/dynamics.hpp"
 
@@ -44,14 +46,13 @@ public:
         if (p == nullptr) return ControlStatus::kMissingModel;
         cfg_ = c;
         model_ = p;
-        dt_ = S(1) / S(c.rate_hz);
         return ControlStatus::kOk;
     }
 
     // Start from a joint state (e.g. the measured one, or an IK solution).
     void reset(const model::VecN<S, N>& q, const model::VecN<S, N>& qd) {
-        q_ = q;
-        qd_ = qd;
+        q_.reset(q, cfg_.rate_hz);
+        qd_.reset(qd, cfg_.rate_hz);
     }
 
     // One tick: r is this tick's Cartesian sample, `out` this tick's joint
@@ -60,13 +61,15 @@ public:
     // solve failed.
     bool step(const TaskReference3<S>& r, JointReference<S, N>& out) {
         const model::ChainParams<S, N>& p = *model_;
-        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q_);
+        const model::VecN<S, N>& q = q_.value();
+        const model::VecN<S, N>& qd = qd_.value();
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         const Eigen::Matrix<S, 3, N> jv = j.template topRows<3>();
-        const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, q_, qd_);
+        const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, q, qd);
         model::Vec3<S> a = r.xdd - jdqd.template head<3>();
         if (cfg_.closed_loop) {
-            const model::Vec3<S> v = jv * qd_;
+            const model::Vec3<S> v = jv * qd;
             const model::Vec3<S> ev = r.xd - v;
             const model::Vec3<S> ex = r.x - poses.ee_pos;
             a = a + ev * cfg_.kd + ex * cfg_.kp;
@@ -77,12 +80,14 @@ public:
     // The same for a pose path: r.p, r.r, r.v = [linear; angular], r.a likewise.
     bool step_pose(const PoseReference<S>& r, JointReference<S, N>& out) {
         const model::ChainParams<S, N>& p = *model_;
-        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q_);
+        const model::VecN<S, N>& q = q_.value();
+        const model::VecN<S, N>& qd = qd_.value();
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
-        const Vec6<S> jdqd = model::jdot_qdot(p, q_, qd_);
+        const Vec6<S> jdqd = model::jdot_qdot(p, q, qd);
         Vec6<S> a = r.a - jdqd;
         if (cfg_.closed_loop) {
-            const Vec6<S> v = j * qd_;
+            const Vec6<S> v = j * qd;
             const Vec6<S> ev = r.v - v;
             Vec6<S> ex;
             ex.template head<3>() = r.p - poses.ee_pos;
@@ -92,8 +97,8 @@ public:
         return advance(j, a, out);
     }
 
-    const model::VecN<S, N>& q() const { return q_; }
-    const model::VecN<S, N>& qd() const { return qd_; }
+    const model::VecN<S, N>& q() const { return q_.value(); }
+    const model::VecN<S, N>& qd() const { return qd_.value(); }
 
 private:
     // qdd = J^+ a; out = this tick's reference; then integrate.
@@ -104,23 +109,21 @@ private:
         const S l2 = damping_squared(j, cfg_.damping);
         bool ok = damped_pinv_apply(j, a, l2, qdd);
         if (ok && cfg_.k_null_damping > S(0)) {
-            const model::VecN<S, N> z = qd_ * S(-cfg_.k_null_damping);
+            const model::VecN<S, N> z = qd_.value() * S(-cfg_.k_null_damping);
             model::VecN<S, N> zn;
             ok = null_space_project(j, z, l2, zn);
             if (ok) qdd = qdd + zn;
         }
         if (!ok) qdd = zero;
-        out = {q_, qd_, qdd, zero};
-        qd_ = qd_ + qdd * dt_;
-        q_ = q_ + qd_ * dt_;
+        out = {q_.value(), qd_.value(), qdd, zero};
+        qd_.step(qdd);
+        q_.step(qd_.value());
         return ok;
     }
 
     DiffIkConfig<S> cfg_{};
     const model::ChainParams<S, N>* model_ = nullptr;
-    S dt_ = S(0);
-    model::VecN<S, N> q_ = model::VecN<S, N>::Zero();
-    model::VecN<S, N> qd_ = model::VecN<S, N>::Zero();
+    TickIntegrator<S, N> q_, qd_;  // exact per-tick sums in fixed point (tick_integrator.hpp)
 };
 
 }  // namespace tauq::control
