@@ -180,6 +180,8 @@ private:
             case ConfigItem::kMassDiag: return stage(g.mass_diag);
             case ConfigItem::kBackCalc: return stage(g.back_calc);
             case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
+            case ConfigItem::kShapeVel: return stage(g.shape_vel);
+            case ConfigItem::kShapeAcc: return stage(g.shape_acc);
             case ConfigItem::kTaskKp:
             case ConfigItem::kTaskKd: {
                 if (b.count != 3 && b.count != 6) return proto::Error::kBadPayload;
@@ -199,6 +201,19 @@ private:
             case ConfigItem::kRestGain:
                 if (b.count != 1) return proto::Error::kBadPayload;
                 g.rest_gain = fx::from_raw_q16<S>(b.values[0]);
+                return proto::Error::kNone;
+            case ConfigItem::kTaskDamping: {
+                if (b.count != 3) return proto::Error::kBadPayload;
+                const control::DampingConfig<S> d{fx::from_raw_q16<S>(b.values[0]), fx::from_raw_q16<S>(b.values[1]),
+                                                  fx::from_raw_q16<S>(b.values[2])};
+                if (!control::detail::valid_damping(d)) return proto::Error::kBadValue;
+                g.damping = d;
+                return proto::Error::kNone;
+            }
+            case ConfigItem::kTaskAxes:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                if (b.values[0] < 1 || b.values[0] > 7) return proto::Error::kBadValue;
+                g.task_free_axes = static_cast<uint8_t>(7 & ~b.values[0]);
                 return proto::Error::kNone;
             case ConfigItem::kNullDamping:
                 if (b.count != 1) return proto::Error::kBadPayload;

@@ -24,6 +24,8 @@ enum class ConfigItem : uint8_t {
     kMassDiag = 8,       // decentralized computed torque: constant diagonal mass (all 0: diag M(0))
     kBackCalc = 9,       // pid back-calculation gain 1/Tt, 1/s
     kIntegratorMax = 10, // pid integrator clamp, N·m
+    kShapeVel = 11,      // pid reference shaping (seed 002 eq. 7) q* = q_d + a qd_d + b qdd_d: a, s
+    kShapeAcc = 12,      // ... b, s^2 (both default 0: no shaping)
     // sensing and telemetry
     kEncoders = 20,      // N values: counts per revolution (revolute) or per metre (prismatic), int32 > 0
     kSensors = 21,       // [mode: 0 encoders, 1 ideal (plant velocity), cutoff_hz raw Q16.16]
@@ -36,6 +38,8 @@ enum class ConfigItem : uint8_t {
     kNullDamping = 34,   // [kn]: null-space joint damping of the pose controller, 1/s
     kRestPose = 35,      // N values: task-space null-space resting posture, rad
     kRestGain = 36,      // [k]: gain toward the resting posture, 1/s
+    kTaskDamping = 37,   // [w0, lambda_max, lambda_min]: damped pseudoinverse schedule (control/damped_pinv.hpp)
+    kTaskAxes = 38,      // [mask]: position axes the task-space kinematic controllers control (bit 0 x, 1 y, 2 z; 1..7)
     // apply the staged gains to a controller: [ControllerKind, variant, anti-windup]
     kController = 40,
 };
@@ -50,7 +54,7 @@ enum class ControllerKind : uint8_t {
     kImpedance = 6,       // control/impedance.hpp (3 joints)
     kIkComputedTorque = 7,  // second-order differential IK (variant 0 open loop, 1 CLIK) -> full computed torque
     kTaskKinematic = 8,     // seed 003 sec. 2.6: J^T / J^+ / damped J^+ / null space (variant 0..3) -> qd_cmd,
-                            // integrated to q_d and tracked by the inner joint PD + gravity (kp, kd)
+                            // integrated to q_d and tracked by an inner computed torque (kp 1/s^2, kd 1/s)
 };
 
 // These follow an end-effector reference (the others a joint reference).

@@ -15,6 +15,7 @@
 #include "control/pd.hpp"
 #include "control/pid.hpp"
 #include "control/task_space.hpp"
+#include "control/tick_integrator.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
 #include "fx/generic.hpp"
@@ -27,12 +28,16 @@ struct StagedGains {
     Vec kp = Vec::Zero(), ki = Vec::Zero(), kd = Vec::Zero(), filter_time = Vec::Zero();
     Vec tau_max = Vec::Zero(), ff_vel = Vec::Zero(), ff_acc = Vec::Zero(), mass_diag = Vec::Zero();
     Vec back_calc = Vec::Zero(), integrator_max = Vec::Zero();
+    Vec shape_vel = Vec::Zero(), shape_acc = Vec::Zero();  // pid: eq. 7 reference shaping
     control::Vec6<S> task_kp = control::Vec6<S>::Zero(), task_kd = control::Vec6<S>::Zero();
     model::Vec3<S> task_md = model::Vec3<S>::Ones();
     S task_vmax{0};
     S null_damping{0};
     Vec rest_pose = Vec::Zero();
     S rest_gain{0};
+    uint8_t task_free_axes = 0;  // task-space kinematic controllers: axes left out (bit 0 x, 1 y, 2 z)
+    // Damped pseudoinverses (task-space, IK, pose): w0, lambda_max, lambda_min.
+    control::DampingConfig<S> damping{fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
 };
 
 template <typename S, int N>
@@ -63,7 +68,7 @@ public:
                 c.anti_windup = anti_windup == 0 ? control::AntiWindup::kBackCalculation : control::AntiWindup::kConditional;
                 control::Pid<S, N> fresh;  // a new controller: no integrator history from an older run
                 st = fresh.configure(c);
-                if (st == control::ControlStatus::kOk) pid_ = fresh;
+                if (st == control::ControlStatus::kOk) pid_ = fresh, shape_vel_ = g.shape_vel, shape_acc_ = g.shape_acc;
                 break;
             }
             case ControllerKind::kPd:
@@ -86,7 +91,7 @@ public:
                 if (variant > 1) return control::ControlStatus::kInvalidGain;
                 const control::ComputedTorqueConfig<S, N> c{control::ComputedTorqueVariant::kFull, g.kp, g.kd,
                                                            g.mass_diag, g.tau_max, &robot_};
-                const control::DiffIkConfig<S> ik{variant == 1, g.task_kp(0), g.task_kd(0), damping(),
+                const control::DiffIkConfig<S> ik{variant == 1, g.task_kp(0), g.task_kd(0), g.damping,
                                                   static_cast<int32_t>(rate_), g.null_damping};
                 control::ComputedTorque<S, N> ct = ct_;
                 control::SecondOrderIk<S, N> fresh;
@@ -100,13 +105,16 @@ public:
                 Vec qd_max;
                 for (int i = 0; i < N; ++i) qd_max(i) = robot_.joints[i].qd_max;
                 const control::TaskSpaceConfig<S, N> t{static_cast<control::TaskSpaceMethod>(variant), g.task_kp(0),
-                                                       damping(), g.rest_pose, g.rest_gain, qd_max, &robot_};
-                const control::PdConfig<S, N> inner{g.kp, g.kd, true, g.tau_max, &robot_};
+                                                       g.damping, g.rest_pose, g.rest_gain, qd_max, &robot_,
+                                                       g.task_free_axes};
+                // The inner loop: computed torque with the full model (seed 003: M (kp e + kd e') + c + g).
+                const control::ComputedTorqueConfig<S, N> inner{control::ComputedTorqueVariant::kFull, g.kp, g.kd,
+                                                               g.mass_diag, g.tau_max, &robot_};
                 control::TaskSpaceController<S, N> fresh;
-                control::Pd<S, N> pd = pd_;
+                control::ComputedTorque<S, N> ct = ct_;
                 st = fresh.configure(t);
-                if (st == control::ControlStatus::kOk) st = pd.configure(inner);
-                if (st == control::ControlStatus::kOk) task_ = fresh, pd_ = pd;
+                if (st == control::ControlStatus::kOk) st = ct.configure(inner);
+                if (st == control::ControlStatus::kOk) task_ = fresh, ct_ = ct;
                 break;
             }
             case ControllerKind::kImpedance:
@@ -128,13 +136,14 @@ public:
     // Task-space controllers: torque for an end-effector pose reference.
     control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r) {
         if (kind_ == ControllerKind::kTaskKinematic) {
-            // qd_cmd from the task error, integrated into q_d; the inner PD + g tracks (q_d, qd_cmd).
+            // qd_cmd from the task error, integrated into q_d; the inner computed torque tracks (q_d, qd_cmd).
             const control::VelocityCommand<S, N> v =
                 task_.update(s.q, {r.p, r.v.template head<3>(), r.a.template head<3>()});
-            ik_ref_.q = ik_ref_.q + v.qd / S(static_cast<int>(rate_));
+            task_q_.step(v.qd);
+            ik_ref_.q = task_q_.value();
             ik_ref_.qd = v.qd;
             ik_ref_.qdd = Vec::Zero();
-            return pd_.update(s, ik_ref_);
+            return ct_.update(s, ik_ref_);
         }
         if (kind_ == ControllerKind::kIkComputedTorque) {
             if constexpr (N >= 6) {
@@ -164,7 +173,7 @@ public:
                                               kDetMin(), g.tau_max, &robot_};
             return osp_.configure(c);
         } else if constexpr (N >= 6) {
-            const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, damping(), Vec::Zero(), S(0), g.null_damping,
+            const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, g.damping, Vec::Zero(), S(0), g.null_damping,
                                                      g.tau_max, &robot_};
             return pose_.configure(c);
         } else {
@@ -174,15 +183,12 @@ public:
 
     // Damping of the pseudoinverses: grows below manipulability 0.02 to 0.05,
     // floor 0.001 (docs/controllers.md).
-    static control::DampingConfig<S> damping() {
-        return {fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
-    }
-
     // At START: integrators and filters to rest, the IK state at the measured position.
     void start(const Vec& q) {
         pid_.reset();
         ik_.reset(q, Vec::Zero());
         ik_ref_ = control::JointReference<S, N>::hold(q);
+        task_q_.reset(q, static_cast<int32_t>(rate_));
     }
 
     // The joint reference the IK produced this tick (kIkComputedTorque).
@@ -190,7 +196,13 @@ public:
 
     control::TorqueCommand<S, N> update(const control::JointState<S, N>& s, const control::JointReference<S, N>& r) {
         switch (kind_) {
-            case ControllerKind::kPid: return pid_.update(s, r);
+            case ControllerKind::kPid: {
+                // Seed 002 eq. 7: the PID (its integral too) acts on q* = q_d + a qd_d + b qdd_d, which makes
+                // the designed closed loop track q_d; the reported reference stays q_d.
+                control::JointReference<S, N> shaped = r;
+                shaped.q = r.q + shape_vel_.cwiseProduct(r.qd) + shape_acc_.cwiseProduct(r.qdd);
+                return pid_.update(s, shaped);
+            }
             case ControllerKind::kPd:
             case ControllerKind::kPdGravity: return pd_.update(s, r);
             case ControllerKind::kComputedTorque: return ct_.update(s, r);
@@ -211,6 +223,8 @@ private:
     control::OpSpacePose<S, N> pose_;
     control::SecondOrderIk<S, N> ik_;
     control::TaskSpaceController<S, N> task_;
+    Vec shape_vel_ = Vec::Zero(), shape_acc_ = Vec::Zero();  // the active PID's eq. 7 shaping
+    control::TickIntegrator<S, N> task_q_;  // q_d of the task-space kinematic controllers
     control::JointReference<S, N> ik_ref_ = control::JointReference<S, N>::hold(Vec::Zero());
 };
 

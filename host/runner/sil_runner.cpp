@@ -442,6 +442,9 @@ private:
             stage(ConfigItem::kTaskKp, {raw(k), raw(k), raw(k)}, "kp_task");
             if (!c.rest.empty()) stage(ConfigItem::kRestPose, per_joint(c.rest), "rest");
             stage(ConfigItem::kRestGain, {raw(c.has("k_rest") ? gain("k_rest").at(0) : 1)}, "k_rest");
+            stage(ConfigItem::kTaskAxes, {static_cast<int32_t>(c.task_axes)}, "task_axes");
+            // `lambda`: a constant damping (J J^T + lambda^2 1), as seed 003's dFact = lambda^2.
+            if (c.has("lambda")) stage(ConfigItem::kTaskDamping, {0, 0, raw(gain("lambda").at(0))}, "lambda");
         } else {
             throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
         }
@@ -450,12 +453,14 @@ private:
     }
 
     // Seed 002 eq. 3-7: Km = 1/F, Tm = B/F with B = diag M(0), F the joint's
-    // viscous friction; the eq. 7 reference shaping becomes velocity and
-    // acceleration feedforward of the parallel PID (plus kd qd_d, since the
-    // PID differentiates the measurement).
+    // viscous friction; with `feedforward` the firmware shapes the reference
+    // by eq. 7 (q* = q_d + qd_d / Kp + qdd_d / (Kp Km Kv), its integral
+    // included). ff_vel = kd and ff_acc = kd / Kp put the derivative on the
+    // error of q* (the PID differentiates the measurement); the jerk term
+    // kd qddd_d / (Kp Km Kv) is left out (a trapezoid's jerk is impulses).
     void pid_design(const model::ChainParams<double, N>& pd) {
         const model::VecN<double, N> b = control::mass_diagonal_at_zero(pd);
-        std::vector<double> kp, ki, kd, ffv, ffa;
+        std::vector<double> kp, ki, kd, ffv, ffa, sv, sa;
         for (int i = 0; i < N; ++i) {
             const size_t k = static_cast<size_t>(i);
             control::JointMotorModel<double> jm{};
@@ -471,14 +476,18 @@ private:
             ki.push_back(g.ki);
             kd.push_back(g.kd);
             const bool ff = sc_.controller.feedforward;
-            ffv.push_back(g.kd + (ff ? g.kp * g.ref_vel : 0));
-            ffa.push_back(ff ? g.kp * g.ref_acc + g.kd * g.ref_vel : 0);
+            ffv.push_back(g.kd);
+            ffa.push_back(ff ? g.kd * g.ref_vel : 0);
+            sv.push_back(ff ? g.ref_vel : 0);
+            sa.push_back(ff ? g.ref_acc : 0);
         }
         stage(ConfigItem::kKp, per_joint(kp), "kp");
         stage(ConfigItem::kKi, per_joint(ki), "ki");
         stage(ConfigItem::kKd, per_joint(kd), "kd");
         stage(ConfigItem::kFfVel, per_joint(ffv), "ff_vel");
         stage(ConfigItem::kFfAcc, per_joint(ffa), "ff_acc");
+        stage(ConfigItem::kShapeVel, per_joint(sv), "eq. 7 shaping");
+        stage(ConfigItem::kShapeAcc, per_joint(sa), "eq. 7 shaping");
     }
 
     static int profile_index(const std::string& p) {

@@ -49,6 +49,21 @@ void read_orientation(MapReader& r, Controller& c) {
     if (const auto f = r.get("orientation")) c.orientation = f->boolean();
 }
 
+// `task_axes: [x, z]`: the position axes a task-space kinematic controller
+// controls (a planar arm has two), each at most once.
+unsigned task_axes(const Field& f) {
+    const std::vector<Field> items = f.items();
+    if (items.empty() || items.size() > 3) f.fail("expected a list of 1 to 3 axes among x, y, z");
+    unsigned mask = 0;
+    for (const Field& item : items) {
+        const std::string a = item.one_of({"x", "y", "z"});
+        const unsigned bit = 1u << (a[0] - 'x');
+        if (mask & bit) item.fail("axis '" + a + "' given twice");
+        mask |= bit;
+    }
+    return mask;
+}
+
 }  // namespace
 
 const std::vector<std::string>& controller_kinds() {
@@ -100,6 +115,7 @@ Controller read_controller(const Field& f, const plant::Chain& chain) {
         g.axis("kp_task");
         g.joint("kp", false);
         g.joint("kd", false);
+        if (const auto axes = r.get("task_axes")) c.task_axes = task_axes(*axes);
         if (c.kind == "task_dpinv") g.read("lambda", 1, 0, true, true);
         if (c.kind == "task_nullspace") {
             g.read("lambda", 1, 0, false, false);

@@ -47,6 +47,7 @@ struct Controller {
     bool orientation = false;  // os_id / clik / js_id_ik: 6-D task (position + orientation)
     std::map<std::string, Gain> gains;  // name -> value (kp, kd, wn, zeta, kp_task, kn, vmax, ...)
     std::vector<double> rest;           // task_nullspace: resting posture (DOF entries), else empty
+    unsigned task_axes = 7;             // task_*: controlled position axes, bit 0 x, 1 y, 2 z
 
     bool has(const std::string& gain) const { return gains.count(gain) != 0; }
 };
