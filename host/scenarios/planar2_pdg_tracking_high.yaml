@@ -12,9 +12,11 @@ controller:
   kd: [100, 60]
 reference:
   kind: sinusoid
-  offset: [-pi, 0]
+  # q_d = offset + 0.5 cos(2 pi f t): starts at [-pi, 0] at rest, where the arm is
+  offset: [-pi - 0.5, -0.5]
   amplitude: [0.5, 0.5]
   freq_hz: [2, 0.5]
+  phase: pi/2
 sensors:
   kind: ideal
 expect:

@@ -10,7 +10,7 @@ initial:
 controller:
   kind: pid
   kp: [60, 30]
-  ki: [0.1, 0.1]
+  ki: [100, 100]   # the seed sums error samples (ki * sum e): 0.1 per sample = 100 at 1 kHz
   kd: [10, 6]
 reference:
   kind: step

@@ -3,19 +3,20 @@
 # with model compensation.
 name: planar2_task_dpinv
 robot: planar2
-duration_s: 10
+duration_s: 15
 initial:
   q: [0.5, 0.5]
 controller:
   kind: task_dpinv
   kp_task: 0.6
+  task_axes: [x, z]   # the arm swings in the x-z plane: y is not a task axis
   kp: [60, 30]
   kd: [10, 6]
-  lambda: 1e-6
+  lambda: 1e-3        # m: J J^T + lambda^2 1, the seed's dFact = 1e-6
 reference:
   kind: step
   ee: [0.8, 0, -1.2]
 sensors:
   kind: ideal
 expect:
-  final_ee_error_m: {max: 0.01}
+  final_ee_error_m: {max: 0.001}

@@ -3,15 +3,16 @@
 # with model compensation. Null space: resting posture (0, -pi).
 name: planar2_task_nullspace
 robot: planar2
-duration_s: 10
+duration_s: 15
 initial:
   q: [0.5, 0.5]
 controller:
   kind: task_nullspace
   kp_task: 0.6
+  task_axes: [x, z]   # the arm swings in the x-z plane: y is not a task axis
   kp: [60, 30]
   kd: [10, 6]
-  lambda: 1e-6
+  lambda: 1e-3        # m: J J^T + lambda^2 1, the seed's dFact = 1e-6
   rest: [0, -pi]
   k_rest: [60, 30]
 reference:
@@ -20,4 +21,4 @@ reference:
 sensors:
   kind: ideal
 expect:
-  final_ee_error_m: {max: 0.01}
+  final_ee_error_m: {max: 0.001}

@@ -3,12 +3,13 @@
 # with model compensation.
 name: planar2_task_pinv
 robot: planar2
-duration_s: 10
+duration_s: 15
 initial:
   q: [0.5, 0.5]
 controller:
   kind: task_pinv
   kp_task: 0.6
+  task_axes: [x, z]   # the arm swings in the x-z plane: y is not a task axis
   kp: [60, 30]
   kd: [10, 6]
 reference:
@@ -17,4 +18,4 @@ reference:
 sensors:
   kind: ideal
 expect:
-  final_ee_error_m: {max: 0.01}
+  final_ee_error_m: {max: 0.001}

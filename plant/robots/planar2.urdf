@@ -15,7 +15,7 @@
     <child link="planar2_link_1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="200" velocity="20"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="2000" velocity="20"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 
@@ -33,7 +33,7 @@
     <child link="planar2_link_2"/>
     <origin xyz="0 0 -1" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="200" velocity="20"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="2000" velocity="20"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 
