@@ -18,7 +18,8 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
+	python3-matplotlib python3-numpy chromium
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -130,8 +131,18 @@ HOST_CODE_TESTS += test_sil_metrics
 TEST_LINK_test_sil_metrics := $(SIL_HOST_SRC) $(SCENARIO_SRC) $(PLANT_SRC)
 TEST_LIBS_test_sil_metrics := $(URDF_LIBS) $(SCENARIO_LIBS)
 
+# Plots, replay and run report (host/report/, host/plot/; docs/plots.md): run-directory reader, link FK, the
+# replay page, whose HTML template is embedded in tauq as a generated header.
+REPORT_SRC := $(wildcard host/report/*.cpp)
+REPLAY_TEMPLATE := $(GEN)/report/replay_template.gen.hpp
+$(REPLAY_TEMPLATE): host/report/replay_template.html
+	@mkdir -p $(@D)
+	@{ echo '// Generated from $< by the Makefile: do not edit.'; echo '#pragma once'; \
+	   echo 'constexpr char kReplayTemplate[] = R"tauq_html('; cat $<; echo ')tauq_html";'; } > $@.tmp && mv $@.tmp $@
+$(BUILD)/host/host/report/replay_page.o: $(REPLAY_TEMPLATE)
+
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
-TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp)
+TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp) $(REPORT_SRC)
 TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
