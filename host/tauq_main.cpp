@@ -22,6 +22,7 @@
 #include "host/cli/model_command.hpp"
 #include "host/cli/plot_command.hpp"
 #include "host/cli/replay_command.hpp"
+#include "host/cli/report_command.hpp"
 #include "host/cli/scenario_command.hpp"
 #include "host/cli/sil_command.hpp"
 #include "host/cli/suite_command.hpp"
@@ -41,6 +42,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_suite_command(app);
     tauq::cli::add_plot_command(app);
     tauq::cli::add_replay_command(app);
+    tauq::cli::add_report_command(app);
 }
 
 // "tauq" or "tauq model": the command the message is about.

@@ -106,7 +106,17 @@ std::vector<std::string> move_files(const std::string& from, const std::string& 
     std::vector<std::string> names;
     for (const fs::directory_entry& e : fs::directory_iterator(from))
         if (e.is_regular_file()) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
+    static const std::vector<std::string> order{"joint_positions", "joint_velocities", "ee_position", "ee_velocity",
+                                                "ee_speed", "ee_path_3d", "joint_torques", "error_norm"};
+    const auto rank = [](const std::string& name) {
+        std::string stem = fs::path(name).stem().string();
+        if (stem.rfind("compare_", 0) == 0) stem = stem.substr(8);
+        const auto it = std::find(order.begin(), order.end(), stem);
+        return static_cast<size_t>(it - order.begin());
+    };
+    std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+        return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+    });
     fs::create_directories(to);
     for (const std::string& n : names) fs::rename(fs::path(from) / n, fs::path(to) / n);
     fs::remove_all(from);

@@ -41,7 +41,9 @@ void write_fk_file(const report::RunRecord& run, const std::string& robot, const
 void run_plot_script(const std::string& python, const std::vector<PlotJob>& jobs, const std::string& work_dir);
 
 // Renames every file of `from` into `to` (created if needed) and removes
-// `from`; returns the moved file names, sorted.
+// `from`; returns the moved file names in reading order: joint positions,
+// velocities, EE position, velocity, speed, path, torques, error norm
+// (as the seeds' reports show them), then any other name sorted.
 std::vector<std::string> move_files(const std::string& from, const std::string& to);
 
 // A scratch directory next to `near` (same file system, so renames are
