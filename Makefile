@@ -162,7 +162,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -170,6 +170,8 @@ help:
 	@echo "make firmware  cross-compiled Cortex-M3 image $(SELFTEST_ELF)"
 	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
+	@echo "               and $(OUT)/report.html (figures, replays, comparisons)"
+	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
@@ -314,6 +316,8 @@ TEST_ENTRIES := \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
+	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
+	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
@@ -331,7 +335,15 @@ run: $(HOST_SELFTEST) $(SELFTEST_ELF) $(TAUQ)
 	@echo "== firmware self-test in QEMU mps2-an385 -> $(OUT)/selftest/qemu.txt"
 	@tests/target/run_qemu.sh $(SELFTEST_ELF) 60 | tee $(OUT)/selftest/qemu.txt
 	@echo "== SIL suite: every host/scenarios/*.yaml -> $(OUT)/<scenario>/, $(OUT)/summary.md"
-	@$(TAUQ) suite host/scenarios -o $(OUT)
+	@status=0; $(TAUQ) suite host/scenarios -o $(OUT) || status=$$?; \
+	if [ $$status -le 1 ]; then \
+		echo "== run report: figures, replays, comparisons -> $(OUT)/report.html"; \
+		$(TAUQ) report $(OUT) || exit $$?; \
+	fi; exit $$status
+
+# Key figures for docs/ (docs/plots.md lists them) from the runs in $(OUT)/ (after make run).
+figures: $(TAUQ)
+	host/plot/key_figures.sh $(TAUQ) $(OUT) docs/figures
 
 clean:
 	rm -rf $(BUILD) $(OUT)
