@@ -56,7 +56,13 @@ std::string python_interpreter(const std::string& option) {
 }
 
 void write_fk_file(const report::RunRecord& run, const std::string& robot, const std::string& path) {
-    const plant::Chain chain = plant::load_chain(resolve_robot(robot.empty() ? run.robot : robot));
+    std::string urdf;
+    try {
+        urdf = resolve_robot(robot.empty() ? run.robot : robot);
+    } catch (const InputError& e) {  // e.g. a URDF path relative to the scenario file
+        throw InputError(run.dir + "/metrics.json: robot: " + e.what() + " (tauq plot and tauq replay take --robot)");
+    }
+    const plant::Chain chain = plant::load_chain(urdf);
     if (chain.dof() != run.dof)
         throw InputError(run.dir + ": the log has " + std::to_string(run.dof) + " joints, robot '" + chain.name + "' has " +
                          std::to_string(chain.dof()) + " (give the right one with --robot)");

@@ -207,7 +207,7 @@ def plot_error_norm(runs, out_dir, name, title):
         axes[1].plot(run.t, run.ee_error, color=c, lw=1.3,
                      label=run.label() if len(runs) > 1 else "desired: %s" % run.desired_source)
     # The controller's own error: joint error (rad) for joint-space, task error (m) for task-space controllers.
-    finish_axes(axes[0], "e_norm\n(rad joint-space,\nm task-space)")
+    finish_axes(axes[0], "e_norm (rad or m)")
     finish_axes(axes[1], "EE error |x - x_des| (m)", legend=len(runs) == 1)
     axes[1].set_xlabel("t (s)")
     return save(fig, out_dir, name)

@@ -5,7 +5,8 @@
 # operational-space, impedance, task-space Jacobian): all figures are
 # written and none is blank (pixel variance and ink, checked in Python; the
 # checker itself is shown to reject a blank image), the comparison overlay of
-# several runs, and bad input (missing directory or file, missing column,
+# several runs, `tauq report` on a small suite output (links, comparisons,
+# an errored run), and bad input (missing directory or file, missing column,
 # empty log, bad number, runs of different robots, no interpreter): exit 2,
 # a message naming the file/line/column, nothing written.
 #   TAUQ=/path/to/tauq tests/cli/test_tauq_plot.sh      (about 45 s)
@@ -95,6 +96,39 @@ if expect_ok "plot overlay" plot "$tmp/runs/rrr3_js_full" "$tmp/runs/rrr3_js_gra
     check_py "overlay of 3 runs: ${#compare[@]} compare_*.png, not blank" "$nonblank" "${files[@]}"
 fi
 if ls -a "$tmp/figs" "$tmp/runs" | grep -q '\.tmp'; then fail "scratch directories left behind"; else pass "no scratch directories left"; fi
+
+# tauq report on a hand-made suite output: two runs, one errored entry, one comparison group.
+rep=$tmp/report_out
+mkdir -p "$rep"
+cp -r "$tmp/runs/rrr3_js_full" "$tmp/runs/rrr3_js_gravity" "$rep/"
+rm -rf "$rep/rrr3_js_full/figures"
+"$py" -c '
+import json, sys
+row = lambda n, c, o: {"name": n, "robot": "rrr3", "controller": c, "scalar": "fixed", "outcome": o,
+                       "error": None if o != "error" else "timed out", "rms_joint_error_rad": [0.1, 0.2],
+                       "max_ee_error_m": 0.5, "settling_time_s": None, "peak_torque_nm": [10, -20], "failures": []}
+json.dump({"dir": "host/scenarios", "passed": 2, "failed": 0, "errors": 1,
+           "scenarios": [row("rrr3_js_full", "computed_torque/full", "pass"),
+                         row("rrr3_js_gravity", "computed_torque/gravity", "pass"),
+                         row("rrr3_js_lost", "computed_torque/full", "error")]}, open(sys.argv[1], "w"))' "$rep/summary.json"
+printf '# test\njs | full vs gravity | rrr3_js_full rrr3_js_gravity rrr3_js_lost\n' >"$tmp/comparisons.txt"
+if expect_ok "report" report "$rep" --comparisons "$tmp/comparisons.txt"; then
+    check_py "report: every linked figure and replay exists, the errored run is listed" '
+import os, re, sys
+out = sys.argv[1]
+html = open(os.path.join(out, "report.html")).read()
+imgs = re.findall(r"<img src=\"([^\"]+)\"", html)
+links = re.findall(r"<a href=\"([^\"#]+)\"", html)
+missing = [p for p in imgs + links if not os.path.isfile(os.path.join(out, p))]
+assert not missing, missing
+assert len([i for i in imgs if i.startswith("compare/js/")]) == 7, imgs
+assert len([i for i in imgs if "/figures/" in i]) == 16, len(imgs)
+assert sum(1 for l in links if l.endswith("replay.html")) >= 2
+assert "rrr3_js_lost" in html and "no figures" in html and "timed out" in html
+assert not [n for n in os.listdir(out) if ".tmp" in n]
+print("%d figures and %d links, all present; the errored run listed with its reason" % (len(imgs), len(links)))' "$rep"
+fi
+expect_error "report without summary.json" "summary.json: missing" report "$tmp/runs"
 
 # Bad input: exit 2, message, nothing written.
 good=$tmp/runs/rrr3_js_full
