@@ -168,7 +168,6 @@ void run(const ReportOptions& o) {
         drawn.push_back(g);
     }
     for (const PlotJob& j : jobs) fs::create_directories(j.out_dir);
-    std::cerr << "tauq report: plotting " << fk_of.size() << " runs and " << drawn.size() << " comparisons\n";
     if (!jobs.empty()) run_plot_script(python, jobs, scratch.path());
 
     // Everything made: move it into place.
