@@ -316,6 +316,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
+	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
 	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \

@@ -180,8 +180,6 @@ private:
             case ConfigItem::kMassDiag: return stage(g.mass_diag);
             case ConfigItem::kBackCalc: return stage(g.back_calc);
             case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
-            case ConfigItem::kShapeVel: return stage(g.shape_vel);
-            case ConfigItem::kShapeAcc: return stage(g.shape_acc);
             case ConfigItem::kTaskKp:
             case ConfigItem::kTaskKd: {
                 if (b.count != 3 && b.count != 6) return proto::Error::kBadPayload;

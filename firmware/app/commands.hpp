@@ -24,8 +24,6 @@ enum class ConfigItem : uint8_t {
     kMassDiag = 8,       // decentralized computed torque: constant diagonal mass (all 0: diag M(0))
     kBackCalc = 9,       // pid back-calculation gain 1/Tt, 1/s
     kIntegratorMax = 10, // pid integrator clamp, N·m
-    kShapeVel = 11,      // pid reference shaping (seed 002 eq. 7) q* = q_d + a qd_d + b qdd_d: a, s
-    kShapeAcc = 12,      // ... b, s^2 (both default 0: no shaping)
     // sensing and telemetry
     kEncoders = 20,      // N values: counts per revolution (revolute) or per metre (prismatic), int32 > 0
     kSensors = 21,       // [mode: 0 encoders, 1 ideal (plant velocity), cutoff_hz raw Q16.16]

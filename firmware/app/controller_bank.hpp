@@ -28,7 +28,6 @@ struct StagedGains {
     Vec kp = Vec::Zero(), ki = Vec::Zero(), kd = Vec::Zero(), filter_time = Vec::Zero();
     Vec tau_max = Vec::Zero(), ff_vel = Vec::Zero(), ff_acc = Vec::Zero(), mass_diag = Vec::Zero();
     Vec back_calc = Vec::Zero(), integrator_max = Vec::Zero();
-    Vec shape_vel = Vec::Zero(), shape_acc = Vec::Zero();  // pid: eq. 7 reference shaping
     control::Vec6<S> task_kp = control::Vec6<S>::Zero(), task_kd = control::Vec6<S>::Zero();
     model::Vec3<S> task_md = model::Vec3<S>::Ones();
     S task_vmax{0};
@@ -68,7 +67,7 @@ public:
                 c.anti_windup = anti_windup == 0 ? control::AntiWindup::kBackCalculation : control::AntiWindup::kConditional;
                 control::Pid<S, N> fresh;  // a new controller: no integrator history from an older run
                 st = fresh.configure(c);
-                if (st == control::ControlStatus::kOk) pid_ = fresh, shape_vel_ = g.shape_vel, shape_acc_ = g.shape_acc;
+                if (st == control::ControlStatus::kOk) pid_ = fresh;
                 break;
             }
             case ControllerKind::kPd:
@@ -196,13 +195,7 @@ public:
 
     control::TorqueCommand<S, N> update(const control::JointState<S, N>& s, const control::JointReference<S, N>& r) {
         switch (kind_) {
-            case ControllerKind::kPid: {
-                // Seed 002 eq. 7: the PID (its integral too) acts on q* = q_d + a qd_d + b qdd_d, which makes
-                // the designed closed loop track q_d; the reported reference stays q_d.
-                control::JointReference<S, N> shaped = r;
-                shaped.q = r.q + shape_vel_.cwiseProduct(r.qd) + shape_acc_.cwiseProduct(r.qdd);
-                return pid_.update(s, shaped);
-            }
+            case ControllerKind::kPid: return pid_.update(s, r);
             case ControllerKind::kPd:
             case ControllerKind::kPdGravity: return pd_.update(s, r);
             case ControllerKind::kComputedTorque: return ct_.update(s, r);
@@ -223,7 +216,6 @@ private:
     control::OpSpacePose<S, N> pose_;
     control::SecondOrderIk<S, N> ik_;
     control::TaskSpaceController<S, N> task_;
-    Vec shape_vel_ = Vec::Zero(), shape_acc_ = Vec::Zero();  // the active PID's eq. 7 shaping
     control::TickIntegrator<S, N> task_q_;  // q_d of the task-space kinematic controllers
     control::JointReference<S, N> ik_ref_ = control::JointReference<S, N>::hold(Vec::Zero());
 };

@@ -453,14 +453,17 @@ private:
     }
 
     // Seed 002 eq. 3-7: Km = 1/F, Tm = B/F with B = diag M(0), F the joint's
-    // viscous friction; with `feedforward` the firmware shapes the reference
-    // by eq. 7 (q* = q_d + qd_d / Kp + qdd_d / (Kp Km Kv), its integral
-    // included). ff_vel = kd and ff_acc = kd / Kp put the derivative on the
-    // error of q* (the PID differentiates the measurement); the jerk term
-    // kd qddd_d / (Kp Km Kv) is left out (a trapezoid's jerk is impulses).
+    // viscous friction. The eq. 7 feedforward makes the designed loop track
+    // q_d exactly on the linear model B q'' + F q' = u of eq. 2; in the
+    // firmware's parallel PID that is the model's own inverse,
+    // u_ff = F qd_d + B qdd_d (= qd_d / Km + Tm / Km qdd_d), plus kd qd_d since
+    // the PID differentiates the measurement. (Eq. 7's q* applied to a PID on
+    // the error would lead q_d by qd_d / Kp: eq. 5 is the transfer function of
+    // a position loop around a PI velocity loop, whose reference path has no
+    // PID zero.)
     void pid_design(const model::ChainParams<double, N>& pd) {
         const model::VecN<double, N> b = control::mass_diagonal_at_zero(pd);
-        std::vector<double> kp, ki, kd, ffv, ffa, sv, sa;
+        std::vector<double> kp, ki, kd, ffv, ffa;
         for (int i = 0; i < N; ++i) {
             const size_t k = static_cast<size_t>(i);
             control::JointMotorModel<double> jm{};
@@ -476,18 +479,14 @@ private:
             ki.push_back(g.ki);
             kd.push_back(g.kd);
             const bool ff = sc_.controller.feedforward;
-            ffv.push_back(g.kd);
-            ffa.push_back(ff ? g.kd * g.ref_vel : 0);
-            sv.push_back(ff ? g.ref_vel : 0);
-            sa.push_back(ff ? g.ref_acc : 0);
+            ffv.push_back(g.kd + (ff ? 1 / jm.km : 0));
+            ffa.push_back(ff ? jm.tm / jm.km : 0);
         }
         stage(ConfigItem::kKp, per_joint(kp), "kp");
         stage(ConfigItem::kKi, per_joint(ki), "ki");
         stage(ConfigItem::kKd, per_joint(kd), "kd");
         stage(ConfigItem::kFfVel, per_joint(ffv), "ff_vel");
         stage(ConfigItem::kFfAcc, per_joint(ffa), "ff_acc");
-        stage(ConfigItem::kShapeVel, per_joint(sv), "eq. 7 shaping");
-        stage(ConfigItem::kShapeAcc, per_joint(sa), "eq. 7 shaping");
     }
 
     static int profile_index(const std::string& p) {

@@ -13,7 +13,7 @@ controller:
 reference:
   kind: sinusoid
   # q_d = offset + 0.5 cos(2 pi f t): starts at [-pi, 0] at rest, where the arm is
-  offset: [-pi - 0.5, -0.5]
+  offset: [-3.641592653589793, -0.5]   # [-pi - 0.5, -0.5]
   amplitude: [0.5, 0.5]
   freq_hz: [2, 0.5]
   phase: pi/2

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Fixed point against double: the same seed suite gives the same metrics.
+
+Usage: compare_scalars.py FIXED_DIR DOUBLE_DIR
+
+Both are `tauq suite` outputs of host/scenarios (--scalar fixed, --scalar
+double). For every scenario in both, each error metric of the fixed run must
+lie within  |fixed - double| <= rel * |double| + abs  of the double run:
+
+  rms_joint_error_rad, max_joint_error_rad (largest joint)   rel 5 %, abs 2e-4 rad
+  rms_ee_error_m, max_ee_error_m, final_ee_error_m            rel 5 %, abs 2e-4 m
+  settling_time_s                                             rel 2 %, abs 5 ms (both measured, or neither)
+
+Q16.16 resolves 1.5e-5 rad and m, so the absolute terms are about 13 LSB.
+Runs that are chaotic by design (seed 003's P controller at ten times the
+gains, which the seed calls a "chaotic rotation") are listed in CHAOTIC and
+only required to run. Prints one line per scenario, the worst ratio of
+difference to tolerance, and exits 1 if any metric is outside.
+"""
+import json
+import math
+import os
+import sys
+
+CHAOTIC = {"planar2_p_tracking_high"}
+
+TOL = {
+    "rms_joint_error_rad": (0.05, 2e-4),
+    "max_joint_error_rad": (0.05, 2e-4),
+    "rms_ee_error_m": (0.05, 2e-4),
+    "max_ee_error_m": (0.05, 2e-4),
+    "final_ee_error_m": (0.05, 2e-4),
+    "settling_time_s": (0.02, 5e-3),
+}
+
+
+def scalar(v):
+    if isinstance(v, list):
+        return max(v) if v else None
+    return v
+
+
+def main():
+    if len(sys.argv) != 3:
+        print(__doc__.split("\n")[2], file=sys.stderr)
+        return 2
+    fixed_dir, double_dir = sys.argv[1], sys.argv[2]
+    names = sorted(n for n in os.listdir(fixed_dir) if os.path.isfile(os.path.join(fixed_dir, n, "metrics.json")))
+    bad, worst_all, compared = 0, 0.0, 0
+    for name in names:
+        path_d = os.path.join(double_dir, name, "metrics.json")
+        if not os.path.isfile(path_d):
+            print("FAIL %s: no double run in %s" % (name, double_dir))
+            bad += 1
+            continue
+        with open(os.path.join(fixed_dir, name, "metrics.json")) as f:
+            mf = json.load(f)
+        with open(path_d) as f:
+            md = json.load(f)
+        if name in CHAOTIC:
+            print("skip %s: chaotic by design (seed 003), both ran" % name)
+            continue
+        worst, what, notes = 0.0, "", []
+        for key, (rel, ab) in TOL.items():
+            a, b = scalar(mf.get(key)), scalar(md.get(key))
+            if a is None and b is None:
+                continue
+            if a is None or b is None or (isinstance(a, float) and math.isnan(a)):
+                notes.append("%s fixed %s, double %s" % (key, a, b))
+                worst = math.inf
+                continue
+            ratio = abs(a - b) / (rel * abs(b) + ab)
+            if ratio > worst:
+                worst, what = ratio, "%s fixed %.6g double %.6g" % (key, a, b)
+        compared += 1
+        ok = worst <= 1.0
+        bad += 0 if ok else 1
+        worst_all = max(worst_all, worst)
+        print("%s %s: worst %.2f of the tolerance (%s)%s" % (
+            "PASS" if ok else "FAIL", name, worst, what or "-", "; " + "; ".join(notes) if notes else ""))
+    print("%d scenarios compared: %d within tolerance, %d not; worst %.2f of the tolerance" % (
+        compared, compared - bad, bad, worst_all))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
