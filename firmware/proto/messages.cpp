@@ -105,6 +105,7 @@ void sensor_fields(IO& io, T& m) {
     io.u32(m.status);
     io.count(m.n, 1, kMaxJoints);
     io.i32s(m.counts, m.n);
+    if ((m.status & kSensorHasRates) != 0) io.i32s(m.rates, m.n);
 }
 
 template <class IO, class T>

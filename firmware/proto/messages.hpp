@@ -46,11 +46,16 @@ struct Stop {
     uint8_t category;  // IEC 60204-1 stop category: 0 or 1 (checked by the command handler)
 };
 
+// SENSOR status bit: joint rates follow the counts (the plant's ideal
+// velocity sensors, which the SIL HAL serves through read_velocities).
+constexpr uint32_t kSensorHasRates = 1u << 8;
+
 struct Sensor {
     uint32_t tick;
-    uint32_t status;  // status bits of the plant/sensors
+    uint32_t status;  // status bits of the plant/sensors (kSensorHasRates)
     uint8_t n;
     int32_t counts[kMaxJoints];  // encoder counts, multi-turn
+    int32_t rates[kMaxJoints];   // raw Q16.16 rad/s (m/s); on the wire only with kSensorHasRates
 };
 
 struct Actuator {
