@@ -175,7 +175,7 @@ $(DEPS_STAMP): Makefile host/tools/deps.sh
 
 all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
 
-firmware: $(SELFTEST_ELF) size
+firmware: $(SELFTEST_ELF) $(CONTROL_ELFS) size
 
 # ---------------------------------------------------------------------------
 # Compile rules. Each also writes a compile_commands.json fragment.
@@ -279,6 +279,21 @@ $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(
 
 $(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+
+# Control images for processor-in-the-loop (docs/pil.md): per built-in robot,
+# the Application<q16, N> of firmware/app on the board, lockstep over UART0.
+CONTROL_MAIN := firmware/app/control_main.cpp
+CONTROL_ELFS := $(patsubst %,$(TARGET_DIR)/%/tauq-fw.elf,$(ROBOTS))
+CONTROL_OBJS := $(call obj,$(TARGET_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC))
+
+$(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+
+$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
+	@tests/target/check_image_symbols.sh $(ARM_NM) $@
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<

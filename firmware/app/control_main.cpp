@@ -1,0 +1,100 @@
+// Entry point of the per-robot control image (processor-in-the-loop): the
+// same Application<q16, N> the SIL runner ticks, fed over the HAL link.
+//
+// Built once per robot with TAUQ_ROBOT=<name> (the namespace of its
+// generated table robots/<name>.gen.hpp). Lockstep: the host's HELLO sets the
+// control rate and creates the application; every SENSOR frame hands its
+// sample to the board's lockstep mailbox, runs one tick and answers ACTUATOR
+// (then TELEMETRY when due); commands are answered ACK/NACK/HELLO. A refused
+// or repeated frame is NACKed with its error code. Nothing reads wall time.
+#include <optional>
+
+// Before any Eigen header: the firmware's Eigen configuration.
+#include "fx/eigen.hpp"
+#include "app/application.hpp"
+#include "app/robot_id.hpp"
+#include "mps2-an385/lockstep.hpp"
+#include "proto/endpoint.hpp"
+#include "tauq/hal/hal.hpp"
+
+#ifndef TAUQ_ROBOT
+#error "build with -DTAUQ_ROBOT=<robot> (a namespace of build/gen/robots/<robot>.gen.hpp)"
+#endif
+#define TAUQ_STRINGIFY2(x) #x
+#define TAUQ_STRINGIFY(x) TAUQ_STRINGIFY2(x)
+#include TAUQ_STRINGIFY(robots/TAUQ_ROBOT.gen.hpp)
+
+namespace {
+
+using namespace tauq;
+namespace robot = robots::TAUQ_ROBOT;
+constexpr int N = robot::kDof;
+using App = app::Application<fx::q16, N>;
+
+// Static, not on the stack: the endpoint's buffers and the application are
+// the image's largest objects.
+proto::Endpoint g_link;
+std::optional<App> g_app;
+proto::Message g_in, g_out;
+
+void nack(uint16_t seq, proto::Error e) {
+    g_out = {};
+    g_out.type = proto::MsgType::kNack;
+    g_out.nack = {seq, static_cast<uint8_t>(e)};
+    g_link.send(&g_out);
+}
+
+void on_sensor(const proto::Sensor& s) {
+    if (!g_app || s.n != N) {
+        nack(g_in.seq, !g_app ? proto::Error::kBadState : proto::Error::kBadPayload);
+        return;
+    }
+    hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N);
+    g_app->tick();
+    const hal::mps2::lockstep::Actuation a = hal::mps2::lockstep::actuation();
+    g_out = {};
+    g_out.type = proto::MsgType::kActuator;
+    g_out.actuator.echoed_seq = g_in.seq;
+    g_out.actuator.fault = 0;
+    g_out.actuator.state = static_cast<uint8_t>(g_app->state());
+    g_out.actuator.n = N;
+    for (int j = 0; j < N; ++j) g_out.actuator.tau[j] = a.torques[j];
+    g_link.send(&g_out);
+    g_out = {};
+    if (g_app->telemetry(&g_out)) g_link.send(&g_out);
+}
+
+void on_message() {
+    if (g_in.type == proto::MsgType::kSensor) {
+        on_sensor(g_in.sensor);
+        return;
+    }
+    if (g_in.type == proto::MsgType::kHello && !g_app) {
+        const uint32_t rate = g_in.hello.tick_hz != 0 ? g_in.hello.tick_hz : hal::tick_hz();
+        g_app.emplace(robot::kParamsQ16, rate, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)));
+    }
+    if (!g_app) {
+        nack(g_in.seq, proto::Error::kBadState);
+        return;
+    }
+    g_out = {};
+    g_app->handle(g_in, &g_out);
+    g_link.send(&g_out);
+}
+
+}  // namespace
+
+int main() {
+    hal::init();
+    hal::mps2::lockstep::serve(N);
+    for (;;) {
+        switch (g_link.poll(&g_in)) {
+            case proto::RxEvent::kNone: break;
+            case proto::RxEvent::kMessage: on_message(); break;
+            case proto::RxEvent::kRejected:
+                nack(g_link.rx_seq_valid() ? g_in.seq : 0, g_link.rx_error());
+                break;
+            case proto::RxEvent::kRepeat: break;  // counted by the endpoint; the host sends none
+        }
+    }
+}

@@ -1,0 +1,27 @@
+// Lockstep sensing on the board under processor-in-the-loop: the plant runs
+// on the host, so encoder counts (and the plant's ideal joint rates) arrive
+// as SENSOR frames over UART0 and the torques leave as ACTUATOR frames. The
+// control program hands each SENSOR sample to this mailbox before it ticks
+// the application; the HAL's read_encoders / read_velocities serve it and
+// command_torques fills the outgoing side. Nothing here reads time.
+#pragma once
+
+#include <cstdint>
+
+namespace tauq::hal::mps2::lockstep {
+
+// Joints the HAL serves from now on (0 until called: the self-test image).
+void serve(unsigned joints);
+// The sample of this tick; rates may be null (no velocity sensor).
+void deliver(const int32_t* counts, const int32_t* rates, unsigned n);
+
+// What the firmware did to the actuators since the last deliver().
+struct Actuation {
+    const int32_t* torques;  // raw Q16.16 N·m, served-joint entries (0 while disabled)
+    bool commanded;          // command_torques was called this tick
+    bool enabled;            // power stage closed (motors_enable, not yet disabled)
+    bool brake;              // brake engaged
+};
+Actuation actuation();
+
+}  // namespace tauq::hal::mps2::lockstep
