@@ -20,6 +20,7 @@
 
 #include "host/cli/gains_command.hpp"
 #include "host/cli/model_command.hpp"
+#include "host/cli/pil_command.hpp"
 #include "host/cli/scenario_command.hpp"
 #include "host/cli/sil_command.hpp"
 #include "host/cli/suite_command.hpp"
@@ -36,6 +37,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_gains_command(app);
     tauq::cli::add_scenario_command(app);
     tauq::cli::add_sil_command(app);
+    tauq::cli::add_pil_command(app);
     tauq::cli::add_suite_command(app);
 }
 

@@ -1,0 +1,110 @@
+// `tauq pil`: see pil_command.hpp.
+#include "host/cli/pil_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include "host/cli/input_error.hpp"
+#include "host/cli/model_command.hpp"
+#include "host/cli/run_report.hpp"
+#include "host/runner/pil_runner.hpp"
+#include "host/runner/qemu_process.hpp"
+#include "host/scenario/scenario_loader.hpp"
+
+namespace tauq::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PilCliOptions {
+    std::string file;
+    std::string out;
+    std::string qemu = "qemu-system-arm";
+    std::string image;  // empty: the built image of the scenario's robot
+    int icount_shift = 0;
+    double duration_s = 0;  // 0: the scenario's
+    double timeout_s = 5;
+};
+
+// build/target/mps2-an385/<robot>/tauq-fw.elf next to this binary (build/host/bin/tauq),
+// or under $TAUQ_TARGET_DIR.
+std::string default_image(const std::string& robot) {
+    fs::path dir;
+    if (const char* env = std::getenv("TAUQ_TARGET_DIR"); env != nullptr && *env != '\0') {
+        dir = env;
+    } else {
+        std::error_code ec;
+        const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+        dir = ec ? fs::path("build/target/mps2-an385") : exe.parent_path() / ".." / ".." / "target" / "mps2-an385";
+    }
+    return (dir / robot / "tauq-fw.elf").lexically_normal().string();
+}
+
+void on_signal(int sig) {
+    runner::QemuProcess::kill_all_from_signal();
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+void show_progress(double fraction) {
+    std::fprintf(stderr, "\r  %3.0f %%", fraction * 100);
+    std::fflush(stderr);
+}
+
+void run(const PilCliOptions& o) {
+    scenario::LoadOptions options;
+    options.robots_dir = robots_dir();
+    const scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    runner::PilOptions po;
+    po.qemu = o.qemu;
+    po.image = o.image.empty() ? default_image(sc.robot) : o.image;
+    po.icount_shift = o.icount_shift;
+    po.reply_timeout_s = o.timeout_s;
+    if (o.duration_s < 0) throw InputError("--duration: must be positive (s)");
+    if (o.duration_s > 0) po.duration_s = o.duration_s;
+    if (o.timeout_s <= 0) throw InputError("--timeout: must be positive (s)");
+    if (o.icount_shift < 0 || o.icount_shift > 10) throw InputError("--icount-shift: 0..10");
+    std::error_code ec;
+    if (!fs::is_regular_file(po.image, ec))
+        throw InputError("no control image " + po.image + " for robot " + sc.robot +
+                         " (build it with `make firmware`, or give --image ELF)");
+    const fs::path dir = o.out.empty() ? fs::path("out") / "pil" / sc.name : fs::path(o.out);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+    const bool tty = isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
+    const runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
+    if (tty) std::fprintf(stderr, "\r        \r");
+    report_run(sc, r, dir.string());
+}
+
+}  // namespace
+
+void add_pil_command(CLI::App& app) {
+    auto o = std::make_shared<PilCliOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "pil",
+        "run one scenario processor-in-the-loop: the robot's Cortex-M3 control image in QEMU (mps2-an385) against "
+        "the ODE plant, in lockstep over UART0; DIR/log.csv, DIR/metrics.json as `tauq sil` writes them");
+    cmd->add_option("scenario", o->file, "scenario file (YAML, docs/scenario-format.md; SI units, radians)")->required();
+    cmd->add_option("-o,--out", o->out, "output directory (default: out/pil/<scenario name>)");
+    cmd->add_option("--qemu", o->qemu, "QEMU system emulator (default: qemu-system-arm on PATH)");
+    cmd->add_option("--image", o->image,
+                    "control image ELF (default: build/target/mps2-an385/<robot>/tauq-fw.elf next to this tauq, "
+                    "or under $TAUQ_TARGET_DIR)");
+    cmd->add_option("--duration", o->duration_s, "run only the first S seconds of the scenario (default: all)");
+    cmd->add_option("--timeout", o->timeout_s, "seconds (host wall clock) to wait for each reply (default: 5)");
+    cmd->add_option("--icount-shift", o->icount_shift, "QEMU -icount shift=S: one instruction = 2^S ns (default 0)");
+    cmd->footer(
+        "The run fails (exit 2, with a dump of the last frames) on a CRC error, a sequence gap, a NACK or a reply "
+        "missing for --timeout seconds; QEMU is always stopped. Only the fixed-point (Q16.16) build runs on the "
+        "target: its tau_raw column equals tauq sil's on every tick (docs/pil.md).");
+    cmd->callback([o] { run(*o); });
+}
+
+}  // namespace tauq::cli

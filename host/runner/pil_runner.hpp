@@ -1,0 +1,32 @@
+// One PIL run: the cross-compiled control image (firmware/app/control_main.cpp)
+// in QEMU against the same ODE plant, commands and log as a SIL run.
+//
+// The host does the HELLO handshake (protocol version, DOF, tick rate, robot
+// id), sends the scenario's commands (ScenarioProgram) and waits for each ACK,
+// then per tick sends a SENSOR frame (encoder counts and the plant's ideal
+// rates), waits for the ACTUATOR answer and TELEMETRY, applies the torques
+// and steps the plant (RunPlant). Any CRC error, sequence gap, NACK, reply
+// that is not the expected one, or reply missing for reply_timeout_s (host
+// wall clock) throws std::runtime_error with a dump of the last frames.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "host/runner/sil_runner.hpp"
+
+namespace tauq::runner {
+
+struct PilOptions {
+    std::string qemu = "qemu-system-arm";
+    std::string image;              // the robot's tauq-fw.elf
+    int icount_shift = 0;
+    double reply_timeout_s = 5;
+    std::optional<double> duration_s;  // run only this long (shorter than the scenario)
+};
+
+using PilResult = SilResult;
+
+PilResult run_pil(const scenario::Scenario& sc, const PilOptions& o, void (*progress)(double) = nullptr);
+
+}  // namespace tauq::runner

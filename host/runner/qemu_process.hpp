@@ -1,0 +1,56 @@
+// QEMU running one firmware image with UART0 on a UNIX-domain socket: the
+// host listens on DIR/uart0.sock before QEMU starts, QEMU connects as the
+// chardev client, and the host reads and writes the UART's bytes on the
+// accepted connection (no network, no port numbers). QEMU's own output goes
+// to DIR/qemu.log. The process is always reaped: by the destructor (also on
+// exceptions), by reap_all() from a signal handler, and by the kernel if the
+// host dies (PR_SET_PDEATHSIG).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tauq::runner {
+
+struct QemuOptions {
+    std::string qemu = "qemu-system-arm";
+    std::string machine = "mps2-an385";
+    std::string image;          // ELF
+    int icount_shift = 0;       // -icount shift=S: one instruction = 2^S ns of virtual time
+    bool gdb = false;           // -s -S: halted, gdb server on :1234
+    double connect_timeout_s = 5;
+};
+
+class QemuProcess {
+public:
+    // Starts QEMU and waits (at most connect_timeout_s) for its UART to
+    // connect; throws std::runtime_error with QEMU's log if it does not.
+    explicit QemuProcess(const QemuOptions& o);
+    ~QemuProcess();
+    QemuProcess(const QemuProcess&) = delete;
+    QemuProcess& operator=(const QemuProcess&) = delete;
+
+    void write(const uint8_t* data, std::size_t len);
+    // Bytes received within timeout_s (host wall clock); empty on timeout.
+    // Throws if QEMU closed the UART (it exited).
+    std::vector<uint8_t> read(double timeout_s);
+
+    // The command line, for messages.
+    const std::string& command_line() const { return command_line_; }
+    // QEMU's stderr/stdout so far (for a diagnosis).
+    std::string log_tail() const;
+    // Kills and reaps QEMU now; later calls do nothing.
+    void stop();
+
+    // Async-signal-safe: SIGKILL to every live QEMU this process started.
+    static void kill_all_from_signal();
+
+private:
+    std::string dir_, command_line_;
+    int listen_fd_ = -1, fd_ = -1;
+    int pid_ = -1;
+};
+
+}  // namespace tauq::runner

@@ -1,0 +1,107 @@
+#include "host/runner/run_plant.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "plant/ode_plant.hpp"
+#include "plant/payload.hpp"
+#include "plant/plant_backend.hpp"
+#include "tauq/hal/hal.hpp"
+
+namespace tauq::runner {
+namespace {
+
+class DisturbedBackend final : public hal::sil::Backend {
+public:
+    DisturbedBackend(plant::PlantBackend& inner, const plant::Plant& plant, std::vector<scenario::Disturbance> loads)
+        : inner_(inner), plant_(plant), loads_(std::move(loads)) {}
+    unsigned joint_count() const override { return inner_.joint_count(); }
+    void read_encoders(int32_t* counts, unsigned n) const override { inner_.read_encoders(counts, n); }
+    bool read_velocities(int32_t* rate_raw, unsigned n) const override { return inner_.read_velocities(rate_raw, n); }
+    void apply_torques(const int32_t* torque_raw, unsigned n) override {
+        int32_t sum[hal::kMaxJoints] = {};
+        const double t = plant_.time();
+        for (unsigned j = 0; j < n && j < hal::kMaxJoints; ++j) {
+            double extra = 0;
+            for (const scenario::Disturbance& d : loads_)
+                if (t >= d.start_s && t < d.end_s) extra += d.value[j];
+            sum[j] = static_cast<int32_t>(torque_raw[j] + std::llround(extra * 65536.0));
+        }
+        inner_.apply_torques(sum, n);
+    }
+    void disable() override { inner_.disable(); }
+    void enable() override { inner_.enable(); }
+    void set_brake(bool engaged) override { inner_.set_brake(engaged); }
+
+private:
+    plant::PlantBackend& inner_;
+    const plant::Plant& plant_;
+    std::vector<scenario::Disturbance> loads_;
+};
+
+plant::PlantOptions plant_options(const scenario::Scenario& sc) {
+    plant::PlantOptions o;
+    o.control_period = 1.0 / sc.rate_hz;
+    o.substeps = sc.plant.substeps;
+    o.counts_per_rev = static_cast<double>(sc.plant.counts_per_rev);
+    o.counts_per_metre = static_cast<double>(sc.plant.counts_per_m);
+    o.noise_counts = sc.plant.noise_counts;
+    o.seed = sc.plant.seed;
+    o.viscous = sc.plant.viscous;
+    o.coulomb = sc.plant.coulomb;
+    int forces = 0;
+    for (const scenario::Disturbance& d : sc.disturbances) {
+        if (d.kind == "joint_torque") continue;  // DisturbedBackend
+        if (d.kind != "ee_force")
+            throw std::runtime_error("disturbance '" + d.kind + "' is not supported by tauq sil yet");
+        if (++forces > 1) throw std::runtime_error("tauq sil supports one ee_force disturbance per run");
+        for (int i = 0; i < 3; ++i) o.wrench.force[i] = d.value[static_cast<size_t>(i)];
+        o.wrench.t_start = d.start_s;
+        o.wrench.t_end = std::isinf(d.end_s) ? 1e300 : d.end_s;
+    }
+    return o;
+}
+
+
+}  // namespace
+
+struct RunPlant::Parts {
+    Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads)
+        : plant(body, plant_options(sc)), backend(plant), disturbed(backend, plant, std::move(loads)) {}
+    plant::OdePlant plant;
+    plant::PlantBackend backend;
+    DisturbedBackend disturbed;
+};
+
+namespace {
+plant::Chain plant_body(const scenario::Scenario& sc) {
+    const double ee_offset[3] = {0, 0, 0};
+    return sc.plant.payload_kg > 0 ? plant::with_payload(sc.chain, sc.plant.payload_kg, ee_offset) : sc.chain;
+}
+std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
+    std::vector<scenario::Disturbance> loads;
+    for (const scenario::Disturbance& d : sc.disturbances)
+        if (d.kind == "joint_torque") loads.push_back(d);
+    return loads;
+}
+}  // namespace
+
+RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0)
+    : parts_(new Parts(sc, plant_body(sc), joint_loads(sc))) {
+    parts_->plant.reset(q0.data(), qd0.empty() ? nullptr : qd0.data());
+}
+RunPlant::~RunPlant() = default;
+
+hal::sil::Backend& RunPlant::backend() { return parts_->disturbed; }
+
+void RunPlant::tick() {
+    parts_->backend.tick();
+    if (parts_->plant.diverged())
+        throw std::runtime_error("the plant diverged at t = " + std::to_string(parts_->plant.time()) + " s");
+}
+
+const std::vector<double>& RunPlant::q() const { return parts_->plant.q(); }
+const std::vector<double>& RunPlant::qd() const { return parts_->plant.qd(); }
+
+}  // namespace tauq::runner

@@ -1,0 +1,34 @@
+// The plant side of a SIL or PIL run: the ODE plant of the scenario (payload,
+// friction, encoder model, end-effector force) at its initial state, behind a
+// hal::sil::Backend that adds the scenario's joint-torque disturbances to
+// whatever the firmware commands. tick() advances one control period.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "host/scenario/scenario.hpp"
+#include "sil/sil.hpp"
+
+namespace tauq::runner {
+
+class RunPlant {
+public:
+    // Throws std::runtime_error for a disturbance the plant cannot model.
+    RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0);
+    ~RunPlant();
+
+    // What the firmware's HAL calls reach (SIL binds it; PIL feeds it the ACTUATOR frames).
+    hal::sil::Backend& backend();
+    // One control period under the held torques; throws if the plant diverged.
+    void tick();
+    const std::vector<double>& q() const;
+    const std::vector<double>& qd() const;
+
+    struct Parts;
+
+private:
+    std::unique_ptr<Parts> parts_;
+};
+
+}  // namespace tauq::runner
