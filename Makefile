@@ -18,7 +18,8 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
+	gdb-multiarch
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -151,7 +152,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report pil debug-target
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -159,6 +160,8 @@ help:
 	@echo "make firmware  cross-compiled Cortex-M3 image $(SELFTEST_ELF)"
 	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
+	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
+	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
@@ -295,6 +298,25 @@ $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 	@tests/target/check_image_symbols.sh $(ARM_NM) $@
 
+# PIL (docs/pil.md): every scenario through the image and compared with SIL.
+PIL_COMPARE := tests/target/pil_vs_sil.sh
+# make test: these three in full (about N s of CI, docs/pil.md).
+PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
+pil: $(TAUQ) $(CONTROL_ELFS)
+	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --out $(OUT)/pil host/scenarios/*.yaml
+
+# QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
+# drives the image once gdb continues; without, UART0 is on stdio.
+ROBOT ?= rrr3
+debug-target: $(TARGET_DIR)/$(ROBOT)/tauq-fw.elf $(if $(SCENARIO),$(TAUQ))
+	@echo "attach: gdb-multiarch $< -ex 'target remote localhost:1234'"
+ifneq ($(SCENARIO),)
+	$(TAUQ) pil $(SCENARIO) --gdb --image $< -o $(OUT)/debug/$(ROBOT)
+else
+	$(QEMU) -M mps2-an385 -nographic -monitor none -semihosting-config enable=on,target=native \
+		-icount shift=0 -serial stdio -kernel $< -s -S
+endif
+
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<
 
@@ -318,9 +340,12 @@ TEST_ENTRIES := \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
+	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
-	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
+	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
+	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
+	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(PIL_TEST_SCENARIOS)"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)

@@ -31,6 +31,7 @@ struct PilCliOptions {
     int icount_shift = 0;
     double duration_s = 0;  // 0: the scenario's
     double timeout_s = 5;
+    bool gdb = false;
 };
 
 // build/target/mps2-an385/<robot>/tauq-fw.elf next to this binary (build/host/bin/tauq),
@@ -67,6 +68,8 @@ void run(const PilCliOptions& o) {
     po.image = o.image.empty() ? default_image(sc.robot) : o.image;
     po.icount_shift = o.icount_shift;
     po.reply_timeout_s = o.timeout_s;
+    po.gdb = o.gdb;
+    if (o.gdb && o.timeout_s == 5) po.reply_timeout_s = 3600;  // a person at the debugger
     if (o.duration_s < 0) throw InputError("--duration: must be positive (s)");
     if (o.duration_s > 0) po.duration_s = o.duration_s;
     if (o.timeout_s <= 0) throw InputError("--timeout: must be positive (s)");
@@ -77,7 +80,10 @@ void run(const PilCliOptions& o) {
                          " (build it with `make firmware`, or give --image ELF)");
     const fs::path dir = o.out.empty() ? fs::path("out") / "pil" / sc.name : fs::path(o.out);
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
-    const bool tty = isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
+    if (o.gdb)
+        std::fprintf(stderr, "QEMU starts halted; attach with:\n  gdb-multiarch %s -ex 'target remote localhost:1234'\n",
+                     po.image.c_str());
+    const bool tty = !o.gdb && isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
     const runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
     if (tty) std::fprintf(stderr, "\r        \r");
     report_run(sc, r, dir.string());
@@ -100,6 +106,9 @@ void add_pil_command(CLI::App& app) {
     cmd->add_option("--duration", o->duration_s, "run only the first S seconds of the scenario (default: all)");
     cmd->add_option("--timeout", o->timeout_s, "seconds (host wall clock) to wait for each reply (default: 5)");
     cmd->add_option("--icount-shift", o->icount_shift, "QEMU -icount shift=S: one instruction = 2^S ns (default 0)");
+    cmd->add_flag("--gdb", o->gdb,
+                  "start QEMU halted with a gdb server on localhost:1234 (attach gdb-multiarch, then `continue`); "
+                  "replies may take up to an hour unless --timeout says otherwise");
     cmd->footer(
         "The run fails (exit 2, with a dump of the last frames) on a CRC error, a sequence gap, a NACK or a reply "
         "missing for --timeout seconds; QEMU is always stopped. Only the fixed-point (Q16.16) build runs on the "

@@ -49,6 +49,7 @@ public:
         qo.qemu = o_.qemu;
         qo.image = o_.image;
         qo.icount_shift = o_.icount_shift;
+        qo.gdb = o_.gdb;
         QemuProcess qemu(qo);
         qemu_ = &qemu;
         n_ = sc_.dof;

@@ -21,6 +21,7 @@ struct PilOptions {
     std::string qemu = "qemu-system-arm";
     std::string image;              // the robot's tauq-fw.elf
     int icount_shift = 0;
+    bool gdb = false;               // QEMU halted with a gdb server on :1234 (-s -S)
     double reply_timeout_s = 5;
     std::optional<double> duration_s;  // run only this long (shorter than the scenario)
 };

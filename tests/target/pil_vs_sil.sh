@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Bit-exactness of the control image: runs each scenario with `tauq sil`
+# (fixed point, on the host) and `tauq pil` (the Cortex-M3 image in QEMU) and
+# requires the tau_raw columns of the two log.csv files to be identical on
+# every tick PIL ran. Exit 0 if all match, 1 if one differs or a run failed.
+#
+#   pil_vs_sil.sh [--duration S] [--out DIR] SCENARIO.yaml...
+#
+# --duration S: PIL runs only the first S seconds (SIL runs the whole scenario
+# and the comparison covers PIL's ticks). Environment: TAUQ (the tauq binary).
+set -uo pipefail
+
+tauq=${TAUQ:-build/host/bin/tauq}
+duration=()
+out=""
+while [[ $# -gt 0 ]]; do
+    case $1 in
+        --duration) duration=(--duration "$2"); shift 2 ;;
+        --out) out=$2; shift 2 ;;
+        -*) echo "pil_vs_sil.sh: unknown option $1" >&2; exit 2 ;;
+        *) break ;;
+    esac
+done
+[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] SCENARIO.yaml..." >&2; exit 2; }
+[[ -x $tauq ]] || { echo "pil_vs_sil.sh: no tauq at $tauq" >&2; exit 2; }
+if [[ -z $out ]]; then
+    out=$(mktemp -d)
+    trap 'rm -rf "$out"' EXIT
+fi
+
+# Prints "ticks compared" or the first differing tick; exit 1 on a difference.
+compare() {
+    awk -F, '
+        FNR == 1 { for (i = 1; i <= NF; ++i) if ($i ~ /^tau_raw[0-9]+$/) col[FILENAME, ++ncol[FILENAME]] = i; next }
+        FILENAME == ARGV[1] { for (j = 1; j <= ncol[FILENAME]; ++j) sil[FNR, j] = $(col[FILENAME, j]); nsil = FNR; next }
+        {
+            if (ncol[FILENAME] != ncol[ARGV[1]]) { print "different joint counts"; bad = 1; exit }
+            if (FNR > nsil) { print "PIL has more ticks than SIL"; bad = 1; exit }
+            for (j = 1; j <= ncol[FILENAME]; ++j)
+                if ($(col[FILENAME, j]) != sil[FNR, j]) {
+                    printf "tick %d (t = %s s) joint %d: SIL tau_raw %s, PIL %s\n", FNR - 2, $1, j, sil[FNR, j], $(col[FILENAME, j])
+                    bad = 1; exit
+                }
+            n = FNR - 1
+        }
+        END { if (!bad) printf "%d ticks identical\n", n; exit bad }
+    ' "$1" "$2"
+}
+
+failed=0
+for scenario in "$@"; do
+    name=$(basename "$scenario" .yaml)
+    "$tauq" sil "$scenario" --scalar fixed -o "$out/$name/sil" >"$out/$name.sil.txt" 2>&1
+    rc=$?
+    if [[ $rc -ge 2 ]]; then
+        echo "FAIL $name: tauq sil exited $rc"; sed 's/^/    /' "$out/$name.sil.txt"; failed=1; continue
+    fi
+    "$tauq" pil "$scenario" "${duration[@]}" -o "$out/$name/pil" >"$out/$name.pil.txt" 2>&1
+    rc=$?
+    if [[ $rc -ge 2 ]]; then
+        echo "FAIL $name: tauq pil exited $rc"; sed 's/^/    /' "$out/$name.pil.txt"; failed=1; continue
+    fi
+    if result=$(compare "$out/$name/sil/log.csv" "$out/$name/pil/log.csv"); then
+        echo "ok   $name: $result"
+    else
+        echo "FAIL $name: $result"; failed=1
+    fi
+done
+exit $failed
