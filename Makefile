@@ -152,7 +152,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report pil debug-target
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report pil debug-target bench-target
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -161,6 +161,7 @@ help:
 	@echo "make test      build everything and run every test (unit, sanitizers, QEMU, link checks)"
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
+	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
@@ -316,6 +317,41 @@ else
 	$(QEMU) -M mps2-an385 -nographic -monitor none -semihosting-config enable=on,target=native \
 		-icount shift=0 -serial stdio -kernel $< -s -S
 endif
+
+# Target cost (make bench-target, docs/performance.md "Target cost"): bench
+# builds of the control image per robot that has scenarios -- fixed point on
+# the M3, float on the M3 (soft float) and on the M4F (mps2-an386, hard
+# float) -- each tick measured with SysTick under -icount.
+BENCH_ROBOTS := rrr3 planar2 omni3 iiwa14
+BENCH_DIR := $(BUILD)/target/bench
+M4F_DIR := $(BUILD)/target/mps2-an386
+ARM_M4F_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARM_M4F_CXXFLAGS := $(filter-out $(ARM_ARCH),$(ARM_CXXFLAGS)) $(ARM_M4F_ARCH)
+ARM_M4F_LDFLAGS := $(filter-out $(ARM_ARCH),$(ARM_LDFLAGS)) $(ARM_M4F_ARCH)
+$(eval $(call compile_rule,$(M4F_DIR),$(ARM_CXX),$(ARM_M4F_CXXFLAGS)))
+BENCH_BUILDS := m3-fixed m3-float m4f-float
+BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(BENCH_DIR)/$(b)/%/tauq-fw.elf,$(BENCH_ROBOTS)))
+
+$(BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+$(BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+$(BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+
+$(BENCH_DIR)/m3-%/tauq-fw.elf: $(BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+$(BENCH_DIR)/m4f-float/%/tauq-fw.elf: $(BENCH_DIR)/m4f-float/%/control_main.o \
+		$(call obj,$(M4F_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_M4F_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+
+BENCH_TARGET_JSON := $(BUILD)/bench/target.json
+bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
+	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(BENCH_DIR) \
+		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<

@@ -13,9 +13,14 @@
 #include "fx/eigen.hpp"
 #include "app/application.hpp"
 #include "app/robot_id.hpp"
+#include "model/params_convert.hpp"
 #include "mps2-an385/lockstep.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
+#ifdef TAUQ_BENCH
+#include "mps2-an385/stack_paint.hpp"
+#include "mps2-an385/systick.hpp"
+#endif
 
 #ifndef TAUQ_ROBOT
 #error "build with -DTAUQ_ROBOT=<robot> (a namespace of build/gen/robots/<robot>.gen.hpp)"
@@ -29,7 +34,31 @@ namespace {
 using namespace tauq;
 namespace robot = robots::TAUQ_ROBOT;
 constexpr int N = robot::kDof;
-using App = app::Application<fx::q16, N>;
+#ifdef TAUQ_SCALAR
+using Scalar = TAUQ_SCALAR;
+// Converted at start-up (the comparison builds only).
+const model::ChainParams<Scalar, N> g_params =
+    model::convert_params<Scalar>(robot::kParams, [](double v) { return static_cast<Scalar>(v); });
+#else
+using Scalar = fx::q16;
+constexpr const model::ChainParams<Scalar, N>& g_params = robot::kParamsQ16;
+#endif
+using App = app::Application<Scalar, N>;
+
+#ifdef TAUQ_BENCH
+// SysTick counts of one call of f (handles reloads; the tick is far shorter
+// than 65535 periods).
+template <typename F>
+uint32_t systick_counts(F&& f) {
+    namespace st = hal::mps2::systick;
+    const uint32_t period = st::reload() + 1u;
+    const uint32_t n0 = st::ticks(), c0 = st::current();
+    f();
+    const uint32_t c1 = st::current(), n1 = st::ticks();
+    return (n1 - n0) * period + c0 - c1;  // modulo 2^32: exact while the true value fits
+}
+uint16_t clamp16(uint32_t v) { return v > 0xFFFFu ? 0xFFFFu : static_cast<uint16_t>(v); }
+#endif
 
 // Static, not on the stack: the endpoint's buffers and the application are
 // the image's largest objects.
@@ -50,18 +79,31 @@ void on_sensor(const proto::Sensor& s) {
         return;
     }
     hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N);
+#ifdef TAUQ_BENCH
+    const uint16_t cost = clamp16(systick_counts([] { g_app->tick(); }));
+#else
     g_app->tick();
+#endif
     const hal::mps2::lockstep::Actuation a = hal::mps2::lockstep::actuation();
     g_out = {};
     g_out.type = proto::MsgType::kActuator;
     g_out.actuator.echoed_seq = g_in.seq;
+#ifdef TAUQ_BENCH
+    g_out.actuator.fault = cost;
+#else
     g_out.actuator.fault = 0;
+#endif
     g_out.actuator.state = static_cast<uint8_t>(g_app->state());
     g_out.actuator.n = N;
     for (int j = 0; j < N; ++j) g_out.actuator.tau[j] = a.torques[j];
     g_link.send(&g_out);
     g_out = {};
-    if (g_app->telemetry(&g_out)) g_link.send(&g_out);
+    if (g_app->telemetry(&g_out)) {
+#ifdef TAUQ_BENCH
+        g_out.telemetry.fault = clamp16(hal::mps2::stack_paint::high_water_bytes());
+#endif
+        g_link.send(&g_out);
+    }
 }
 
 void on_message() {
@@ -71,7 +113,7 @@ void on_message() {
     }
     if (g_in.type == proto::MsgType::kHello && !g_app) {
         const uint32_t rate = g_in.hello.tick_hz != 0 ? g_in.hello.tick_hz : hal::tick_hz();
-        g_app.emplace(robot::kParamsQ16, rate, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)));
+        g_app.emplace(g_params, rate, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)));
     }
     if (!g_app) {
         nack(g_in.seq, proto::Error::kBadState);
@@ -85,6 +127,9 @@ void on_message() {
 }  // namespace
 
 int main() {
+#ifdef TAUQ_BENCH
+    hal::mps2::stack_paint::paint();
+#endif
     hal::init();
     hal::mps2::lockstep::serve(N);
     for (;;) {

@@ -41,6 +41,8 @@ constexpr uintptr_t kCcr = 0xE000ED14u;
 constexpr uintptr_t kShcsr = 0xE000ED24u;
 constexpr uint32_t kCcrDiv0Trap = 1u << 4;
 constexpr uint32_t kShcsrFaultsEnable = (1u << 16) | (1u << 17) | (1u << 18);
+constexpr uintptr_t kCpacr = 0xE000ED88u;
+constexpr uint32_t kCpacrCp10Cp11Full = 0xFu << 20;
 
 void run(void (**first)(), void (**last)()) {
     for (; first != last; ++first) {
@@ -81,6 +83,12 @@ const VectorTable g_vector_table = {
 };
 
 void Reset_Handler() {
+#if defined(__ARM_FP)
+    // Hard-float comparison builds (Cortex-M4F on mps2-an386): the FPU is
+    // off at reset, and the first FP instruction would fault without this.
+    scb(kCpacr) |= kCpacrCp10Cp11Full;
+    __asm__ volatile("dsb\n\tisb" ::: "memory");
+#endif
     for (uint32_t *src = _sidata, *dst = _sdata; dst < _edata;) {
         *dst++ = *src++;
     }

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "host/runner/pil_runner.hpp"
 #include "host/runner/qemu_process.hpp"
 #include "host/scenario/scenario_loader.hpp"
+#include "host/sil/run_log.hpp"
 
 namespace tauq::cli {
 namespace {
@@ -32,7 +34,29 @@ struct PilCliOptions {
     double duration_s = 0;  // 0: the scenario's
     double timeout_s = 5;
     bool gdb = false;
+    std::string machine = "mps2-an385";
+    bool tick_cost = false;
 };
+
+// DIR/target_cost.json of a bench image's run: instructions per tick in RUN.
+void write_tick_cost(const runner::PilResult& r, int shift, const fs::path& dir) {
+    std::vector<uint32_t> c = r.tick_counts;
+    if (c.empty()) throw std::runtime_error("--tick-cost: no tick in RUN was measured");
+    std::sort(c.begin(), c.end());
+    double sum = 0;
+    for (uint32_t v : c) sum += v;
+    // SysTick counts the 25 MHz core clock; under -icount shift=S one instruction is 2^S ns.
+    const double per_count = 40.0 / static_cast<double>(1 << shift);
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "{\"icount_shift\": %d, \"instructions_per_count\": %g, \"ticks\": %zu, "
+                  "\"instructions_mean\": %.0f, \"instructions_median\": %.0f, \"instructions_max\": %.0f, "
+                  "\"saturated\": %s, \"stack_bytes\": %u}\n",
+                  shift, per_count, c.size(), sum / static_cast<double>(c.size()) * per_count,
+                  c[c.size() / 2] * per_count, c.back() * per_count, c.back() >= 0xFFFFu ? "true" : "false",
+                  r.stack_bytes);
+    sil::write_file_atomic((dir / "target_cost.json").string(), text);
+}
 
 // build/target/mps2-an385/<robot>/tauq-fw.elf next to this binary (build/host/bin/tauq),
 // or under $TAUQ_TARGET_DIR.
@@ -69,6 +93,8 @@ void run(const PilCliOptions& o) {
     po.icount_shift = o.icount_shift;
     po.reply_timeout_s = o.timeout_s;
     po.gdb = o.gdb;
+    po.machine = o.machine;
+    po.tick_cost = o.tick_cost;
     if (o.gdb && o.timeout_s == 5) po.reply_timeout_s = 3600;  // a person at the debugger
     if (o.duration_s < 0) throw InputError("--duration: must be positive (s)");
     if (o.duration_s > 0) po.duration_s = o.duration_s;
@@ -86,6 +112,11 @@ void run(const PilCliOptions& o) {
     const bool tty = !o.gdb && isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
     const runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
     if (tty) std::fprintf(stderr, "\r        \r");
+    if (o.tick_cost) {
+        std::error_code mk;
+        fs::create_directories(dir, mk);
+        write_tick_cost(r, o.icount_shift, dir);
+    }
     report_run(sc, r, dir.string());
 }
 
@@ -109,6 +140,10 @@ void add_pil_command(CLI::App& app) {
     cmd->add_flag("--gdb", o->gdb,
                   "start QEMU halted with a gdb server on localhost:1234 (attach gdb-multiarch, then `continue`); "
                   "replies may take up to an hour unless --timeout says otherwise");
+    cmd->add_option("--machine", o->machine, "QEMU board (default mps2-an385; mps2-an386 for the M4F bench image)");
+    cmd->add_flag("--tick-cost", o->tick_cost,
+                  "the image is a bench build (make bench-target): write DIR/target_cost.json, instructions per "
+                  "control tick in RUN counted with SysTick under -icount (instructions, not cycles)");
     cmd->footer(
         "The run fails (exit 2, with a dump of the last frames) on a CRC error, a sequence gap, a NACK or a reply "
         "missing for --timeout seconds; QEMU is always stopped. Only the fixed-point (Q16.16) build runs on the "

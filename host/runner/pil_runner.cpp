@@ -1,5 +1,6 @@
 #include "host/runner/pil_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +51,7 @@ public:
         qo.image = o_.image;
         qo.icount_shift = o_.icount_shift;
         qo.gdb = o_.gdb;
+        qo.machine = o_.machine;
         QemuProcess qemu(qo);
         qemu_ = &qemu;
         n_ = sc_.dof;
@@ -70,7 +72,11 @@ public:
             for (int64_t k = 0; k < ticks; ++k) {
                 const std::vector<double> q = plant.q(), qd = plant.qd();
                 proto::Telemetry tel{};
-                tick(plant, &tel);
+                const uint16_t cost = tick(plant, &tel);
+                if (o_.tick_cost && tel.state == static_cast<uint8_t>(app::State::kRun)) {
+                    result.tick_counts.push_back(cost);
+                    result.stack_bytes = std::max<uint32_t>(result.stack_bytes, tel.fault);
+                }
                 const sil::TickRecord r = program.record(k, q, qd, tel);
                 state = r.state;
                 bool sat = false;
@@ -179,7 +185,8 @@ private:
     }
 
     // One lockstep tick: SENSOR -> ACTUATOR (+ TELEMETRY), torques to the plant.
-    void tick(RunPlant& plant, proto::Telemetry* telemetry) {
+    // Returns ACTUATOR.fault (the tick's cost in bench images).
+    uint16_t tick(RunPlant& plant, proto::Telemetry* telemetry) {
         hal::sil::Backend& b = plant.backend();
         proto::Message s{};
         s.type = proto::MsgType::kSensor;
@@ -210,6 +217,7 @@ private:
         const proto::Message t = receive(what);
         if (t.type != proto::MsgType::kTelemetry) throw std::runtime_error(what + ": expected TELEMETRY, got " + type_name(t.type));
         if (telemetry != nullptr) *telemetry = t.telemetry;
+        return a.actuator.fault;
     }
 
     const Scenario& sc_;

@@ -24,9 +24,18 @@ struct PilOptions {
     bool gdb = false;               // QEMU halted with a gdb server on :1234 (-s -S)
     double reply_timeout_s = 5;
     std::optional<double> duration_s;  // run only this long (shorter than the scenario)
+    std::string machine = "mps2-an385";  // mps2-an386: the Cortex-M4F comparison build
+    bool tick_cost = false;         // a bench image: ACTUATOR.fault = SysTick counts of the tick
 };
 
-using PilResult = SilResult;
+struct PilResult : SilResult {
+    explicit PilResult(int dof) : SilResult(dof) {}
+    // With tick_cost: per tick in RUN, the SysTick counts of the firmware's
+    // tick (ACTUATOR.fault; 65535 = at least that), and the deepest stack
+    // (bytes) the image saw (TELEMETRY.fault).
+    std::vector<uint32_t> tick_counts;
+    uint32_t stack_bytes = 0;
+};
 
 PilResult run_pil(const scenario::Scenario& sc, const PilOptions& o, void (*progress)(double) = nullptr);
 
