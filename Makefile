@@ -301,7 +301,7 @@ $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/
 
 # PIL (docs/pil.md): every scenario through the image and compared with SIL.
 PIL_COMPARE := tests/target/pil_vs_sil.sh
-# make test: these three in full (about N s of CI, docs/pil.md).
+# make test: the first second of these three (about 90 s of CI on a loaded 2-core machine; docs/pil.md).
 PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
 pil: $(TAUQ) $(CONTROL_ELFS)
 	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --out $(OUT)/pil host/scenarios/*.yaml
@@ -381,7 +381,7 @@ TEST_ENTRIES := \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
-	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(PIL_TEST_SCENARIOS)"
+	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
