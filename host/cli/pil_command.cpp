@@ -117,7 +117,13 @@ void run(const PilCliOptions& o) {
         fs::create_directories(dir, mk);
         write_tick_cost(r, o.icount_shift, dir);
     }
-    report_run(sc, r, dir.string());
+    // The expect: bounds are about the whole run: a shortened one is not judged by them.
+    scenario::Scenario judged = sc;
+    if (po.duration_s && *po.duration_s * sc.rate_hz < static_cast<double>(sc.ticks)) {
+        judged.expect.clear();
+        std::printf("  --duration %g s: the scenario's expect: bounds are not evaluated\n", *po.duration_s);
+    }
+    report_run(judged, r, dir.string());
 }
 
 }  // namespace
@@ -134,7 +140,7 @@ void add_pil_command(CLI::App& app) {
     cmd->add_option("--image", o->image,
                     "control image ELF (default: build/target/mps2-an385/<robot>/tauq-fw.elf next to this tauq, "
                     "or under $TAUQ_TARGET_DIR)");
-    cmd->add_option("--duration", o->duration_s, "run only the first S seconds of the scenario (default: all)");
+    cmd->add_option("--duration", o->duration_s, "run only the first S seconds of the scenario (default: all; a shorter run skips its expect: bounds)");
     cmd->add_option("--timeout", o->timeout_s, "seconds (host wall clock) to wait for each reply (default: 5)");
     cmd->add_option("--icount-shift", o->icount_shift, "QEMU -icount shift=S: one instruction = 2^S ns (default 0)");
     cmd->add_flag("--gdb", o->gdb,
