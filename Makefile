@@ -303,8 +303,10 @@ $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/
 PIL_COMPARE := tests/target/pil_vs_sil.sh
 # make test: the first second of these three (about 90 s of CI on a loaded 2-core machine; docs/pil.md).
 PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
+# PIL_DURATION=S: PIL runs only the first S seconds of each (QEMU takes ~10 ms per tick).
+PIL_DURATION ?=
 pil: $(TAUQ) $(CONTROL_ELFS)
-	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --out $(OUT)/pil host/scenarios/*.yaml
+	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(if $(PIL_DURATION),--duration $(PIL_DURATION)) --out $(OUT)/pil host/scenarios/*.yaml
 
 # QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
 # drives the image once gdb continues; without, UART0 is on stdio.
