@@ -59,7 +59,7 @@ def main():
     ap.add_argument("--images", required=True)
     ap.add_argument("--size", default="arm-none-eabi-size")
     ap.add_argument("--robots", required=True)
-    ap.add_argument("--duration", type=float, default=0.5)
+    ap.add_argument("--duration", type=float, default=0.3)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     robots = a.robots.split()

@@ -23,6 +23,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] SCENARIO.yaml..." >&2; exit 2; }
 [[ -x $tauq ]] || { echo "pil_vs_sil.sh: no tauq at $tauq" >&2; exit 2; }
+mkdir -p "${out:-.}" || exit 2
 if [[ -z $out ]]; then
     out=$(mktemp -d)
     trap 'rm -rf "$out"' EXIT
