@@ -309,15 +309,17 @@ pil: $(TAUQ) $(CONTROL_ELFS)
 	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(if $(PIL_DURATION),--duration $(PIL_DURATION)) --out $(OUT)/pil host/scenarios/*.yaml
 
 # QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
-# drives the image once gdb continues; without, UART0 is on stdio.
+# drives the image once gdb continues; without, UART0 is on stdio and
+# GDB_PORT picks the port (on a shared machine 1234 may be taken).
 ROBOT ?= rrr3
+GDB_PORT ?= 1234
 debug-target: $(TARGET_DIR)/$(ROBOT)/tauq-fw.elf $(if $(SCENARIO),$(TAUQ))
-	@echo "attach: gdb-multiarch $< -ex 'target remote localhost:1234'"
+	@echo "attach: gdb-multiarch $< -ex 'target remote localhost:$(if $(SCENARIO),1234,$(GDB_PORT))'"
 ifneq ($(SCENARIO),)
 	$(TAUQ) pil $(SCENARIO) --gdb --image $< -o $(OUT)/debug/$(ROBOT)
 else
 	$(QEMU) -M mps2-an385 -nographic -monitor none -semihosting-config enable=on,target=native \
-		-icount shift=0 -serial stdio -kernel $< -s -S
+		-icount shift=0 -serial stdio -kernel $< -gdb tcp:localhost:$(GDB_PORT) -S
 endif
 
 # Target cost (make bench-target, docs/performance.md "Target cost"): bench
