@@ -19,7 +19,8 @@ DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
 	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
-	python3-matplotlib python3-numpy chromium
+	python3-matplotlib python3-numpy chromium \
+	gdb-multiarch
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -162,7 +163,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -172,6 +173,9 @@ help:
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "               and $(OUT)/report.html (figures, replays, comparisons)"
 	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
+	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
+	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
+	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
@@ -188,7 +192,7 @@ $(DEPS_STAMP): Makefile host/tools/deps.sh
 
 all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
 
-firmware: $(SELFTEST_ELF) size
+firmware: $(SELFTEST_ELF) $(CONTROL_ELFS) size
 
 # ---------------------------------------------------------------------------
 # Compile rules. Each also writes a compile_commands.json fragment.
@@ -293,6 +297,79 @@ $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(
 $(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
 
+# Control images for processor-in-the-loop (docs/pil.md): per built-in robot,
+# the Application<q16, N> of firmware/app on the board, lockstep over UART0.
+CONTROL_MAIN := firmware/app/control_main.cpp
+CONTROL_ELFS := $(patsubst %,$(TARGET_DIR)/%/tauq-fw.elf,$(ROBOTS))
+CONTROL_OBJS := $(call obj,$(TARGET_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC))
+
+$(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+
+$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
+	@tests/target/check_image_symbols.sh $(ARM_NM) $@
+
+# PIL (docs/pil.md): every scenario through the image and compared with SIL.
+PIL_COMPARE := tests/target/pil_vs_sil.sh
+# make test: the first second of these three (about 90 s of CI on a loaded 2-core machine; docs/pil.md).
+PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
+# PIL_DURATION=S: PIL runs only the first S seconds of each (QEMU takes ~10 ms per tick).
+PIL_DURATION ?=
+pil: $(TAUQ) $(CONTROL_ELFS)
+	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(if $(PIL_DURATION),--duration $(PIL_DURATION)) --out $(OUT)/pil host/scenarios/*.yaml
+
+# QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
+# drives the image once gdb continues; without, UART0 is on stdio and
+# GDB_PORT picks the port (on a shared machine 1234 may be taken).
+ROBOT ?= rrr3
+GDB_PORT ?= 1234
+debug-target: $(TARGET_DIR)/$(ROBOT)/tauq-fw.elf $(if $(SCENARIO),$(TAUQ))
+	@echo "attach: gdb-multiarch $< -ex 'target remote localhost:$(if $(SCENARIO),1234,$(GDB_PORT))'"
+ifneq ($(SCENARIO),)
+	$(TAUQ) pil $(SCENARIO) --gdb --image $< -o $(OUT)/debug/$(ROBOT)
+else
+	$(QEMU) -M mps2-an385 -nographic -monitor none -semihosting-config enable=on,target=native \
+		-icount shift=0 -serial stdio -kernel $< -gdb tcp:localhost:$(GDB_PORT) -S
+endif
+
+# Target cost (make bench-target, docs/performance.md "Target cost"): bench
+# builds of the control image per robot that has scenarios -- fixed point on
+# the M3, float on the M3 (soft float) and on the M4F (mps2-an386, hard
+# float) -- each tick measured with SysTick under -icount.
+BENCH_ROBOTS := rrr3 planar2 omni3 iiwa14
+BENCH_DIR := $(BUILD)/target/bench
+M4F_DIR := $(BUILD)/target/mps2-an386
+ARM_M4F_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+ARM_M4F_CXXFLAGS := $(filter-out $(ARM_ARCH),$(ARM_CXXFLAGS)) $(ARM_M4F_ARCH)
+ARM_M4F_LDFLAGS := $(filter-out $(ARM_ARCH),$(ARM_LDFLAGS)) $(ARM_M4F_ARCH)
+$(eval $(call compile_rule,$(M4F_DIR),$(ARM_CXX),$(ARM_M4F_CXXFLAGS)))
+BENCH_BUILDS := m3-fixed m3-float m4f-float
+BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(BENCH_DIR)/$(b)/%/tauq-fw.elf,$(BENCH_ROBOTS)))
+
+$(BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+$(BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+$(BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+
+$(BENCH_DIR)/m3-%/tauq-fw.elf: $(BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+$(BENCH_DIR)/m4f-float/%/tauq-fw.elf: $(BENCH_DIR)/m4f-float/%/control_main.o \
+		$(call obj,$(M4F_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_M4F_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+
+BENCH_TARGET_JSON := $(BUILD)/bench/target.json
+bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
+	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(BENCH_DIR) \
+		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
+
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<
 
@@ -319,9 +396,12 @@ TEST_ENTRIES := \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
 	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
+	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
-	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
+	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
+	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
+	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)

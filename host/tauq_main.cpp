@@ -23,6 +23,7 @@
 #include "host/cli/plot_command.hpp"
 #include "host/cli/replay_command.hpp"
 #include "host/cli/report_command.hpp"
+#include "host/cli/pil_command.hpp"
 #include "host/cli/scenario_command.hpp"
 #include "host/cli/sil_command.hpp"
 #include "host/cli/suite_command.hpp"
@@ -39,6 +40,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_gains_command(app);
     tauq::cli::add_scenario_command(app);
     tauq::cli::add_sil_command(app);
+    tauq::cli::add_pil_command(app);
     tauq::cli::add_suite_command(app);
     tauq::cli::add_plot_command(app);
     tauq::cli::add_replay_command(app);
