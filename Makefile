@@ -83,6 +83,8 @@ TEST_LINK_test_proto_cobs := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_frame := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_fuzz := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_endpoint := $(FW_PROTO_SRC)
+# Hostile input: command frames through the endpoint into the application (FakePlant behind the SIL HAL).
+TEST_LINK_test_hostile_commands := $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
 
 # Tests of host-only code (the URDF loader, the KDL oracle): built with
 # exceptions and linked with their libraries.
