@@ -18,7 +18,8 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
+	clang libclang-rt-14-dev cppcheck clang-tidy valgrind
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -295,6 +296,47 @@ $(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
 	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
 
 # ---------------------------------------------------------------------------
+# Fuzzing (libFuzzer; clang with ASan + UBSan): tests/fuzz/fuzz_TARGET.cpp,
+# seed corpora in tests/fuzz/corpus/TARGET/, work dirs in $(FUZZ_DIR)/TARGET.
+# `make fuzz` runs every target FUZZ_SECONDS; `make test` runs the command
+# path, scenario and URDF loaders FUZZ_TEST_SECONDS each. tests/fuzz/README.md.
+FUZZ_CXX ?= clang++
+FUZZ_SECONDS ?= 60
+FUZZ_TEST_SECONDS ?= 20
+FUZZ_DIR := $(BUILD)/fuzz
+FUZZ_CXXFLAGS := -std=c++17 -O1 -g $(WARN) $(INCLUDES) -Itests -fsanitize=fuzzer,address,undefined \
+	-fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_TARGETS := frame command scenario urdf
+FUZZ_TEST_TARGETS := command scenario urdf
+FUZZ_SRC_frame := tests/fuzz/fuzz_frame.cpp firmware/proto/cobs.cpp firmware/proto/frame.cpp firmware/proto/messages.cpp
+FUZZ_FLAGS_frame := $(FW_RULES)
+FUZZ_SRC_command := tests/fuzz/fuzz_command.cpp $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
+FUZZ_FLAGS_command := $(FW_RULES)
+FUZZ_SRC_scenario := tests/fuzz/fuzz_scenario.cpp $(SCENARIO_SRC) $(PLANT_SRC)
+FUZZ_LIBS_scenario := $(SCENARIO_LIBS) $(URDF_LIBS)
+FUZZ_SRC_urdf := tests/fuzz/fuzz_urdf.cpp $(PLANT_SRC)
+FUZZ_LIBS_urdf := $(URDF_LIBS) -lconsole_bridge
+FUZZ_HEADERS := $(wildcard firmware/*/*.hpp hal/*/*.hpp hal/include/tauq/hal/*.hpp host/scenario/*.hpp plant/*.hpp \
+	tests/support/*.hpp)
+FUZZ_BINS := $(addprefix $(FUZZ_DIR)/fuzz_,$(FUZZ_TARGETS))
+
+# One clang++ line per target (a few sources each): rebuilt when any source or header changes.
+$(FUZZ_DIR)/fuzz_%: $$(FUZZ_SRC_%) $(FUZZ_HEADERS) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(FUZZ_FLAGS_$*) $(FUZZ_SRC_$*) $(FUZZ_LIBS_$*) -o $@
+
+.PHONY: fuzz fuzz-build
+fuzz-build: $(FUZZ_BINS)
+
+fuzz: $(FUZZ_BINS)
+	@for t in $(FUZZ_TARGETS); do \
+		tests/fuzz/run_fuzz.sh $(FUZZ_DIR)/fuzz_$$t tests/fuzz/corpus/$$t $(FUZZ_SECONDS) $(FUZZ_DIR)/$$t || exit 1; \
+	done
+
+FUZZ_TEST_ENTRIES := $(foreach t,$(FUZZ_TEST_TARGETS),\
+	check:fuzz.$(t):"tests/fuzz/run_fuzz.sh $(FUZZ_DIR)/fuzz_$(t) tests/fuzz/corpus/$(t) $(FUZZ_TEST_SECONDS) $(FUZZ_DIR)/test-$(t)")
+
+# ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
 	$(foreach t,$(ASAN_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
@@ -307,9 +349,10 @@ TEST_ENTRIES := \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
-	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
+	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
+	$(FUZZ_TEST_ENTRIES)
 
-test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)
