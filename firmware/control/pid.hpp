@@ -170,7 +170,7 @@ public:
                    cfg_.ff_acc(i) * r.qdd(i) + r.tau(i);
         }
         q_prev_ = s.q;
-        const TorqueCommand<S, N> out = limit_torque(u, cfg_.tau_max);
+        TorqueCommand<S, N> out = limit_torque(u, cfg_.tau_max);  // not const: returned by move
         for (int i = 0; i < N; ++i) {
             if (cfg_.anti_windup == AntiWindup::kBackCalculation) {
                 integ_[i].add(kidt_[i], e_(i));
