@@ -193,7 +193,7 @@ private:
     static constexpr int64_t divide_raw(int64_t num, int64_t den, int shift) {
         if (den == 0) {
             raise(kDivByZero);
-            return num >= 0 ? int64_t{detail::kRawMax} + 1 : int64_t{detail::kRawMin} - 1;
+            return num >= 0 ? (int64_t{detail::kRawMax} + 1) : (int64_t{detail::kRawMin} - 1);
         }
         const bool negative = (num < 0) != (den < 0);
         const uint64_t n = num < 0 ? 0 - static_cast<uint64_t>(num) : static_cast<uint64_t>(num);
@@ -201,7 +201,7 @@ private:
         // Results beyond int32 only need to be recognised as such: cap n so
         // the shifted numerator cannot overflow uint64.
         const uint64_t limit = (~uint64_t{0} >> 1) >> shift;
-        if (n > limit) return negative ? int64_t{detail::kRawMin} - 1 : int64_t{detail::kRawMax} + 1;
+        if (n > limit) return negative ? (int64_t{detail::kRawMin} - 1) : (int64_t{detail::kRawMax} + 1);
         const uint64_t q = ((n << shift) + d / 2) / d;
         const uint64_t cap = uint64_t{1} << 32;  // far beyond int32: saturate() clamps
         const int64_t mag = static_cast<int64_t>(q > cap ? cap : q);
