@@ -74,12 +74,12 @@ private:
     RxEvent on_frame(Message* out);
     void count_error(Error e);
 
-    uint8_t rx_buf_[kMaxRawFrame];
+    uint8_t rx_buf_[kMaxRawFrame] = {};  // zeroed once: nothing stale is ever readable
     CobsDecoder decoder_;
-    uint8_t chunk_[32];
+    uint8_t chunk_[32] = {};
     std::size_t chunk_len_ = 0;
     std::size_t chunk_pos_ = 0;
-    uint8_t tx_buf_[kMaxWireFrame];
+    uint8_t tx_buf_[kMaxWireFrame] = {};
     uint16_t tx_seq_ = 0;
     SeqTracker rx_seq_;
     SeqEvent seq_event_ = SeqEvent::kFirst;
