@@ -25,6 +25,7 @@ Status read_encoders(int32_t* counts, unsigned n) {
     if (n > joint_count() || (n > 0 && counts == nullptr)) {
         return Status::kBadArgument;
     }
+    for (unsigned i = 0; i < n; ++i) counts[i] = 0;  // every count asked for is defined (none today)
     return Status::kOk;
 }
 
