@@ -164,6 +164,9 @@ help:
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
+	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
+	@echo "make lint      cppcheck + clang-tidy over firmware/ and hal/: zero findings"
+	@echo "make valgrind  memcheck of one short tauq sil run ($(VALGRIND_SCENARIO))"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -337,6 +340,21 @@ FUZZ_TEST_ENTRIES := $(foreach t,$(FUZZ_TEST_TARGETS),\
 	check:fuzz.$(t):"tests/fuzz/run_fuzz.sh $(FUZZ_DIR)/fuzz_$(t) tests/fuzz/corpus/$(t) $(FUZZ_TEST_SECONDS) $(FUZZ_DIR)/test-$(t)")
 
 # ---------------------------------------------------------------------------
+# Static analysis of firmware/ and hal/ (cppcheck + clang-tidy, .clang-tidy and
+# tests/lint/cppcheck-suppressions.txt): zero findings. And a valgrind memcheck
+# of one short SIL run (3 s of rrr3), clean: no errors, no definite or indirect leaks.
+VALGRIND_SCENARIO ?= host/scenarios/rrr3_js_full.yaml
+VALGRIND_CMD = valgrind --tool=memcheck --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite,indirect \
+	-q $(TAUQ) sil $(VALGRIND_SCENARIO) -o $(BUILD)/valgrind/sil
+.PHONY: lint valgrind
+lint: $(GENERATED)
+	tests/lint/run_lint.sh $(GEN)
+
+valgrind: $(TAUQ)
+	@mkdir -p $(BUILD)/valgrind
+	$(VALGRIND_CMD)
+
+# ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
 	$(foreach t,$(ASAN_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
@@ -350,7 +368,9 @@ TEST_ENTRIES := \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
-	$(FUZZ_TEST_ENTRIES)
+	$(FUZZ_TEST_ENTRIES) \
+	check:lint:"tests/lint/run_lint.sh $(GEN)" \
+	check:valgrind.sil:"$(VALGRIND_CMD)"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
