@@ -122,6 +122,7 @@ public:
     Loader(std::string path, const urdf::ModelInterface& model) : path_(std::move(path)), model_(model) {}
 
     Chain run(const std::string& base_name, const std::string& ee_name) {
+        check_connected();
         const urdf::LinkConstSharedPtr base = base_name.empty() ? model_.getRoot() : find_link(base_name, "base");
         const urdf::LinkConstSharedPtr ee = ee_name.empty() ? single_leaf(base) : find_link(ee_name, "ee");
         base_ = base->name;
@@ -170,6 +171,19 @@ public:
     }
 
 private:
+    // Every link must hang off the root. urdfdom does not detect kinematic
+    // loops (ros/urdfdom#154): joints closing a loop apart from the root chain
+    // would otherwise be ignored without a word.
+    void check_connected() const {
+        std::vector<urdf::LinkSharedPtr> links;
+        model_.getLinks(links);
+        const urdf::LinkConstSharedPtr root = model_.getRoot();
+        for (const urdf::LinkSharedPtr& link : links) {
+            urdf::LinkConstSharedPtr at = link;
+            for (size_t steps = 0; at && at != root && steps <= links.size(); ++steps) at = at->getParent();
+            if (at != root) fail_link(link->name, "not connected to the root link '" + root->name + "' (a kinematic loop?)");
+        }
+    }
     [[noreturn]] void fail(const std::string& what) const { throw ModelError(path_ + ": " + what); }
     [[noreturn]] void fail_link(const std::string& link, const std::string& what) const {
         fail("link '" + link + "': " + what);

@@ -82,6 +82,7 @@ u inverted_limits '0,/lower="[^"]*"/s//lower="7"/'
 u massless '0,/<mass value="[^"]*"/s//<mass value="0"/'
 u unknown_parent '0,/<parent link="[^"]*"/s//<parent link="nowhere"/'
 u not_xml 's|<robot|<<robot|'
+u loop 's|<parent link="rrr3_link_1"/>|<parent link="rrr3_link_3"/>|'  # joints 2, 3 close a loop off the root
 bad_file "URDF: truncated XML" "truncated.urdf: not a valid URDF" model "$tmp/truncated.urdf" --q 0,0,0
 bad_file "URDF: not XML" "not_xml.urdf: not a valid URDF" model "$tmp/not_xml.urdf" --q 0,0,0
 bad_file "URDF: zero joint axis" "zero_axis.urdf: joint 'rrr3_joint_1': axis must be a non-zero vector" \
@@ -91,6 +92,8 @@ bad_file "URDF: negative effort" "negative_effort.urdf: joint 'rrr3_joint_1': ef
 bad_file "URDF: lower limit above upper" "inverted_limits.urdf: joint 'rrr3_joint_1': position limits" \
     model "$tmp/inverted_limits.urdf" --q 0,0,0
 bad_file "URDF: massless moving link" "massless.urdf: link 'rrr3_link_1'.*mass" model "$tmp/massless.urdf" --q 0,0,0
+bad_file "URDF: kinematic loop apart from the root" "loop.urdf: link 'rrr3_link_[23]': not connected to the root link" \
+    model "$tmp/loop.urdf" --q 0
 bad_file "URDF: joint with an unknown parent link" "unknown_parent.urdf" model "$tmp/unknown_parent.urdf" --q 0,0,0
 
 finish
