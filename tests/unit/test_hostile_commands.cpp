@@ -484,6 +484,19 @@ void test_known_gap_nonpositive_move_limits(void**) {
     refused(r, trajectory(TrajItem::kJointMove, v), Error::kBadValue);
 }
 
+// An effort limit above the robot's (rrr3 joint 1: 9000 N m, from its URDF)
+// should be refused, when staged or at the latest when applied; today it is
+// ACKed and the controller then commands torques up to it (found by
+// fuzz_command: 17612 N m on joint 1).
+void test_known_gap_effort_limit_above_robot(void**) {
+    Rig r;
+    const int32_t above = robots::rrr3::kParamsQ16.joints[0].tau_max.raw() + raw(1);
+    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
+    const int staged = r.send(configure(ConfigItem::kTauMax, {above, raw(1), raw(1)}));
+    const int applied = staged == -1 ? r.send(configure(ConfigItem::kController, {2, 0, 0})) : staged;
+    assert_int_equal(applied, code(Error::kBadValue));
+}
+
 }  // namespace
 
 int main() {
@@ -497,6 +510,7 @@ int main() {
     const struct CMUnitTest known_gaps[] = {
         cmocka_unit_test(test_known_gap_trajectory_outside_joint_limits),
         cmocka_unit_test(test_known_gap_nonpositive_move_limits),
+        cmocka_unit_test(test_known_gap_effort_limit_above_robot),
     };
     const int failed = cmocka_run_group_tests_name("hostile input: command frames into the application", tests, nullptr, nullptr);
     if (!known_gaps_enabled()) return failed;
