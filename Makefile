@@ -20,7 +20,8 @@ DEB_PACKAGES := g++ make python3 \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
 	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
 	python3-matplotlib python3-numpy chromium \
-	gdb-multiarch
+	gdb-multiarch \
+	clang libclang-rt-14-dev cppcheck clang-tidy valgrind
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -85,6 +86,8 @@ TEST_LINK_test_proto_cobs := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_frame := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_fuzz := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_endpoint := $(FW_PROTO_SRC)
+# Hostile input: command frames through the endpoint into the application (FakePlant behind the SIL HAL).
+TEST_LINK_test_hostile_commands := $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
 
 # Tests of host-only code (the URDF loader, the KDL oracle): built with
 # exceptions and linked with their libraries.
@@ -178,6 +181,9 @@ help:
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
+	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
+	@echo "make lint      cppcheck + clang-tidy over firmware/ and hal/: zero findings"
+	@echo "make valgrind  memcheck of one short tauq sil run ($(VALGRIND_SCENARIO))"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -383,6 +389,62 @@ $(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
 	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
 
 # ---------------------------------------------------------------------------
+# Fuzzing (libFuzzer; clang with ASan + UBSan): tests/fuzz/fuzz_TARGET.cpp,
+# seed corpora in tests/fuzz/corpus/TARGET/, work dirs in $(FUZZ_DIR)/TARGET.
+# `make fuzz` runs every target FUZZ_SECONDS; `make test` runs the command
+# path, scenario and URDF loaders FUZZ_TEST_SECONDS each. tests/fuzz/README.md.
+FUZZ_CXX ?= clang++
+FUZZ_SECONDS ?= 60
+FUZZ_TEST_SECONDS ?= 20
+FUZZ_DIR := $(BUILD)/fuzz
+FUZZ_CXXFLAGS := -std=c++17 -O1 -g $(WARN) $(INCLUDES) -Itests -fsanitize=fuzzer,address,undefined \
+	-fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_TARGETS := frame command scenario urdf
+FUZZ_TEST_TARGETS := command scenario urdf
+FUZZ_SRC_frame := tests/fuzz/fuzz_frame.cpp firmware/proto/cobs.cpp firmware/proto/frame.cpp firmware/proto/messages.cpp
+FUZZ_FLAGS_frame := $(FW_RULES)
+FUZZ_SRC_command := tests/fuzz/fuzz_command.cpp $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
+FUZZ_FLAGS_command := $(FW_RULES)
+FUZZ_SRC_scenario := tests/fuzz/fuzz_scenario.cpp $(SCENARIO_SRC) $(PLANT_SRC)
+FUZZ_LIBS_scenario := $(SCENARIO_LIBS) $(URDF_LIBS)
+FUZZ_SRC_urdf := tests/fuzz/fuzz_urdf.cpp $(PLANT_SRC)
+FUZZ_LIBS_urdf := $(URDF_LIBS) -lconsole_bridge
+FUZZ_HEADERS := $(wildcard firmware/*/*.hpp hal/*/*.hpp hal/include/tauq/hal/*.hpp host/scenario/*.hpp plant/*.hpp \
+	tests/support/*.hpp)
+FUZZ_BINS := $(addprefix $(FUZZ_DIR)/fuzz_,$(FUZZ_TARGETS))
+
+# One clang++ line per target (a few sources each): rebuilt when any source or header changes.
+$(FUZZ_DIR)/fuzz_%: $$(FUZZ_SRC_%) $(FUZZ_HEADERS) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(FUZZ_FLAGS_$*) $(FUZZ_SRC_$*) $(FUZZ_LIBS_$*) -o $@
+
+.PHONY: fuzz fuzz-build
+fuzz-build: $(FUZZ_BINS)
+
+fuzz: $(FUZZ_BINS)
+	@for t in $(FUZZ_TARGETS); do \
+		tests/fuzz/run_fuzz.sh $(FUZZ_DIR)/fuzz_$$t tests/fuzz/corpus/$$t $(FUZZ_SECONDS) $(FUZZ_DIR)/$$t || exit 1; \
+	done
+
+FUZZ_TEST_ENTRIES := $(foreach t,$(FUZZ_TEST_TARGETS),\
+	check:fuzz.$(t):"tests/fuzz/run_fuzz.sh $(FUZZ_DIR)/fuzz_$(t) tests/fuzz/corpus/$(t) $(FUZZ_TEST_SECONDS) $(FUZZ_DIR)/test-$(t)")
+
+# ---------------------------------------------------------------------------
+# Static analysis of firmware/ and hal/ (cppcheck + clang-tidy, .clang-tidy and
+# tests/lint/cppcheck-suppressions.txt): zero findings. And a valgrind memcheck
+# of one short SIL run (3 s of rrr3), clean: no errors, no definite or indirect leaks.
+VALGRIND_SCENARIO ?= host/scenarios/rrr3_js_full.yaml
+VALGRIND_CMD = valgrind --tool=memcheck --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite,indirect \
+	-q $(TAUQ) sil $(VALGRIND_SCENARIO) -o $(BUILD)/valgrind/sil
+.PHONY: lint valgrind
+lint: $(GENERATED)
+	tests/lint/run_lint.sh $(GEN)
+
+valgrind: $(TAUQ)
+	@mkdir -p $(BUILD)/valgrind
+	$(VALGRIND_CMD)
+
+# ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
 	$(foreach t,$(ASAN_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
@@ -401,9 +463,13 @@ TEST_ENTRIES := \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
-	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)"
+	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
+	check:cli.hostile_files:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hostile_files.sh" \
+	$(FUZZ_TEST_ENTRIES) \
+	check:lint:"tests/lint/run_lint.sh $(GEN)" \
+	check:valgrind.sil:"$(VALGRIND_CMD)"
 
-test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)
