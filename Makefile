@@ -18,7 +18,8 @@ MAKEFLAGS += --no-builtin-rules -j$(JOBS) --output-sync=target
 DEB_PACKAGES := g++ make python3 \
 	gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
 	qemu-system-arm libeigen3-dev libode-dev libcmocka-dev \
-	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev
+	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
+	libbenchmark-dev
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -151,7 +152,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report bench
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -161,6 +162,7 @@ help:
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
+	@echo "make bench     host benchmarks (controllers, model vs KDL, SIL real-time factor) -> $(BUILD)/bench/bench.json, docs/performance.md"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -293,6 +295,49 @@ $(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
 	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
 
 # ---------------------------------------------------------------------------
+# Benchmarks (issue 11). `make bench`: per-update cost of every controller and
+# of the application tick (double, float, Q16.16), the model against Orocos
+# KDL, the SIL loop's parts and its real-time factor -> $(BENCH_DIR)/bench.json
+# and the tables of docs/performance.md. Host build flags (-O2); never part of
+# `make test` (that runs one tiny case and the report's own checks).
+BENCH_DIR := $(BUILD)/bench
+BENCH := $(BENCH_DIR)/tauq_bench
+# Firmware code under the firmware rules; KDL and the plant are host code.
+BENCH_FW_SRC := tests/bench/bench_controllers_double.cpp tests/bench/bench_controllers_float.cpp \
+	tests/bench/bench_controllers_fixed.cpp tests/bench/bench_model.cpp tests/bench/bench_app_tick.cpp
+BENCH_HOST_SRC := tests/bench/bench_kdl.cpp tests/bench/bench_sil_parts.cpp
+$(call obj,$(BUILD)/host,$(BENCH_HOST_SRC)): FW_FLAGS := -Itests
+BENCH_LIBS := $(URDF_LIBS) $(ODE_LIBS) -lorocos-kdl -lbenchmark_main -lbenchmark -lpthread
+$(BENCH): $(call obj,$(BUILD)/host,$(BENCH_FW_SRC) $(BENCH_HOST_SRC) $(KDL_SUPPORT) $(PLANT_SRC) $(PLANT_ODE_SRC) \
+		$(HAL_SIL_SRC) $(FW_PROTO_SRC) host/sil/run_log.cpp)
+	@mkdir -p $(@D)
+	$(HOST_CXX) $^ $(BENCH_LIBS) -o $@
+
+# Medians of BENCH_REPS repetitions (each at least BENCH_MIN_TIME s) of every
+# case matching BENCH_FILTER; BENCH_SIL_RUNS runs of each SIL scenario, fixed
+# and double, interleaved so a burst of load on the machine hits all alike.
+BENCH_REPS ?= 7
+BENCH_MIN_TIME ?= 0.05
+BENCH_FILTER ?= .
+BENCH_SIL_RUNS ?= 5
+BENCH_SIL_SCENARIOS := rrr3_js_full omni3_js_id iiwa14_os_circle_trap
+BENCH_REPORT := host/tools/bench_report.py
+
+bench: $(BENCH) $(TAUQ)
+	@mkdir -p $(BENCH_DIR)
+	@uptime > $(BENCH_DIR)/load-start.txt
+	$(BENCH) --benchmark_filter='$(BENCH_FILTER)' --benchmark_repetitions=$(BENCH_REPS) \
+		--benchmark_min_time=$(BENCH_MIN_TIME) --benchmark_report_aggregates_only=true \
+		--benchmark_out=$(BENCH_DIR)/gbench.json --benchmark_out_format=json
+	@rm -rf $(BENCH_DIR)/sil && mkdir -p $(BENCH_DIR)/sil
+	@echo "== SIL: $(BENCH_SIL_SCENARIOS) x fixed, double x $(BENCH_SIL_RUNS) runs -> $(BENCH_DIR)/sil/"
+	@for i in $$(seq $(BENCH_SIL_RUNS)); do for s in $(BENCH_SIL_SCENARIOS); do for sc in fixed double; do \
+		$(TAUQ) sil host/scenarios/$$s.yaml --scalar $$sc -o $(BENCH_DIR)/sil/$$s.$$sc.$$i > /dev/null; \
+		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc failed ($$rc)"; exit 1; }; done; done; done
+	@python3 $(BENCH_REPORT) --gbench $(BENCH_DIR)/gbench.json --sil $(BENCH_DIR)/sil --target $(BENCH_DIR)/target.json \
+		--load "$$(cat $(BENCH_DIR)/load-start.txt)" --load "$$(uptime)" --out $(BENCH_DIR)/bench.json --doc docs/performance.md
+
+# ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
 	$(foreach t,$(ASAN_TESTS),cmocka:asan.$(t):$(BUILD)/asan/tests/$(t)) \
@@ -305,9 +350,11 @@ TEST_ENTRIES := \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
-	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)"
+	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
+	check:bench.report:"python3 tests/bench/test_bench_report.py" \
+	check:bench.smoke:"BENCH=$(CURDIR)/$(BENCH) tests/bench/test_bench_smoke.sh"
 
-test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF)
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(BENCH)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)
