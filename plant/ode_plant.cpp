@@ -226,7 +226,8 @@ void OdePlant::add_gyroscopic_torques() {
 void OdePlant::add_forces(double t) {
     const Impl& s = *impl_;
     for (size_t i = 0; i < s.joints.size(); ++i) {
-        s.add_force(i, applied_[i] - viscous(static_cast<int>(i)) * s.rate(i));
+        const double b = viscous(static_cast<int>(i));
+        s.add_force(i, b > 0 ? applied_[i] - b * s.rate(i) : applied_[i]);  // no rate query without friction
     }
     if (wrench_active(t)) {
         const EeWrench& e = opts_.wrench;
@@ -294,12 +295,14 @@ void OdePlant::step(const double* tau, int n) {
             for (size_t i = 0; i < s.joints.size(); ++i) s.rate_before[i] = s.rate(i);
         }
         dWorldStep(s.world, h);
-        for (size_t i = 0; i < s.joints.size(); ++i) {
-            if (s.revolute[i]) {
-                const double a = dJointGetHingeAngle(s.joints[i]);
-                s.turned[i] += wrap_pi(a - s.last_angle[i]);  // substeps turn far less than π
-                s.last_angle[i] = a;
-            }
+    }
+    // Hinge angles once per tick: unwrapping needs |turn per tick| < π, i.e.
+    // |q̇| < π / control_period (3142 rad/s at 1 kHz), far above any joint's limit.
+    for (size_t i = 0; i < s.joints.size(); ++i) {
+        if (s.revolute[i]) {
+            const double a = dJointGetHingeAngle(s.joints[i]);
+            s.turned[i] += wrap_pi(a - s.last_angle[i]);
+            s.last_angle[i] = a;
         }
     }
     for (size_t i = 0; i < s.joints.size(); ++i) {

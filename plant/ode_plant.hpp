@@ -13,7 +13,7 @@
 //    the model's;
 //  - ODE measures hinge angles (−π..π) and slider positions from the attach
 //    pose, i.e. from q0: the plant keeps q0 as an offset and accumulates the
-//    per-substep angle change (unwrapped), so q is multi-turn and exact at
+//    per-tick angle change (unwrapped), so q is multi-turn and exact at
 //    reset;
 //  - gravity from the chain (base frame = world).
 // Stepping: dWorldStep (the accurate solver; QuickStep diverges on 7-DOF
