@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 namespace tauq::sil {
 namespace {
@@ -49,7 +50,7 @@ RunLog::RunLog(int dof) : dof_(dof) {
     if (dof < 1) throw std::invalid_argument("RunLog: dof must be at least 1, got " + std::to_string(dof));
 }
 
-void RunLog::add(const TickRecord& r) {
+void RunLog::check(const TickRecord& r) const {
     const size_t n = static_cast<size_t>(dof_);
     const bool sizes_ok = r.q.size() == n && r.qd.size() == n && r.q_des.size() == n && r.qd_des.size() == n &&
                           r.tau.size() == n && r.tau_raw.size() == n;
@@ -57,7 +58,16 @@ void RunLog::add(const TickRecord& r) {
         throw std::invalid_argument("RunLog::add: tick at t = " + std::to_string(r.t) +
                                     " s: every joint vector needs " + std::to_string(n) + " entries");
     }
+}
+
+void RunLog::add(const TickRecord& r) {
+    check(r);
     records_.push_back(r);
+}
+
+void RunLog::add(TickRecord&& r) {
+    check(r);
+    records_.push_back(std::move(r));
 }
 
 void RunLog::write_csv(const std::string& path) const {

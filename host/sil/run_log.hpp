@@ -3,6 +3,7 @@
 // Cartesian columns are NaN when the run has no Cartesian reference.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ public:
 
     // Throws std::invalid_argument when a joint vector does not have dof entries.
     void add(const TickRecord& r);
+    void add(TickRecord&& r);  // the same, taking r's vectors instead of copying them
+    // Room for `ticks` records: no regrowth (and copying of every record) during a run.
+    void reserve(std::size_t ticks) { records_.reserve(ticks); }
     const std::vector<TickRecord>& records() const { return records_; }
 
     // The CSV of docs/metrics.md: header t,q1..qN,...,e_norm,state; doubles
@@ -39,6 +43,7 @@ public:
     void write_csv(const std::string& path) const;
 
 private:
+    void check(const TickRecord& r) const;  // throws when a joint vector has the wrong size
     int dof_;
     std::vector<TickRecord> records_;
 };
