@@ -21,7 +21,8 @@ DEB_PACKAGES := g++ make python3 \
 	liburdfdom-dev liborocos-kdl-dev libcli11-dev libyaml-cpp-dev \
 	python3-matplotlib python3-numpy chromium \
 	gdb-multiarch \
-	clang libclang-rt-14-dev cppcheck clang-tidy valgrind
+	clang libclang-rt-14-dev cppcheck clang-tidy valgrind \
+	libbenchmark-dev
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -166,7 +167,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target bench
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -184,6 +185,7 @@ help:
 	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
 	@echo "make lint      cppcheck + clang-tidy over firmware/ and hal/: zero findings"
 	@echo "make valgrind  memcheck of one short tauq sil run ($(VALGRIND_SCENARIO))"
+	@echo "make bench     host benchmarks (controllers, model vs KDL, SIL real-time factor) -> $(BUILD)/bench/bench.json, docs/performance.md"
 	@echo "make clean     remove $(BUILD)/ and $(OUT)/"
 
 deps:
@@ -444,6 +446,48 @@ valgrind: $(TAUQ)
 	@mkdir -p $(BUILD)/valgrind
 	$(VALGRIND_CMD)
 
+# Benchmarks (issue 11). `make bench`: per-update cost of every controller and
+# of the application tick (double, float, Q16.16), the model against Orocos
+# KDL, the SIL loop's parts and its real-time factor -> $(BENCH_DIR)/bench.json
+# and the tables of docs/performance.md. Host build flags (-O2); never part of
+# `make test` (that runs one tiny case and the report's own checks).
+BENCH_DIR := $(BUILD)/bench
+BENCH := $(BENCH_DIR)/tauq_bench
+# Firmware code under the firmware rules; KDL and the plant are host code.
+BENCH_FW_SRC := tests/bench/bench_controllers_double.cpp tests/bench/bench_controllers_float.cpp \
+	tests/bench/bench_controllers_fixed.cpp tests/bench/bench_model.cpp tests/bench/bench_app_tick.cpp
+BENCH_HOST_SRC := tests/bench/bench_kdl.cpp tests/bench/bench_sil_parts.cpp
+$(call obj,$(BUILD)/host,$(BENCH_HOST_SRC)): FW_FLAGS := -Itests
+BENCH_LIBS := $(URDF_LIBS) $(ODE_LIBS) -lorocos-kdl -lbenchmark_main -lbenchmark -lpthread
+$(BENCH): $(call obj,$(BUILD)/host,$(BENCH_FW_SRC) $(BENCH_HOST_SRC) $(KDL_SUPPORT) $(PLANT_SRC) $(PLANT_ODE_SRC) \
+		$(HAL_SIL_SRC) $(FW_PROTO_SRC) host/sil/run_log.cpp)
+	@mkdir -p $(@D)
+	$(HOST_CXX) $^ $(BENCH_LIBS) -o $@
+
+# Medians of BENCH_REPS repetitions (each at least BENCH_MIN_TIME s) of every
+# case matching BENCH_FILTER; BENCH_SIL_RUNS runs of each SIL scenario, fixed
+# and double, interleaved so a burst of load on the machine hits all alike.
+BENCH_REPS ?= 7
+BENCH_MIN_TIME ?= 0.05
+BENCH_FILTER ?= .
+BENCH_SIL_RUNS ?= 5
+BENCH_SIL_SCENARIOS := rrr3_js_full omni3_js_id iiwa14_os_circle_trap
+BENCH_REPORT := host/tools/bench_report.py
+
+bench: $(BENCH) $(TAUQ)
+	@mkdir -p $(BENCH_DIR)
+	@uptime > $(BENCH_DIR)/load-start.txt
+	$(BENCH) --benchmark_filter='$(BENCH_FILTER)' --benchmark_repetitions=$(BENCH_REPS) \
+		--benchmark_min_time=$(BENCH_MIN_TIME) --benchmark_report_aggregates_only=true \
+		--benchmark_out=$(BENCH_DIR)/gbench.json --benchmark_out_format=json
+	@rm -rf $(BENCH_DIR)/sil && mkdir -p $(BENCH_DIR)/sil
+	@echo "== SIL: $(BENCH_SIL_SCENARIOS) x fixed, double x $(BENCH_SIL_RUNS) runs -> $(BENCH_DIR)/sil/"
+	@for i in $$(seq $(BENCH_SIL_RUNS)); do for s in $(BENCH_SIL_SCENARIOS); do for sc in fixed double; do \
+		$(TAUQ) sil host/scenarios/$$s.yaml --scalar $$sc -o $(BENCH_DIR)/sil/$$s.$$sc.$$i > /dev/null; \
+		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc failed ($$rc)"; exit 1; }; done; done; done
+	@python3 $(BENCH_REPORT) --gbench $(BENCH_DIR)/gbench.json --sil $(BENCH_DIR)/sil --target $(BENCH_DIR)/target.json \
+		--load "$$(cat $(BENCH_DIR)/load-start.txt)" --load "$$(uptime)" --out $(BENCH_DIR)/bench.json --doc docs/performance.md
+
 # ---------------------------------------------------------------------------
 TEST_ENTRIES := \
 	$(foreach t,$(UNIT_TESTS),cmocka:$(t):$(BUILD)/host/tests/$(t)) \
@@ -467,7 +511,8 @@ TEST_ENTRIES := \
 	check:cli.hostile_files:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hostile_files.sh" \
 	$(FUZZ_TEST_ENTRIES) \
 	check:lint:"tests/lint/run_lint.sh $(GEN)" \
-	check:valgrind.sil:"$(VALGRIND_CMD)"
+	check:valgrind.sil:"$(VALGRIND_CMD)" \
+	check:bench.report:"python3 tests/bench/test_bench_report.py"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
