@@ -150,13 +150,22 @@ private:
         for (int i = 0; i < N; ++i) out(i) = fx::from_raw_q16<S>(b.values[offset + i]);
         return true;
     }
+    // Move limits v, a, j: each > 0 (refused when staged, not only at START).
     static bool read_limits(const proto::ParamBlock& b, int offset, traj::JointLimits<S, N>& lim) {
         if (b.count != offset + 3 * N) return false;
         for (int i = 0; i < N; ++i) {
+            if (b.values[offset + i] <= 0 || b.values[offset + N + i] <= 0 || b.values[offset + 2 * N + i] <= 0)
+                return false;
             lim.v[i] = fx::from_raw_q16<S>(b.values[offset + i]);
             lim.a[i] = fx::from_raw_q16<S>(b.values[offset + N + i]);
             lim.j[i] = fx::from_raw_q16<S>(b.values[offset + 2 * N + i]);
         }
+        return true;
+    }
+    // A joint target inside the robot's position limits.
+    bool inside_limits(const Vec& q) const {
+        for (int i = 0; i < N; ++i)
+            if (q(i) < robot_.joints[i].q_min || q(i) > robot_.joints[i].q_max) return false;
         return true;
     }
     bool stopped_or_idle() const { return state_ == State::kIdle || state_ == State::kStopped; }
@@ -174,7 +183,15 @@ private:
             case ConfigItem::kKi: return stage(g.ki);
             case ConfigItem::kKd: return stage(g.kd);
             case ConfigItem::kFilterTime: return stage(g.filter_time);
-            case ConfigItem::kTauMax: return stage(g.tau_max);
+            case ConfigItem::kTauMax: {
+                // Within (0, the robot's effort limit]: the host may lower the torque limit, never raise it.
+                if (b.count != N || !read_vec(b, 0, v)) return proto::Error::kBadPayload;
+                const Vec effort = control::effort_limits(robot_);
+                for (int i = 0; i < N; ++i)
+                    if (!(v(i) > S(0)) || v(i) > effort(i)) return proto::Error::kBadValue;
+                g.tau_max = v;
+                return proto::Error::kNone;
+            }
             case ConfigItem::kFfVel: return stage(g.ff_vel);
             case ConfigItem::kFfAcc: return stage(g.ff_acc);
             case ConfigItem::kMassDiag: return stage(g.mass_diag);
@@ -262,11 +279,11 @@ private:
         bool ok = false;
         switch (static_cast<TrajItem>(b.kind)) {
             case TrajItem::kHold:
-                ok = b.count == N && read_vec(b, 0, q) && reference_.stage_hold(q);
+                ok = b.count == N && read_vec(b, 0, q) && inside_limits(q) && reference_.stage_hold(q);
                 break;
             case TrajItem::kJointMove:
                 ok = b.count == 2 + 4 * N && b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
-                     read_vec(b, 2, q) && read_limits(b, 2 + N, lim) &&
+                     read_vec(b, 2, q) && inside_limits(q) && read_limits(b, 2 + N, lim) &&
                      reference_.stage_joint_move(static_cast<traj::ProfileKind>(b.values[0]),
                                                  static_cast<traj::Tick>(b.values[1]), q, lim);
                 break;
@@ -279,6 +296,10 @@ private:
                     p.freq_hz[i] = fx::from_raw_q16<S>(b.values[2 * N + i]);
                     p.phase[i] = fx::from_raw_q16<S>(b.values[3 * N + i]);
                 }
+                for (int i = 0; ok && i < N; ++i) {
+                    const S a = p.amplitude[i] < S(0) ? S(-p.amplitude[i]) : p.amplitude[i];
+                    ok = p.offset[i] - a >= robot_.joints[i].q_min && p.offset[i] + a <= robot_.joints[i].q_max;
+                }
                 ok = ok && reference_.stage_sinusoid(p);
                 break;
             }
@@ -290,7 +311,7 @@ private:
                 break;
             case TrajItem::kWaypoint:
                 ok = b.count == 2 + N && b.values[0] >= 0 && b.values[1] >= 0 && read_vec(b, 2, q) &&
-                     reference_.stage_waypoint(static_cast<traj::Tick>(b.values[0]),
+                     inside_limits(q) && reference_.stage_waypoint(static_cast<traj::Tick>(b.values[0]),
                                                static_cast<traj::Tick>(b.values[1]), q);
                 break;
             case TrajItem::kWaypointsEnd:

@@ -15,10 +15,8 @@
 // encoded; a reply is neither ACK, NACK nor HELLO; a NACK carries an error
 // outside proto/error.hpp; the application reports a state outside the
 // State enum; a torque leaves the robot's effort limit; or ASan/UBSan fire.
-// Known gap (docs/safety.md): the application ACKs a TAU_MAX above the
-// robot's effort limit and then commands up to it. Until that is fixed the
-// torque check uses the limit the host staged when it was raised that way;
-// with TAUQ_KNOWN_GAPS=1 the ACK itself is the finding.
+// A TAU_MAX above the robot's effort limit that is ACKed is itself a finding
+// (the application once took it and commanded up to it).
 // tests/fuzz/README.md: building, running, replaying.
 #include <cstdint>
 #include <cstdio>
@@ -66,7 +64,6 @@ bool known_error(uint8_t e) {
     return false;
 }
 
-bool g_known_gaps = false;
 
 int32_t robot_limit(int i) { return robots::rrr3::kParamsQ16.joints[i].tau_max.raw(); }
 
@@ -77,13 +74,13 @@ struct Firmware {
     int32_t limit[3] = {robot_limit(0), robot_limit(1), robot_limit(2)};  // what the torques are held to
     int32_t staged_limit[3] = {robot_limit(0), robot_limit(1), robot_limit(2)};
 
-    // The known gap: a TAU_MAX above the robot's limit, ACKed.
+    // A TAU_MAX above the robot's limit must be refused; one that is ACKed is a finding.
     void note_effort_limit(const proto::Message& in, const proto::Message& reply) {
         if (in.type == proto::MsgType::kConfigure && reply.type == proto::MsgType::kAck &&
             in.configure.params.kind == static_cast<uint8_t>(app::ConfigItem::kTauMax)) {
             for (int i = 0; i < 3; ++i) {
                 const int32_t v = in.configure.params.values[i];
-                if (v > robot_limit(i) && g_known_gaps) finding("TAU_MAX above the robot's effort limit ACKed", v);
+                if (v > robot_limit(i)) finding("TAU_MAX above the robot's effort limit ACKed", v);
                 staged_limit[i] = v > robot_limit(i) ? v : robot_limit(i);
             }
         }
@@ -148,8 +145,6 @@ void send_framed(Firmware& fw, uint8_t type, uint16_t seq, const uint8_t* payloa
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-    const char* e = std::getenv("TAUQ_KNOWN_GAPS");
-    g_known_gaps = e && e[0] == '1';
     return 0;
 }
 

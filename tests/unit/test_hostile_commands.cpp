@@ -10,9 +10,9 @@
 // error counter for their code. Telemetry frames carry sequence numbers: a
 // dropped or repeated frame shows at the host endpoint as a gap / repeat.
 //
-// Known gaps (reported to the lead, not fixed here: firmware/app is theirs):
-// the test_known_gap_* group runs only with TAUQ_KNOWN_GAPS=1, and fails
-// until the gaps are closed (then move its tests into the main group).
+// Three gaps found here (and by fuzz_command) are closed in firmware/app and
+// tested below: targets outside the joint limits, non-positive move limits,
+// an effort limit above the robot's.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -460,15 +460,10 @@ void test_telemetry_gap_reported_by_host(void**) {
     assert_int_equal(r.host.rx_seq().duplicates(), 1);
 }
 
-// --- known gaps (firmware/app, reported to the lead) ------------------------
-bool known_gaps_enabled() {
-    const char* e = std::getenv("TAUQ_KNOWN_GAPS");
-    return e && e[0] == '1';
-}
-
+// --- parameters outside the robot's limits ---------------------------------
 // A trajectory outside the joint limits (rrr3: +-2 pi) should be refused
-// with BAD_VALUE when staged; today HOLD and JOINT_MOVE take any target.
-void test_known_gap_trajectory_outside_joint_limits(void**) {
+// with BAD_VALUE when staged (HOLD, JOINT_MOVE).
+void test_trajectory_outside_joint_limits(void**) {
     Rig r;
     refused(r, trajectory(TrajItem::kHold, joints(10, 0, 0)), Error::kBadValue);
     refused(r, joint_move(0, -7, 0), Error::kBadValue);
@@ -477,7 +472,7 @@ void test_known_gap_trajectory_outside_joint_limits(void**) {
 // Joint-move limits of 0 (or negative) are non-positive parameters: they
 // should be refused when staged, not only at START (the staged move has by
 // then replaced the previous, valid one).
-void test_known_gap_nonpositive_move_limits(void**) {
+void test_nonpositive_move_limits(void**) {
     Rig r;
     std::vector<int32_t> v = {2, 0, raw(0.1), raw(0.1), raw(0.1)};
     for (int k = 0; k < 9; ++k) v.push_back(k < 3 ? 0 : raw(1));  // vmax = 0
@@ -485,10 +480,9 @@ void test_known_gap_nonpositive_move_limits(void**) {
 }
 
 // An effort limit above the robot's (rrr3 joint 1: 9000 N m, from its URDF)
-// should be refused, when staged or at the latest when applied; today it is
-// ACKed and the controller then commands torques up to it (found by
-// fuzz_command: 17612 N m on joint 1).
-void test_known_gap_effort_limit_above_robot(void**) {
+// is refused (found by fuzz_command: it was ACKed, and the controller then
+// commanded 17612 N m on joint 1).
+void test_effort_limit_above_robot(void**) {
     Rig r;
     const int32_t above = robots::rrr3::kParamsQ16.joints[0].tau_max.raw() + raw(1);
     r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
@@ -506,13 +500,9 @@ int main() {
         cmocka_unit_test(test_full_waypoint_list_refused_and_kept),
         cmocka_unit_test(test_start_refused_at_planning_stays_idle),
         cmocka_unit_test(test_telemetry_gap_reported_by_host),
+        cmocka_unit_test(test_trajectory_outside_joint_limits),
+        cmocka_unit_test(test_nonpositive_move_limits),
+        cmocka_unit_test(test_effort_limit_above_robot),
     };
-    const struct CMUnitTest known_gaps[] = {
-        cmocka_unit_test(test_known_gap_trajectory_outside_joint_limits),
-        cmocka_unit_test(test_known_gap_nonpositive_move_limits),
-        cmocka_unit_test(test_known_gap_effort_limit_above_robot),
-    };
-    const int failed = cmocka_run_group_tests_name("hostile input: command frames into the application", tests, nullptr, nullptr);
-    if (!known_gaps_enabled()) return failed;
-    return failed + cmocka_run_group_tests_name("hostile input: known gaps (firmware/app)", known_gaps, nullptr, nullptr);
+    return cmocka_run_group_tests_name("hostile input: command frames into the application", tests, nullptr, nullptr);
 }
