@@ -158,6 +158,9 @@ private:
                 stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
                 stage(ConfigItem::kKi, per_joint(c.has("ki") ? gain("ki") : scenario::Gain{{0}}), "ki");
                 stage(ConfigItem::kKd, per_joint(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd");
+                // kd on the error (kd (qd_d - qd), as the seeds write it): the PID differentiates the
+                // measurement, so kd qd_d is fed forward.
+                stage(ConfigItem::kFfVel, per_joint(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd qd_d");
             }
         } else if (kind == "p" || kind == "pd" || kind == "pd_gravity") {
             ck = kind == "pd_gravity" ? app::ControllerKind::kPdGravity : app::ControllerKind::kPd;

@@ -59,6 +59,13 @@ def final_joint_error(rows):
     return [float(last["q%d" % (i + 1)]) - float(last["q_des%d" % (i + 1)]) for i in range(joint_count(rows))]
 
 
+def max_joint_error_after(rows, t0):
+    """max |q - q_des| per joint over the records at t >= t0."""
+    n = joint_count(rows)
+    return [max(abs(float(r["q%d" % (i + 1)]) - float(r["q_des%d" % (i + 1)])) for r in rows if float(r["t"]) >= t0)
+            for i in range(n)]
+
+
 def max_line_deviation(rows):
     """Largest distance of the EE from the straight line between its first and last logged positions, m."""
     p = [(float(r["x"]), float(r["y"]), float(r["z"])) for r in rows]
@@ -179,11 +186,15 @@ def claims(s, tauq):
            ob["torque_saturation_ticks"] > 0 and max(ob["peak_torque_nm"]) >= 9000 - 1, "differs (actuator limit)")
     # ---- Seed 002 (omni3) -----------------------------------------------------------------------
     p20, p8 = s.m("omni3_traj_pid_ff"), s.m("omni3_traj_pid_ff_wn8")
-    yield ("002", "omni3_traj_pid_ff", "PID + eq. 7 feedforward, wn = 20: simulation errors \"very low\" (lab ~0.05 rad)",
-           "max joint error %s rad" % fmt(p20["max_joint_error_rad"]), max(p20["max_joint_error_rad"]) < 0.05)
-    yield ("002", "omni3_traj_pid_ff_wn8", "wn = 8 (the lab tune): larger errors than wn = 20",
-           "max joint error %s rad" % fmt(p8["max_joint_error_rad"]),
-           max(p8["max_joint_error_rad"]) > max(p20["max_joint_error_rad"]))
+    # The seed gives the robot 2 s to settle at the start (Question 1): errors after that.
+    e20, e8 = max_joint_error_after(s.log("omni3_traj_pid_ff"), 2.0), max_joint_error_after(s.log("omni3_traj_pid_ff_wn8"), 2.0)
+    yield ("002", "omni3_traj_pid_ff",
+           "PID + eq. 7 feedforward, wn = 20: errors \"very low\" in simulation (the lab could not run wn = 20)",
+           "max joint error after the 2 s start %s rad (%s rad with the start's gravity sag)" % (
+               fmt(e20), fmt(max(p20["max_joint_error_rad"]))),
+           max(e20) < 0.01)
+    yield ("002", "omni3_traj_pid_ff_wn8", "wn = 8 (the lab tune): tracking errors mostly around 0.05 rad (lab)",
+           "max joint error after the 2 s start %s rad" % fmt(e8), 0.02 < max(e8) < 0.07 and max(e8) > 2 * max(e20))
     jid = s.m("omni3_js_id")
     yield ("002", "omni3_js_id", "inverse dynamics, wn = 20: lab errors about 0.03 rad, simulation lower",
            "max joint error %s rad" % fmt(jid["max_joint_error_rad"]), max(jid["max_joint_error_rad"]) < 0.03)
