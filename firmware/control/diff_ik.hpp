@@ -61,15 +61,15 @@ public:
     // solve failed.
     bool step(const TaskReference3<S>& r, JointReference<S, N>& out) {
         const model::ChainParams<S, N>& p = *model_;
-        const model::VecN<S, N>& q = q_.value();
-        const model::VecN<S, N>& qd = qd_.value();
-        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q);
+        const model::VecN<S, N>& qn = q_.value();
+        const model::VecN<S, N>& qdn = qd_.value();
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, qn);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         const Eigen::Matrix<S, 3, N> jv = j.template topRows<3>();
-        const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, q, qd);
+        const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, qn, qdn);
         model::Vec3<S> a = r.xdd - jdqd.template head<3>();
         if (cfg_.closed_loop) {
-            const model::Vec3<S> v = jv * qd;
+            const model::Vec3<S> v = jv * qdn;
             const model::Vec3<S> ev = r.xd - v;
             const model::Vec3<S> ex = r.x - poses.ee_pos;
             a = a + ev * cfg_.kd + ex * cfg_.kp;
@@ -80,14 +80,14 @@ public:
     // The same for a pose path: r.p, r.r, r.v = [linear; angular], r.a likewise.
     bool step_pose(const PoseReference<S>& r, JointReference<S, N>& out) {
         const model::ChainParams<S, N>& p = *model_;
-        const model::VecN<S, N>& q = q_.value();
-        const model::VecN<S, N>& qd = qd_.value();
-        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, q);
+        const model::VecN<S, N>& qn = q_.value();
+        const model::VecN<S, N>& qdn = qd_.value();
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, qn);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
-        const Vec6<S> jdqd = model::jdot_qdot(p, q, qd);
+        const Vec6<S> jdqd = model::jdot_qdot(p, qn, qdn);
         Vec6<S> a = r.a - jdqd;
         if (cfg_.closed_loop) {
-            const Vec6<S> v = j * qd;
+            const Vec6<S> v = j * qdn;
             const Vec6<S> ev = r.v - v;
             Vec6<S> ex;
             ex.template head<3>() = r.p - poses.ee_pos;

@@ -17,12 +17,13 @@ echo "== cppcheck $(cppcheck --version | cut -d' ' -f2): firmware/ hal/"
 if ! cppcheck --std=c++17 --language=c++ --enable=warning,style,performance,portability --inline-suppr \
     --error-exitcode=1 -q --suppressions-list=tests/lint/cppcheck-suppressions.txt \
     --template='{file}:{line}: {severity}({id}): {message}' \
-    -Ifirmware -Ihal/include -Ihal -I"$gen" -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE \
+    -Ifirmware -Ihal/include -Ihal -I"$gen" -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE -DTAUQ_ROBOT=rrr3 \
     firmware hal tests/lint/firmware_headers.cpp; then
     status=1
 fi
 
-host_units=(tests/lint/firmware_headers.cpp firmware/*/*.cpp hal/sil/*.cpp hal/mock/*.cpp)
+# control_main.cpp is the board's main, built once per robot: analysed for the target, for rrr3.
+host_units=(tests/lint/firmware_headers.cpp $(ls firmware/*/*.cpp | grep -v '/control_main\.cpp$') hal/sil/*.cpp hal/mock/*.cpp)
 arm_units=(hal/mps2-an385/*.cpp)
 arm_inc=/usr/lib/arm-none-eabi/include
 arm_ver=$(arm-none-eabi-gcc -dumpversion)
@@ -44,6 +45,7 @@ tidy() {  # unit, extra flags...
 }
 for u in "${host_units[@]}"; do tidy "$u" || status=1; done
 for u in "${arm_units[@]}"; do tidy "$u" $arm_flags || status=1; done
+tidy firmware/app/control_main.cpp $arm_flags -DTAUQ_ROBOT=rrr3 || status=1
 
 if [ "$status" -eq 0 ]; then echo "lint: 0 findings"; else echo "lint: findings above"; fi
 exit "$status"
