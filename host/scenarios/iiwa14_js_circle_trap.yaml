@@ -22,4 +22,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_ee_error_m: {max: 0.05}
+  # the seed's open loop drifts by some cm; tauq's exact fixed-point integration stays under 1 mm
+  rms_ee_error_m: {max: 0.002}

@@ -18,4 +18,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  settling_time_s: {max: 2}
+  # the seed: the model-based controller is the fastest
+  settling_time_s: {max: 1.5}

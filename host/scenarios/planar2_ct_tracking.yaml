@@ -21,4 +21,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {max: 0.01}
+  # the seed: only the model-based controller tracks accurately
+  rms_joint_error_rad: {max: 0.005}

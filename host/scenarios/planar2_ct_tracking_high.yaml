@@ -21,4 +21,4 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {max: 0.01}
+  rms_joint_error_rad: {max: 0.001}

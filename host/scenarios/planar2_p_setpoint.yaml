@@ -16,4 +16,6 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: P oscillates and never settles
+  rms_joint_error_rad: {min: [0.5, 0.5]}
+  overshoot_pct: {min: [50, 0]}

@@ -19,4 +19,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: the worst of the five, wobbly
+  rms_joint_error_rad: {min: [0.3, 0.3]}

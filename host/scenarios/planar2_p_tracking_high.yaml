@@ -19,4 +19,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: huge inputs, chaotic rotation
+  rms_joint_error_rad: {min: [1, 1]}

@@ -17,4 +17,6 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: PD is stable but stays off the target (gravity uncompensated)
+  rms_joint_error_rad: {min: [0.3, 0]}
+  overshoot_pct: {max: [5, 5]}

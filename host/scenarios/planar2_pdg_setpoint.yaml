@@ -17,4 +17,6 @@ reference:
 sensors:
   kind: ideal
 expect:
-  settling_time_s: {max: 4}
+  # the seed: PD + gravity reaches it, faster and with less overshoot than PID
+  settling_time_s: {max: 2.5}
+  overshoot_pct: {max: [25, 10]}

@@ -20,4 +20,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: amplitude too low and phase-delayed on joint 1: does not track
+  rms_joint_error_rad: {min: [0.15, 0.1]}

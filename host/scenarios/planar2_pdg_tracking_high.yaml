@@ -20,4 +20,5 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: x 10 gains track a lot better, with a slight phase delay left
+  rms_joint_error_rad: {between: [[0.03, 0.2], [0.01, 0.15]]}

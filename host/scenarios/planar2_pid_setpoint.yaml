@@ -18,4 +18,6 @@ reference:
 sensors:
   kind: ideal
 expect:
-  rms_joint_error_rad: {min: 0}
+  # the seed: PID reaches the target, with more overshoot than PD + gravity
+  settling_time_s: {max: 5}
+  overshoot_pct: {min: [25, 15]}
