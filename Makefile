@@ -200,7 +200,7 @@ $(DEPS_STAMP): Makefile host/tools/deps.sh
 
 all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
 
-firmware: $(SELFTEST_ELF) $(CONTROL_ELFS) size
+firmware: $(SELFTEST_ELF) size
 
 # ---------------------------------------------------------------------------
 # Compile rules. Each also writes a compile_commands.json fragment.
@@ -310,6 +310,7 @@ $(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)
 CONTROL_MAIN := firmware/app/control_main.cpp
 CONTROL_ELFS := $(patsubst %,$(TARGET_DIR)/%/tauq-fw.elf,$(ROBOTS))
 CONTROL_OBJS := $(call obj,$(TARGET_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC))
+firmware: $(CONTROL_ELFS)  # (the rule above is read before CONTROL_ELFS is set)
 
 $(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
@@ -348,34 +349,34 @@ endif
 # the M3, float on the M3 (soft float) and on the M4F (mps2-an386, hard
 # float) -- each tick measured with SysTick under -icount.
 BENCH_ROBOTS := rrr3 planar2 omni3 iiwa14
-BENCH_DIR := $(BUILD)/target/bench
+TARGET_BENCH_DIR := $(BUILD)/target/bench
 M4F_DIR := $(BUILD)/target/mps2-an386
 ARM_M4F_ARCH := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 ARM_M4F_CXXFLAGS := $(filter-out $(ARM_ARCH),$(ARM_CXXFLAGS)) $(ARM_M4F_ARCH)
 ARM_M4F_LDFLAGS := $(filter-out $(ARM_ARCH),$(ARM_LDFLAGS)) $(ARM_M4F_ARCH)
 $(eval $(call compile_rule,$(M4F_DIR),$(ARM_CXX),$(ARM_M4F_CXXFLAGS)))
 BENCH_BUILDS := m3-fixed m3-float m4f-float
-BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(BENCH_DIR)/$(b)/%/tauq-fw.elf,$(BENCH_ROBOTS)))
+BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(TARGET_BENCH_DIR)/$(b)/%/tauq-fw.elf,$(BENCH_ROBOTS)))
 
-$(BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+$(TARGET_BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
-$(BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+$(TARGET_BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
-$(BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+$(TARGET_BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 
-$(BENCH_DIR)/m3-%/tauq-fw.elf: $(BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+$(TARGET_BENCH_DIR)/m3-%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
-$(BENCH_DIR)/m4f-float/%/tauq-fw.elf: $(BENCH_DIR)/m4f-float/%/control_main.o \
+$(TARGET_BENCH_DIR)/m4f-float/%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m4f-float/%/control_main.o \
 		$(call obj,$(M4F_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_M4F_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 
 BENCH_TARGET_JSON := $(BUILD)/bench/target.json
 bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
-	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(BENCH_DIR) \
+	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(TARGET_BENCH_DIR) \
 		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
 
 size: $(SELFTEST_ELF)
