@@ -65,7 +65,7 @@ public:
                 c.kp = g.kp, c.ki = g.ki, c.kd = g.kd, c.tf = g.filter_time, c.kt = g.back_calc;
                 c.i_max = g.integrator_max, c.tau_max = g.tau_max, c.ff_vel = g.ff_vel, c.ff_acc = g.ff_acc;
                 c.anti_windup = anti_windup == 0 ? control::AntiWindup::kBackCalculation : control::AntiWindup::kConditional;
-                control::Pid<S, N> fresh;  // a new controller: no integrator history from an older run
+                control::Pid<S, N> fresh;  // a fresh controller: no integrator history from an older run
                 st = fresh.configure(c);
                 if (st == control::ControlStatus::kOk) pid_ = fresh;
                 break;

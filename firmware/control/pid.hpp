@@ -126,7 +126,7 @@ public:
         if (c.rate_hz <= 0) return ControlStatus::kInvalidTimeStep;
         if (!detail::all_positive(c.tf) || !detail::all_finite(c.tf)) return ControlStatus::kInvalidFilter;
         if (!detail::all_positive(c.tau_max) || !detail::all_nonnegative(c.i_max)) return ControlStatus::kInvalidLimit;
-        if (configured_ && primed_) {  // bumpless: keep the last output under the new kp, kd
+        if (configured_ && primed_) {  // bumpless: keep the last output under the changed kp, kd
             for (int i = 0; i < N; ++i) {
                 S shifted = integ_[i].get() + (cfg_.kp(i) - c.kp(i)) * e_(i) + (c.kd(i) - cfg_.kd(i)) * v_(i);
                 integ_[i].set(detail::clamp_abs(shifted, c.i_max(i)));

@@ -22,7 +22,7 @@ namespace tauq::proto {
 
 enum class RxEvent : uint8_t {
     kNone,      // no whole message (yet)
-    kMessage,   // *out holds a new message; seq_event() says how its number fit
+    kMessage,   // *out holds a message just decoded; seq_event() says how its number fit
     kRejected,  // a frame was refused: rx_error(); *out->seq valid if rx_seq_valid()
     kRepeat,    // a duplicate or stale frame, dropped (counted)
 };

@@ -81,3 +81,21 @@ finish() {
     echo "$passed passed, $failed failed"
     [ "$failed" -eq 0 ]
 }
+
+# short_run SCENARIO SECONDS: host/scenarios/SCENARIO.yaml with duration_s
+# overridden, run by `tauq sil` into $tmp/runs/SCENARIO. Exit 1 (an expect:
+# bound of the full-length run failed on the short one) still leaves a whole
+# log; anything worse, or no log, is a failed check and returns 1.
+short_run() {
+    local name=$1 seconds=$2
+    mkdir -p "$tmp/scen" "$tmp/runs"
+    sed "s/^duration_s: .*/duration_s: $seconds/" "$root/host/scenarios/$name.yaml" >"$tmp/scen/$name.yaml"
+    set +e
+    "$tauq" sil "$tmp/scen/$name.yaml" -o "$tmp/runs/$name" >"$tmp/sil.out" 2>&1
+    local src=$?
+    set -e
+    if [ "$src" -gt 1 ] || [ ! -s "$tmp/runs/$name/log.csv" ]; then
+        fail "sil $name ($seconds s): exit $src" "$(cat "$tmp/sil.out")"
+        return 1
+    fi
+}

@@ -17,22 +17,6 @@ NAME=test_tauq_plot
 
 scen=$root/host/scenarios
 
-# short SCENARIO SECONDS: the scenario with duration_s overridden, run into $tmp/runs/SCENARIO.
-short() {
-    local name=$1 seconds=$2
-    mkdir -p "$tmp/scen" "$tmp/runs"
-    sed "s/^duration_s: .*/duration_s: $seconds/" "$scen/$name.yaml" >"$tmp/scen/$name.yaml"
-    set +e
-    "$tauq" sil "$tmp/scen/$name.yaml" -o "$tmp/runs/$name" >"$tmp/sil.out" 2>&1
-    local src=$?
-    set -e
-    # 1: an expect: bound of the full-length run failed on the short one; the log is complete.
-    if [ "$src" -gt 1 ] || [ ! -s "$tmp/runs/$name/log.csv" ]; then
-        fail "sil $name ($seconds s): exit $src" "$(cat "$tmp/sil.out")"
-        return 1
-    fi
-}
-
 # Non-blank: grey-level variance > 1e-3 and > 2 % of pixels not background.
 nonblank='
 import sys
@@ -66,7 +50,7 @@ single=(joint_positions joint_velocities ee_position ee_velocity ee_speed ee_pat
 for spec in rrr3_js_full:0.6 omni3_traj_pid_ff:0.5 iiwa14_os_circle_cubic:1 omni3_impedance_under:0.5 \
     planar2_task_jt:0.5; do
     name=${spec%%:*}
-    short "$name" "${spec#*:}" || continue
+    short_run "$name" "${spec#*:}" || continue
     figs=$tmp/figs/$name
     args=(-o "$figs")
     if [ "$name" = rrr3_js_full ]; then figs=$tmp/runs/$name/figures args=(); fi
@@ -86,7 +70,7 @@ for spec in rrr3_js_full:0.6 omni3_traj_pid_ff:0.5 iiwa14_os_circle_cubic:1 omni
 done
 
 # The overlay of three controllers (seed 001 figs. 24-26).
-short rrr3_js_gravity 0.6 && short rrr3_js_decentral 0.6
+short_run rrr3_js_gravity 0.6 && short_run rrr3_js_decentral 0.6
 compare=(compare_joint_positions compare_joint_velocities compare_joint_torques compare_ee_position compare_ee_speed
     compare_ee_path_3d compare_error_norm)
 if expect_ok "plot overlay" plot "$tmp/runs/rrr3_js_full" "$tmp/runs/rrr3_js_gravity" "$tmp/runs/rrr3_js_decentral" \

@@ -25,17 +25,6 @@ if ! command -v "$chromium" >/dev/null 2>&1; then
     exit 1
 fi
 
-short() {  # short SCENARIO SECONDS: run into $tmp/runs/SCENARIO with duration_s overridden
-    local name=$1 seconds=$2
-    mkdir -p "$tmp/scen" "$tmp/runs"
-    sed "s/^duration_s: .*/duration_s: $seconds/" "$scen/$name.yaml" >"$tmp/scen/$name.yaml"
-    set +e
-    "$tauq" sil "$tmp/scen/$name.yaml" -o "$tmp/runs/$name" >"$tmp/sil.out" 2>&1
-    local src=$?
-    set -e
-    [ "$src" -le 1 ] && [ -s "$tmp/runs/$name/log.csv" ] || { fail "sil $name: exit $src" "$(cat "$tmp/sil.out")"; return 1; }
-}
-
 # browser ARGS... URL: headless Chromium (no network), console messages on stderr.
 browser() {
     set +e
@@ -45,8 +34,8 @@ browser() {
     set -e
 }
 
-short rrr3_os_a 0.8
-short iiwa14_os_circle_cubic 1.5
+short_run rrr3_os_a 0.8
+short_run iiwa14_os_circle_cubic 1.5
 
 for name in rrr3_os_a iiwa14_os_circle_cubic; do
     page=$tmp/runs/$name/replay.html
