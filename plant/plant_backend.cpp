@@ -11,9 +11,10 @@ PlantBackend::PlantBackend(Plant& plant) : plant_(plant), tau_(static_cast<size_
 
 unsigned PlantBackend::joint_count() const { return static_cast<unsigned>(plant_.dof()); }
 
-void PlantBackend::read_encoders(int32_t* counts, unsigned n) const {
+bool PlantBackend::read_encoders(int32_t* counts, unsigned n) const {
     const std::vector<int32_t>& c = plant_.encoders();
     for (unsigned j = 0; j < n && j < c.size(); ++j) counts[j] = c[j];
+    return true;
 }
 
 bool PlantBackend::read_velocities(int32_t* rate_raw, unsigned n) const {

@@ -18,7 +18,7 @@ public:
 
     unsigned joint_count() const override;
     // Counts of the plant's current state; n beyond the joint count is left alone.
-    void read_encoders(int32_t* counts, unsigned n) const override;
+    bool read_encoders(int32_t* counts, unsigned n) const override;
     // Q16.16 N·m (N) per joint, held until the next call; the plant clamps
     // to its effort limits. Ignored while disabled.
     void apply_torques(const int32_t* torque_raw, unsigned n) override;

@@ -5,11 +5,17 @@
 // code). A refused command changes nothing.
 //
 // tick(): encoders -> joint estimate (filtered difference, or the plant's
-// rates with ideal sensors) -> in RUN: reference sample -> controller ->
-// effort limits -> motors; otherwise zero torque. Every state change is
-// explicit: IDLE (after boot or RESET) -> START -> RUN -> STOP -> STOPPED
-// (torque off, brake on) -> RESET -> IDLE. The full supervisor (limits,
-// plausibility, faults) is issue 10's; here the torque limits only.
+// rates with ideal sensors) -> supervisor's sensor checks -> in RUN:
+// reference sample -> controller -> effort limits -> motion and tracking
+// checks -> motors; otherwise zero torque.
+//
+// States (docs/safety.md): BOOT until the first valid encoder sample, then
+// IDLE -> START -> RUN. STOP category 0 (or a category-0 fault): torque off
+// and brake on at once -> STOPPED (FAULT). STOP category 1 (or a category-1
+// fault): STOPPING, a controlled deceleration to rest (app/stop_ramp.hpp)
+// under the active controller, then torque off and brake on -> STOPPED
+// (FAULT); if the arm leaves the ramp or is not at rest in time, category 0. Faults latch
+// (app/supervisor.hpp) and only RESET, in STOPPED or FAULT, clears them.
 //
 // Everything is fixed-size; nothing allocates; the same code runs in SIL
 // (host HAL bound to the plant) and on the board.
@@ -21,6 +27,8 @@
 #include "app/controller_bank.hpp"
 #include "app/joint_estimator.hpp"
 #include "app/reference_source.hpp"
+#include "app/stop_ramp.hpp"
+#include "app/supervisor.hpp"
 #include "fx/generic.hpp"
 #include "proto/error.hpp"
 #include "proto/messages.hpp"
@@ -36,13 +44,24 @@ public:
     using Vec = model::VecN<S, N>;
 
     Application(const model::ChainParams<S, N>& robot, uint32_t rate_hz, uint32_t robot_id)
-        : robot_(robot), rate_(rate_hz), robot_id_(robot_id), bank_(robot, rate_hz), reference_(robot, rate_hz) {
+        : robot_(robot),
+          rate_(rate_hz),
+          robot_id_(robot_id),
+          bank_(robot, rate_hz),
+          reference_(robot, rate_hz),
+          supervisor_(default_limits(robot, rate_hz)) {
         for (int i = 0; i < N; ++i) scale_[i].revolute = robot.joints[i].type != model::JointType::kPrismatic;
         cutoff_ = S(rate_hz >= 800 ? 200 : static_cast<int>(rate_hz / 4));  // default: 200 Hz, below Nyquist
         estimator_.configure(scale_, cutoff_, rate_hz);
     }
 
     State state() const { return state_; }
+    uint16_t faults() const { return supervisor_.latched(); }
+    const SupervisorLimits<S, N>& supervisor_limits() const { return supervisor_.limits(); }
+
+    // The main loop's own findings (the target's tick timer and link watch):
+    // kFaultDeadline, kFaultCommLoss. They act at the next tick.
+    void report_fault(uint16_t bits) { supervisor_.latch(bits); }
 
     // --- commands ------------------------------------------------------------
     // Fills *reply (type, payload; the endpoint stamps seq) for message `in`.
@@ -73,7 +92,8 @@ public:
     // --- the control tick --------------------------------------------------------
     void tick() {
         int32_t counts[N];
-        if (hal::read_encoders(counts, N) == hal::Status::kOk) estimator_.update(counts);
+        const bool encoders_ok = hal::read_encoders(counts, N) == hal::Status::kOk;
+        if (encoders_ok) estimator_.update(counts);
         q_ = estimator_.q();
         qd_ = estimator_.qd();
         if (ideal_rates_) {
@@ -81,33 +101,35 @@ public:
             if (hal::read_velocities(rates, N) == hal::Status::kOk)
                 for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
         }
-        if (state_ == State::kRun) {
-            control::TorqueCommand<S, N> cmd;
-            if (is_task_space(bank_.active())) {
-                const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
-                cmd = bank_.update_task({q_, qd_}, pose);
-                const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
-                                       bank_.active() == ControllerKind::kTaskKinematic;
-                ref_ = joint_ref ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
-                const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
-                using std::sqrt;
-                e_task_ = sqrt(e.dot(e));
-            } else {
-                ref_ = reference_.sample(run_ticks_);
-                cmd = bank_.update({q_, qd_}, ref_);
+        supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active());
+        if (state_ == State::kBoot && encoders_ok) state_ = State::kIdle;
+        if (state_ == State::kRun || state_ == State::kStopping) {
+            control::TorqueCommand<S, N> cmd = state_ == State::kRun ? run_control() : stopping_control();
+            supervisor_.check_motion(robot_, q_, qd_, cmd.saturated);
+            const uint16_t fresh = static_cast<uint16_t>(supervisor_.latched() & ~handled_);
+            if ((fresh & kCategory0Faults) != 0) {
+                torque_off(State::kFault);
+            } else if (state_ == State::kRun || state_ == State::kStopping) {  // (still powered)
+                if (fresh != 0 && state_ == State::kRun) begin_stop(true);
+                if (fresh != 0) stop_for_fault_ = true;
+                tau_ = cmd.tau;
+                saturated_ = cmd.saturated;
+                for (int i = 0; i < N; ++i) tau_raw_[i] = fx::to_raw_q16(tau_(i));
+                hal::command_torques(tau_raw_, N);
             }
-            tau_ = cmd.tau;
-            saturated_ = cmd.saturated;
-            for (int i = 0; i < N; ++i) tau_raw_[i] = fx::to_raw_q16(tau_(i));
-            hal::command_torques(tau_raw_, N);
-            ++run_ticks_;
-        } else {
+            handled_ = supervisor_.latched();
+        }
+        if (state_ != State::kRun && state_ != State::kStopping) {
+            // Torque off already; a fault latched now moves the state to FAULT.
+            if ((supervisor_.latched() & ~handled_) != 0 && state_ != State::kFault) torque_off(State::kFault);
+            handled_ = supervisor_.latched();
             ref_ = control::JointReference<S, N>::hold(q_);
             tau_.setZero();
             saturated_ = 0;
             for (int i = 0; i < N; ++i) tau_raw_[i] = 0;
             if (state_ == State::kIdle) hal::command_torques(tau_raw_, N);
         }
+        hal::watchdog_kick();
         ++ticks_;
     }
 
@@ -119,7 +141,7 @@ public:
         t.tick = ticks_;
         t.n = N;
         t.state = static_cast<uint8_t>(state_);
-        t.fault = 0;
+        t.fault = supervisor_.latched();
         S e2(0);
         for (int i = 0; i < N; ++i) {
             t.q[i] = fx::to_raw_q16(q_(i));
@@ -168,7 +190,70 @@ private:
             if (q(i) < robot_.joints[i].q_min || q(i) > robot_.joints[i].q_max) return false;
         return true;
     }
-    bool stopped_or_idle() const { return state_ == State::kIdle || state_ == State::kStopped; }
+    // Staging and configuration: not while the motors are powered, nor after a fault (RESET first).
+    bool stopped_or_idle() const { return state_ == State::kIdle || state_ == State::kStopped || state_ == State::kBoot; }
+
+    // RUN: the reference, the controller, and the tracking checks.
+    control::TorqueCommand<S, N> run_control() {
+        fx::clear_status();
+        control::TorqueCommand<S, N> cmd;
+        const bool task = is_task_space(bank_.active());
+        if (task) {
+            const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
+            cmd = bank_.update_task({q_, qd_}, pose);
+            const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
+                                   bank_.active() == ControllerKind::kTaskKinematic;
+            ref_ = joint_ref ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
+            const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
+            using std::sqrt;
+            e_task_ = sqrt(e.dot(e));
+        } else {
+            ref_ = reference_.sample(run_ticks_);
+            cmd = bank_.update({q_, qd_}, ref_);
+        }
+        const bool arithmetic = (fx::status() & (fx::kSaturated | fx::kDivByZero)) != 0;
+        supervisor_.check_tracking(ref_, q_, task, e_task_, arithmetic);
+        ++run_ticks_;
+        return cmd;
+    }
+
+    // STOPPING: the active controller brings the arm to rest along the stop
+    // ramp (joint space) or holds the end effector where the stop began; at
+    // rest (or after the timeout: category 0) torque off.
+    control::TorqueCommand<S, N> stopping_control() {
+        control::TorqueCommand<S, N> cmd;
+        if (bank_.tracks_joints()) {
+            ref_ = stop_ramp_.sample(stop_ticks_);
+            cmd = bank_.update_stopping({q_, qd_}, ref_);
+            supervisor_.check_stop(ref_, q_);
+        } else {
+            ref_ = control::JointReference<S, N>::hold(q_);
+            cmd = bank_.update_task({q_, qd_}, stop_pose_);
+        }
+        ++stop_ticks_;
+        if (stop_ramp_.done(stop_ticks_) && supervisor_.at_rest(qd_)) {
+            torque_off(stop_for_fault_ ? State::kFault : State::kStopped);
+        } else if (stop_ticks_ >= supervisor_.limits().stop_timeout_ticks) {
+            supervisor_.latch(kFaultStopFailed);
+        }
+        return cmd;
+    }
+
+    void begin_stop(bool for_fault) {
+        stop_for_fault_ = for_fault;
+        stop_ticks_ = 0;
+        stop_ramp_.begin(q_, qd_, supervisor_.limits().stop_decel, rate_);
+        const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
+        stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
+        state_ = State::kStopping;
+    }
+
+    // Category 0: zero torque, power stage open, brake on.
+    void torque_off(State next) {
+        hal::motors_disable();
+        hal::set_brake(true);
+        state_ = next;
+    }
 
     proto::Error configure(const proto::ParamBlock& b) {
         StagedGains<S, N>& g = bank_.staged();
@@ -256,6 +341,18 @@ private:
                 if (b.count != 1 || b.values[0] < 0) return proto::Error::kBadValue;
                 telemetry_every_ = static_cast<uint32_t>(b.values[0]);
                 return proto::Error::kNone;
+            case ConfigItem::kLimitVelocity:
+            case ConfigItem::kLimitPositionMargin:
+            case ConfigItem::kLimitFollowing:
+            case ConfigItem::kLimitTaskFollowing:
+            case ConfigItem::kLimitSaturation:
+            case ConfigItem::kLimitEncoderJump:
+            case ConfigItem::kLimitEncoderStuck:
+            case ConfigItem::kStopDecel:
+            case ConfigItem::kStopTimeout:
+            case ConfigItem::kRestSpeed:
+            case ConfigItem::kArithmeticMonitor:
+                return configure_limit(static_cast<ConfigItem>(b.kind), b);
             case ConfigItem::kController: {
                 if (!stopped_or_idle()) return proto::Error::kBadState;
                 if (b.count != 3 || b.values[0] < 0 || b.values[0] > 255 || b.values[1] < 0 || b.values[1] > 255 ||
@@ -270,6 +367,60 @@ private:
             }
         }
         return proto::Error::kUnknownKind;
+    }
+
+    // One supervisor limit; refused as a whole (state unchanged) if any value is out of range.
+    proto::Error configure_limit(ConfigItem item, const proto::ParamBlock& b) {
+        if (!stopped_or_idle()) return proto::Error::kBadState;
+        SupervisorLimits<S, N> l = supervisor_.limits();
+        const auto vec = [&](int offset, Vec& dst, bool positive) {
+            if (b.count != offset + N) return proto::Error::kBadPayload;
+            for (int i = 0; i < N; ++i)
+                if (b.values[offset + i] < 0 || (positive && b.values[offset + i] == 0)) return proto::Error::kBadValue;
+            read_vec(b, offset, dst);
+            return proto::Error::kNone;
+        };
+        const auto count = [&](uint32_t& dst, bool positive) {
+            if (b.count < 1) return proto::Error::kBadPayload;
+            if (b.values[0] < 0 || (positive && b.values[0] == 0)) return proto::Error::kBadValue;
+            dst = static_cast<uint32_t>(b.values[0]);
+            return proto::Error::kNone;
+        };
+        proto::Error e = proto::Error::kNone;
+        switch (item) {
+            case ConfigItem::kLimitVelocity: e = vec(0, l.qd_max, false); break;
+            case ConfigItem::kLimitPositionMargin:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                l.position_margin = fx::from_raw_q16<S>(b.values[0]);
+                break;
+            case ConfigItem::kLimitFollowing: e = vec(0, l.follow_max, false); break;
+            case ConfigItem::kLimitTaskFollowing:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                if (b.values[0] < 0) return proto::Error::kBadValue;
+                l.task_follow_max = fx::from_raw_q16<S>(b.values[0]);
+                break;
+            case ConfigItem::kLimitSaturation:
+                e = b.count == 1 ? count(l.saturation_ticks, false) : proto::Error::kBadPayload;
+                break;
+            case ConfigItem::kLimitEncoderJump: e = vec(0, l.jump_max, false); break;
+            case ConfigItem::kLimitEncoderStuck:
+                e = count(l.stuck_ticks, false);
+                if (e == proto::Error::kNone) e = vec(1, l.stuck_speed, false);
+                break;
+            case ConfigItem::kStopDecel: e = vec(0, l.stop_decel, true); break;
+            case ConfigItem::kStopTimeout:
+                e = b.count == 1 ? count(l.stop_timeout_ticks, true) : proto::Error::kBadPayload;
+                break;
+            case ConfigItem::kRestSpeed: e = vec(0, l.rest_speed, true); break;
+            case ConfigItem::kArithmeticMonitor:
+                if (b.count != 1) return proto::Error::kBadPayload;
+                if (b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
+                l.arithmetic = b.values[0] == 1;
+                break;
+            default: return proto::Error::kUnknownKind;
+        }
+        if (e == proto::Error::kNone) supervisor_.limits() = l;
+        return e;
     }
 
     proto::Error trajectory(const proto::ParamBlock& b) {
@@ -369,17 +520,21 @@ private:
 
     proto::Error stop(uint8_t category) {
         if (category > 1) return proto::Error::kBadValue;
-        if (state_ != State::kRun) return proto::Error::kBadState;
-        // Category 1 (controlled stop before torque off) is the supervisor's
-        // (issue 10); both categories end with torque off and brake on here.
-        hal::motors_disable();
-        hal::set_brake(true);
-        state_ = State::kStopped;
+        // STOP category 0 also cuts a category-1 stop short.
+        if (state_ != State::kRun && !(state_ == State::kStopping && category == 0)) return proto::Error::kBadState;
+        if (category == 0) {
+            torque_off(state_ == State::kStopping && stop_for_fault_ ? State::kFault : State::kStopped);
+        } else {
+            begin_stop(false);
+        }
         return proto::Error::kNone;
     }
 
     proto::Error reset() {
-        if (state_ == State::kRun) return proto::Error::kBadState;
+        if (state_ != State::kStopped && state_ != State::kFault && state_ != State::kIdle) return proto::Error::kBadState;
+        supervisor_.clear();
+        handled_ = 0;
+        estimator_.reset();
         state_ = State::kIdle;
         return proto::Error::kNone;
     }
@@ -393,7 +548,13 @@ private:
     EncoderScale scale_[N];
     S cutoff_{200};
     bool ideal_rates_ = false;
-    State state_ = State::kIdle;
+    Supervisor<S, N> supervisor_;
+    StopRamp<S, N> stop_ramp_;
+    control::PoseReference<S> stop_pose_{};
+    uint32_t stop_ticks_ = 0;
+    bool stop_for_fault_ = false;
+    uint16_t handled_ = 0;  // latched faults the state machine has acted on
+    State state_ = State::kBoot;
     uint32_t ticks_ = 0;
     uint64_t run_ticks_ = 0;
     uint32_t telemetry_every_ = 1;

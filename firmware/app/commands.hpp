@@ -40,6 +40,18 @@ enum class ConfigItem : uint8_t {
     kTaskAxes = 38,      // [mask]: position axes the task-space kinematic controllers control (bit 0 x, 1 y, 2 z; 1..7)
     // apply the staged gains to a controller: [ControllerKind, variant, anti-windup]
     kController = 40,
+    // supervisor limits (app/supervisor.hpp; only in BOOT, IDLE or STOPPED; 0 switches a monitor off)
+    kLimitVelocity = 50,       // N values: |qd| allowed, rad/s (m/s), >= 0
+    kLimitPositionMargin = 51, // [m]: allowed beyond the joint limits, rad (m); < 0: off
+    kLimitFollowing = 52,      // N values: |q_des - q| allowed, rad (m), >= 0
+    kLimitTaskFollowing = 53,  // [e]: end-effector error allowed, m, >= 0
+    kLimitSaturation = 54,     // [ticks]: consecutive ticks with clamped torque allowed, >= 0
+    kLimitEncoderJump = 55,    // N values: the largest plausible step per tick, rad (m), >= 0
+    kLimitEncoderStuck = 56,   // [ticks, speed: N]: frozen counts allowed while |qd_des| > speed (>= 0)
+    kStopDecel = 57,           // N values: category-1 deceleration, rad/s^2 (m/s^2), > 0
+    kStopTimeout = 58,         // [ticks]: category-1 stop to rest within, > 0
+    kRestSpeed = 59,           // N values: at rest below, rad/s (m/s), > 0
+    kArithmeticMonitor = 60,   // [on]: 1 (default) latch arithmetic saturation as a fault, 0 off
 };
 
 enum class ControllerKind : uint8_t {
@@ -76,7 +88,7 @@ enum class TrajItem : uint8_t {
     kCircle = 10,         // [profile, duration ticks, accel ticks, amax, radius (0: centre given), centre: 3, normal: 3]
 };
 
-// Supervisor states as reported in ACTUATOR / TELEMETRY (issue 10 adds STOPPING).
+// Supervisor states as reported in ACTUATOR / TELEMETRY (app/application.hpp).
 enum class State : uint8_t { kBoot = 0, kIdle = 1, kRun = 2, kStopping = 3, kStopped = 4, kFault = 5 };
 
 constexpr const char* state_name(State s) {

@@ -78,7 +78,8 @@ void on_sensor(const proto::Sensor& s) {
         nack(g_in.seq, !g_app ? proto::Error::kBadState : proto::Error::kBadPayload);
         return;
     }
-    hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N);
+    hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N,
+                                 (s.status & proto::kSensorEncoderFault) == 0);
 #ifdef TAUQ_BENCH
     const uint16_t cost = clamp16(systick_counts([] { g_app->tick(); }));
 #else
@@ -91,7 +92,7 @@ void on_sensor(const proto::Sensor& s) {
 #ifdef TAUQ_BENCH
     g_out.actuator.fault = cost;
 #else
-    g_out.actuator.fault = 0;
+    g_out.actuator.fault = g_app->faults();
 #endif
     g_out.actuator.state = static_cast<uint8_t>(g_app->state());
     g_out.actuator.n = N;

@@ -193,6 +193,21 @@ public:
     // The joint reference the IK produced this tick (kIkComputedTorque).
     const control::JointReference<S, N>& ik_reference() const { return ik_ref_; }
 
+    // The active controller tracks a joint reference (itself or through its inner computed torque).
+    bool tracks_joints() const {
+        return kind_ == ControllerKind::kPid || kind_ == ControllerKind::kPd || kind_ == ControllerKind::kPdGravity ||
+               kind_ == ControllerKind::kComputedTorque || kind_ == ControllerKind::kIkComputedTorque ||
+               kind_ == ControllerKind::kTaskKinematic;
+    }
+
+    // A category-1 stop (tracks_joints()): the joint controller, or the inner
+    // computed torque of the IK-based kinds, follows the stop ramp.
+    control::TorqueCommand<S, N> update_stopping(const control::JointState<S, N>& s,
+                                                 const control::JointReference<S, N>& r) {
+        if (kind_ == ControllerKind::kIkComputedTorque || kind_ == ControllerKind::kTaskKinematic) return ct_.update(s, r);
+        return update(s, r);
+    }
+
     control::TorqueCommand<S, N> update(const control::JointState<S, N>& s, const control::JointReference<S, N>& r) {
         switch (kind_) {
             case ControllerKind::kPid: return pid_.update(s, r);

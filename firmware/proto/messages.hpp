@@ -49,6 +49,8 @@ struct Stop {
 // SENSOR status bit: joint rates follow the counts (the plant's ideal
 // velocity sensors, which the SIL HAL serves through read_velocities).
 constexpr uint32_t kSensorHasRates = 1u << 8;
+// SENSOR status bit: the encoders flag this sample invalid (read_encoders answers kFault).
+constexpr uint32_t kSensorEncoderFault = 1u << 0;
 
 struct Sensor {
     uint32_t tick;

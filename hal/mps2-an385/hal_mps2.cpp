@@ -28,6 +28,7 @@ struct Lockstep {
     int32_t counts[kMaxJoints] = {};
     int32_t rates[kMaxJoints] = {};
     bool have_rates = false;
+    bool valid = true;
     int32_t torques[kMaxJoints] = {};
     bool commanded = false;
     bool enabled = true;
@@ -39,7 +40,8 @@ Lockstep g_lockstep;
 
 void mps2::lockstep::serve(unsigned joints) { g_lockstep.joints = joints < kMaxJoints ? joints : kMaxJoints; }
 
-void mps2::lockstep::deliver(const int32_t* counts, const int32_t* rates, unsigned n) {
+void mps2::lockstep::deliver(const int32_t* counts, const int32_t* rates, unsigned n, bool valid) {
+    g_lockstep.valid = valid;
     for (unsigned j = 0; j < n && j < g_lockstep.joints; ++j) {
         g_lockstep.counts[j] = counts[j];
         g_lockstep.rates[j] = rates != nullptr ? rates[j] : 0;
@@ -62,7 +64,7 @@ Status read_encoders(int32_t* counts, unsigned n) {
     for (unsigned j = 0; j < n; ++j) {
         counts[j] = g_lockstep.counts[j];
     }
-    return Status::kOk;
+    return g_lockstep.valid ? Status::kOk : Status::kFault;
 }
 
 Status command_torques(const int32_t* torque_raw, unsigned n) {

@@ -12,8 +12,9 @@ namespace tauq::hal::mps2::lockstep {
 
 // Joints the HAL serves from now on (0 until called: the self-test image).
 void serve(unsigned joints);
-// The sample of this tick; rates may be null (no velocity sensor).
-void deliver(const int32_t* counts, const int32_t* rates, unsigned n);
+// The sample of this tick; rates may be null (no velocity sensor); valid
+// false when the sensors flagged it (read_encoders answers kFault).
+void deliver(const int32_t* counts, const int32_t* rates, unsigned n, bool valid = true);
 
 // What the firmware did to the actuators since the last deliver().
 struct Actuation {

@@ -7,9 +7,10 @@ namespace tauq::hal::sil {
 FakePlant::FakePlant(unsigned joints, double counts_per_rad, double dt)
     : joints_(joints < kMaxJoints ? joints : kMaxJoints), counts_per_rad_(counts_per_rad), dt_(dt) {}
 
-void FakePlant::read_encoders(int32_t* counts, unsigned n) const {
+bool FakePlant::read_encoders(int32_t* counts, unsigned n) const {
     for (unsigned j = 0; j < n && j < joints_; ++j)
         counts[j] = static_cast<int32_t>(std::floor(q_[j] * counts_per_rad_));
+    return true;
 }
 
 void FakePlant::apply_torques(const int32_t* torque_raw, unsigned n) {

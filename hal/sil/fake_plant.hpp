@@ -15,7 +15,7 @@ public:
     FakePlant(unsigned joints, double counts_per_rad, double dt);
 
     unsigned joint_count() const override { return joints_; }
-    void read_encoders(int32_t* counts, unsigned n) const override;
+    bool read_encoders(int32_t* counts, unsigned n) const override;
     void apply_torques(const int32_t* torque_raw, unsigned n) override;
     void disable() override;
     void set_brake(bool engaged) override { brake_ = engaged; }

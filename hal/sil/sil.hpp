@@ -14,7 +14,8 @@ class Backend {
 public:
     virtual ~Backend() = default;
     virtual unsigned joint_count() const = 0;
-    virtual void read_encoders(int32_t* counts, unsigned n) const = 0;
+    // false: the encoders flag their data invalid (the HAL answers kFault).
+    virtual bool read_encoders(int32_t* counts, unsigned n) const = 0;
     // Raw Q16.16 N·m per joint; the backend clamps to its actuator limits.
     virtual void apply_torques(const int32_t* torque_raw, unsigned n) = 0;
     virtual void disable() = 0;

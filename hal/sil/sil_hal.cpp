@@ -37,8 +37,7 @@ unsigned joint_count() { return g_sil.backend ? g_sil.backend->joint_count() : 0
 
 Status read_encoders(int32_t* counts, unsigned n) {
     if (counts == nullptr || n > joint_count()) return Status::kBadArgument;
-    g_sil.backend->read_encoders(counts, n);
-    return Status::kOk;
+    return g_sil.backend->read_encoders(counts, n) ? Status::kOk : Status::kFault;
 }
 
 Status command_torques(const int32_t* torque_raw, unsigned n) {

@@ -41,8 +41,9 @@ public:
         for (unsigned i = 0; i < n; ++i) counts_[i] = static_cast<int32_t>(std::lround(q[i] * kCountsPerRev / (2 * M_PI)));
     }
     unsigned joint_count() const override { return n_; }
-    void read_encoders(int32_t* counts, unsigned n) const override {
+    bool read_encoders(int32_t* counts, unsigned n) const override {
         for (unsigned i = 0; i < n; ++i) counts[i] = counts_[i];
+        return true;
     }
     bool read_velocities(int32_t* rate_raw, unsigned n) const override {
         for (unsigned i = 0; i < n; ++i) rate_raw[i] = 0;
