@@ -123,6 +123,14 @@ TEST_LIBS_test_plant_io := $(URDF_LIBS) $(ODE_LIBS)
 HOST_CODE_TESTS += test_app_loop
 TEST_LINK_test_app_loop := $(PLANT_SRC) $(PLANT_ODE_SRC) $(HAL_SIL_SRC)
 TEST_LIBS_test_app_loop := $(URDF_LIBS) $(ODE_LIBS)
+# The safety supervisor: monitors, stop ramp, the application's stop categories.
+HOST_CODE_TESTS += test_supervisor
+TEST_LINK_test_supervisor := $(PLANT_SRC) $(HAL_SIL_SRC)
+TEST_LIBS_test_supervisor := $(URDF_LIBS)
+# One simulated hour of the firmware on the ODE plant (about a minute of wall time; not under ASan).
+HOST_CODE_TESTS += test_soak
+TEST_LINK_test_soak := $(PLANT_SRC) $(PLANT_ODE_SRC) $(HAL_SIL_SRC)
+TEST_LIBS_test_soak := $(URDF_LIBS) $(ODE_LIBS)
 
 # Scenarios (host/scenario/): YAML loader, validation and expect: bounds.
 SCENARIO_SRC := $(wildcard host/scenario/*.cpp)
@@ -163,7 +171,7 @@ HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
 # ODE), which would double the build time for code that no target runs,
 # and test_fx_eigen (Eigen numerics of q16: five minutes to compile each time).
 ASAN_SKIP := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables test_model_dh \
-	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen
+	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen test_soak
 ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
@@ -502,6 +510,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
+	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
 	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
 	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \

@@ -192,7 +192,7 @@ private:
         s.type = proto::MsgType::kSensor;
         s.sensor.tick = sensor_tick_++;
         s.sensor.n = static_cast<uint8_t>(n_);
-        b.read_encoders(s.sensor.counts, static_cast<unsigned>(n_));
+        if (!b.read_encoders(s.sensor.counts, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorEncoderFault;
         if (b.read_velocities(s.sensor.rates, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorHasRates;
         send(s);
         const uint16_t seq = last_sent_seq_;
@@ -205,15 +205,16 @@ private:
                                                                       : std::string()));
         // The power stage and brake follow the firmware's state, as its HAL calls do in SIL.
         const auto st = static_cast<app::State>(a.actuator.state);
-        if (st == app::State::kStopped) {
+        const bool off = st == app::State::kStopped || st == app::State::kFault;
+        if (off) {
             b.disable();
             b.set_brake(true);
         } else if (st == app::State::kRun && stopped_) {
             b.set_brake(false);
             b.enable();
         }
-        stopped_ = st == app::State::kStopped;
-        if (st == app::State::kRun || st == app::State::kIdle) b.apply_torques(a.actuator.tau, static_cast<unsigned>(n_));
+        stopped_ = off;
+        if (!off) b.apply_torques(a.actuator.tau, static_cast<unsigned>(n_));
         const proto::Message t = receive(what);
         if (t.type != proto::MsgType::kTelemetry) throw std::runtime_error(what + ": expected TELEMETRY, got " + type_name(t.type));
         if (telemetry != nullptr) *telemetry = t.telemetry;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host/runner/fault_injector.hpp"
 #include "plant/ode_plant.hpp"
 #include "plant/payload.hpp"
 #include "plant/plant_backend.hpp"
@@ -17,7 +18,7 @@ public:
     DisturbedBackend(plant::PlantBackend& inner, const plant::Plant& plant, std::vector<scenario::Disturbance> loads)
         : inner_(inner), plant_(plant), loads_(std::move(loads)) {}
     unsigned joint_count() const override { return inner_.joint_count(); }
-    void read_encoders(int32_t* counts, unsigned n) const override { inner_.read_encoders(counts, n); }
+    bool read_encoders(int32_t* counts, unsigned n) const override { return inner_.read_encoders(counts, n); }
     bool read_velocities(int32_t* rate_raw, unsigned n) const override { return inner_.read_velocities(rate_raw, n); }
     void apply_torques(const int32_t* torque_raw, unsigned n) override {
         int32_t sum[hal::kMaxJoints] = {};
@@ -60,6 +61,20 @@ plant::PlantOptions plant_options(const scenario::Scenario& sc) {
         o.wrench.t_start = d.start_s;
         o.wrench.t_end = std::isinf(d.end_s) ? 1e300 : d.end_s;
     }
+    // impact_force: params fx, fy, fz (N, base frame) for duration_s (default 0.05 s).
+    for (const scenario::Fault& f : sc.faults) {
+        if (f.kind != "impact_force") continue;
+        if (++forces > 1) throw std::runtime_error("tauq sil supports one end-effector force (ee_force or impact_force) per run");
+        const auto p = [&](const char* k, double fallback) {
+            const auto it = f.params.find(k);
+            return it == f.params.end() ? fallback : it->second;
+        };
+        o.wrench.force[0] = p("fx", 0);
+        o.wrench.force[1] = p("fy", 0);
+        o.wrench.force[2] = p("fz", 0);
+        o.wrench.t_start = f.t_s;
+        o.wrench.t_end = f.t_s + p("duration_s", 0.05);
+    }
     return o;
 }
 
@@ -68,10 +83,14 @@ plant::PlantOptions plant_options(const scenario::Scenario& sc) {
 
 struct RunPlant::Parts {
     Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads)
-        : plant(body, plant_options(sc)), backend(plant), disturbed(backend, plant, std::move(loads)) {}
+        : plant(body, plant_options(sc)),
+          backend(plant),
+          disturbed(backend, plant, std::move(loads)),
+          faults(disturbed, plant, sc) {}
     plant::OdePlant plant;
     plant::PlantBackend backend;
     DisturbedBackend disturbed;
+    FaultInjector faults;  // what the firmware's HAL reaches
 };
 
 namespace {
@@ -93,7 +112,7 @@ RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, 
 }
 RunPlant::~RunPlant() = default;
 
-hal::sil::Backend& RunPlant::backend() { return parts_->disturbed; }
+hal::sil::Backend& RunPlant::backend() { return parts_->faults; }
 
 void RunPlant::tick() {
     parts_->backend.tick();

@@ -1,7 +1,8 @@
 // The plant side of a SIL or PIL run: the ODE plant of the scenario (payload,
 // friction, encoder model, end-effector force) at its initial state, behind a
 // hal::sil::Backend that adds the scenario's joint-torque disturbances to
-// whatever the firmware commands. tick() advances one control period.
+// whatever the firmware commands and injects its faults
+// (host/runner/fault_injector.hpp). tick() advances one control period.
 #pragma once
 
 #include <memory>

@@ -65,6 +65,7 @@ public:
         }
         r.e_norm = t.e_norm / 65536.0;
         r.state = app::state_name(static_cast<app::State>(t.state));
+        r.fault = t.fault;
         ee(pd_, r.q, r.x);
         ee_reference(pd_, k, r);
         return r;
@@ -132,6 +133,30 @@ private:
         return it->second;
     }
 
+    // The scenario's supervisor limits (absent: the firmware's defaults).
+    void supervisor(const model::ChainParams<double, N>& pd) {
+        const scenario::SupervisorOptions& o = sc_.supervisor;
+        const auto ticks = [&](double s) { return ticks_of(s, sc_.rate_hz); };
+        if (o.velocity_limit) stage(ConfigItem::kLimitVelocity, per_joint(*o.velocity_limit), "supervisor.velocity_limit");
+        if (o.position_margin)
+            stage(ConfigItem::kLimitPositionMargin, {*o.position_margin < 0 ? -65536 : raw(*o.position_margin)},
+                  "supervisor.position_margin");
+        if (o.following_error)
+            stage(ConfigItem::kLimitFollowing, per_joint(*o.following_error), "supervisor.following_error");
+        if (o.task_following_error)
+            stage(ConfigItem::kLimitTaskFollowing, {raw(*o.task_following_error)}, "supervisor.task_following_error");
+        if (o.saturation_s) stage(ConfigItem::kLimitSaturation, {ticks(*o.saturation_s)}, "supervisor.saturation_s");
+        if (o.encoder_jump) stage(ConfigItem::kLimitEncoderJump, per_joint(*o.encoder_jump), "supervisor.encoder_jump");
+        if (o.encoder_stuck_s) {
+            std::vector<int32_t> v{ticks(*o.encoder_stuck_s)};  // with the firmware's default speeds: v / 20
+            for (int i = 0; i < N; ++i) v.push_back(raw(pd.joints[i].qd_max / 20));
+            stage(ConfigItem::kLimitEncoderStuck, v, "supervisor.encoder_stuck_s");
+        }
+        if (o.stop_decel) stage(ConfigItem::kStopDecel, per_joint(*o.stop_decel), "supervisor.stop_decel");
+        if (o.stop_timeout_s) stage(ConfigItem::kStopTimeout, {ticks(*o.stop_timeout_s)}, "supervisor.stop_timeout_s");
+        if (o.arithmetic) stage(ConfigItem::kArithmeticMonitor, {*o.arithmetic ? 1 : 0}, "supervisor.arithmetic");
+    }
+
     void configure(const model::ChainParams<double, N>& pd) {
         // Sensing first: encoder resolution and the rate estimate.
         std::vector<int32_t> counts;
@@ -145,6 +170,7 @@ private:
         stage(ConfigItem::kSensors, {sc_.sensors.kind == scenario::SensorKind::kIdeal ? 1 : 0, raw(sc_.sensors.cutoff_hz)},
               "sensors");
         stage(ConfigItem::kTelemetry, {1}, "telemetry");
+        supervisor(pd);
 
         const scenario::Controller& c = sc_.controller;
         const std::string& kind = c.kind;
@@ -497,6 +523,10 @@ sil::RunInfo ScenarioProgram::info(scenario::Scalar scalar, double wall_time_s, 
         info.q_target = p.step_target_;
     }
     info.final_state = final_state;
+    for (const scenario::Fault& f : sc.faults) {
+        const int64_t k = std::llround(f.t_s * sc.rate_hz);
+        if (info.fault_tick < 0 || k < info.fault_tick) info.fault_tick = k;
+    }
     info.torque_saturation_ticks = torque_saturation_ticks;
     return info;
 }

@@ -122,6 +122,21 @@ struct Disturbance {
     double end_s = kForever;  // exclusive
 };
 
+// `supervisor:` limits, sent as CONFIGURE 50..58 (firmware/app/supervisor.hpp);
+// an absent field keeps the firmware's default; 0 (or `off`) switches a monitor off.
+struct SupervisorOptions {
+    std::optional<std::vector<double>> velocity_limit;   // rad/s (m/s) per joint
+    std::optional<double> position_margin;               // rad (m) beyond the joint limits; off: -1
+    std::optional<std::vector<double>> following_error;  // rad (m) per joint
+    std::optional<double> task_following_error;          // m
+    std::optional<double> saturation_s;                  // clamped torque allowed for, s
+    std::optional<std::vector<double>> encoder_jump;     // rad (m) per tick
+    std::optional<double> encoder_stuck_s;               // frozen counts allowed for, s
+    std::optional<std::vector<double>> stop_decel;       // rad/s^2 (m/s^2), > 0
+    std::optional<double> stop_timeout_s;                // > 0
+    std::optional<bool> arithmetic;                      // Q16.16 saturation in the control path is a fault
+};
+
 struct Fault {
     std::string kind;  // see fault_kinds()
     double t_s = 0;
@@ -164,6 +179,7 @@ struct Scenario {
     PlantOptions plant;
     Sensors sensors;
     std::vector<Disturbance> disturbances;
+    SupervisorOptions supervisor;
     std::vector<Fault> faults;
     std::vector<Expectation> expect;
 };

@@ -146,6 +146,30 @@ std::vector<Disturbance> read_disturbances(const Field& f, const plant::Chain& c
     return out;
 }
 
+// A limit: a number >= 0, or `off` (= 0).
+bool is_off(const Field& f) { return f.is_scalar() && f.node().Scalar() == "off"; }
+double limit_value(const Field& f) { return is_off(f) ? 0.0 : f.number_at_least(0); }
+std::vector<double> joint_limits(const Field& f, const plant::Chain& chain) {
+    return is_off(f) ? std::vector<double>(static_cast<size_t>(chain.dof()), 0.0) : joint_values_at_least(f, chain, true, 0);
+}
+
+SupervisorOptions read_supervisor(const Field& f, const plant::Chain& chain) {
+    MapReader r(f);
+    SupervisorOptions o;
+    if (const auto v = r.get("velocity_limit")) o.velocity_limit = joint_limits(*v, chain);
+    if (const auto v = r.get("position_margin")) o.position_margin = is_off(*v) ? -1.0 : v->number_at_least(0);
+    if (const auto v = r.get("following_error")) o.following_error = joint_limits(*v, chain);
+    if (const auto v = r.get("task_following_error")) o.task_following_error = limit_value(*v);
+    if (const auto v = r.get("saturation_s")) o.saturation_s = limit_value(*v);
+    if (const auto v = r.get("encoder_jump")) o.encoder_jump = joint_limits(*v, chain);
+    if (const auto v = r.get("encoder_stuck_s")) o.encoder_stuck_s = limit_value(*v);
+    if (const auto v = r.get("stop_decel")) o.stop_decel = joint_values_at_least(*v, chain, true, 1e-3);
+    if (const auto v = r.get("stop_timeout_s")) o.stop_timeout_s = v->positive();
+    if (const auto v = r.get("arithmetic")) o.arithmetic = v->one_of({"on", "off"}) == "on";
+    r.finish("supervisor");
+    return o;
+}
+
 std::vector<Fault> read_faults(const Field& f, const plant::Chain& chain, double duration_s) {
     std::vector<Fault> out;
     for (const Field& item : f.items()) {
@@ -220,6 +244,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     if (const auto f = r.get("plant")) s.plant = read_plant(*f, s.chain);
     if (const auto f = r.get("sensors")) s.sensors = read_sensors(*f, s.rate_hz);
     if (const auto f = r.get("disturbances")) s.disturbances = read_disturbances(*f, s.chain);
+    if (const auto f = r.get("supervisor")) s.supervisor = read_supervisor(*f, s.chain);
     if (const auto f = r.get("faults")) s.faults = read_faults(*f, s.chain, s.duration_s);
     if (const auto f = r.get("expect")) s.expect = read_expectations(*f, s.dof);
     r.finish("a scenario");

@@ -15,6 +15,9 @@ reference:
   q: [pi/2, -pi/4]
 sensors:
   kind: ideal
+# Supervisor: seed 003 sets no velocity limit: the P loop swings at up to 1.9x the URDF's 20 rad/s.
+supervisor:
+  velocity_limit: off
 expect:
   # the seed: P oscillates and never settles
   rms_joint_error_rad: {min: [0.5, 0.5]}

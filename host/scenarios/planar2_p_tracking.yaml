@@ -18,6 +18,9 @@ reference:
   phase: pi/2
 sensors:
   kind: ideal
+# Supervisor: seed 003 sets no velocity limit: the P loop swings at up to 1.6x the URDF's 20 rad/s.
+supervisor:
+  velocity_limit: off
 expect:
   # the seed: the worst of the five, wobbly
   rms_joint_error_rad: {min: [0.3, 0.3]}

@@ -18,6 +18,12 @@ reference:
   phase: pi/2
 sensors:
   kind: ideal
+# Supervisor: seed 003's x10 P gains spin the arm (17x the URDF's velocity limit, past its
+# position limits, 0.3 rad per tick): the experiment shows exactly that, so the monitors stay off.
+supervisor:
+  velocity_limit: off
+  position_margin: off
+  encoder_jump: off
 expect:
   # the seed: huge inputs, chaotic rotation
   rms_joint_error_rad: {min: [1, 1]}

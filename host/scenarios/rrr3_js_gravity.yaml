@@ -16,6 +16,9 @@ reference:
   q: [pi, pi, pi/2]
 sensors:
   kind: ideal
+# Supervisor: seed 001 (c) has no velocity limit: gravity compensation alone swings the arm at 2.7x the URDF's 15 rad/s.
+supervisor:
+  velocity_limit: off
 expect:
   overshoot_pct: {min: [1, 0, 0]}
   peak_torque_nm: {max: 9000}

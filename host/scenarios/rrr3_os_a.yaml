@@ -16,6 +16,9 @@ reference:
   ee: [-1, -1, 0]
 sensors:
   kind: ideal
+# Supervisor: seed 001's operational-space move (a) has no joint velocity limit: 1.3x the URDF's 15 rad/s.
+supervisor:
+  velocity_limit: off
 expect:
   peak_ee_speed_mps: {between: [9, 15]}
   final_ee_error_m: {max: 0.001}

@@ -1,6 +1,8 @@
 // Metrics of a SIL run from its log: see metrics.hpp and docs/metrics.md.
 #include "host/sil/metrics.hpp"
 
+#include "app/fault_codes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,6 +114,20 @@ double peak_ee_speed(const std::vector<TickRecord>& r) {
     return peak;
 }
 
+// The first tick with a latched fault: detection latency after the injected
+// fault, and each joint's excursion from there to the end of the run.
+void fault_response(const RunLog& log, const RunInfo& info, RunMetrics& m) {
+    const std::vector<TickRecord>& r = log.records();
+    size_t k0 = 0;
+    while (k0 < r.size() && r[k0].fault == 0) ++k0;
+    if (k0 == r.size()) return;
+    if (info.fault_tick >= 0) m.fault_detection_ticks = static_cast<double>(static_cast<int64_t>(k0) - info.fault_tick);
+    m.stopping_distance.assign(r[k0].q.size(), 0.0);
+    for (size_t k = k0; k < r.size(); ++k)
+        for (size_t i = 0; i < r[k].q.size(); ++i)
+            m.stopping_distance[i] = std::max(m.stopping_distance[i], std::fabs(r[k].q[i] - r[k0].q[i]));
+}
+
 }  // namespace
 
 RunMetrics compute_metrics(const RunLog& log, const RunInfo& info) {
@@ -130,6 +146,12 @@ RunMetrics compute_metrics(const RunLog& log, const RunInfo& info) {
     m.final_state = info.final_state;
     if (m.final_state.empty() && !log.records().empty()) m.final_state = log.records().back().state;
     m.faults = info.faults;
+    if (m.faults.empty() && !log.records().empty()) {  // the latched bits of the last tick
+        const uint16_t bits = log.records().back().fault;
+        for (int b = 0; b < app::kFaultBits; ++b)
+            if ((bits & (1u << b)) != 0) m.faults.emplace_back(app::fault_name(static_cast<uint16_t>(1u << b)));
+    }
+    fault_response(log, info, m);
     m.wall_time_s = info.wall_time_s;
     m.real_time_factor = info.wall_time_s > 0 ? info.duration_s / info.wall_time_s : kNaN;
     return m;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct RunInfo {
     std::vector<std::string> faults;        // latched fault codes
     std::string final_state;                // empty: the state of the last tick
     uint64_t torque_saturation_ticks = 0;
+    int64_t fault_tick = -1;  // the tick of the first injected fault (-1: none)
 };
 
 struct RunMetrics {
@@ -37,6 +39,10 @@ struct RunMetrics {
     double peak_ee_speed_mps = 0;
     double time_to_within_1mm_s = 0, time_to_within_3mm_s = 0;
     std::vector<double> peak_torque_nm;  // [dof]
+    // After an injected fault: ticks until the firmware latched a fault, and
+    // how far each joint moved from there (max |q - q at detection|).
+    double fault_detection_ticks = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> stopping_distance;  // [dof]; empty: no fault latched
     uint64_t torque_saturation_ticks = 0;
     std::string final_state;
     std::vector<std::string> faults;

@@ -80,6 +80,8 @@ std::string metrics_json(const RunMetrics& m) {
       << "  \"torque_saturation_ticks\": " << m.torque_saturation_ticks << ",\n"
       << "  \"final_state\": " << json_quote(m.final_state) << ",\n"
       << "  \"faults\": " << strings(m.faults) << ",\n"
+      << "  \"fault_detection_ticks\": " << json_number(m.fault_detection_ticks) << ",\n"
+      << "  \"stopping_distance\": " << json_numbers(m.stopping_distance) << ",\n"
       << "  \"wall_time_s\": " << json_number(m.wall_time_s) << ",\n"
       << "  \"real_time_factor\": " << json_number(m.real_time_factor) << "\n"
       << "}\n";
@@ -115,6 +117,8 @@ RunMetrics read_metrics_json(const std::string& path) {
     m.time_to_within_3mm_s = r.number("time_to_within_3mm_s");
     m.peak_torque_nm = r.numbers("peak_torque_nm");
     m.torque_saturation_ticks = r.count("torque_saturation_ticks");
+    m.fault_detection_ticks = r.number("fault_detection_ticks");
+    m.stopping_distance = r.numbers("stopping_distance");
     m.final_state = r.text("final_state");
     m.faults = r.texts("faults");
     m.wall_time_s = r.number("wall_time_s");
@@ -134,6 +138,7 @@ scenario::Metrics to_expectation_metrics(const RunMetrics& m) {
     per_joint("max_joint_error_rad", m.max_joint_error_rad);
     per_joint("overshoot_pct", m.overshoot_pct);
     per_joint("peak_torque_nm", m.peak_torque_nm);
+    per_joint("stopping_distance", m.stopping_distance);
     one("settling_time_s", m.settling_time_s);
     one("rms_ee_error_m", m.rms_ee_error_m);
     one("max_ee_error_m", m.max_ee_error_m);
@@ -142,6 +147,7 @@ scenario::Metrics to_expectation_metrics(const RunMetrics& m) {
     one("time_to_within_1mm_s", m.time_to_within_1mm_s);
     one("time_to_within_3mm_s", m.time_to_within_3mm_s);
     one("torque_saturation_ticks", static_cast<double>(m.torque_saturation_ticks));
+    one("fault_detection_ticks", m.fault_detection_ticks);
     one("wall_time_s", m.wall_time_s);
     one("real_time_factor", m.real_time_factor);
     out.final_state = m.final_state;

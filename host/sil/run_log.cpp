@@ -21,7 +21,7 @@ void append_header(std::string& out, int dof) {
     for (const char* name : {"q", "qd", "q_des", "qd_des", "tau", "tau_raw"}) {
         for (int i = 1; i <= dof; ++i) out += "," + std::string(name) + std::to_string(i);
     }
-    out += ",x,y,z,x_des,y_des,z_des,e_norm,state\n";
+    out += ",x,y,z,x_des,y_des,z_des,e_norm,state,fault\n";
 }
 
 void append_row(std::string& out, const TickRecord& r) {
@@ -41,7 +41,7 @@ void append_row(std::string& out, const TickRecord& r) {
     }
     out += ',';
     append_double(out, r.e_norm);
-    out += "," + r.state + "\n";
+    out += "," + r.state + "," + std::to_string(r.fault) + "\n";
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ struct TickRecord {
     double x_des[3] = {0, 0, 0};   // its reference (NaN: no Cartesian reference)
     double e_norm = 0;             // the controller's error norm
     std::string state;             // supervisor state, lower case
+    uint16_t fault = 0;            // latched fault bits (firmware/app/fault_codes.hpp)
 };
 
 class RunLog {

@@ -41,7 +41,8 @@ cat >"$dir/metrics.json" <<JSON
   "rms_ee_error_m": null, "max_ee_error_m": null, "final_ee_error_m": null,
   "peak_ee_speed_mps": 1.5, "time_to_within_1mm_s": null, "time_to_within_3mm_s": null,
   "peak_torque_nm": [12.5, 3, 1], "torque_saturation_ticks": 0,
-  "final_state": "run", "faults": [], "wall_time_s": 0.005, "real_time_factor": 200
+  "final_state": "run", "faults": [], "fault_detection_ticks": null, "stopping_distance": [],
+  "wall_time_s": 0.005, "real_time_factor": 200
 }
 JSON
 echo "$name: fake sil done"

@@ -80,7 +80,7 @@ printf '%s\n' "${base/kind: pd/kind: fuzzy}" >"$tmp/kind.yaml"
 printf '%s\nexpect:\n  joy_factor: {max: 1}\n' "$base" >"$tmp/metric.yaml"
 
 expect_error "unknown field" \
-    "$tmp/unknown.yaml:7:1: field 'wobble': unknown field for a scenario (fields: controller, description, disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, sensors)" \
+    "$tmp/unknown.yaml:7:1: field 'wobble': unknown field for a scenario (fields: controller, description, disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, sensors, supervisor)" \
     scenario check "$tmp/unknown.yaml"
 expect_error "position outside the joint limits" \
     "$tmp/limits.yaml:4:13: field 'initial.q[2]': joint 3 (rrr3_joint_3) = 9 rad is outside its limits [-6.28319, 6.28319] rad" \

@@ -49,14 +49,14 @@ check_py "log.csv columns and tau_raw" '
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 cols = ["t"] + [p + str(i) for p in ("q", "qd", "q_des", "qd_des", "tau", "tau_raw") for i in (1, 2, 3)] + \
-       ["x", "y", "z", "x_des", "y_des", "z_des", "e_norm", "state"]
+       ["x", "y", "z", "x_des", "y_des", "z_des", "e_norm", "state", "fault"]
 assert list(rows[0].keys()) == cols, list(rows[0].keys())
 assert len(rows) == 3000, len(rows)
 for r in rows[:50]:
     for i in (1, 2, 3):
         b = float(r["tau%d" % i])  # printed with 9 significant digits
         assert abs(int(r["tau_raw%d" % i]) / 65536.0 - b) <= 1e-8 * max(1.0, abs(b))
-assert rows[-1]["state"] == "run"
+assert rows[-1]["state"] == "run" and all(r["fault"] == "0" for r in rows)
 print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$tmp/full_fixed/log.csv"
 
 for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id omni3_js_id_load planar2_pdg_setpoint rrr3_js_move_scurve \

@@ -251,7 +251,7 @@ void error_messages(void** /*state*/) {
         {b + "colour: red\n",
          "dir/t.yaml:12:1: field 'colour': unknown field for a scenario (fields: controller, description, "
          "disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, "
-         "sensors)"},
+         "sensors, supervisor)"},
         {replace(b, "  kd: 1\n", "  kd: 1\n  ki: 3\n"),
          "dir/t.yaml:9:3: field 'controller.ki': unknown field for controller kind 'pd' (fields: kd, kind, kp)"},
         // Wrong type.

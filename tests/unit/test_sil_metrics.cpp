@@ -373,8 +373,8 @@ void csv_written_atomically(void** /*state*/) {
     log.write_csv(path);
     assert_false(fs::exists(path + ".tmp"));
     const std::string want =
-        "t,q1,q2,qd1,qd2,q_des1,q_des2,qd_des1,qd_des2,tau1,tau2,tau_raw1,tau_raw2,x,y,z,x_des,y_des,z_des,e_norm,state\n"
-        "0.001,0.5,-0.333333333,0,0,0,0,0,0,0,0,123456,-7,nan,nan,nan,nan,nan,nan,2.5,idle\n";
+        "t,q1,q2,qd1,qd2,q_des1,q_des2,qd_des1,qd_des2,tau1,tau2,tau_raw1,tau_raw2,x,y,z,x_des,y_des,z_des,e_norm,state,fault\n"
+        "0.001,0.5,-0.333333333,0,0,0,0,0,0,0,0,123456,-7,nan,nan,nan,nan,nan,nan,2.5,idle,0\n";
     assert_string_equal(slurp(path).c_str(), want.c_str());
 
     const std::string missing = (s.dir / "no_such_dir" / "log.csv").string();

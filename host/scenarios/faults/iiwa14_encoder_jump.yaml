@@ -1,0 +1,35 @@
+# Fault matrix (docs/safety.md), written by host/tools/gen_fault_scenarios.py: encoder_jump on iiwa14.
+# A computed-torque joint move; the fault strikes at t = 0.8 s while the joints cruise.
+# The firmware must latch encoder_jump within 2 ticks and end in FAULT, the joints within 0.01 rad of
+# where it was detected, the torque within its limits.
+name: iiwa14_encoder_jump
+robot: iiwa14
+duration_s: 2.5
+initial:
+  q: [0, 0.6, 0, -1.2, 0, 0.9, 0]
+controller:
+  kind: computed_torque
+  variant: full
+  wn: 20
+  zeta: 1
+reference:
+  kind: joint_move
+  to: [0.5, 0.8, 0.3, -1.0, 0.3, 0.7, 0.3]
+  profile: trapezoid
+  vmax: 0.5
+  amax: 1
+sensors:
+  kind: encoders
+supervisor:
+  following_error: 0.05
+faults:
+  - kind: encoder_jump
+    t_s: 0.8
+    joint: 1
+    params: {counts: 20000}
+expect:
+  faults: {includes: [encoder_jump]}
+  fault_detection_ticks: {max: 2}
+  final_state: fault
+  stopping_distance: {max: 0.01}
+  peak_torque_nm: {max: [320, 320, 176, 176, 110, 40, 40]}  # the URDF's effort limits: never exceeded
