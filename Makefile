@@ -334,6 +334,8 @@ $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/
 PIL_COMPARE := tests/target/pil_vs_sil.sh
 # make test: the first second of these three (about 90 s of CI on a loaded 2-core machine; docs/pil.md).
 PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
+# Faults through the link: an encoder dropout (SENSOR status bit) and a lost drive, bit-exact with SIL.
+PIL_FAULT_SCENARIOS := host/scenarios/faults/rrr3_encoder_dropout.yaml host/scenarios/faults/rrr3_torque_loss.yaml
 # PIL_DURATION=S: PIL runs only the first S seconds of each (QEMU takes ~10 ms per tick).
 PIL_DURATION ?=
 pil: $(TAUQ) $(CONTROL_ELFS)
@@ -519,6 +521,7 @@ TEST_ENTRIES := \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
+	check:pil.faults:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(PIL_FAULT_SCENARIOS)" \
 	check:cli.hostile_files:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hostile_files.sh" \
 	$(FUZZ_TEST_ENTRIES) \
 	check:lint:"tests/lint/run_lint.sh $(GEN)" \
