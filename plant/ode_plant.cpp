@@ -195,6 +195,27 @@ void OdePlant::apply_motors() {
     }
 }
 
+void OdePlant::attach_payload(double mass) {
+    if (!(mass > 0) || !std::isfinite(mass)) throw std::invalid_argument("payload mass must be a number > 0 kg");
+    Impl& s = *impl_;
+    dBodyID last = s.bodies.back();
+    dVector3 p, v;
+    dBodyGetRelPointPos(last, s.ee_in_body[0], s.ee_in_body[1], s.ee_in_body[2], p);
+    dBodyGetRelPointVel(last, s.ee_in_body[0], s.ee_in_body[1], s.ee_in_body[2], v);
+    dBodyID body = dBodyCreate(s.world);
+    dMass m;
+    dMassSetSphereTotal(&m, mass, 0.02);  // small: a point mass to the arm
+    dBodySetMass(body, &m);
+    dBodySetPosition(body, p[0], p[1], p[2]);
+    dBodySetRotation(body, dBodyGetRotation(last));
+    dBodySetLinearVel(body, v[0], v[1], v[2]);
+    const dReal* w = dBodyGetAngularVel(last);
+    dBodySetAngularVel(body, w[0], w[1], w[2]);
+    dJointID fixed = dJointCreateFixed(s.world, nullptr);
+    dJointAttach(fixed, body, last);
+    dJointSetFixed(fixed);
+}
+
 void OdePlant::set_brake(bool engaged) {
     brake_ = engaged;
     apply_motors();

@@ -48,6 +48,9 @@ public:
     void reset(const double* q0, const double* qd0 = nullptr) override;
     void step(const double* tau, int n) override;
     void set_brake(bool engaged) override;
+    // From now on, a point mass (kg, > 0) rigidly fixed at the end effector:
+    // a payload picked up mid-run. Gone after reset(). Throws std::invalid_argument.
+    void attach_payload(double mass);
 
 private:
     struct Impl;

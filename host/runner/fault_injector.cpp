@@ -9,7 +9,8 @@ namespace tauq::runner {
 
 bool sil_injects(const std::string& kind) {
     static const std::vector<std::string> kinds{"encoder_stuck", "encoder_jump", "encoder_noise",       "encoder_dropout",
-                                                "torque_loss",   "torque_weak",  "actuator_saturation", "impact_force"};
+                                                "torque_loss",   "torque_weak",  "actuator_saturation", "impact_force",
+                                                "payload_change"};
     return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
 }
 
@@ -20,7 +21,7 @@ FaultInjector::FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant
     for (const scenario::Fault& f : sc.faults) {
         if (!sil_injects(f.kind))
             throw std::runtime_error("fault '" + f.kind + "' is not injected by this version of tauq (docs/safety.md)");
-        if (f.kind == "impact_force") continue;  // a plant wrench
+        if (f.kind == "impact_force" || f.kind == "payload_change") continue;  // the plant's (run_plant.cpp)
         Active a;
         a.fault = f;
         a.joint = static_cast<unsigned>(f.joint.value_or(1) - 1);

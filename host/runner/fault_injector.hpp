@@ -11,9 +11,10 @@
 //   torque_loss      the joint's torque is 0 (a dead drive or a broken cable)
 //   torque_weak      the joint's torque times params.factor (default 0.3)
 //   actuator_saturation  the joint's torque clamped to +-params.limit (N·m), or params.limit_fraction of its effort limit (default 0.05)
-// impact_force is a plant wrench (run_plant.cpp). payload_change and the
-// frame_* kinds (link faults) are not injected yet: a run that asks for one
-// fails before it starts.
+// impact_force (a plant wrench) and payload_change (params.kg, a point mass
+// fixed at the end effector from t_s on) act on the plant (run_plant.cpp).
+// The frame_* kinds (link faults) are not injected yet: a run that asks for
+// one fails before it starts.
 #pragma once
 
 #include <cstdint>

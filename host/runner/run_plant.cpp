@@ -91,6 +91,7 @@ struct RunPlant::Parts {
     plant::PlantBackend backend;
     DisturbedBackend disturbed;
     FaultInjector faults;  // what the firmware's HAL reaches
+    std::vector<scenario::Fault> payloads;  // payload_change faults still to come
 };
 
 namespace {
@@ -109,12 +110,29 @@ std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
 RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0)
     : parts_(new Parts(sc, plant_body(sc), joint_loads(sc))) {
     parts_->plant.reset(q0.data(), qd0.empty() ? nullptr : qd0.data());
+    for (const scenario::Fault& f : sc.faults) {
+        if (f.kind != "payload_change") continue;
+        const auto kg = f.params.find("kg");
+        if (kg == f.params.end() || !(kg->second > 0))
+            throw std::runtime_error("fault payload_change: params.kg (> 0, kg) is required");
+        parts_->payloads.push_back(f);
+    }
+    half_tick_ = 0.5 / sc.rate_hz;
 }
 RunPlant::~RunPlant() = default;
 
 hal::sil::Backend& RunPlant::backend() { return parts_->faults; }
 
 void RunPlant::tick() {
+    std::vector<scenario::Fault>& p = parts_->payloads;
+    for (auto it = p.begin(); it != p.end();) {
+        if (parts_->plant.time() >= it->t_s - half_tick_) {
+            parts_->plant.attach_payload(it->params.at("kg"));
+            it = p.erase(it);
+        } else {
+            ++it;
+        }
+    }
     parts_->backend.tick();
     if (parts_->plant.diverged())
         throw std::runtime_error("the plant diverged at t = " + std::to_string(parts_->plant.time()) + " s");

@@ -30,6 +30,7 @@ public:
 
 private:
     std::unique_ptr<Parts> parts_;
+    double half_tick_ = 0;
 };
 
 }  // namespace tauq::runner

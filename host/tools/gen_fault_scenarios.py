@@ -43,6 +43,9 @@ FAULTS = {
                                 "iiwa14": "{limit_fraction: 0.02}"},
                             {"rrr3": "following_error", "omni3": "following_error", "iiwa14": "velocity_limit"},
                             150, 0.2),
+    # An unmodelled payload picked up mid-move (iiwa14: its rated 14 kg); the model-based controller lags.
+    "payload_change": (None, {"rrr3": "{kg: 300}", "omni3": "{kg: 0.3}", "iiwa14": "{kg: 14}"}, "following_error",
+                       200, 0.2),
     "impact_force": (None, "impact", {"rrr3": "following_error", "omni3": "following_error", "iiwa14": "velocity_limit"},
                      50, 0.2),
 }
