@@ -3,6 +3,7 @@
 // tau = M(q) q'' + C(q, q') q' + g(q) - J(q)^T w_ext.
 #pragma once
 
+#include "model/fused_products.hpp"
 #include "model/kinematics.hpp"
 #include "model/spatial.hpp"
 
@@ -41,24 +42,44 @@ void local_poses(const ChainParams<S, N>& p, const VecN<S, N>& q, LocalPose<S> (
 
 // Outward pass: link velocities and accelerations; base_acc is the base
 // frame's linear acceleration (-gravity to include gravity, 0 without).
+// Rotations are applied transposed in place (no 3x3 transpose formed); a
+// revolute joint about its own z axis adds its rate and acceleration to
+// single entries instead of an axis product.
 template <typename S, int N>
 Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const VecN<S, N>& qd,
                      const VecN<S, N>& qdd, const NonDeducedT<Vec3<S>>& base_acc) {
     Motion<S, N> m;
     Vec3<S> w = Vec3<S>::Zero(), wd = Vec3<S>::Zero(), a = base_acc;
     for (int i = 0; i < N; ++i) {
-        const Mat3<S> rt = local[i].rot.transpose();
-        const Vec3<S>& r = local[i].pos;
-        const Vec3<S> axis = load_vec3(p.joints[i].axis);
-        Vec3<S> ai = rt * (a + wd.cross(r) + w.cross(w.cross(r)));
-        Vec3<S> wi = rt * w;
-        Vec3<S> wdi = rt * wd;
-        const Vec3<S> rate = axis * qd(i);
-        if (p.joints[i].type == JointType::kPrismatic) {
-            ai = ai + axis * qdd(i) + (wi + wi).cross(rate);
+        const JointParams<S>& j = p.joints[i];
+        const Mat3<S>& rot = local[i].rot;
+        Vec3<S> ai = mat_t_vec(rot, point_acceleration(a, wd, w, local[i].pos));
+        Vec3<S> wi = mat_t_vec(rot, w);
+        Vec3<S> wdi;
+        if (revolute_about_z(j)) {
+            // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
+            Acc<S> x, y;
+            for (int k = 0; k < 3; ++k) {
+                x.add(rot(k, 0), wd(k));
+                y.add(rot(k, 1), wd(k));
+            }
+            x.add(wi(1), qd(i));
+            y.sub(wi(0), qd(i));
+            Acc<S> z;
+            for (int k = 0; k < 3; ++k) z.add(rot(k, 2), wd(k));
+            z.add(qdd(i));
+            wdi = Vec3<S>(x.get(), y.get(), z.get());
+            wi(2) = wi(2) + qd(i);
         } else {
-            wdi = wdi + axis * qdd(i) + wi.cross(rate);
-            wi = wi + rate;
+            const Vec3<S> axis = load_vec3(j.axis);
+            const Vec3<S> rate = axis * qd(i);
+            wdi = mat_t_vec(rot, wd);
+            if (j.type == JointType::kPrismatic) {
+                ai = ai + axis * qdd(i) + (wi + wi).cross(rate);
+            } else {
+                wdi = wdi + axis * qdd(i) + wi.cross(rate);
+                wi = wi + rate;
+            }
         }
         m.w[i] = w = wi;
         m.wd[i] = wd = wdi;
@@ -78,26 +99,39 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
         f = -fe;
         n = -(last_rot.transpose() * ext->moment + load_vec3(p.ee_xyz).cross(fe));
     }
+    const bool loaded = ext != nullptr;
     VecN<S, N> tau;
     for (int i = N - 1; i >= 0; --i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
         const Mat3<S> inertia = load_mat3(j.inertia);
-        const Vec3<S> ac = m.a[i] + m.wd[i].cross(c) + m.w[i].cross(m.w[i].cross(c));
-        const Vec3<S> force = ac * j.mass;
-        const Vec3<S> moment = inertia * m.wd[i] + m.w[i].cross(inertia * m.w[i]);
-        Vec3<S> fi = force, ni = moment + c.cross(force);
+        const Vec3<S>& w = m.w[i];
+        const Vec3<S> force = point_acceleration(m.a[i], m.wd[i], w, c) * j.mass;
+        const Vec3<S> iw = mat_vec(inertia, w);
+        Vec3<S> fi, ni;
+        for (int k = 0; k < 3; ++k) {  // I wd + w x (I w) + c x force
+            Acc<S> acc;
+            for (int l = 0; l < 3; ++l) acc.add(inertia(k, l), m.wd[i](l));
+            add_cross(acc, w, iw, k);
+            add_cross(acc, c, force, k);
+            ni(k) = acc.get();
+        }
         if (i == N - 1) {
-            fi = fi + f;
-            ni = ni + n;
+            fi = loaded ? Vec3<S>(force + f) : force;
+            if (loaded) ni = ni + n;
         } else {
-            const Vec3<S> f_child = local[i + 1].rot * f;
-            fi = fi + f_child;
-            ni = ni + local[i + 1].rot * n + local[i + 1].pos.cross(f_child);
+            const Mat3<S>& rot = local[i + 1].rot;
+            const Vec3<S> f_child = mat_vec(rot, f);
+            fi = force + f_child;
+            ni = ni + carried_moment(rot, n, local[i + 1].pos, f_child);
         }
         f = fi;
         n = ni;
-        tau(i) = load_vec3(j.axis).dot(j.type == JointType::kPrismatic ? f : n);
+        if (revolute_about_z(j)) {
+            tau(i) = n(2);
+        } else {
+            tau(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? f : n);
+        }
     }
     return tau;
 }
@@ -105,7 +139,7 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
 template <typename S, int N>
 Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
     Mat3<S> r = local[0].rot;
-    for (int i = 1; i < N; ++i) r = r * local[i].rot;
+    for (int i = 1; i < N; ++i) r = mat_mat(r, local[i].rot);
     return r;
 }
 
@@ -167,76 +201,6 @@ VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<
 // (tests/unit/test_model_fixed.cpp): relative Frobenius error p95 1.4e-5
 // (rrr3), 5.0e-5 (iiwa14), no saturation within the joint limits.
 namespace detail {
-
-// a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
-template <typename S>
-struct Acc {
-    S sum = S(0);
-    void add(S a, S b) { sum = sum + a * b; }
-    S get() const { return sum; }
-};
-
-// For Fixed<F>: each product keeps 8 guard bits below the LSB (F >= 11), the
-// sum is exact in int64 (at most 256 terms) and rounded and saturated once.
-template <int F>
-struct Acc<fx::Fixed<F>> {
-    static_assert(F >= 3, "accumulator needs F >= 3");
-    static constexpr int kShift = F > 11 ? F - 8 : 3;  // products |a b| <= 2^62 -> <= 2^59 after it
-    int64_t sum = 0;
-    void add(fx::Fixed<F> a, fx::Fixed<F> b) {
-        sum += fx::detail::round_shift(int64_t{a.raw()} * b.raw(), kShift);
-    }
-    fx::Fixed<F> get() const {
-        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kShift)));
-    }
-};
-
-template <typename S>
-S dot3(const Vec3<S>& a, const Vec3<S>& b) {
-    Acc<S> acc;
-    for (int k = 0; k < 3; ++k) acc.add(a(k), b(k));
-    return acc.get();
-}
-
-template <typename S>
-Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
-    Vec3<S> out;
-    for (int r = 0; r < 3; ++r) {
-        Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(m(r, k), v(k));
-        out(r) = acc.get();
-    }
-    return out;
-}
-
-template <typename S>
-Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
-    Vec3<S> out;
-    for (int r = 0; r < 3; ++r) {
-        const int u = (r + 1) % 3, w = (r + 2) % 3;
-        Acc<S> acc;
-        acc.add(a(u), b(w));
-        acc.add(-a(w), b(u));
-        out(r) = acc.get();
-    }
-    return out;
-}
-
-// R n + p x f (the moment of a wrench carried into the parent frame; f is
-// already in the parent frame), one rounding per entry.
-template <typename S>
-Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, const Vec3<S>& f) {
-    Vec3<S> out;
-    for (int a = 0; a < 3; ++a) {
-        const int u = (a + 1) % 3, w = (a + 2) % 3;
-        Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(r(a, k), n(k));
-        acc.add(p(u), f(w));
-        acc.add(-p(w), f(u));
-        out(a) = acc.get();
-    }
-    return out;
-}
 
 // R I R^T for a symmetric I: upper triangle, mirrored (exactly symmetric).
 template <typename S>
@@ -317,16 +281,25 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
     }
     Eigen::Matrix<S, N, N> M;
     for (int j = 0; j < N; ++j) {
-        const Vec3<S> a = load_vec3(p.joints[j].axis);
-        const bool prismatic = p.joints[j].type == JointType::kPrismatic;
-        Vec3<S> f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
-        Vec3<S> n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
-        M(j, j) = dot3(a, prismatic ? f : n);
+        Vec3<S> f, n;
+        if (revolute_about_z(p.joints[j])) {  // f = z x h, n = I z
+            f = Vec3<S>(-moment1[j](1), moment1[j](0), S(0));
+            n = inertia[j].col(2);
+            M(j, j) = n(2);
+        } else {
+            const Vec3<S> a = load_vec3(p.joints[j].axis);
+            const bool prismatic = p.joints[j].type == JointType::kPrismatic;
+            f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
+            n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
+            M(j, j) = dot3(a, prismatic ? f : n);
+        }
         for (int i = j - 1; i >= 0; --i) {
             f = mat_vec(local[i + 1].rot, f);
             n = carried_moment(local[i + 1].rot, n, local[i + 1].pos, f);
             const JointParams<S>& ji = p.joints[i];
-            M(i, j) = M(j, i) = dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
+            const S mij = revolute_about_z(ji) ? n(2)
+                                               : dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
+            M(i, j) = M(j, i) = mij;
         }
     }
     return M;
@@ -362,8 +335,8 @@ Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const VecN<S, N>& q
     const Vec3<S> e = load_vec3(p.ee_xyz);
     const Vec3<S>& w = m.w[N - 1];
     Eigen::Matrix<S, 6, 1> out;
-    out.template head<3>() = r * (m.a[N - 1] + m.wd[N - 1].cross(e) + w.cross(w.cross(e)));
-    out.template tail<3>() = r * m.wd[N - 1];
+    out.template head<3>() = detail::mat_vec(r, detail::point_acceleration(m.a[N - 1], m.wd[N - 1], w, e));
+    out.template tail<3>() = detail::mat_vec(r, m.wd[N - 1]);
     return out;
 }
 

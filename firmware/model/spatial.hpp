@@ -7,6 +7,7 @@
 
 #include "fx/eigen.hpp"
 #include "fx/trig.hpp"
+#include "model/accumulator.hpp"
 #include "model/chain_params.hpp"
 
 namespace tauq::model {
@@ -77,8 +78,34 @@ struct LocalPose {
     Vec3<S> pos;  // child origin in the parent frame
 };
 
+// A revolute joint about its link's own +z axis (every joint of the built-in
+// robots): its rotation needs no Rodrigues formula and no 3x3 product.
+template <typename S>
+bool revolute_about_z(const JointParams<S>& j) {
+    return j.type == JointType::kRevolute && j.axis[0] == S(0) && j.axis[1] == S(0) && j.axis[2] == S(1);
+}
+
+// R0 Rz(q): columns 0 and 1 of R0 turned by q, column 2 kept; one rounding
+// per entry.
+template <typename S>
+Mat3<S> rotate_about_z(const S (&r0)[3][3], SinCos<S> sc) {
+    Mat3<S> r;
+    for (int k = 0; k < 3; ++k) {
+        detail::Acc<S> c0, c1;
+        c0.add(r0[k][0], sc.cos);
+        c0.add(r0[k][1], sc.sin);
+        c1.add(r0[k][1], sc.cos);
+        c1.sub(r0[k][0], sc.sin);
+        r(k, 0) = c0.get();
+        r(k, 1) = c1.get();
+        r(k, 2) = r0[k][2];
+    }
+    return r;
+}
+
 template <typename S>
 LocalPose<S> joint_pose(const JointParams<S>& j, S q) {
+    if (revolute_about_z(j)) return {rotate_about_z(j.rot, sincos_of(q)), load_vec3(j.xyz)};
     const Mat3<S> r0 = load_mat3(j.rot);
     const Vec3<S> axis = load_vec3(j.axis);
     if (j.type == JointType::kPrismatic) return {r0, load_vec3(j.xyz) + r0 * (axis * q)};

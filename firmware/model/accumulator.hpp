@@ -1,0 +1,44 @@
+// The sum of products a0 b0 + a1 b1 + ... with one rounding, for every scalar.
+//
+// Why: a chain of saturating Fixed<F> operators rounds (and tests for
+// saturation) after every product and every sum, and Eigen's expression code
+// around them does not inline at -Os; an int64 sum of exact products, rounded
+// and saturated once, is both cheaper on a Cortex-M3 and more accurate.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/fixed.hpp"
+
+namespace tauq::model::detail {
+
+// a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
+template <typename S>
+struct Acc {
+    S sum = S(0);
+    void add(S a, S b) { sum = sum + a * b; }
+    void sub(S a, S b) { sum = sum - a * b; }
+    void add(S a) { sum = sum + a; }
+    S get() const { return sum; }
+};
+
+// For Fixed<F>: each 2F-fraction-bit product is shifted right (floor) by
+// kGuard = 3 bits, so at most 8 terms (|a b| <= 2^62 each) sum in int64
+// without overflow; the sum is rounded to nearest and saturated once (flag
+// raised). Error: at most 0.5 LSB from the final rounding plus < 8 * 2^-(F-3)
+// LSB from the floors (2^-10 LSB in Q16.16), against about 0.5 LSB per
+// product and per sum of the operator chain. Callers keep to <= 8 terms.
+template <int F>
+struct Acc<fx::Fixed<F>> {
+    static_assert(F > 3, "accumulator needs F > 3");
+    static constexpr int kGuard = 3;
+    int64_t sum = 0;
+    void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
+    fx::Fixed<F> get() const {
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kGuard)));
+    }
+};
+
+}  // namespace tauq::model::detail

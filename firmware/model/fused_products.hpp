@@ -1,0 +1,104 @@
+// 3-vector and 3x3 products of the model algorithms with one rounding per
+// output entry (detail::Acc), for every scalar.
+#pragma once
+
+#include "model/accumulator.hpp"
+#include "model/spatial.hpp"
+
+namespace tauq::model::detail {
+
+template <typename S>
+S dot3(const Vec3<S>& a, const Vec3<S>& b) {
+    Acc<S> acc;
+    for (int k = 0; k < 3; ++k) acc.add(a(k), b(k));
+    return acc.get();
+}
+
+// m v
+template <typename S>
+Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
+    Vec3<S> out;
+    for (int r = 0; r < 3; ++r) {
+        Acc<S> acc;
+        for (int k = 0; k < 3; ++k) acc.add(m(r, k), v(k));
+        out(r) = acc.get();
+    }
+    return out;
+}
+
+// m^T v (a rotation's inverse applied without forming the transpose)
+template <typename S>
+Vec3<S> mat_t_vec(const Mat3<S>& m, const Vec3<S>& v) {
+    Vec3<S> out;
+    for (int r = 0; r < 3; ++r) {
+        Acc<S> acc;
+        for (int k = 0; k < 3; ++k) acc.add(m(k, r), v(k));
+        out(r) = acc.get();
+    }
+    return out;
+}
+
+// a b
+template <typename S>
+Mat3<S> mat_mat(const Mat3<S>& a, const Mat3<S>& b) {
+    Mat3<S> out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            Acc<S> acc;
+            for (int k = 0; k < 3; ++k) acc.add(a(r, k), b(k, c));
+            out(r, c) = acc.get();
+        }
+    return out;
+}
+
+// acc(r) += (a x b)(r): two products of the cross product's row r.
+template <typename S>
+void add_cross(Acc<S>& acc, const Vec3<S>& a, const Vec3<S>& b, int r) {
+    const int u = (r + 1) % 3, w = (r + 2) % 3;
+    acc.add(a(u), b(w));
+    acc.sub(a(w), b(u));
+}
+
+template <typename S>
+Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
+    Vec3<S> out;
+    for (int r = 0; r < 3; ++r) {
+        Acc<S> acc;
+        add_cross(acc, a, b, r);
+        out(r) = acc.get();
+    }
+    return out;
+}
+
+// a + wd x r + w x (w x r): the classical acceleration of a point r of a body
+// whose origin accelerates with a (angular velocity w, acceleration wd).
+// w x r is rounded once, each output entry once more.
+template <typename S>
+Vec3<S> point_acceleration(const Vec3<S>& a, const Vec3<S>& wd, const Vec3<S>& w, const Vec3<S>& r) {
+    const Vec3<S> wr = cross3(w, r);
+    Vec3<S> out;
+    for (int k = 0; k < 3; ++k) {
+        Acc<S> acc;
+        acc.add(a(k));
+        add_cross(acc, wd, r, k);
+        add_cross(acc, w, wr, k);
+        out(k) = acc.get();
+    }
+    return out;
+}
+
+// R n + p x f (the moment of a wrench carried into the parent frame; f is
+// already in the parent frame), one rounding per entry.
+template <typename S>
+Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, const Vec3<S>& f) {
+    Vec3<S> out;
+    for (int a = 0; a < 3; ++a) {
+        Acc<S> acc;
+        for (int k = 0; k < 3; ++k) acc.add(r(a, k), n(k));
+        add_cross(acc, p, f, a);
+        out(a) = acc.get();
+    }
+    return out;
+}
+
+}  // namespace tauq::model::detail
