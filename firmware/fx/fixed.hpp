@@ -14,13 +14,21 @@
 
 namespace tauq::fx {
 
+// The narrowing and rounding helpers below run after every product and sum
+// and are a few instructions each; -Os would otherwise call them out of line.
+#if defined(__GNUC__)
+#define TAUQ_FX_INLINE __attribute__((always_inline))
+#else
+#define TAUQ_FX_INLINE
+#endif
+
 namespace detail {
 
 constexpr int32_t kRawMax = std::numeric_limits<int32_t>::max();
 constexpr int32_t kRawMin = std::numeric_limits<int32_t>::min();
 
 // Narrows an int64 to int32, clamping (and flagging) what does not fit.
-constexpr int32_t saturate(int64_t v) {
+TAUQ_FX_INLINE constexpr int32_t saturate(int64_t v) {
     if (v > kRawMax) {
         raise(kSaturated);
         return kRawMax;
@@ -34,7 +42,7 @@ constexpr int32_t saturate(int64_t v) {
 
 // v / 2^shift rounded to nearest, ties away from zero (keeps odd symmetry:
 // round(-x) == -round(x)). |v| must be < 2^63 - 2^(shift-1).
-constexpr int64_t round_shift(int64_t v, int shift) {
+TAUQ_FX_INLINE constexpr int64_t round_shift(int64_t v, int shift) {
     if (shift <= 0) return v;
     const int64_t half = int64_t{1} << (shift - 1);
     return v >= 0 ? (v + half) >> shift : -((-v + half) >> shift);

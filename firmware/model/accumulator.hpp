@@ -10,6 +10,14 @@
 
 #include "fx/fixed.hpp"
 
+// The accumulator's members are a handful of instructions each: calling them
+// (what -Os does on its own) costs more than their bodies.
+#if defined(__GNUC__)
+#define TAUQ_ACC_INLINE inline __attribute__((always_inline))
+#else
+#define TAUQ_ACC_INLINE inline
+#endif
+
 namespace tauq::model::detail {
 
 // a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
@@ -33,11 +41,15 @@ struct Acc<fx::Fixed<F>> {
     static_assert(F > 3, "accumulator needs F > 3");
     static constexpr int kGuard = 3;
     int64_t sum = 0;
-    void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
-    void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
-    void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
-    fx::Fixed<F> get() const {
-        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kGuard)));
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
+    TAUQ_ACC_INLINE fx::Fixed<F> get() const {
+        // round to nearest, ties away from zero (fx::detail::round_shift), by a constant shift
+        constexpr int kShift = F - kGuard;
+        constexpr int64_t kHalf = int64_t{1} << (kShift - 1);
+        const int64_t r = sum >= 0 ? (sum + kHalf) >> kShift : -((-sum + kHalf) >> kShift);
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(r));
     }
 };
 

@@ -60,24 +60,24 @@ Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N],
             // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
             Acc<S> x, y;
             for (int k = 0; k < 3; ++k) {
-                x.add(rot(k, 0), wd(k));
-                y.add(rot(k, 1), wd(k));
+                x.add(rot.coeff(k, 0), wd.coeff(k));
+                y.add(rot.coeff(k, 1), wd.coeff(k));
             }
-            x.add(wi(1), qd(i));
-            y.sub(wi(0), qd(i));
+            x.add(wi.coeff(1), qd.coeff(i));
+            y.sub(wi.coeff(0), qd.coeff(i));
             Acc<S> z;
-            for (int k = 0; k < 3; ++k) z.add(rot(k, 2), wd(k));
-            z.add(qdd(i));
+            for (int k = 0; k < 3; ++k) z.add(rot.coeff(k, 2), wd.coeff(k));
+            z.add(qdd.coeff(i));
             wdi = Vec3<S>(x.get(), y.get(), z.get());
-            wi(2) = wi(2) + qd(i);
+            wi.coeffRef(2) = wi.coeff(2) + qd.coeff(i);
         } else {
             const Vec3<S> axis = load_vec3(j.axis);
-            const Vec3<S> rate = axis * qd(i);
+            const Vec3<S> rate = axis * qd.coeff(i);
             wdi = mat_t_vec(rot, wd);
             if (j.type == JointType::kPrismatic) {
-                ai = ai + axis * qdd(i) + (wi + wi).cross(rate);
+                ai = ai + axis * qdd.coeff(i) + (wi + wi).cross(rate);
             } else {
-                wdi = wdi + axis * qdd(i) + wi.cross(rate);
+                wdi = wdi + axis * qdd.coeff(i) + wi.cross(rate);
                 wi = wi + rate;
             }
         }
@@ -111,10 +111,10 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
         Vec3<S> fi, ni;
         for (int k = 0; k < 3; ++k) {  // I wd + w x (I w) + c x force
             Acc<S> acc;
-            for (int l = 0; l < 3; ++l) acc.add(inertia(k, l), m.wd[i](l));
+            for (int l = 0; l < 3; ++l) acc.add(inertia.coeff(k, l), m.wd[i].coeff(l));
             add_cross(acc, w, iw, k);
             add_cross(acc, c, force, k);
-            ni(k) = acc.get();
+            ni.coeffRef(k) = acc.get();
         }
         if (i == N - 1) {
             fi = loaded ? Vec3<S>(force + f) : force;
@@ -128,9 +128,9 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
         f = fi;
         n = ni;
         if (revolute_about_z(j)) {
-            tau(i) = n(2);
+            tau.coeffRef(i) = n.coeff(2);
         } else {
-            tau(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? f : n);
+            tau.coeffRef(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? f : n);
         }
     }
     return tau;
@@ -209,15 +209,15 @@ Mat3<S> rotate_inertia(const Mat3<S>& r, const Mat3<S>& inertia) {
     for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
             Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(r(a, k), inertia(k, b));
-            ri(a, b) = acc.get();
+            for (int k = 0; k < 3; ++k) acc.add(r.coeff(a, k), inertia.coeff(k, b));
+            ri.coeffRef(a, b) = acc.get();
         }
     Mat3<S> out;
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
             Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(ri(a, k), r(b, k));
-            out(a, b) = out(b, a) = acc.get();
+            for (int k = 0; k < 3; ++k) acc.add(ri.coeff(a, k), r.coeff(b, k));
+            out.coeffRef(a, b) = out.coeffRef(b, a) = acc.get();
         }
     return out;
 }
@@ -236,16 +236,16 @@ Mat3<S> shift_inertia(const Vec3<S>& p, const Vec3<S>& h, S m) {
             if (a == b) {
                 for (int k = 0; k < 3; ++k) {
                     if (k == a) continue;
-                    acc.add(h(k), p(k));
-                    acc.add(h(k), p(k));
-                    acc.add(mp(k), p(k));
+                    acc.add(h.coeff(k), p.coeff(k));
+                    acc.add(h.coeff(k), p.coeff(k));
+                    acc.add(mp.coeff(k), p.coeff(k));
                 }
-                out(a, a) = acc.get();
+                out.coeffRef(a, a) = acc.get();
             } else {
-                acc.add(h(a), p(b));
-                acc.add(p(a), h(b));
-                acc.add(mp(a), p(b));
-                out(a, b) = out(b, a) = -acc.get();
+                acc.add(h.coeff(a), p.coeff(b));
+                acc.add(p.coeff(a), h.coeff(b));
+                acc.add(mp.coeff(a), p.coeff(b));
+                out.coeffRef(a, b) = out.coeffRef(b, a) = -acc.get();
             }
         }
     return out;
@@ -261,9 +261,9 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
         Mat3<S> link_inertia = load_mat3(j.inertia);
-        link_inertia(1, 0) = link_inertia(0, 1);  // symmetric by construction
-        link_inertia(2, 0) = link_inertia(0, 2);
-        link_inertia(2, 1) = link_inertia(1, 2);
+        link_inertia.coeffRef(1, 0) = link_inertia.coeff(0, 1);  // symmetric by construction
+        link_inertia.coeffRef(2, 0) = link_inertia.coeff(0, 2);
+        link_inertia.coeffRef(2, 1) = link_inertia.coeff(1, 2);
         S m = j.mass;
         Vec3<S> h = c * j.mass;
         Mat3<S> in = link_inertia + shift_inertia(c, zero, j.mass);
@@ -283,23 +283,23 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
     for (int j = 0; j < N; ++j) {
         Vec3<S> f, n;
         if (revolute_about_z(p.joints[j])) {  // f = z x h, n = I z
-            f = Vec3<S>(-moment1[j](1), moment1[j](0), S(0));
+            f = Vec3<S>(-moment1[j].coeff(1), moment1[j].coeff(0), S(0));
             n = inertia[j].col(2);
-            M(j, j) = n(2);
+            M.coeffRef(j, j) = n.coeff(2);
         } else {
             const Vec3<S> a = load_vec3(p.joints[j].axis);
             const bool prismatic = p.joints[j].type == JointType::kPrismatic;
             f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
             n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
-            M(j, j) = dot3(a, prismatic ? f : n);
+            M.coeffRef(j, j) = dot3(a, prismatic ? f : n);
         }
         for (int i = j - 1; i >= 0; --i) {
             f = mat_vec(local[i + 1].rot, f);
             n = carried_moment(local[i + 1].rot, n, local[i + 1].pos, f);
             const JointParams<S>& ji = p.joints[i];
-            const S mij = revolute_about_z(ji) ? n(2)
+            const S mij = revolute_about_z(ji) ? n.coeff(2)
                                                : dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
-            M(i, j) = M(j, i) = mij;
+            M.coeffRef(i, j) = M.coeffRef(j, i) = mij;
         }
     }
     return M;

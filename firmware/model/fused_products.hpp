@@ -7,10 +7,15 @@
 
 namespace tauq::model::detail {
 
+// Entries are read with coeff() and written with coeffRef(): Eigen's
+// operator() checks bounds through eigen_assert (kept in firmware, a trap),
+// which at -Os leaves every access an out-of-line call; the loops here have
+// their bounds fixed at compile time.
+
 template <typename S>
 S dot3(const Vec3<S>& a, const Vec3<S>& b) {
     Acc<S> acc;
-    for (int k = 0; k < 3; ++k) acc.add(a(k), b(k));
+    for (int k = 0; k < 3; ++k) acc.add(a.coeff(k), b.coeff(k));
     return acc.get();
 }
 
@@ -20,8 +25,8 @@ Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
     Vec3<S> out;
     for (int r = 0; r < 3; ++r) {
         Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(m(r, k), v(k));
-        out(r) = acc.get();
+        for (int k = 0; k < 3; ++k) acc.add(m.coeff(r, k), v.coeff(k));
+        out.coeffRef(r) = acc.get();
     }
     return out;
 }
@@ -32,8 +37,8 @@ Vec3<S> mat_t_vec(const Mat3<S>& m, const Vec3<S>& v) {
     Vec3<S> out;
     for (int r = 0; r < 3; ++r) {
         Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(m(k, r), v(k));
-        out(r) = acc.get();
+        for (int k = 0; k < 3; ++k) acc.add(m.coeff(k, r), v.coeff(k));
+        out.coeffRef(r) = acc.get();
     }
     return out;
 }
@@ -45,18 +50,18 @@ Mat3<S> mat_mat(const Mat3<S>& a, const Mat3<S>& b) {
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
             Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(a(r, k), b(k, c));
-            out(r, c) = acc.get();
+            for (int k = 0; k < 3; ++k) acc.add(a.coeff(r, k), b.coeff(k, c));
+            out.coeffRef(r, c) = acc.get();
         }
     return out;
 }
 
 // acc(r) += (a x b)(r): two products of the cross product's row r.
 template <typename S>
-void add_cross(Acc<S>& acc, const Vec3<S>& a, const Vec3<S>& b, int r) {
+TAUQ_ACC_INLINE void add_cross(Acc<S>& acc, const Vec3<S>& a, const Vec3<S>& b, int r) {
     const int u = (r + 1) % 3, w = (r + 2) % 3;
-    acc.add(a(u), b(w));
-    acc.sub(a(w), b(u));
+    acc.add(a.coeff(u), b.coeff(w));
+    acc.sub(a.coeff(w), b.coeff(u));
 }
 
 template <typename S>
@@ -65,7 +70,7 @@ Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
     for (int r = 0; r < 3; ++r) {
         Acc<S> acc;
         add_cross(acc, a, b, r);
-        out(r) = acc.get();
+        out.coeffRef(r) = acc.get();
     }
     return out;
 }
@@ -79,10 +84,10 @@ Vec3<S> point_acceleration(const Vec3<S>& a, const Vec3<S>& wd, const Vec3<S>& w
     Vec3<S> out;
     for (int k = 0; k < 3; ++k) {
         Acc<S> acc;
-        acc.add(a(k));
+        acc.add(a.coeff(k));
         add_cross(acc, wd, r, k);
         add_cross(acc, w, wr, k);
-        out(k) = acc.get();
+        out.coeffRef(k) = acc.get();
     }
     return out;
 }
@@ -94,9 +99,9 @@ Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, con
     Vec3<S> out;
     for (int a = 0; a < 3; ++a) {
         Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(r(a, k), n(k));
+        for (int k = 0; k < 3; ++k) acc.add(r.coeff(a, k), n.coeff(k));
         add_cross(acc, p, f, a);
-        out(a) = acc.get();
+        out.coeffRef(a) = acc.get();
     }
     return out;
 }

@@ -96,9 +96,9 @@ Mat3<S> rotate_about_z(const S (&r0)[3][3], SinCos<S> sc) {
         c0.add(r0[k][1], sc.sin);
         c1.add(r0[k][1], sc.cos);
         c1.sub(r0[k][0], sc.sin);
-        r(k, 0) = c0.get();
-        r(k, 1) = c1.get();
-        r(k, 2) = r0[k][2];
+        r.coeffRef(k, 0) = c0.get();
+        r.coeffRef(k, 1) = c1.get();
+        r.coeffRef(k, 2) = r0[k][2];
     }
     return r;
 }
