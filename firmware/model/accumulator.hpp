@@ -31,15 +31,16 @@ struct Acc {
 };
 
 // For Fixed<F>: each 2F-fraction-bit product is shifted right (floor) by
-// kGuard = 3 bits, so at most 8 terms (|a b| <= 2^62 each) sum in int64
-// without overflow; the sum is rounded to nearest and saturated once (flag
-// raised). Error: at most 0.5 LSB from the final rounding plus < 8 * 2^-(F-3)
-// LSB from the floors (2^-10 LSB in Q16.16), against about 0.5 LSB per
-// product and per sum of the operator chain. Callers keep to <= 8 terms.
+// kGuard = 4 bits, so at most 16 terms (|a b| <= 2^62 each) sum in int64
+// without overflow; the sum is rounded to nearest (ties away from zero) and
+// saturated once (flag raised). Error: at most 0.5 LSB from the final
+// rounding plus < 2^(4-F) LSB per product from the floors (16 terms in
+// Q16.16: < 2^-8 LSB), against about 0.5 LSB per product and per sum of a
+// chain of Fixed operators. Callers keep to <= 16 terms.
 template <int F>
 struct Acc<fx::Fixed<F>> {
     static_assert(F > 3, "accumulator needs F > 3");
-    static constexpr int kGuard = 3;
+    static constexpr int kGuard = 4;
     int64_t sum = 0;
     TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
     TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }

@@ -89,7 +89,9 @@ Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N],
 }
 
 // Inward pass: joint forces from the link motions; optional end-effector
-// wrench (base frame) needs the last link's base-frame rotation.
+// wrench (base frame) needs the last link's base-frame rotation. Link i's
+// force and moment, with the child's wrench carried in, are each one sum:
+//   f_i = m a_c + R f,   n_i = I wd + w x (I w) + c x (m a_c) + R n + p x (R f).
 template <typename S, int N>
 VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Motion<S, N>& m,
                   const Wrench<S>* ext, const NonDeducedT<Mat3<S>>& last_rot) {
@@ -99,31 +101,40 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
         f = -fe;
         n = -(last_rot.transpose() * ext->moment + load_vec3(p.ee_xyz).cross(fe));
     }
-    const bool loaded = ext != nullptr;
     VecN<S, N> tau;
     for (int i = N - 1; i >= 0; --i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
-        const Mat3<S> inertia = load_mat3(j.inertia);
         const Vec3<S>& w = m.w[i];
-        const Vec3<S> force = point_acceleration(m.a[i], m.wd[i], w, c) * j.mass;
-        const Vec3<S> iw = mat_vec(inertia, w);
-        Vec3<S> fi, ni;
-        for (int k = 0; k < 3; ++k) {  // I wd + w x (I w) + c x force
+        const Vec3<S>& wd = m.wd[i];
+        const Vec3<S> ac = point_acceleration(m.a[i], wd, w, c);
+        Vec3<S> force, iw;
+        for (int k = 0; k < 3; ++k) {
+            force.coeffRef(k) = ac.coeff(k) * j.mass;
             Acc<S> acc;
-            for (int l = 0; l < 3; ++l) acc.add(inertia.coeff(k, l), m.wd[i].coeff(l));
-            add_cross(acc, w, iw, k);
-            add_cross(acc, c, force, k);
-            ni.coeffRef(k) = acc.get();
+            for (int l = 0; l < 3; ++l) acc.add(j.inertia[k][l], w.coeff(l));
+            iw.coeffRef(k) = acc.get();
         }
-        if (i == N - 1) {
-            fi = loaded ? Vec3<S>(force + f) : force;
-            if (loaded) ni = ni + n;
-        } else {
-            const Mat3<S>& rot = local[i + 1].rot;
-            const Vec3<S> f_child = mat_vec(rot, f);
-            fi = force + f_child;
-            ni = ni + carried_moment(rot, n, local[i + 1].pos, f_child);
+        const bool child = i < N - 1;
+        const Vec3<S> fc = child ? mat_vec(local[i + 1].rot, f) : f;  // child's force, frame i
+        Vec3<S> fi, ni;
+        for (int k = 0; k < 3; ++k) {
+            Acc<S> fa;
+            fa.add(force.coeff(k));
+            fa.add(fc.coeff(k));
+            fi.coeffRef(k) = fa.get();
+            Acc<S> na;
+            for (int l = 0; l < 3; ++l) na.add(j.inertia[k][l], wd.coeff(l));
+            add_cross(na, w, iw, k);
+            add_cross(na, c, force, k);
+            if (child) {
+                const Mat3<S>& rot = local[i + 1].rot;
+                for (int l = 0; l < 3; ++l) na.add(rot.coeff(k, l), n.coeff(l));
+                add_cross(na, local[i + 1].pos, fc, k);
+            } else {
+                na.add(n.coeff(k));
+            }
+            ni.coeffRef(k) = na.get();
         }
         f = fi;
         n = ni;
@@ -202,53 +213,59 @@ VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<
 // (rrr3), 5.0e-5 (iiwa14), no saturation within the joint limits.
 namespace detail {
 
-// R I R^T for a symmetric I: upper triangle, mirrored (exactly symmetric).
+// One composite step (the formulas above) with one rounding per entry of
+// I_i (at most 12 products) and of h_i; R I_{i+1} is rounded once on the way.
 template <typename S>
-Mat3<S> rotate_inertia(const Mat3<S>& r, const Mat3<S>& inertia) {
-    Mat3<S> ri;
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(r.coeff(a, k), inertia.coeff(k, b));
-            ri.coeffRef(a, b) = acc.get();
-        }
-    Mat3<S> out;
+void add_composite(const JointParams<S>& j, const LocalPose<S>* child, S child_mass, const Vec3<S>& child_h,
+                   const Mat3<S>& child_inertia, S* mass, Vec3<S>* moment1, Mat3<S>* inertia) {
+    const Vec3<S> c = load_vec3(j.com);
+    Vec3<S> mc;  // m c: the link's own first moment
+    for (int k = 0; k < 3; ++k) mc.coeffRef(k) = c.coeff(k) * j.mass;
+    Vec3<S> hc, mo;  // R h_{i+1}, m_{i+1} p
+    Mat3<S> ri;      // R I_{i+1}
+    if (child != nullptr) {
+        hc = mat_vec(child->rot, child_h);
+        for (int k = 0; k < 3; ++k) mo.coeffRef(k) = child->pos.coeff(k) * child_mass;
+        ri = mat_mat(child->rot, child_inertia);
+    }
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
             Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(ri.coeff(a, k), r.coeff(b, k));
-            out.coeffRef(a, b) = out.coeffRef(b, a) = acc.get();
-        }
-    return out;
-}
-
-// What moving the reference point of a rotational inertia from A to B
-// (A = B + p) adds: 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T), h =
-// first moment about A, m = mass. Diagonal entries written without the
-// cancelling terms: sum over k != a of (2 h_k + m p_k) p_k.
-template <typename S>
-Mat3<S> shift_inertia(const Vec3<S>& p, const Vec3<S>& h, S m) {
-    const Vec3<S> mp = p * m;
-    Mat3<S> out;
-    for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) {
-            Acc<S> acc;
+            acc.add(j.inertia[a < b ? a : b][a < b ? b : a]);  // upper triangle: symmetric by construction
             if (a == b) {
-                for (int k = 0; k < 3; ++k) {
-                    if (k == a) continue;
-                    acc.add(h.coeff(k), p.coeff(k));
-                    acc.add(h.coeff(k), p.coeff(k));
-                    acc.add(mp.coeff(k), p.coeff(k));
-                }
-                out.coeffRef(a, a) = acc.get();
+                for (int k = 0; k < 3; ++k)
+                    if (k != a) acc.add(mc.coeff(k), c.coeff(k));
             } else {
-                acc.add(h.coeff(a), p.coeff(b));
-                acc.add(p.coeff(a), h.coeff(b));
-                acc.add(mp.coeff(a), p.coeff(b));
-                out.coeffRef(a, b) = out.coeffRef(b, a) = -acc.get();
+                acc.sub(mc.coeff(a), c.coeff(b));
             }
+            if (child != nullptr) {
+                const Vec3<S>& o = child->pos;
+                for (int k = 0; k < 3; ++k) acc.add(ri.coeff(a, k), child->rot.coeff(b, k));
+                if (a == b) {
+                    for (int k = 0; k < 3; ++k) {
+                        if (k == a) continue;
+                        acc.add(hc.coeff(k), o.coeff(k));
+                        acc.add(hc.coeff(k), o.coeff(k));
+                        acc.add(mo.coeff(k), o.coeff(k));
+                    }
+                } else {
+                    acc.sub(hc.coeff(a), o.coeff(b));
+                    acc.sub(o.coeff(a), hc.coeff(b));
+                    acc.sub(mo.coeff(a), o.coeff(b));
+                }
+            }
+            inertia->coeffRef(a, b) = inertia->coeffRef(b, a) = acc.get();
         }
-    return out;
+    for (int k = 0; k < 3; ++k) {
+        Acc<S> acc;
+        acc.add(mc.coeff(k));
+        if (child != nullptr) {
+            acc.add(hc.coeff(k));
+            acc.add(mo.coeff(k));
+        }
+        moment1->coeffRef(k) = acc.get();
+    }
+    *mass = child != nullptr ? j.mass + child_mass : j.mass;
 }
 
 template <typename S, int N>
@@ -256,29 +273,11 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
     S mass[N];
     Vec3<S> moment1[N];  // first moment about link i's origin, link i frame
     Mat3<S> inertia[N];  // rotational inertia about link i's origin, link i frame
-    const Vec3<S> zero = Vec3<S>::Zero();
-    for (int i = N - 1; i >= 0; --i) {
-        const JointParams<S>& j = p.joints[i];
-        const Vec3<S> c = load_vec3(j.com);
-        Mat3<S> link_inertia = load_mat3(j.inertia);
-        link_inertia.coeffRef(1, 0) = link_inertia.coeff(0, 1);  // symmetric by construction
-        link_inertia.coeffRef(2, 0) = link_inertia.coeff(0, 2);
-        link_inertia.coeffRef(2, 1) = link_inertia.coeff(1, 2);
-        S m = j.mass;
-        Vec3<S> h = c * j.mass;
-        Mat3<S> in = link_inertia + shift_inertia(c, zero, j.mass);
-        if (i < N - 1) {
-            const Mat3<S>& r = local[i + 1].rot;
-            const Vec3<S>& o = local[i + 1].pos;
-            const Vec3<S> hc = mat_vec(r, moment1[i + 1]);
-            in = in + rotate_inertia(r, inertia[i + 1]) + shift_inertia(o, hc, mass[i + 1]);
-            h = h + hc + o * mass[i + 1];
-            m = m + mass[i + 1];
-        }
-        mass[i] = m;
-        moment1[i] = h;
-        inertia[i] = in;
-    }
+    add_composite<S>(p.joints[N - 1], nullptr, S(0), Vec3<S>::Zero(), Mat3<S>::Zero(), &mass[N - 1], &moment1[N - 1],
+                     &inertia[N - 1]);
+    for (int i = N - 2; i >= 0; --i)
+        add_composite(p.joints[i], &local[i + 1], mass[i + 1], moment1[i + 1], inertia[i + 1], &mass[i], &moment1[i],
+                      &inertia[i]);
     Eigen::Matrix<S, N, N> M;
     for (int j = 0; j < N; ++j) {
         Vec3<S> f, n;
