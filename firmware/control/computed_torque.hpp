@@ -55,13 +55,15 @@ public:
         const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
         switch (cfg_.variant) {
             case ComputedTorqueVariant::kFull: {
-                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
-                tau = m * y + model::rnea(p, s.q, s.qd, zero);
+                const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by CRBA and RNEA
+                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
+                tau = m * y + model::rnea(p, local, s.qd, zero);
                 break;
             }
             case ComputedTorqueVariant::kGravityOnly: {
-                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
-                tau = m * y + model::gravity(p, s.q);
+                const model::LocalPoses<S, N> local = model::local_poses(p, s.q);
+                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
+                tau = m * y + model::gravity(p, local);
                 break;
             }
             case ComputedTorqueVariant::kDecentralized:

@@ -61,22 +61,23 @@ public:
     OpSpaceCommand<S, N> update(const JointState<S, N>& s, const PoseReference<S>& r) const {
         const model::ChainParams<S, N>& p = *cfg_.model;
         const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
-        const model::VecN<S, N> bias = model::rnea(p, s.q, s.qd, zero);
-        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, s.q);
+        const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by the model calls
+        const model::VecN<S, N> bias = model::rnea(p, local, s.qd, zero);
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, local);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         Vec6<S> e;
         e.template head<3>() = r.p - poses.ee_pos;
         e.template tail<3>() = model::detail::orientation_error(poses.ee_rot, r.r);
         const Vec6<S> jqd = j * s.qd;
         const Vec6<S> ed = r.v - jqd;
-        const Vec6<S> jdqd = model::jdot_qdot(p, s.q, s.qd);
+        const Vec6<S> jdqd = model::jdot_qdot(p, local, s.qd, poses.link_rot[N - 1]);
         const Vec6<S> y = r.a - jdqd + cfg_.kd.cwiseProduct(ed) + cfg_.kp.cwiseProduct(e);
         const S l2 = damping_squared(j, cfg_.damping);
         model::VecN<S, N> qdd, z_null;
         const model::VecN<S, N> z = (cfg_.q_rest - s.q) * cfg_.k_null - s.qd * cfg_.k_null_damping;
         if (!damped_pinv_apply(j, y, l2, qdd) || !null_space_project(j, z, l2, z_null))
             return {limit_torque(bias, cfg_.tau_max), true};
-        const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, s.q);
+        const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
         const model::VecN<S, N> acc = qdd + z_null;
         const model::VecN<S, N> tau = m * acc + bias;
         return {limit_torque(tau, cfg_.tau_max), false};

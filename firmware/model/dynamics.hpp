@@ -35,11 +35,6 @@ struct Motion {  // per-link velocity/acceleration, each in its own link frame
     Vec3<S> a[N];  // classical linear acceleration of the link origin
 };
 
-template <typename S, int N>
-void local_poses(const ChainParams<S, N>& p, const VecN<S, N>& q, LocalPose<S> (&local)[N]) {
-    for (int i = 0; i < N; ++i) local[i] = joint_pose(p.joints[i], q(i));
-}
-
 // Outward pass: link velocities and accelerations; base_acc is the base
 // frame's linear acceleration (-gravity to include gravity, 0 without).
 // Rotations are applied transposed in place (no 3x3 transpose formed); a
@@ -157,32 +152,41 @@ Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
 }  // namespace detail
 
 // Inverse dynamics: the joint forces that produce q'' at (q, q') under
-// gravity, with an optional wrench applied to the end effector.
+// gravity, with an optional wrench applied to the end effector. The
+// LocalPoses overloads take the tick's shared joint poses (local_poses(p, q)).
+template <typename S, int N>
+VecN<S, N> rnea(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
+                const VecN<S, N>& qdd, const Wrench<S>* ext = nullptr) {
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, qdd, Vec3<S>(-load_vec3(p.gravity)));
+    const Mat3<S> last = ext ? detail::last_link_rotation(local.joint) : Mat3<S>::Identity();
+    return detail::inward(p, local.joint, m, ext, last);
+}
+
 template <typename S, int N>
 VecN<S, N> rnea(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd, const VecN<S, N>& qdd,
                 const Wrench<S>* ext = nullptr) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, qdd, Vec3<S>(-load_vec3(p.gravity)));
-    const Mat3<S> last = ext ? detail::last_link_rotation(local) : Mat3<S>::Identity();
-    return detail::inward(p, local, m, ext, last);
+    return rnea(p, local_poses(p, q), qd, qdd, ext);
 }
 
 // g(q): joint forces holding the arm still against gravity.
 template <typename S, int N>
-VecN<S, N> gravity(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+VecN<S, N> gravity(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    return rnea(p, q, zero, zero);
+    return rnea(p, local, zero, zero);
+}
+
+template <typename S, int N>
+VecN<S, N> gravity(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+    return gravity(p, local_poses(p, q));
 }
 
 // C(q, q') q': Coriolis and centrifugal joint forces (no gravity).
 template <typename S, int N>
 VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
+    const LocalPoses<S, N> local = local_poses(p, q);
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, zero, Vec3<S>::Zero());
-    return detail::inward(p, local, m, static_cast<const Wrench<S>*>(nullptr), Mat3<S>::Identity());
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
+    return detail::inward(p, local.joint, m, static_cast<const Wrench<S>*>(nullptr), Mat3<S>::Identity());
 }
 
 // M(q) by the Composite Rigid Body Algorithm (CRBA), in 3-D vectors.
@@ -307,10 +311,13 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
 }  // namespace detail
 
 template <typename S, int N>
+Eigen::Matrix<S, N, N> mass_matrix(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
+    return detail::crba(p, local.joint);
+}
+
+template <typename S, int N>
 Eigen::Matrix<S, N, N> mass_matrix(const ChainParams<S, N>& p, const VecN<S, N>& q) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
-    return detail::crba(p, local);
+    return mass_matrix(p, local_poses(p, q));
 }
 
 // q'' = M(q)^-1 (tau - C(q, q') q' - g(q)).
@@ -323,20 +330,29 @@ VecN<S, N> forward_dynamics(const ChainParams<S, N>& p, const VecN<S, N>& q, con
 }
 
 // J'(q, q') q': end-effector acceleration at q'' = 0 (linear rows first,
-// base frame, reference point at the end-effector origin).
+// base frame, reference point at the end-effector origin). last_rot: link
+// N-1's base-frame rotation (ChainPoses::link_rot[N - 1] when FK is at hand).
 template <typename S, int N>
-Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
+                                 const detail::NonDeducedT<Mat3<S>>& last_rot) {
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, zero, Vec3<S>::Zero());
-    const Mat3<S> r = detail::last_link_rotation(local);
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
     const Vec3<S> e = load_vec3(p.ee_xyz);
     const Vec3<S>& w = m.w[N - 1];
     Eigen::Matrix<S, 6, 1> out;
-    out.template head<3>() = detail::mat_vec(r, detail::point_acceleration(m.a[N - 1], m.wd[N - 1], w, e));
-    out.template tail<3>() = detail::mat_vec(r, m.wd[N - 1]);
+    out.template head<3>() = detail::mat_vec(last_rot, detail::point_acceleration(m.a[N - 1], m.wd[N - 1], w, e));
+    out.template tail<3>() = detail::mat_vec(last_rot, m.wd[N - 1]);
     return out;
+}
+
+template <typename S, int N>
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd) {
+    return jdot_qdot(p, local, qd, detail::last_link_rotation(local.joint));
+}
+
+template <typename S, int N>
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
+    return jdot_qdot(p, local_poses(p, q), qd);
 }
 
 }  // namespace tauq::model

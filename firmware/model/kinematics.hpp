@@ -16,20 +16,25 @@ struct ChainPoses {
 };
 
 template <typename S, int N>
-ChainPoses<S, N> forward_kinematics(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+ChainPoses<S, N> forward_kinematics(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
     ChainPoses<S, N> out;
-    Mat3<S> rot = Mat3<S>::Identity();
-    Vec3<S> pos = Vec3<S>::Zero();
-    for (int i = 0; i < N; ++i) {
-        const LocalPose<S> local = joint_pose(p.joints[i], q(i));
-        pos = pos + detail::mat_vec(rot, local.pos);
-        rot = detail::mat_mat(rot, local.rot);
-        out.link_rot[i] = rot;
-        out.link_pos[i] = pos;
+    out.link_rot[0] = local.joint[0].rot;
+    out.link_pos[0] = local.joint[0].pos;
+    for (int i = 1; i < N; ++i) {
+        const Mat3<S>& rot = out.link_rot[i - 1];
+        out.link_pos[i] = out.link_pos[i - 1] + detail::mat_vec(rot, local.joint[i].pos);
+        out.link_rot[i] = detail::mat_mat(rot, local.joint[i].rot);
     }
+    const Mat3<S>& rot = out.link_rot[N - 1];
+    const Vec3<S>& pos = out.link_pos[N - 1];
     out.ee_pos = pos + detail::mat_vec(rot, load_vec3(p.ee_xyz));
     out.ee_rot = detail::mat_mat(rot, load_mat3(p.ee_rot));
     return out;
+}
+
+template <typename S, int N>
+ChainPoses<S, N> forward_kinematics(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+    return forward_kinematics(p, local_poses(p, q));
 }
 
 // Geometric Jacobian, 6 x N, base frame, linear rows first, reference point

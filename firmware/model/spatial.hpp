@@ -112,4 +112,19 @@ LocalPose<S> joint_pose(const JointParams<S>& j, S q) {
     return {r0 * axis_rotation(axis, sincos_of(q)), load_vec3(j.xyz)};
 }
 
+// Every joint's local pose at q, computed once per tick and shared by the
+// model algorithms one controller update calls (RNEA, CRBA, FK, J'q'): the
+// sin/cos and rotations are then not recomputed by each of them.
+template <typename S, int N>
+struct LocalPoses {
+    LocalPose<S> joint[N];
+};
+
+template <typename S, int N>
+LocalPoses<S, N> local_poses(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+    LocalPoses<S, N> out;
+    for (int i = 0; i < N; ++i) out.joint[i] = joint_pose(p.joints[i], q.coeff(i));
+    return out;
+}
+
 }  // namespace tauq::model
