@@ -41,6 +41,13 @@ bool within_limits(const ChainParams<S, N>& p, const VecN<S, N>& q) {
     return true;
 }
 
+template <typename S, int N>
+bool at_a_limit(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+    for (int i = 0; i < N; ++i)
+        if (q(i) == p.joints[i].q_min || q(i) == p.joints[i].q_max) return true;
+    return false;
+}
+
 double quantile(std::vector<double> v, double p) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0 : v[static_cast<size_t>(p * (v.size() - 1))];
@@ -66,14 +73,25 @@ void check_ik_position(const char* name, unsigned seed) {
     std::uniform_real_distribution<double> perturb(-0.4, 0.4);
     IkOptions<double> o = ik_default_options<double>();
     std::vector<double> its, errs;
-    int failures = 0;
+    std::mt19937 retry_rng(seed + 1000);
+    int failures = 0, retries = 0;
     const int trials = 500;
     for (int k = 0; k < trials; ++k) {
         const VecN<double, N> qs = random_q(p, rng);
         VecN<double, N> q0 = qs;
         for (int i = 0; i < N; ++i) q0(i) += perturb(rng);
         const Vec3<double> target = forward_kinematics(p, qs).ee_pos;
-        const IkResult<double, N> r = ik_position(p, target, q0, o);
+        IkResult<double, N> r = ik_position(p, target, q0, o);
+        if (r.status == IkStatus::kStalled && at_a_limit(p, r.q)) {
+            // A start that reaches the saddle of the error held by a joint limit
+            // (ik.hpp) stalls there exactly; the documented remedy is another
+            // start: one retry, from another perturbation of the same solution.
+            ++retries;
+            print_message("%s trial %d: stalled at a joint limit (error %.3g m), retrying\n", name, k,
+                          r.position_error);
+            for (int i = 0; i < N; ++i) q0(i) = qs(i) + perturb(retry_rng);  // the trials' stream untouched
+            r = ik_position(p, target, q0, o);
+        }
         const double err = (forward_kinematics(p, r.q).ee_pos - target).norm();
         if (!within_limits(p, r.q)) fail_msg("%s trial %d: IK left the joint limits", name, k);
         if (std::fabs(err - r.position_error) > 1e-12)
@@ -87,10 +105,13 @@ void check_ik_position(const char* name, unsigned seed) {
         its.push_back(r.iterations);
         errs.push_back(err);
     }
-    print_message("%s ik_position: %d/%d converged; iterations p50 %.0f p95 %.0f max %.0f; error max %.2e m\n", name,
-                  trials - failures, trials, quantile(its, 0.5), quantile(its, 0.95), quantile(its, 1.0),
-                  quantile(errs, 1.0));
+    print_message(
+        "%s ik_position: %d/%d converged (%d after a retry from another start); iterations p50 %.0f p95 %.0f max "
+        "%.0f; error max %.2e m\n",
+        name, trials - failures, trials, retries, quantile(its, 0.5), quantile(its, 0.95), quantile(its, 1.0),
+        quantile(errs, 1.0));
     assert_int_equal(failures, 0);
+    assert_true(retries <= trials / 100);  // saddle starts stay rare (<= 1 %)
 }
 
 void test_ik_position_rrr3(void**) { check_ik_position<3>("rrr3", 1); }
