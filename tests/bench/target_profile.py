@@ -73,7 +73,7 @@ def profile(log, tick, depth):
                 inside, ticks, name_next = True, ticks + 1, False
                 stack = [[sym, None]]
                 caller = prev_sym
-            elif sym == caller:
+            elif sym in (caller, "main"):  # back in the caller (or main, after a tail call)
                 inside = False
                 prev_sym = sym
                 continue
