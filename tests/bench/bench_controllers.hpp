@@ -184,7 +184,7 @@ void register_controllers(const char* robot, const model::ChainParams<double, N>
                    {TaskSpaceMethod::kNullSpace, "task_nullspace"}};
     for (const auto& m : methods) {
         TaskSpaceController<S, N> c;
-        c.configure({m.m, S(2), damping, V::Zero(), S(1), qd_max, &p});
+        c.configure({m.m, S(2), damping, V::Zero(), S(1), qd_max, &p, 0});  // 0: x, y, z controlled
         add(pre + m.name + post, c, in, [](TaskSpaceController<S, N>& ctl, const ControlInputs<S, N>& x, int k) {
             return ctl.update(x.state[k].q, x.task_ref[k]);
         });
