@@ -8,7 +8,9 @@ Reads
   --sil DIR       DIR/SCENARIO.SCALAR.RUN/metrics.json of `tauq sil` runs
                   (the median real-time factor over the runs of each pair);
   --target FILE   build/bench/target.json of `make bench-target`, when it
-                  exists: its figures are copied into bench.json unchanged;
+                  exists: instructions per tick of every run, soft float /
+                  fixed ratios, flash and RAM + stack per PIL image, with
+                  issue 8's goals (a JSON array of figures is copied as is);
   --load TEXT     `uptime` output at the start and end (repeatable);
 writes
   --out FILE      a JSON array, one object per figure: name (dotted, e.g.
@@ -118,8 +120,56 @@ def sil_figures(root):
     return runs
 
 
+# Issue 8's target goals (figures made from make bench-target's runs).
+TARGET_TICK_GOALS = {("rrr3", "computed_torque_full"): 3000, ("iiwa14", "os_id"): 40000}
+TARGET_FLASH_MAX = 64 * 1024
+TARGET_RAM_MAX = 16 * 1024  # static RAM + worst stack
+
+
+def target_run_figures(doc, path):
+    """Figures of tests/target/bench_target.py's target.json ({"runs": [...], "images": {...}})."""
+    figs = []
+    runs = {}
+    for i, r in enumerate(doc.get("runs", [])):
+        if not isinstance(r, dict) or "error" in r:
+            continue
+        try:
+            key = (r["robot"], re.sub(r"[^A-Za-z0-9_+\-]", "_", r["controller"]), r["build"])
+            runs[key] = r
+        except KeyError as e:
+            raise InputError(f"{path}: runs[{i}]: no {e}")
+    for (robot, ctl, build), r in sorted(runs.items()):
+        f = {"name": f"target.{robot}.{ctl}.{build}", "value": r["instructions_mean"], "unit": "instructions",
+             "note": "instructions executed per control tick in QEMU (SysTick under -icount), not cycles"}
+        goal = TARGET_TICK_GOALS.get((robot, ctl)) if build == "m3-fixed" else None
+        if goal is not None:
+            f["goal"] = {"on": "value", "max": goal}
+            f["met"] = bool(f["value"] <= goal)
+        figs.append(f)
+        soft = runs.get((robot, ctl, "m3-float"))
+        if build == "m3-fixed" and soft is not None and r["instructions_mean"] > 0:
+            x = round(soft["instructions_mean"] / r["instructions_mean"], 4)
+            figs.append({"name": f"target.{robot}.{ctl}.soft_float_over_fixed", "value": x, "unit": "x",
+                         "goal": {"on": "value", "min": 3}, "met": bool(x >= 3)})
+    for robot, builds in sorted(doc.get("images", {}).items()):
+        pil = builds.get("pil") if isinstance(builds, dict) else None
+        if not isinstance(pil, dict):
+            continue
+        stack = max((r.get("stack_bytes", 0) for (rb, _, b), r in runs.items() if rb == robot and b == "m3-fixed"),
+                    default=0)
+        figs.append({"name": f"target.{robot}.flash.pil", "value": pil["flash_bytes"], "unit": "B",
+                     "goal": {"on": "value", "max": TARGET_FLASH_MAX}, "met": bool(pil["flash_bytes"] <= TARGET_FLASH_MAX)})
+        ram = pil["ram_static_bytes"] + stack
+        figs.append({"name": f"target.{robot}.ram_with_stack.pil", "value": ram, "unit": "B",
+                     "note": "static RAM of the PIL image + worst stack high-water mark of its fixed bench runs",
+                     "goal": {"on": "value", "max": TARGET_RAM_MAX}, "met": bool(ram <= TARGET_RAM_MAX)})
+    return figs
+
+
 def target_figures(path):
     doc = load_json(path)
+    if isinstance(doc, dict) and "runs" in doc:
+        doc = target_run_figures(doc, path)
     figs = doc.get("figures") if isinstance(doc, dict) else doc
     if not isinstance(figs, list):
         raise InputError(f"{path}: expected a JSON array of figures (or an object with 'figures')")
@@ -238,9 +288,18 @@ def fmt_ns(x):
     return f"{x:.0f}" if x >= 100 else f"{x:.1f}"
 
 
+def value_text(f):
+    v, unit = f["value"], f["unit"]
+    if unit == "ns":
+        return f"{fmt_ns(v)} ns"
+    if unit == "x":
+        return f"{v:.0f}×" if v >= 10 else f"{v:.2f}×"
+    return f"{v:,.0f} {unit}"
+
+
 def goal_text(f):
     g = f["goal"]
-    what = "× KDL" if g["on"] == "ratio" else ("ns" if f["unit"] == "ns" else "×")
+    what = "× KDL" if g["on"] == "ratio" else {"ns": "ns", "x": "×"}.get(f["unit"], f["unit"])
     return f"{'≤' if 'max' in g else '≥'} {g.get('max', g.get('min'))} {what}"
 
 
@@ -253,7 +312,7 @@ def tables(figs, context, loads):
     for f in figs:
         if "goal" in f:
             shown = f"{f['ratio']:.2f} × KDL ({fmt_ns(f['value'])} ns vs {fmt_ns(f['baseline'])} ns)" \
-                if f["goal"]["on"] == "ratio" else (f"{fmt_ns(f['value'])} ns" if f["unit"] == "ns" else f"{f['value']:.0f}×")
+                if f["goal"]["on"] == "ratio" else value_text(f)
             rows.append(f"| `{f['name']}` | {shown} | {goal_text(f)} | {'yes' if f['met'] else '**no**'} |")
     t["goals"] = rows
 

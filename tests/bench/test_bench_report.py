@@ -117,6 +117,37 @@ with tempfile.TemporaryDirectory() as tmp:
         r = run("--validate", bad)
         check(f"--validate refuses {what}", r.returncode == 1 and "bad.json" in r.stderr, (r.returncode, r.stderr))
 
+    # make bench-target's own format (tests/target/bench_target.py): runs and images become
+    # figures with issue 8's goals.
+    g2 = os.path.join(tmp, "gbench2.json")
+    write(g2, {"benchmarks": [gbench_entry("rrr3.pd.fixed", 20, "median")]})
+    tj = os.path.join(tmp, "target_runs.json")
+    run_of = lambda robot, ctl, build, n, stack=1000: {  # noqa: E731
+        "robot": robot, "controller": ctl, "build": build, "instructions_mean": n, "stack_bytes": stack}
+    write(tj, {"unit": "instructions", "runs": [
+        run_of("rrr3", "computed_torque/full", "m3-fixed", 3000, 1500),   # at the bound: met
+        run_of("rrr3", "computed_torque/full", "m3-float", 8999),         # 2.9997x: missed
+        run_of("iiwa14", "os_id", "m3-fixed", 40001, 6000),               # just over: missed
+        run_of("iiwa14", "os_id", "m3-float", 120003),                    # 3.0x: met
+        {"robot": "iiwa14", "controller": "clik", "build": "m3-fixed", "error": "timeout"},  # skipped
+    ], "images": {"rrr3": {"pil": {"flash_bytes": 65536, "ram_static_bytes": 14884}},    # 14884 + 1500 = 16384: met
+                  "iiwa14": {"pil": {"flash_bytes": 65537, "ram_static_bytes": 10385}}}})  # 16385: missed
+    out3 = os.path.join(tmp, "bench3.json")
+    r = run("--gbench", g2, "--target", tj, "--out", out3)
+    check("target runs: exit 0", r.returncode == 0, r.stderr)
+    f3 = {f["name"]: f for f in json.load(open(out3))} if r.returncode == 0 else {}
+    want = {"target.rrr3.computed_torque_full.m3-fixed": (3000, True),
+            "target.rrr3.computed_torque_full.soft_float_over_fixed": (2.9997, False),
+            "target.iiwa14.os_id.m3-fixed": (40001, False),
+            "target.iiwa14.os_id.soft_float_over_fixed": (3.0, True),
+            "target.rrr3.flash.pil": (65536, True), "target.iiwa14.flash.pil": (65537, False),
+            "target.rrr3.ram_with_stack.pil": (16384, True), "target.iiwa14.ram_with_stack.pil": (16385, False)}
+    for name, (value, met) in want.items():
+        f = f3.get(name, {})
+        check(f"target figure {name}", abs(f.get("value", -1) - value) < 1e-3 and f.get("met") is met, f)
+    check("failed target run left out", not any("clik" in n for n in f3))
+    check("float runs carry no goal", "goal" not in f3.get("target.rrr3.computed_torque_full.m3-float", {"goal": 1}))
+
     # Bad input: exit 2, a message naming the file, nothing written.
     out2 = os.path.join(tmp, "none.json")
     write(g, '{"benchmarks": [{"name": "x.y"}]}')
