@@ -32,7 +32,9 @@
 // Scalars: double, float and fx::Fixed<F> (no floating point on that path;
 // compiles for Cortex-M3). Measured (tests/unit/test_model_ik.cpp and
 // exploratory runs): double converges to 1e-9 m in <= 25 iterations for
-// rrr3 / iiwa14 from starts within 0.4 rad of a solution; Q16.16 converges
+// rrr3 / iiwa14 from starts within 0.4 rad of a solution (1 of 500 rrr3
+// starts stalls exactly on the joint-limit saddle described below and
+// converges from another start); Q16.16 converges
 // to its default tolerance of 16 LSB (2.4e-4 m) in <= 14 iterations from
 // starts within 0.4 rad, true error (including Q16 FK) <= 2.7e-4 m, and
 // never saturated, even for a target 8 m out of rrr3's reach. In Q16 the
