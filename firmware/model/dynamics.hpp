@@ -3,6 +3,7 @@
 // tau = M(q) q'' + C(q, q') q' + g(q) - J(q)^T w_ext.
 #pragma once
 
+#include "model/fused_products.hpp"
 #include "model/kinematics.hpp"
 #include "model/spatial.hpp"
 
@@ -34,31 +35,46 @@ struct Motion {  // per-link velocity/acceleration, each in its own link frame
     Vec3<S> a[N];  // classical linear acceleration of the link origin
 };
 
-template <typename S, int N>
-void local_poses(const ChainParams<S, N>& p, const VecN<S, N>& q, LocalPose<S> (&local)[N]) {
-    for (int i = 0; i < N; ++i) local[i] = joint_pose(p.joints[i], q(i));
-}
-
 // Outward pass: link velocities and accelerations; base_acc is the base
 // frame's linear acceleration (-gravity to include gravity, 0 without).
+// Rotations are applied transposed in place (no 3x3 transpose formed); a
+// revolute joint about its own z axis adds its rate and acceleration to
+// single entries instead of an axis product.
 template <typename S, int N>
 Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const VecN<S, N>& qd,
                      const VecN<S, N>& qdd, const NonDeducedT<Vec3<S>>& base_acc) {
     Motion<S, N> m;
     Vec3<S> w = Vec3<S>::Zero(), wd = Vec3<S>::Zero(), a = base_acc;
     for (int i = 0; i < N; ++i) {
-        const Mat3<S> rt = local[i].rot.transpose();
-        const Vec3<S>& r = local[i].pos;
-        const Vec3<S> axis = load_vec3(p.joints[i].axis);
-        Vec3<S> ai = rt * (a + wd.cross(r) + w.cross(w.cross(r)));
-        Vec3<S> wi = rt * w;
-        Vec3<S> wdi = rt * wd;
-        const Vec3<S> rate = axis * qd(i);
-        if (p.joints[i].type == JointType::kPrismatic) {
-            ai = ai + axis * qdd(i) + (wi + wi).cross(rate);
+        const JointParams<S>& j = p.joints[i];
+        const Mat3<S>& rot = local[i].rot;
+        Vec3<S> ai = mat_t_vec(rot, point_acceleration(a, wd, w, local[i].pos));
+        Vec3<S> wi = mat_t_vec(rot, w);
+        Vec3<S> wdi;
+        if (revolute_about_z(j)) {
+            // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
+            Acc<S> x, y;
+            for (int k = 0; k < 3; ++k) {
+                x.add(rot.coeff(k, 0), wd.coeff(k));
+                y.add(rot.coeff(k, 1), wd.coeff(k));
+            }
+            x.add(wi.coeff(1), qd.coeff(i));
+            y.sub(wi.coeff(0), qd.coeff(i));
+            Acc<S> z;
+            for (int k = 0; k < 3; ++k) z.add(rot.coeff(k, 2), wd.coeff(k));
+            z.add(qdd.coeff(i));
+            wdi = Vec3<S>(x.get(), y.get(), z.get());
+            wi.coeffRef(2) = wi.coeff(2) + qd.coeff(i);
         } else {
-            wdi = wdi + axis * qdd(i) + wi.cross(rate);
-            wi = wi + rate;
+            const Vec3<S> axis = load_vec3(j.axis);
+            const Vec3<S> rate = axis * qd.coeff(i);
+            wdi = mat_t_vec(rot, wd);
+            if (j.type == JointType::kPrismatic) {
+                ai = ai + axis * qdd.coeff(i) + (wi + wi).cross(rate);
+            } else {
+                wdi = wdi + axis * qdd.coeff(i) + wi.cross(rate);
+                wi = wi + rate;
+            }
         }
         m.w[i] = w = wi;
         m.wd[i] = wd = wdi;
@@ -68,7 +84,9 @@ Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N],
 }
 
 // Inward pass: joint forces from the link motions; optional end-effector
-// wrench (base frame) needs the last link's base-frame rotation.
+// wrench (base frame) needs the last link's base-frame rotation. Link i's
+// force and moment, with the child's wrench carried in, are each one sum:
+//   f_i = m a_c + R f,   n_i = I wd + w x (I w) + c x (m a_c) + R n + p x (R f).
 template <typename S, int N>
 VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Motion<S, N>& m,
                   const Wrench<S>* ext, const NonDeducedT<Mat3<S>>& last_rot) {
@@ -82,22 +100,44 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
     for (int i = N - 1; i >= 0; --i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
-        const Mat3<S> inertia = load_mat3(j.inertia);
-        const Vec3<S> ac = m.a[i] + m.wd[i].cross(c) + m.w[i].cross(m.w[i].cross(c));
-        const Vec3<S> force = ac * j.mass;
-        const Vec3<S> moment = inertia * m.wd[i] + m.w[i].cross(inertia * m.w[i]);
-        Vec3<S> fi = force, ni = moment + c.cross(force);
-        if (i == N - 1) {
-            fi = fi + f;
-            ni = ni + n;
-        } else {
-            const Vec3<S> f_child = local[i + 1].rot * f;
-            fi = fi + f_child;
-            ni = ni + local[i + 1].rot * n + local[i + 1].pos.cross(f_child);
+        const Vec3<S>& w = m.w[i];
+        const Vec3<S>& wd = m.wd[i];
+        const Vec3<S> ac = point_acceleration(m.a[i], wd, w, c);
+        Vec3<S> force, iw;
+        for (int k = 0; k < 3; ++k) {
+            force.coeffRef(k) = ac.coeff(k) * j.mass;
+            Acc<S> acc;
+            for (int l = 0; l < 3; ++l) acc.add(j.inertia[k][l], w.coeff(l));
+            iw.coeffRef(k) = acc.get();
+        }
+        const bool child = i < N - 1;
+        const Vec3<S> fc = child ? mat_vec(local[i + 1].rot, f) : f;  // child's force, frame i
+        Vec3<S> fi, ni;
+        for (int k = 0; k < 3; ++k) {
+            Acc<S> fa;
+            fa.add(force.coeff(k));
+            fa.add(fc.coeff(k));
+            fi.coeffRef(k) = fa.get();
+            Acc<S> na;
+            for (int l = 0; l < 3; ++l) na.add(j.inertia[k][l], wd.coeff(l));
+            add_cross(na, w, iw, k);
+            add_cross(na, c, force, k);
+            if (child) {
+                const Mat3<S>& rot = local[i + 1].rot;
+                for (int l = 0; l < 3; ++l) na.add(rot.coeff(k, l), n.coeff(l));
+                add_cross(na, local[i + 1].pos, fc, k);
+            } else {
+                na.add(n.coeff(k));
+            }
+            ni.coeffRef(k) = na.get();
         }
         f = fi;
         n = ni;
-        tau(i) = load_vec3(j.axis).dot(j.type == JointType::kPrismatic ? f : n);
+        if (revolute_about_z(j)) {
+            tau.coeffRef(i) = n.coeff(2);
+        } else {
+            tau.coeffRef(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? f : n);
+        }
     }
     return tau;
 }
@@ -105,39 +145,48 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
 template <typename S, int N>
 Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
     Mat3<S> r = local[0].rot;
-    for (int i = 1; i < N; ++i) r = r * local[i].rot;
+    for (int i = 1; i < N; ++i) r = mat_mat(r, local[i].rot);
     return r;
 }
 
 }  // namespace detail
 
 // Inverse dynamics: the joint forces that produce q'' at (q, q') under
-// gravity, with an optional wrench applied to the end effector.
+// gravity, with an optional wrench applied to the end effector. The
+// LocalPoses overloads take the tick's shared joint poses (local_poses(p, q)).
+template <typename S, int N>
+VecN<S, N> rnea(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
+                const VecN<S, N>& qdd, const Wrench<S>* ext = nullptr) {
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, qdd, Vec3<S>(-load_vec3(p.gravity)));
+    const Mat3<S> last = ext ? detail::last_link_rotation(local.joint) : Mat3<S>::Identity();
+    return detail::inward(p, local.joint, m, ext, last);
+}
+
 template <typename S, int N>
 VecN<S, N> rnea(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd, const VecN<S, N>& qdd,
                 const Wrench<S>* ext = nullptr) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, qdd, Vec3<S>(-load_vec3(p.gravity)));
-    const Mat3<S> last = ext ? detail::last_link_rotation(local) : Mat3<S>::Identity();
-    return detail::inward(p, local, m, ext, last);
+    return rnea(p, local_poses(p, q), qd, qdd, ext);
 }
 
 // g(q): joint forces holding the arm still against gravity.
 template <typename S, int N>
-VecN<S, N> gravity(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+VecN<S, N> gravity(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    return rnea(p, q, zero, zero);
+    return rnea(p, local, zero, zero);
+}
+
+template <typename S, int N>
+VecN<S, N> gravity(const ChainParams<S, N>& p, const VecN<S, N>& q) {
+    return gravity(p, local_poses(p, q));
 }
 
 // C(q, q') q': Coriolis and centrifugal joint forces (no gravity).
 template <typename S, int N>
 VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
+    const LocalPoses<S, N> local = local_poses(p, q);
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, zero, Vec3<S>::Zero());
-    return detail::inward(p, local, m, static_cast<const Wrench<S>*>(nullptr), Mat3<S>::Identity());
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
+    return detail::inward(p, local.joint, m, static_cast<const Wrench<S>*>(nullptr), Mat3<S>::Identity());
 }
 
 // M(q) by the Composite Rigid Body Algorithm (CRBA), in 3-D vectors.
@@ -168,123 +217,59 @@ VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<
 // (rrr3), 5.0e-5 (iiwa14), no saturation within the joint limits.
 namespace detail {
 
-// a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
+// One composite step (the formulas above) with one rounding per entry of
+// I_i (at most 12 products) and of h_i; R I_{i+1} is rounded once on the way.
 template <typename S>
-struct Acc {
-    S sum = S(0);
-    void add(S a, S b) { sum = sum + a * b; }
-    S get() const { return sum; }
-};
-
-// For Fixed<F>: each product keeps 8 guard bits below the LSB (F >= 11), the
-// sum is exact in int64 (at most 256 terms) and rounded and saturated once.
-template <int F>
-struct Acc<fx::Fixed<F>> {
-    static_assert(F >= 3, "accumulator needs F >= 3");
-    static constexpr int kShift = F > 11 ? F - 8 : 3;  // products |a b| <= 2^62 -> <= 2^59 after it
-    int64_t sum = 0;
-    void add(fx::Fixed<F> a, fx::Fixed<F> b) {
-        sum += fx::detail::round_shift(int64_t{a.raw()} * b.raw(), kShift);
+void add_composite(const JointParams<S>& j, const LocalPose<S>* child, S child_mass, const Vec3<S>& child_h,
+                   const Mat3<S>& child_inertia, S* mass, Vec3<S>* moment1, Mat3<S>* inertia) {
+    const Vec3<S> c = load_vec3(j.com);
+    Vec3<S> mc;  // m c: the link's own first moment
+    for (int k = 0; k < 3; ++k) mc.coeffRef(k) = c.coeff(k) * j.mass;
+    Vec3<S> hc, mo;  // R h_{i+1}, m_{i+1} p
+    Mat3<S> ri;      // R I_{i+1}
+    if (child != nullptr) {
+        hc = mat_vec(child->rot, child_h);
+        for (int k = 0; k < 3; ++k) mo.coeffRef(k) = child->pos.coeff(k) * child_mass;
+        ri = mat_mat(child->rot, child_inertia);
     }
-    fx::Fixed<F> get() const {
-        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kShift)));
-    }
-};
-
-template <typename S>
-S dot3(const Vec3<S>& a, const Vec3<S>& b) {
-    Acc<S> acc;
-    for (int k = 0; k < 3; ++k) acc.add(a(k), b(k));
-    return acc.get();
-}
-
-template <typename S>
-Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
-    Vec3<S> out;
-    for (int r = 0; r < 3; ++r) {
-        Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(m(r, k), v(k));
-        out(r) = acc.get();
-    }
-    return out;
-}
-
-template <typename S>
-Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
-    Vec3<S> out;
-    for (int r = 0; r < 3; ++r) {
-        const int u = (r + 1) % 3, w = (r + 2) % 3;
-        Acc<S> acc;
-        acc.add(a(u), b(w));
-        acc.add(-a(w), b(u));
-        out(r) = acc.get();
-    }
-    return out;
-}
-
-// R n + p x f (the moment of a wrench carried into the parent frame; f is
-// already in the parent frame), one rounding per entry.
-template <typename S>
-Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, const Vec3<S>& f) {
-    Vec3<S> out;
-    for (int a = 0; a < 3; ++a) {
-        const int u = (a + 1) % 3, w = (a + 2) % 3;
-        Acc<S> acc;
-        for (int k = 0; k < 3; ++k) acc.add(r(a, k), n(k));
-        acc.add(p(u), f(w));
-        acc.add(-p(w), f(u));
-        out(a) = acc.get();
-    }
-    return out;
-}
-
-// R I R^T for a symmetric I: upper triangle, mirrored (exactly symmetric).
-template <typename S>
-Mat3<S> rotate_inertia(const Mat3<S>& r, const Mat3<S>& inertia) {
-    Mat3<S> ri;
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(r(a, k), inertia(k, b));
-            ri(a, b) = acc.get();
-        }
-    Mat3<S> out;
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
             Acc<S> acc;
-            for (int k = 0; k < 3; ++k) acc.add(ri(a, k), r(b, k));
-            out(a, b) = out(b, a) = acc.get();
-        }
-    return out;
-}
-
-// What moving the reference point of a rotational inertia from A to B
-// (A = B + p) adds: 2 (p.h) 1 - (h p^T + p h^T) + m (|p|^2 1 - p p^T), h =
-// first moment about A, m = mass. Diagonal entries written without the
-// cancelling terms: sum over k != a of (2 h_k + m p_k) p_k.
-template <typename S>
-Mat3<S> shift_inertia(const Vec3<S>& p, const Vec3<S>& h, S m) {
-    const Vec3<S> mp = p * m;
-    Mat3<S> out;
-    for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) {
-            Acc<S> acc;
+            acc.add(j.inertia[a < b ? a : b][a < b ? b : a]);  // upper triangle: symmetric by construction
             if (a == b) {
-                for (int k = 0; k < 3; ++k) {
-                    if (k == a) continue;
-                    acc.add(h(k), p(k));
-                    acc.add(h(k), p(k));
-                    acc.add(mp(k), p(k));
-                }
-                out(a, a) = acc.get();
+                for (int k = 0; k < 3; ++k)
+                    if (k != a) acc.add(mc.coeff(k), c.coeff(k));
             } else {
-                acc.add(h(a), p(b));
-                acc.add(p(a), h(b));
-                acc.add(mp(a), p(b));
-                out(a, b) = out(b, a) = -acc.get();
+                acc.sub(mc.coeff(a), c.coeff(b));
             }
+            if (child != nullptr) {
+                const Vec3<S>& o = child->pos;
+                for (int k = 0; k < 3; ++k) acc.add(ri.coeff(a, k), child->rot.coeff(b, k));
+                if (a == b) {
+                    for (int k = 0; k < 3; ++k) {
+                        if (k == a) continue;
+                        acc.add(hc.coeff(k), o.coeff(k));
+                        acc.add(hc.coeff(k), o.coeff(k));
+                        acc.add(mo.coeff(k), o.coeff(k));
+                    }
+                } else {
+                    acc.sub(hc.coeff(a), o.coeff(b));
+                    acc.sub(o.coeff(a), hc.coeff(b));
+                    acc.sub(mo.coeff(a), o.coeff(b));
+                }
+            }
+            inertia->coeffRef(a, b) = inertia->coeffRef(b, a) = acc.get();
         }
-    return out;
+    for (int k = 0; k < 3; ++k) {
+        Acc<S> acc;
+        acc.add(mc.coeff(k));
+        if (child != nullptr) {
+            acc.add(hc.coeff(k));
+            acc.add(mo.coeff(k));
+        }
+        moment1->coeffRef(k) = acc.get();
+    }
+    *mass = child != nullptr ? j.mass + child_mass : j.mass;
 }
 
 template <typename S, int N>
@@ -292,41 +277,32 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
     S mass[N];
     Vec3<S> moment1[N];  // first moment about link i's origin, link i frame
     Mat3<S> inertia[N];  // rotational inertia about link i's origin, link i frame
-    const Vec3<S> zero = Vec3<S>::Zero();
-    for (int i = N - 1; i >= 0; --i) {
-        const JointParams<S>& j = p.joints[i];
-        const Vec3<S> c = load_vec3(j.com);
-        Mat3<S> link_inertia = load_mat3(j.inertia);
-        link_inertia(1, 0) = link_inertia(0, 1);  // symmetric by construction
-        link_inertia(2, 0) = link_inertia(0, 2);
-        link_inertia(2, 1) = link_inertia(1, 2);
-        S m = j.mass;
-        Vec3<S> h = c * j.mass;
-        Mat3<S> in = link_inertia + shift_inertia(c, zero, j.mass);
-        if (i < N - 1) {
-            const Mat3<S>& r = local[i + 1].rot;
-            const Vec3<S>& o = local[i + 1].pos;
-            const Vec3<S> hc = mat_vec(r, moment1[i + 1]);
-            in = in + rotate_inertia(r, inertia[i + 1]) + shift_inertia(o, hc, mass[i + 1]);
-            h = h + hc + o * mass[i + 1];
-            m = m + mass[i + 1];
-        }
-        mass[i] = m;
-        moment1[i] = h;
-        inertia[i] = in;
-    }
+    add_composite<S>(p.joints[N - 1], nullptr, S(0), Vec3<S>::Zero(), Mat3<S>::Zero(), &mass[N - 1], &moment1[N - 1],
+                     &inertia[N - 1]);
+    for (int i = N - 2; i >= 0; --i)
+        add_composite(p.joints[i], &local[i + 1], mass[i + 1], moment1[i + 1], inertia[i + 1], &mass[i], &moment1[i],
+                      &inertia[i]);
     Eigen::Matrix<S, N, N> M;
     for (int j = 0; j < N; ++j) {
-        const Vec3<S> a = load_vec3(p.joints[j].axis);
-        const bool prismatic = p.joints[j].type == JointType::kPrismatic;
-        Vec3<S> f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
-        Vec3<S> n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
-        M(j, j) = dot3(a, prismatic ? f : n);
+        Vec3<S> f, n;
+        if (revolute_about_z(p.joints[j])) {  // f = z x h, n = I z
+            f = Vec3<S>(-moment1[j].coeff(1), moment1[j].coeff(0), S(0));
+            n = inertia[j].col(2);
+            M.coeffRef(j, j) = n.coeff(2);
+        } else {
+            const Vec3<S> a = load_vec3(p.joints[j].axis);
+            const bool prismatic = p.joints[j].type == JointType::kPrismatic;
+            f = prismatic ? Vec3<S>(a * mass[j]) : cross3(a, moment1[j]);
+            n = prismatic ? cross3(moment1[j], a) : mat_vec(inertia[j], a);
+            M.coeffRef(j, j) = dot3(a, prismatic ? f : n);
+        }
         for (int i = j - 1; i >= 0; --i) {
             f = mat_vec(local[i + 1].rot, f);
             n = carried_moment(local[i + 1].rot, n, local[i + 1].pos, f);
             const JointParams<S>& ji = p.joints[i];
-            M(i, j) = M(j, i) = dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
+            const S mij = revolute_about_z(ji) ? n.coeff(2)
+                                               : dot3(load_vec3(ji.axis), ji.type == JointType::kPrismatic ? f : n);
+            M.coeffRef(i, j) = M.coeffRef(j, i) = mij;
         }
     }
     return M;
@@ -335,10 +311,13 @@ Eigen::Matrix<S, N, N> crba(const ChainParams<S, N>& p, const LocalPose<S> (&loc
 }  // namespace detail
 
 template <typename S, int N>
+Eigen::Matrix<S, N, N> mass_matrix(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
+    return detail::crba(p, local.joint);
+}
+
+template <typename S, int N>
 Eigen::Matrix<S, N, N> mass_matrix(const ChainParams<S, N>& p, const VecN<S, N>& q) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
-    return detail::crba(p, local);
+    return mass_matrix(p, local_poses(p, q));
 }
 
 // q'' = M(q)^-1 (tau - C(q, q') q' - g(q)).
@@ -351,20 +330,29 @@ VecN<S, N> forward_dynamics(const ChainParams<S, N>& p, const VecN<S, N>& q, con
 }
 
 // J'(q, q') q': end-effector acceleration at q'' = 0 (linear rows first,
-// base frame, reference point at the end-effector origin).
+// base frame, reference point at the end-effector origin). last_rot: link
+// N-1's base-frame rotation (ChainPoses::link_rot[N - 1] when FK is at hand).
 template <typename S, int N>
-Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
-    LocalPose<S> local[N];
-    detail::local_poses(p, q, local);
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
+                                 const detail::NonDeducedT<Mat3<S>>& last_rot) {
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local, qd, zero, Vec3<S>::Zero());
-    const Mat3<S> r = detail::last_link_rotation(local);
+    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
     const Vec3<S> e = load_vec3(p.ee_xyz);
     const Vec3<S>& w = m.w[N - 1];
     Eigen::Matrix<S, 6, 1> out;
-    out.template head<3>() = r * (m.a[N - 1] + m.wd[N - 1].cross(e) + w.cross(w.cross(e)));
-    out.template tail<3>() = r * m.wd[N - 1];
+    out.template head<3>() = detail::mat_vec(last_rot, detail::point_acceleration(m.a[N - 1], m.wd[N - 1], w, e));
+    out.template tail<3>() = detail::mat_vec(last_rot, m.wd[N - 1]);
     return out;
+}
+
+template <typename S, int N>
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd) {
+    return jdot_qdot(p, local, qd, detail::last_link_rotation(local.joint));
+}
+
+template <typename S, int N>
+Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
+    return jdot_qdot(p, local_poses(p, q), qd);
 }
 
 }  // namespace tauq::model

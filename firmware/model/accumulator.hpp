@@ -1,0 +1,57 @@
+// The sum of products a0 b0 + a1 b1 + ... with one rounding, for every scalar.
+//
+// Why: a chain of saturating Fixed<F> operators rounds (and tests for
+// saturation) after every product and every sum, and Eigen's expression code
+// around them does not inline at -Os; an int64 sum of exact products, rounded
+// and saturated once, is both cheaper on a Cortex-M3 and more accurate.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/fixed.hpp"
+
+// The accumulator's members are a handful of instructions each: calling them
+// (what -Os does on its own) costs more than their bodies.
+#if defined(__GNUC__)
+#define TAUQ_ACC_INLINE inline __attribute__((always_inline))
+#else
+#define TAUQ_ACC_INLINE inline
+#endif
+
+namespace tauq::model::detail {
+
+// a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.
+template <typename S>
+struct Acc {
+    S sum = S(0);
+    void add(S a, S b) { sum = sum + a * b; }
+    void sub(S a, S b) { sum = sum - a * b; }
+    void add(S a) { sum = sum + a; }
+    S get() const { return sum; }
+};
+
+// For Fixed<F>: each 2F-fraction-bit product is shifted right (floor) by
+// kGuard = 4 bits, so at most 16 terms (|a b| <= 2^62 each) sum in int64
+// without overflow; the sum is rounded to nearest (ties away from zero) and
+// saturated once (flag raised). Error: at most 0.5 LSB from the final
+// rounding plus < 2^(4-F) LSB per product from the floors (16 terms in
+// Q16.16: < 2^-8 LSB), against about 0.5 LSB per product and per sum of a
+// chain of Fixed operators. Callers keep to <= 16 terms.
+template <int F>
+struct Acc<fx::Fixed<F>> {
+    static_assert(F > 3, "accumulator needs F > 3");
+    static constexpr int kGuard = 4;
+    int64_t sum = 0;
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
+    TAUQ_ACC_INLINE fx::Fixed<F> get() const {
+        // round to nearest, ties away from zero (fx::detail::round_shift), by a constant shift
+        constexpr int kShift = F - kGuard;
+        constexpr int64_t kHalf = int64_t{1} << (kShift - 1);
+        const int64_t r = sum >= 0 ? (sum + kHalf) >> kShift : -((-sum + kHalf) >> kShift);
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(r));
+    }
+};
+
+}  // namespace tauq::model::detail
