@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -119,7 +120,10 @@ struct Body {
 
 class Loader {
 public:
-    Loader(std::string path, const urdf::ModelInterface& model) : path_(std::move(path)), model_(model) {}
+    Loader(std::string path, const urdf::ModelInterface& model) : path_(std::move(path)), model_(model) {
+        std::ifstream in(path_, std::ios::binary);
+        text_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
 
     Chain run(const std::string& base_name, const std::string& ee_name) {
         check_connected();
@@ -186,10 +190,31 @@ private:
     }
     [[noreturn]] void fail(const std::string& what) const { throw ModelError(path_ + ": " + what); }
     [[noreturn]] void fail_link(const std::string& link, const std::string& what) const {
-        fail("link '" + link + "': " + what);
+        fail_at(line_of("link", link), "link '" + link + "': " + what);
     }
     [[noreturn]] void fail_joint(const std::string& joint, const std::string& what) const {
-        fail("joint '" + joint + "': " + what);
+        fail_at(line_of("joint", joint), "joint '" + joint + "': " + what);
+    }
+    [[noreturn]] void fail_at(size_t line, const std::string& what) const {
+        if (line == 0) fail(what);
+        throw ModelError(path_ + ":" + std::to_string(line) + ": " + what);
+    }
+    // urdfdom keeps no positions: the line of the element's opening tag
+    // <tag ... name="NAME" ...> in the file's text (0: not found).
+    size_t line_of(const char* tag, const std::string& name) const {
+        const std::string open = std::string("<") + tag;
+        for (size_t at = text_.find(open); at != std::string::npos; at = text_.find(open, at + 1)) {
+            const size_t end = text_.find('>', at);
+            if (end == std::string::npos) break;
+            const char after = text_[at + open.size()];
+            if (after != ' ' && after != '\t' && after != '\n' && after != '\r') continue;  // e.g. <linkage
+            const std::string element = text_.substr(at, end - at);
+            if (element.find("name=\"" + name + "\"") == std::string::npos &&
+                element.find("name='" + name + "'") == std::string::npos)
+                continue;
+            return static_cast<size_t>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+        }
+        return 0;
     }
 
     urdf::LinkConstSharedPtr find_link(const std::string& name, const char* role) const {
@@ -262,14 +287,15 @@ private:
         }
         const std::string label =
             "link '" + link + "'" + (parts.empty() ? "" : " (with rigidly attached" + parts + ")");
-        if (bodies.empty()) fail(label + ": a moving link needs an <inertial> with mass > 0 (none given)");
+        const size_t line = line_of("link", link);
+        if (bodies.empty()) fail_at(line, label + ": a moving link needs an <inertial> with mass > 0 (none given)");
         double mass = 0;
         Vec3 moment{};
         for (const Body& b : bodies) {
             mass += b.mass;
             moment = add(moment, scale(b.mass, b.com));
         }
-        if (!(mass > 0)) fail(label + ": a moving link needs mass > 0 (got " + num(mass) + ")");
+        if (!(mass > 0)) fail_at(line, label + ": a moving link needs mass > 0 (got " + num(mass) + ")");
         const Vec3 com = scale(1 / mass, moment);
         Mat3 inertia{};
         for (const Body& b : bodies) {
@@ -280,7 +306,7 @@ private:
                     inertia[i][j] += b.inertia[i][j] + b.mass * ((i == j ? d2 : 0.0) - d[i] * d[j]);
         }
         const std::string problem = inertia_problem(inertia, true);
-        if (!problem.empty()) fail(label + ": " + problem);
+        if (!problem.empty()) fail_at(line, label + ": " + problem);
         joint.mass = mass;
         for (size_t i = 0; i < 3; ++i) {
             joint.com[i] = com[i];
@@ -353,6 +379,7 @@ private:
     std::string path_;
     const urdf::ModelInterface& model_;
     std::string base_, ee_;
+    std::string text_;  // the file, for line numbers
 };
 
 }  // namespace

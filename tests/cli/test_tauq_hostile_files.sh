@@ -2,9 +2,9 @@
 # Hostile input files through the built tauq: malformed or out-of-range
 # scenario YAML (tauq scenario check, tauq sil) and URDF (tauq model) end in
 # exit 2, nothing on stdout, nothing written, and a message naming the file:
-# FILE:LINE:COL: for every scenario problem (the YAML has positions), FILE:
-# and the link or joint for URDF problems (urdfdom reports no positions; a
-# known gap, see docs/safety.md "Hostile input"). One line per check, then
+# FILE:LINE:COL: for every scenario problem (the YAML has positions),
+# FILE:LINE: and the link or joint for URDF problems the loader finds (the
+# line of the element's tag; urdfdom's own XML errors carry none). One line per check, then
 # "N passed, M failed".
 #   TAUQ=/path/to/tauq tests/cli/test_tauq_hostile_files.sh
 set -euo pipefail
@@ -85,14 +85,17 @@ u not_xml 's|<robot|<<robot|'
 u loop 's|<parent link="rrr3_link_1"/>|<parent link="rrr3_link_3"/>|'  # joints 2, 3 close a loop off the root
 bad_file "URDF: truncated XML" "truncated.urdf: not a valid URDF" model "$tmp/truncated.urdf" --q 0,0,0
 bad_file "URDF: not XML" "not_xml.urdf: not a valid URDF" model "$tmp/not_xml.urdf" --q 0,0,0
-bad_file "URDF: zero joint axis" "zero_axis.urdf: joint 'rrr3_joint_1': axis must be a non-zero vector" \
+# urdfdom keeps no positions; the loader finds the element's line in the text.
+j1=$(grep -n '<joint name="rrr3_joint_1"' "$urdf" | cut -d: -f1)
+l1=$(grep -n '<link name="rrr3_link_1"' "$urdf" | cut -d: -f1)
+bad_file "URDF: zero joint axis" "zero_axis.urdf:$j1: joint 'rrr3_joint_1': axis must be a non-zero vector" \
     model "$tmp/zero_axis.urdf" --q 0,0,0
-bad_file "URDF: negative effort" "negative_effort.urdf: joint 'rrr3_joint_1': effort limit must be > 0" \
+bad_file "URDF: negative effort" "negative_effort.urdf:$j1: joint 'rrr3_joint_1': effort limit must be > 0" \
     model "$tmp/negative_effort.urdf" --q 0,0,0
-bad_file "URDF: lower limit above upper" "inverted_limits.urdf: joint 'rrr3_joint_1': position limits" \
+bad_file "URDF: lower limit above upper" "inverted_limits.urdf:$j1: joint 'rrr3_joint_1': position limits" \
     model "$tmp/inverted_limits.urdf" --q 0,0,0
-bad_file "URDF: massless moving link" "massless.urdf: link 'rrr3_link_1'.*mass" model "$tmp/massless.urdf" --q 0,0,0
-bad_file "URDF: kinematic loop apart from the root" "loop.urdf: link 'rrr3_link_[23]': not connected to the root link" \
+bad_file "URDF: massless moving link" "massless.urdf:$l1: link 'rrr3_link_1'.*mass" model "$tmp/massless.urdf" --q 0,0,0
+bad_file "URDF: kinematic loop apart from the root" "loop.urdf:[0-9]+: link 'rrr3_link_[23]': not connected to the root link" \
     model "$tmp/loop.urdf" --q 0
 bad_file "URDF: joint with an unknown parent link" "unknown_parent.urdf" model "$tmp/unknown_parent.urdf" --q 0,0,0
 
