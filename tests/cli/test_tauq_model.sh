@@ -191,7 +191,7 @@ cat >"$tmp/nomass.urdf" <<'EOF'
   <link name="l1"/>
 </robot>
 EOF
-expect_error "URDF a chain cannot use (massless link)" "nomass.urdf: link 'l1'.*mass" model "$tmp/nomass.urdf" --q 0
+expect_error "URDF a chain cannot use (massless link)" "nomass.urdf:[0-9]+: link 'l1'.*mass" model "$tmp/nomass.urdf" --q 0
 TAUQ_ROBOTS_DIR=$tmp/empty expect_error "built-in missing from TAUQ_ROBOTS_DIR" "built-in robot 'iiwa14'.*not found" \
     model iiwa14 --q 0,0,0,0,0,0,0
 expect_error "bad --scalar" "--scalar" model rrr3 --q "$Q" --scalar long
