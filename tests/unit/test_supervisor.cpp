@@ -31,19 +31,11 @@ using test::command;
 using test::raw;
 using test::raws;
 using fx::q16;
-
-template <typename S>
-S s(double v) {
-    if constexpr (fx::kIsFixed<S>) {
-        return S::from_double(v);
-    } else {
-        return static_cast<S>(v);
-    }
-}
+using test::from_d;
 
 template <typename S>
 model::ChainParams<S, 3> rrr3() {
-    return model::convert_params<S>(test::robot<3>("rrr3"), [](double v) { return s<S>(v); });
+    return model::convert_params<S>(test::robot<3>("rrr3"), [](double v) { return from_d<S>(v); });
 }
 
 // --- the monitors -----------------------------------------------------------
@@ -61,9 +53,9 @@ void monitors_latch_at_their_limits() {
 
     app::Supervisor<S, 3> sv(l);
     sv.check_sensors(true, c, zero, false);
-    sv.check_sensors(true, c, Vec(s<S>(0.14), S(0), S(0)), false);  // below the jump limit
+    sv.check_sensors(true, c, Vec(from_d<S>(0.14), S(0), S(0)), false);  // below the jump limit
     assert_int_equal(sv.latched(), 0);
-    sv.check_sensors(true, c, Vec(s<S>(0.30), S(0), S(0)), false);  // 0.16 rad in one tick
+    sv.check_sensors(true, c, Vec(from_d<S>(0.30), S(0), S(0)), false);  // 0.16 rad in one tick
     assert_int_equal(sv.latched(), app::kFaultEncoderJump);
     sv.clear();
     sv.check_sensors(false, c, zero, false);
@@ -75,18 +67,18 @@ void monitors_latch_at_their_limits() {
     // Position: 2 pi + 0.04 is inside the margin, + 0.06 beyond it; off with a negative margin.
     sv.clear();
     const double qmax = test::to_d(p.joints[1].q_max);
-    sv.check_motion(p, Vec(S(0), s<S>(qmax + 0.04), S(0)), zero, 0);
+    sv.check_motion(p, Vec(S(0), from_d<S>(qmax + 0.04), S(0)), zero, 0);
     assert_int_equal(sv.latched(), 0);
-    sv.check_motion(p, Vec(S(0), s<S>(qmax + 0.06), S(0)), zero, 0);
+    sv.check_motion(p, Vec(S(0), from_d<S>(qmax + 0.06), S(0)), zero, 0);
     assert_int_equal(sv.latched(), app::kFaultPositionLimit);
     sv.clear();
     sv.limits().position_margin = S(-1);
-    sv.check_motion(p, Vec(S(0), s<S>(qmax + 1), S(0)), zero, 0);
+    sv.check_motion(p, Vec(S(0), from_d<S>(qmax + 1), S(0)), zero, 0);
     assert_int_equal(sv.latched(), 0);
     // Velocity.
-    sv.check_motion(p, zero, Vec(S(0), S(0), s<S>(18.7)), 0);
+    sv.check_motion(p, zero, Vec(S(0), S(0), from_d<S>(18.7)), 0);
     assert_int_equal(sv.latched(), 0);
-    sv.check_motion(p, zero, Vec(S(0), S(0), s<S>(-18.8)), 0);
+    sv.check_motion(p, zero, Vec(S(0), S(0), from_d<S>(-18.8)), 0);
     assert_int_equal(sv.latched(), app::kFaultVelocityLimit);
 
     // Saturation: 100 clamped ticks are allowed, the 101st is a fault; a free tick restarts the count.
@@ -106,7 +98,7 @@ void monitors_latch_at_their_limits() {
         sv.check_tracking(ref, zero, false, S(0), false);
     }
     assert_int_equal(sv.latched(), 0);
-    ref.qd(2) = s<S>(0.8);
+    ref.qd(2) = from_d<S>(0.8);
     for (int k = 0; k < 20; ++k) {
         sv.check_sensors(true, c, zero, false);
         sv.check_tracking(ref, zero, false, S(0), false);
@@ -118,19 +110,19 @@ void monitors_latch_at_their_limits() {
 
     // Following errors: off by default; at 0.1 rad (joint) and 5 mm (task) once configured.
     sv.clear();
-    ref = control::JointReference<S, 3>::hold(Vec(s<S>(0.5), S(0), S(0)));
+    ref = control::JointReference<S, 3>::hold(Vec(from_d<S>(0.5), S(0), S(0)));
     sv.check_tracking(ref, zero, false, S(0), false);
     assert_int_equal(sv.latched(), 0);
-    sv.limits().follow_max = Vec::Constant(s<S>(0.1));
-    sv.limits().task_follow_max = s<S>(0.005);
-    ref.q(0) = s<S>(0.099);
+    sv.limits().follow_max = Vec::Constant(from_d<S>(0.1));
+    sv.limits().task_follow_max = from_d<S>(0.005);
+    ref.q(0) = from_d<S>(0.099);
     sv.check_tracking(ref, zero, false, S(0), false);
-    sv.check_tracking(ref, zero, true, s<S>(0.0049), false);
+    sv.check_tracking(ref, zero, true, from_d<S>(0.0049), false);
     assert_int_equal(sv.latched(), 0);
-    ref.q(0) = s<S>(-0.101);
+    ref.q(0) = from_d<S>(-0.101);
     sv.check_tracking(ref, zero, false, S(0), false);
     assert_int_equal(sv.latched(), app::kFaultFollowingError);
-    sv.check_tracking(ref, zero, true, s<S>(0.0051), true);
+    sv.check_tracking(ref, zero, true, from_d<S>(0.0051), true);
     assert_int_equal(sv.latched(), app::kFaultFollowingError | app::kFaultTaskFollowingError | app::kFaultArithmetic);
     sv.clear();
     assert_int_equal(sv.latched(), 0);
@@ -148,8 +140,8 @@ double ramp_error() {
     using Vec = model::VecN<S, 3>;
     app::StopRamp<S, 3> r;
     const double q0[3] = {0.5, -1, 0}, v0[3] = {2, -0.7, 0}, a[3] = {5, 10, 5};
-    r.begin(Vec(s<S>(q0[0]), s<S>(q0[1]), s<S>(q0[2])), Vec(s<S>(v0[0]), s<S>(v0[1]), s<S>(v0[2])),
-            Vec(s<S>(a[0]), s<S>(a[1]), s<S>(a[2])), 1000);
+    r.begin(Vec(from_d<S>(q0[0]), from_d<S>(q0[1]), from_d<S>(q0[2])), Vec(from_d<S>(v0[0]), from_d<S>(v0[1]), from_d<S>(v0[2])),
+            Vec(from_d<S>(a[0]), from_d<S>(a[1]), from_d<S>(a[2])), 1000);
     double worst = 0;
     for (uint32_t k = 0; k < 600; ++k) {
         const control::JointReference<S, 3> ref = r.sample(k);
