@@ -103,13 +103,13 @@ public:
         }
         supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active());
         if (state_ == State::kBoot && encoders_ok) state_ = State::kIdle;
-        if (state_ == State::kRun || state_ == State::kStopping) {
+        if (powered()) {
             control::TorqueCommand<S, N> cmd = state_ == State::kRun ? run_control() : stopping_control();
             supervisor_.check_motion(robot_, q_, qd_, cmd.saturated);
             const uint16_t fresh = static_cast<uint16_t>(supervisor_.latched() & ~handled_);
             if ((fresh & kCategory0Faults) != 0) {
                 torque_off(State::kFault);
-            } else if (state_ == State::kRun || state_ == State::kStopping) {  // (still powered)
+            } else if (powered()) {  // the stop may have just ended
                 if (fresh != 0 && state_ == State::kRun) begin_stop(true);
                 if (fresh != 0) stop_for_fault_ = true;
                 tau_ = cmd.tau;
@@ -119,7 +119,7 @@ public:
             }
             handled_ = supervisor_.latched();
         }
-        if (state_ != State::kRun && state_ != State::kStopping) {
+        if (!powered()) {
             // Torque off already; a fault latched now moves the state to FAULT.
             if ((supervisor_.latched() & ~handled_) != 0 && state_ != State::kFault) torque_off(State::kFault);
             handled_ = supervisor_.latched();
@@ -191,7 +191,9 @@ private:
         return true;
     }
     // Staging and configuration: not while the motors are powered, nor after a fault (RESET first).
-    bool stopped_or_idle() const { return state_ == State::kIdle || state_ == State::kStopped || state_ == State::kBoot; }
+    bool staging_allowed() const { return state_ == State::kIdle || state_ == State::kStopped || state_ == State::kBoot; }
+    // RUN and STOPPING drive the motors.
+    bool powered() const { return state_ == State::kRun || state_ == State::kStopping; }
 
     // RUN: the reference, the controller, and the tracking checks.
     control::TorqueCommand<S, N> run_control() {
@@ -320,7 +322,7 @@ private:
                 g.null_damping = fx::from_raw_q16<S>(b.values[0]);
                 return proto::Error::kNone;
             case ConfigItem::kEncoders: {
-                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (!staging_allowed()) return proto::Error::kBadState;
                 if (b.count != N) return proto::Error::kBadPayload;
                 EncoderScale scale[N];
                 for (int i = 0; i < N; ++i) scale[i] = {b.values[i], scale_[i].revolute};
@@ -329,7 +331,7 @@ private:
                 return proto::Error::kNone;
             }
             case ConfigItem::kSensors: {
-                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (!staging_allowed()) return proto::Error::kBadState;
                 if (b.count != 2 || b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
                 const S cutoff = fx::from_raw_q16<S>(b.values[1]);
                 if (estimator_.configure(scale_, cutoff, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
@@ -354,7 +356,7 @@ private:
             case ConfigItem::kArithmeticMonitor:
                 return configure_limit(static_cast<ConfigItem>(b.kind), b);
             case ConfigItem::kController: {
-                if (!stopped_or_idle()) return proto::Error::kBadState;
+                if (!staging_allowed()) return proto::Error::kBadState;
                 if (b.count != 3 || b.values[0] < 0 || b.values[0] > 255 || b.values[1] < 0 || b.values[1] > 255 ||
                     b.values[2] < 0 || b.values[2] > 255)
                     return proto::Error::kBadValue;
@@ -371,7 +373,7 @@ private:
 
     // One supervisor limit; refused as a whole (state unchanged) if any value is out of range.
     proto::Error configure_limit(ConfigItem item, const proto::ParamBlock& b) {
-        if (!stopped_or_idle()) return proto::Error::kBadState;
+        if (!staging_allowed()) return proto::Error::kBadState;
         SupervisorLimits<S, N> l = supervisor_.limits();
         const auto vec = [&](int offset, Vec& dst, bool positive) {
             if (b.count != offset + N) return proto::Error::kBadPayload;
@@ -424,7 +426,7 @@ private:
     }
 
     proto::Error trajectory(const proto::ParamBlock& b) {
-        if (!stopped_or_idle()) return proto::Error::kBadState;
+        if (!staging_allowed()) return proto::Error::kBadState;
         Vec q;
         traj::JointLimits<S, N> lim;
         bool ok = false;
@@ -504,7 +506,7 @@ private:
     }
 
     proto::Error start() {
-        if (!stopped_or_idle() || bank_.active() == ControllerKind::kNone) return proto::Error::kBadState;
+        if (!staging_allowed() || bank_.active() == ControllerKind::kNone) return proto::Error::kBadState;
         // A task-space controller follows an end-effector reference, a joint-space one a joint reference.
         const bool task = is_task_space(bank_.active());
         if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())

@@ -7,6 +7,7 @@
 // with s = sign(v0), T = |v0| / a.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "control/types.hpp"
@@ -21,11 +22,12 @@ public:
 
     // decel: > 0 per joint, rad/s^2 (m/s^2).
     void begin(const Vec& q0, const Vec& qd0, const Vec& decel, uint32_t rate_hz) {
+        using std::abs;  // fx::abs by ADL for fixed point
         q0_ = q0;
         v0_ = qd0;
         a_ = decel;
         rate_ = S(static_cast<int>(rate_hz));
-        for (int i = 0; i < N; ++i) t_stop_(i) = abs_s(qd0(i)) / decel(i);
+        for (int i = 0; i < N; ++i) t_stop_(i) = abs(qd0(i)) / decel(i);
     }
 
     // Ticks since begin(); beyond 32767 (32 s at 1 kHz) every joint holds.
@@ -51,7 +53,6 @@ public:
     }
 
 private:
-    static S abs_s(S x) { return x < S(0) ? S(-x) : x; }
     Vec q0_ = Vec::Zero(), v0_ = Vec::Zero(), a_ = Vec::Ones(), t_stop_ = Vec::Zero();
     S rate_{1000};
 };

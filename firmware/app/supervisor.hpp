@@ -9,6 +9,7 @@
 // same tick; encoder stuck: stuck_ticks; saturation: saturation_ticks.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "app/fault_codes.hpp"
@@ -88,6 +89,7 @@ public:
     // Every tick, powered or not: what the encoders delivered and the joint
     // positions the estimator made of them.
     void check_sensors(bool encoders_ok, const int32_t (&counts)[N], const Vec& q, bool estop) {
+        using std::abs;  // fx::abs by ADL for fixed point
         if (estop) latch(kFaultEstop);
         if (!encoders_ok) {
             latch(kFaultEncoderStatus);
@@ -96,7 +98,7 @@ public:
         }
         for (int i = 0; i < N; ++i) {
             unchanged_[i] = primed_ && counts[i] == last_counts_[i];
-            if (primed_ && limits_.jump_max(i) > S(0) && abs_s(q(i) - last_q_(i)) > limits_.jump_max(i))
+            if (primed_ && limits_.jump_max(i) > S(0) && abs(q(i) - last_q_(i)) > limits_.jump_max(i))
                 latch(kFaultEncoderJump);
             last_counts_[i] = counts[i];
         }
@@ -106,11 +108,12 @@ public:
 
     // While the motors are powered (RUN, STOPPING): where the joints are and how fast they move.
     void check_motion(const model::ChainParams<S, N>& robot, const Vec& q, const Vec& qd, uint32_t saturated) {
+        using std::abs;  // fx::abs by ADL for fixed point
         for (int i = 0; i < N; ++i) {
             const S m = limits_.position_margin;
             if (!(m < S(0)) && (q(i) < robot.joints[i].q_min - m || q(i) > robot.joints[i].q_max + m))
                 latch(kFaultPositionLimit);
-            if (limits_.qd_max(i) > S(0) && abs_s(qd(i)) > limits_.qd_max(i)) latch(kFaultVelocityLimit);
+            if (limits_.qd_max(i) > S(0) && abs(qd(i)) > limits_.qd_max(i)) latch(kFaultVelocityLimit);
         }
         saturated_run_ = saturated != 0 ? saturated_run_ + 1 : 0;
         if (limits_.saturation_ticks != 0 && saturated_run_ > limits_.saturation_ticks) latch(kFaultTorqueSaturation);
@@ -120,13 +123,14 @@ public:
     // path's arithmetic saturated (fx status flags of this tick).
     void check_tracking(const control::JointReference<S, N>& ref, const Vec& q, bool task_space, S task_error,
                         bool arithmetic_saturated) {
+        using std::abs;  // fx::abs by ADL for fixed point
         if (arithmetic_saturated && limits_.arithmetic) latch(kFaultArithmetic);
         if (task_space && limits_.task_follow_max > S(0) && task_error > limits_.task_follow_max)
             latch(kFaultTaskFollowingError);
         for (int i = 0; i < N; ++i) {
-            if (!task_space && limits_.follow_max(i) > S(0) && abs_s(ref.q(i) - q(i)) > limits_.follow_max(i))
+            if (!task_space && limits_.follow_max(i) > S(0) && abs(ref.q(i) - q(i)) > limits_.follow_max(i))
                 latch(kFaultFollowingError);
-            const bool should_move = limits_.stuck_speed(i) > S(0) && abs_s(ref.qd(i)) > limits_.stuck_speed(i);
+            const bool should_move = limits_.stuck_speed(i) > S(0) && abs(ref.qd(i)) > limits_.stuck_speed(i);
             frozen_[i] = should_move && unchanged_[i] ? frozen_[i] + 1 : 0;
             if (limits_.stuck_ticks != 0 && frozen_[i] > limits_.stuck_ticks) latch(kFaultEncoderStuck);
         }
@@ -135,20 +139,20 @@ public:
     // In a category-1 stop along a joint ramp: the arm must follow the ramp
     // within the following-error limit (where one is set), else the stop failed.
     void check_stop(const control::JointReference<S, N>& ramp, const Vec& q) {
+        using std::abs;  // fx::abs by ADL for fixed point
         for (int i = 0; i < N; ++i)
-            if (limits_.follow_max(i) > S(0) && abs_s(ramp.q(i) - q(i)) > limits_.follow_max(i)) latch(kFaultStopFailed);
+            if (limits_.follow_max(i) > S(0) && abs(ramp.q(i) - q(i)) > limits_.follow_max(i)) latch(kFaultStopFailed);
     }
 
     // At rest: every joint slower than its rest speed.
     bool at_rest(const Vec& qd) const {
+        using std::abs;  // fx::abs by ADL for fixed point
         for (int i = 0; i < N; ++i)
-            if (!(abs_s(qd(i)) < limits_.rest_speed(i))) return false;
+            if (!(abs(qd(i)) < limits_.rest_speed(i))) return false;
         return true;
     }
 
 private:
-    static S abs_s(S x) { return x < S(0) ? S(-x) : x; }
-
     SupervisorLimits<S, N> limits_;
     uint16_t latched_ = 0;
     bool primed_ = false;
