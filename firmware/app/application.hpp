@@ -58,6 +58,7 @@ public:
     State state() const { return state_; }
     uint16_t faults() const { return supervisor_.latched(); }
     const SupervisorLimits<S, N>& supervisor_limits() const { return supervisor_.limits(); }
+    const CommandCounters& command_counters() const { return counters_; }
 
     // The main loop's own findings (the target's tick timer and link watch):
     // kFaultDeadline, kFaultCommLoss. They act at the next tick.
@@ -79,6 +80,7 @@ public:
             case proto::MsgType::kReset: e = reset(); break;
             default: e = proto::Error::kUnknownKind; break;  // not a command
         }
+        count(e);
         if (e == proto::Error::kNone) {
             reply->type = proto::MsgType::kAck;
             reply->ack.acked_seq = in.seq;
@@ -90,10 +92,19 @@ public:
     }
 
     // --- the control tick --------------------------------------------------------
-    void tick() {
+    // `elapsed`: control periods since the previous tick's sample, 1 unless
+    // samples were lost on the link (the main loop counts them from the
+    // SENSOR tick numbers). The reference and the stop ramp skip the lost
+    // ticks, so they stay on the plant's clock; a gap longer than the
+    // supervisor's comm timeout is a comm-loss fault.
+    void tick(uint32_t elapsed = 1) {
+        if (elapsed < 1) elapsed = 1;
+        const uint32_t lost = elapsed - 1;
+        if (state_ == State::kRun) run_ticks_ += lost;
+        if (state_ == State::kStopping) stop_ticks_ += lost;
         int32_t counts[N];
         const bool encoders_ok = hal::read_encoders(counts, N) == hal::Status::kOk;
-        if (encoders_ok) estimator_.update(counts);
+        if (encoders_ok) estimator_.update(counts, elapsed);
         q_ = estimator_.q();
         qd_ = estimator_.qd();
         if (ideal_rates_) {
@@ -101,7 +112,7 @@ public:
             if (hal::read_velocities(rates, N) == hal::Status::kOk)
                 for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
         }
-        supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active());
+        supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active(), elapsed);
         if (state_ == State::kBoot && encoders_ok) state_ = State::kIdle;
         if (powered()) {
             control::TorqueCommand<S, N> cmd = state_ == State::kRun ? run_control() : stopping_control();
@@ -130,7 +141,7 @@ public:
             if (state_ == State::kIdle) hal::command_torques(tau_raw_, N);
         }
         hal::watchdog_kick();
-        ++ticks_;
+        ticks_ += elapsed;
     }
 
     // TELEMETRY of the last tick when one is due (every `telemetry_every_` ticks).
@@ -167,6 +178,17 @@ public:
     uint32_t ticks() const { return ticks_; }
 
 private:
+    void count(proto::Error e) {
+        switch (e) {
+            case proto::Error::kNone: ++counters_.acked; break;
+            case proto::Error::kBadPayload: ++counters_.bad_payload; break;
+            case proto::Error::kBadState: ++counters_.bad_state; break;
+            case proto::Error::kBadValue: ++counters_.bad_value; break;
+            case proto::Error::kBusy: ++counters_.busy; break;
+            default: ++counters_.unknown_kind; break;  // the handler gives no other code
+        }
+    }
+
     static bool read_vec(const proto::ParamBlock& b, int offset, Vec& out) {
         if (b.count < offset + N) return false;
         for (int i = 0; i < N; ++i) out(i) = fx::from_raw_q16<S>(b.values[offset + i]);
@@ -354,6 +376,7 @@ private:
             case ConfigItem::kStopTimeout:
             case ConfigItem::kRestSpeed:
             case ConfigItem::kArithmeticMonitor:
+            case ConfigItem::kLimitCommTimeout:
                 return configure_limit(static_cast<ConfigItem>(b.kind), b);
             case ConfigItem::kController: {
                 if (!staging_allowed()) return proto::Error::kBadState;
@@ -419,14 +442,38 @@ private:
                 if (b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
                 l.arithmetic = b.values[0] == 1;
                 break;
+            case ConfigItem::kLimitCommTimeout:
+                e = b.count == 1 ? count(l.comm_timeout_ticks, false) : proto::Error::kBadPayload;
+                break;
             default: return proto::Error::kUnknownKind;
         }
         if (e == proto::Error::kNone) supervisor_.limits() = l;
         return e;
     }
 
+    // The parameter count of each TRAJECTORY kind (commands.hpp); -1: no such kind.
+    static int trajectory_count(TrajItem kind) {
+        switch (kind) {
+            case TrajItem::kHold: return N;
+            case TrajItem::kJointMove: return 2 + 4 * N;
+            case TrajItem::kSinusoid: return 4 * N;
+            case TrajItem::kWaypointsBegin: return 2 + 3 * N;
+            case TrajItem::kWaypoint: return 2 + N;
+            case TrajItem::kWaypointsEnd: return 0;
+            case TrajItem::kStartDelay: return 1;
+            case TrajItem::kEeHold: return 3;
+            case TrajItem::kLine: return 7;
+            case TrajItem::kCircle: return 11;
+        }
+        return -1;
+    }
+
     proto::Error trajectory(const proto::ParamBlock& b) {
         if (!staging_allowed()) return proto::Error::kBadState;
+        // A wrong parameter count is a malformed payload (as for CONFIGURE), not a bad value.
+        const int want = trajectory_count(static_cast<TrajItem>(b.kind));
+        if (want < 0) return proto::Error::kUnknownKind;
+        if (b.count != want) return proto::Error::kBadPayload;
         Vec q;
         traj::JointLimits<S, N> lim;
         bool ok = false;
@@ -554,6 +601,7 @@ private:
     StopRamp<S, N> stop_ramp_;
     control::PoseReference<S> stop_pose_{};
     uint32_t stop_ticks_ = 0;
+    CommandCounters counters_;
     bool stop_for_fault_ = false;
     uint16_t handled_ = 0;  // latched faults the state machine has acted on
     State state_ = State::kBoot;

@@ -52,6 +52,7 @@ enum class ConfigItem : uint8_t {
     kStopTimeout = 58,         // [ticks]: category-1 stop to rest within, > 0
     kRestSpeed = 59,           // N values: at rest below, rad/s (m/s), > 0
     kArithmeticMonitor = 60,   // [on]: 1 (default) latch arithmetic saturation as a fault, 0 off
+    kLimitCommTimeout = 61,    // [ticks]: a sensor sample at most this many ticks after the last, >= 0
 };
 
 enum class ControllerKind : uint8_t {
@@ -74,6 +75,19 @@ constexpr bool is_task_space(ControllerKind k) {
 }
 
 // TRAJECTORY kinds. The reference starts at the START command (tick 0).
+// Commands the application answered, by answer: every command is counted
+// once, ACKed or by the code of its NACK (firmware/proto/error.hpp). Frames
+// refused before they reach the application are counted by the endpoint
+// (proto::EndpointCounters).
+struct CommandCounters {
+    uint32_t acked = 0;
+    uint32_t bad_payload = 0;   // 0x20
+    uint32_t bad_state = 0;     // 0x40
+    uint32_t bad_value = 0;     // 0x41
+    uint32_t busy = 0;          // 0x42
+    uint32_t unknown_kind = 0;  // 0x43
+};
+
 enum class TrajItem : uint8_t {
     kHold = 1,            // [q: N]: step to q and hold it
     kJointMove = 2,       // [profile, duration ticks (0: minimum time), q1: N, vmax: N, amax: N, jmax: N]

@@ -73,11 +73,15 @@ public:
     // Forget the history: the next update starts at rest.
     void reset() { primed_ = false; }
 
-    void update(const int32_t (&counts)[N]) {
+    // counts of this sample, `elapsed` ticks (>= 1) after the previous one:
+    // more than 1 when samples were lost, so the difference spans that time.
+    void update(const int32_t (&counts)[N], uint32_t elapsed = 1) {
         for (int i = 0; i < N; ++i) {
             q_(i) = detail::counts_to_units<S>(counts[i], scale_[i]);
             const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
-            const S x = detail::counts_to_units<S>(step * rate_, scale_[i]);
+            const int64_t scaled = step * rate_;
+            const S x = detail::counts_to_units<S>(elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled,
+                                                   scale_[i]);
             qd_(i) = primed_ ? a_ * qd_(i) + half_b_ * (x + x_prev_(i)) : S(0);
             x_prev_(i) = x;
             last_[i] = counts[i];

@@ -6,7 +6,9 @@
 //
 // Detection latency, in ticks after the sample that shows the fault:
 // encoder status, jump, position, velocity, following error, arithmetic: the
-// same tick; encoder stuck: stuck_ticks; saturation: saturation_ticks.
+// same tick; encoder stuck: stuck_ticks; saturation: saturation_ticks; comm
+// loss: the first sample after the gap (a lockstep firmware ticks only when a
+// sample arrives, so a gap is seen when it ends).
 #pragma once
 
 #include <cmath>
@@ -35,6 +37,7 @@ struct SupervisorLimits {
     uint32_t stop_timeout_ticks;  // a category-1 stop must reach rest within this (> 0)
     Vec rest_speed;               // at rest when every |qd| is below, rad/s (> 0)
     bool arithmetic = true;       // fixed-point saturation in the control path is a fault
+    uint32_t comm_timeout_ticks;  // a sample more than this many ticks after the previous one: comm loss
 };
 
 // Defaults from the robot's limits (v = its velocity limit per joint):
@@ -43,7 +46,8 @@ struct SupervisorLimits {
 // counts frozen for 20 ms while the reference moves faster than v / 20;
 // category 1 decelerates at 5 v per second (full speed to rest in 0.2 s),
 // is at rest below v / 50 and must get there within 0.5 s (else category 0:
-// a stop with time monitoring, IEC 61800-5-2 SS1). Following errors
+// a stop with time monitoring, IEC 61800-5-2 SS1); up to 5 ms between two
+// sensor samples (4 lost in a row at 1 kHz) is ridden through. Following errors
 // are not monitored until configured: tracking errors are the controller's
 // business, and the seed experiments show errors of whole radians on purpose.
 template <typename S, int N>
@@ -64,6 +68,7 @@ SupervisorLimits<S, N> default_limits(const model::ChainParams<S, N>& robot, uin
     l.saturation_ticks = rate_hz / 10 > 0 ? rate_hz / 10 : 1;
     l.stuck_ticks = rate_hz / 50 > 2 ? rate_hz / 50 : 2;
     l.stop_timeout_ticks = rate_hz / 2 > 0 ? rate_hz / 2 : 1;
+    l.comm_timeout_ticks = rate_hz / 200 > 2 ? rate_hz / 200 : 2;
     return l;
 }
 
@@ -86,19 +91,25 @@ public:
         for (int i = 0; i < N; ++i) frozen_[i] = 0;
     }
 
-    // Every tick, powered or not: what the encoders delivered and the joint
-    // positions the estimator made of them.
-    void check_sensors(bool encoders_ok, const int32_t (&counts)[N], const Vec& q, bool estop) {
+    // Every tick, powered or not: what the encoders delivered, the joint
+    // positions the estimator made of them, and how many ticks passed since
+    // the previous sample (1, or more when samples were lost on the link).
+    void check_sensors(bool encoders_ok, const int32_t (&counts)[N], const Vec& q, bool estop, uint32_t elapsed = 1) {
         using std::abs;  // fx::abs by ADL for fixed point
         if (estop) latch(kFaultEstop);
+        if (limits_.comm_timeout_ticks != 0 && elapsed > limits_.comm_timeout_ticks) latch(kFaultCommLoss);
         if (!encoders_ok) {
             latch(kFaultEncoderStatus);
             primed_ = false;
             return;
         }
+        // A joint covers up to `elapsed` ticks' worth between two samples (the
+        // cap keeps the product in range; a gap that long is comm loss anyway).
+        const S span(static_cast<int>(elapsed < 1 ? 1 : (elapsed > 1000 ? 1000 : elapsed)));
         for (int i = 0; i < N; ++i) {
             unchanged_[i] = primed_ && counts[i] == last_counts_[i];
-            if (primed_ && limits_.jump_max(i) > S(0) && abs(q(i) - last_q_(i)) > limits_.jump_max(i))
+            if (primed_ && limits_.jump_max(i) > S(0) &&
+                abs(q(i) - last_q_(i)) > (elapsed > 1 ? limits_.jump_max(i) * span : limits_.jump_max(i)))
                 latch(kFaultEncoderJump);
             last_counts_[i] = counts[i];
         }

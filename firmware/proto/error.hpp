@@ -28,6 +28,7 @@ enum class Error : uint8_t {
     kBadValue = 0x41,      // parameter out of range (e.g. gain <= 0, duration 0)
     kBusy = 0x42,          // command queue full: retry later, nothing dropped
     kUnknownKind = 0x43,   // controller / generator kind not known
+    kStaleSample = 0x44,   // SENSOR sample not newer than the last one (tick number did not advance)
 };
 
 }  // namespace tauq::proto

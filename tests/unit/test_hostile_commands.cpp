@@ -151,7 +151,11 @@ struct Rig {
         assert_int_equal(r[0].nack.acked_seq, seq);
         return r[0].nack.error;
     }
-    void ack(const Message& m) { assert_int_equal(send(m), -1); }
+    void ack(const Message& m) {
+        const uint32_t acked = app.command_counters().acked;
+        assert_int_equal(send(m), -1);
+        assert_int_equal(app.command_counters().acked, acked + 1);
+    }
     void step() {
         hal::sil::bind(&plant);
         app.tick();
@@ -179,11 +183,29 @@ void configure_pd(Rig& r) {
     r.ack(joint_move(0.3, -0.2, 0.4));
 }
 
-// A command refused with `want`, the application's observable state unchanged.
+// The application's count of the answer `e` (app::CommandCounters).
+uint32_t counted(const app::CommandCounters& c, Error e) {
+    switch (e) {
+        case Error::kNone: return c.acked;
+        case Error::kBadPayload: return c.bad_payload;
+        case Error::kBadState: return c.bad_state;
+        case Error::kBadValue: return c.bad_value;
+        case Error::kBusy: return c.busy;
+        case Error::kUnknownKind: return c.unknown_kind;
+        default: return 0xFFFFFFFFu;
+    }
+}
+
+// A command refused with `want`, the application's observable state unchanged,
+// its count of `want` one up and no other count moved.
 void refused(Rig& r, const Message& m, Error want) {
     const Message before = r.snapshot();
     const State s = r.app.state();
+    const app::CommandCounters c0 = r.app.command_counters();
     const int got = r.send(m);
+    const app::CommandCounters c1 = r.app.command_counters();
+    for (Error e : {Error::kNone, Error::kBadPayload, Error::kBadState, Error::kBadValue, Error::kBusy, Error::kUnknownKind})
+        assert_int_equal(counted(c1, e) - counted(c0, e), e == want ? 1 : 0);
     if (got != code(want))  // which one, for the log
         std::printf("# type %#x kind %d (state %s): want %#x, got %d\n", static_cast<int>(m.type),
                     m.configure.params.kind, app::state_name(s), code(want), got);
@@ -285,7 +307,9 @@ void idle_attacks(Rig& r) {
     Message bad_profile = joint_move(0.1, 0.1, 0.1);
     bad_profile.trajectory.params.values[0] = 4;
     refused(r, bad_profile, Error::kBadValue);
-    refused(r, trajectory(TrajItem::kHold, {raw(0.1), raw(0.1)}), Error::kBadValue);  // wrong count
+    refused(r, trajectory(TrajItem::kHold, {raw(0.1), raw(0.1)}), Error::kBadPayload);  // wrong count
+    refused(r, trajectory(TrajItem::kLine, {0, 100, 0, raw(1), 0, 0}), Error::kBadPayload);
+    refused(r, trajectory(TrajItem::kWaypointsEnd, {1}), Error::kBadPayload);
     const std::vector<int32_t> line0 = {2, 0, 0, raw(1), raw(0.5), raw(0), raw(0.5)};  // duration 0
     refused(r, trajectory(TrajItem::kLine, line0), Error::kBadValue);
     std::vector<int32_t> circle0 = {2, 0, 0, raw(1), raw(0.1), 0, 0, 0, 0, 0, raw(1)};

@@ -5,7 +5,10 @@
 // - the application on unit-inertia joints: STOP 1 decelerates under control
 //   then brakes, STOP 0 and category-0 faults cut torque in the same tick,
 //   category-1 faults stop to FAULT, faults survive until RESET, limits
-//   are validated (state unchanged on a NACK).
+//   are validated (state unchanged on a NACK);
+// - lost sensor samples: up to the comm timeout the tick rides through on
+//   the plant's clock (rate estimate and reference as if nothing was lost),
+//   beyond it comm loss stops the arm in category 1.
 #include <cmath>
 #include <vector>
 
@@ -63,6 +66,24 @@ void monitors_latch_at_their_limits() {
     sv.clear();
     sv.check_sensors(true, c, zero, true);
     assert_int_equal(sv.latched(), app::kFaultEstop);
+    // Lost samples: up to 5 ticks between two (default at 1 kHz) is no fault; the jump
+    // limit then covers the whole gap (0.16 rad in 2 ticks is plausible, 0.31 is not).
+    sv.clear();
+    assert_int_equal(l.comm_timeout_ticks, 5);
+    sv.check_sensors(true, c, zero, false, 5);
+    assert_int_equal(sv.latched(), 0);
+    sv.check_sensors(true, c, Vec(from_d<S>(0.16), S(0), S(0)), false, 2);
+    assert_int_equal(sv.latched(), 0);
+    sv.check_sensors(true, c, Vec(from_d<S>(0.47), S(0), S(0)), false, 2);
+    assert_int_equal(sv.latched(), app::kFaultEncoderJump);
+    sv.clear();
+    sv.check_sensors(true, c, zero, false, 6);
+    assert_int_equal(sv.latched(), app::kFaultCommLoss);
+    sv.clear();
+    sv.limits().comm_timeout_ticks = 0;  // off
+    sv.check_sensors(true, c, zero, false, 1000);
+    assert_int_equal(sv.latched(), 0);
+    sv.limits().comm_timeout_ticks = 5;
 
     // Position: 2 pi + 0.04 is inside the margin, + 0.06 beyond it; off with a negative margin.
     sv.clear();
@@ -324,6 +345,46 @@ void category1_fault_stops_to_fault() {
     assert_int_equal(d.a.faults(), app::kFaultDeadline | app::kFaultEstop);
 }
 
+// Samples lost on the link: the arm moves on while the firmware does not
+// tick, then one tick is told how many periods passed.
+template <typename S>
+void lost_samples() {
+    double ref_q = 0;  // the reference of an uninterrupted run at the same tick (one rig at a time: the HAL is global)
+    uint32_t ref_ticks = 0;
+    {
+        Rig<S> ref;
+        ref.start_move();
+        ref.tick(304);
+        ref.a.tick();
+        ref_q = test::to_d(ref.a.reference().q(0));
+        ref_ticks = ref.a.ticks();
+    }
+    Rig<S> r;
+    r.start_move();
+    r.tick(300);                               // cruising at 2 rad/s
+    for (int k = 0; k < 4; ++k) r.arm.step();  // 4 samples lost: the drive holds its torque
+    r.a.tick(5);
+    // The reference skipped the lost ticks; the rate estimate spans the gap (not 5x the rate).
+    const double qd_est = test::to_d(r.a.qd()(0)), qd_true = r.arm.qd[0];
+    print_message("after 4 lost samples: rate estimate %.4f rad/s (arm %.4f), reference %.5f rad (uninterrupted %.5f)\n",
+                  qd_est, qd_true, test::to_d(r.a.reference().q(0)), ref_q);
+    assert_true(std::fabs(test::to_d(r.a.reference().q(0)) - ref_q) < 1e-4);
+    assert_true(std::fabs(qd_est - qd_true) < 0.1);
+    assert_int_equal(r.a.faults(), 0);
+    assert_int_equal(r.state(), kRun);
+    assert_int_equal(r.a.ticks(), ref_ticks);
+    r.arm.step();
+    // 5 lost (6 periods between samples): comm loss, a category-1 stop.
+    for (int k = 0; k < 5; ++k) r.arm.step();
+    r.a.tick(6);
+    assert_int_equal(r.a.faults(), app::kFaultCommLoss);
+    assert_int_equal(r.state(), kStopping);
+    int ticks = 0;
+    while (r.state() == kStopping && ticks < 3000) r.tick(), ++ticks;
+    assert_int_equal(r.state(), kFault);
+    assert_true(r.arm.brake);
+}
+
 template <typename S>
 void limits_validated() {
     Rig<S> r;
@@ -336,9 +397,14 @@ void limits_validated() {
     assert_int_equal(cfg(ConfigItem::kLimitEncoderStuck, {10, raw(1)}), kBadPayload);
     assert_int_equal(cfg(ConfigItem::kLimitTaskFollowing, {raw(-0.1)}), kBadValue);
     assert_int_equal(cfg(ConfigItem::kRestSpeed, raws({0.1, 0.1, 0})), kBadValue);
+    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {-1}), kBadValue);
+    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {5, 5}), kBadPayload);
     // Refused values left the defaults alone.
     assert_true(std::fabs(test::to_d(r.a.supervisor_limits().qd_max(1)) - 18.75) < 1e-3);
     assert_int_equal(r.a.supervisor_limits().stop_timeout_ticks, 500);
+    assert_int_equal(r.a.supervisor_limits().comm_timeout_ticks, 5);
+    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {20}), 0);
+    assert_int_equal(r.a.supervisor_limits().comm_timeout_ticks, 20);
     assert_int_equal(cfg(ConfigItem::kLimitVelocity, raws({1, 2, 0})), 0);
     assert_true(std::fabs(test::to_d(r.a.supervisor_limits().qd_max(1)) - 2) < 1e-4);
     r.start_move();
@@ -357,6 +423,10 @@ void test_category1_fault(void**) {
     category1_fault_stops_to_fault<double>();
     category1_fault_stops_to_fault<q16>();
 }
+void test_lost_samples(void**) {
+    lost_samples<double>();
+    lost_samples<q16>();
+}
 void test_limits_validated(void**) {
     limits_validated<double>();
     limits_validated<q16>();
@@ -369,6 +439,7 @@ int main() {
         cmocka_unit_test(test_monitors),         cmocka_unit_test(test_stop_ramp),
         cmocka_unit_test(test_category1_stop),   cmocka_unit_test(test_category0_fault),
         cmocka_unit_test(test_category1_fault),  cmocka_unit_test(test_limits_validated),
+        cmocka_unit_test(test_lost_samples),
     };
     return cmocka_run_group_tests_name("app: safety supervisor", tests, nullptr, nullptr);
 }
