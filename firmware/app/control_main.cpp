@@ -6,7 +6,14 @@
 // control rate and creates the application; every SENSOR frame hands its
 // sample to the board's lockstep mailbox, runs one tick and answers ACTUATOR
 // (then TELEMETRY when due); commands are answered ACK/NACK/HELLO. A refused
-// or repeated frame is NACKed with its error code. Nothing reads wall time.
+// frame is NACKed with its error code; a repeated one is dropped (counted).
+//
+// The main loop's own monitors (docs/safety.md): the SENSOR tick numbers
+// show lost samples (the tick is told how many periods passed; too many is
+// comm loss) and a sample that did not advance is NACKed; the board's free-
+// running timer times each tick against the control period (deadline).
+// Under QEMU -icount its clock is instruction-driven, so both are
+// deterministic.
 #include <optional>
 
 // Before any Eigen header: the firmware's Eigen configuration.
@@ -15,11 +22,11 @@
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
 #include "mps2-an385/lockstep.hpp"
+#include "mps2-an385/apb_timer.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
 #ifdef TAUQ_BENCH
 #include "mps2-an385/stack_paint.hpp"
-#include "mps2-an385/systick.hpp"
 #endif
 
 #ifndef TAUQ_ROBOT
@@ -45,18 +52,14 @@ constexpr const model::ChainParams<Scalar, N>& g_params = robot::kParamsQ16;
 #endif
 using App = app::Application<Scalar, N>;
 
-#ifdef TAUQ_BENCH
-// SysTick counts of one call of f (handles reloads; the tick is far shorter
-// than 65535 periods).
+// Timer counts (25 MHz) of one call of f.
 template <typename F>
-uint32_t systick_counts(F&& f) {
-    namespace st = hal::mps2::systick;
-    const uint32_t period = st::reload() + 1u;
-    const uint32_t n0 = st::ticks(), c0 = st::current();
+uint32_t timer_counts(F&& f) {
+    const uint32_t c0 = hal::mps2::apb_timer::count();
     f();
-    const uint32_t c1 = st::current(), n1 = st::ticks();
-    return (n1 - n0) * period + c0 - c1;  // modulo 2^32: exact while the true value fits
+    return hal::mps2::apb_timer::count() - c0;
 }
+#ifdef TAUQ_BENCH
 uint16_t clamp16(uint32_t v) { return v > 0xFFFFu ? 0xFFFFu : static_cast<uint16_t>(v); }
 #endif
 
@@ -65,6 +68,9 @@ uint16_t clamp16(uint32_t v) { return v > 0xFFFFu ? 0xFFFFu : static_cast<uint16
 proto::Endpoint g_link;
 std::optional<App> g_app;
 proto::Message g_in, g_out;
+bool g_sampled = false;     // a SENSOR sample has been ticked since HELLO
+uint32_t g_last_tick = 0;   // its tick number
+uint32_t g_period_counts = 0;  // timer counts per control period (HELLO's rate)
 
 void nack(uint16_t seq, proto::Error e) {
     g_out = {};
@@ -78,12 +84,22 @@ void on_sensor(const proto::Sensor& s) {
         nack(g_in.seq, !g_app ? proto::Error::kBadState : proto::Error::kBadPayload);
         return;
     }
+    // Periods since the last sample: 1, or more after lost frames. A number
+    // that did not advance (modulo 2^32) is refused and runs no tick.
+    const uint32_t elapsed = g_sampled ? s.tick - g_last_tick : 1u;
+    if (elapsed == 0 || elapsed > 0x80000000u) {
+        nack(g_in.seq, proto::Error::kStaleSample);
+        return;
+    }
+    g_sampled = true;
+    g_last_tick = s.tick;
     hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N,
                                  (s.status & proto::kSensorEncoderFault) == 0);
+    const uint32_t counts = timer_counts([elapsed] { g_app->tick(elapsed); });
 #ifdef TAUQ_BENCH
-    const uint16_t cost = clamp16(systick_counts([] { g_app->tick(); }));
+    const uint16_t cost = clamp16(counts);  // the bench measures the cost: no deadline there
 #else
-    g_app->tick();
+    if (counts > g_period_counts) g_app->report_fault(app::kFaultDeadline);  // acts at the next tick
 #endif
     const hal::mps2::lockstep::Actuation a = hal::mps2::lockstep::actuation();
     g_out = {};
@@ -115,6 +131,8 @@ void on_message() {
     if (g_in.type == proto::MsgType::kHello && !g_app) {
         const uint32_t rate = g_in.hello.tick_hz != 0 ? g_in.hello.tick_hz : hal::tick_hz();
         g_app.emplace(g_params, rate, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)));
+        g_sampled = false;
+        g_period_counts = hal::mps2::apb_timer::kClockHz / rate;
     }
     if (!g_app) {
         nack(g_in.seq, proto::Error::kBadState);

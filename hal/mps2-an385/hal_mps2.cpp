@@ -1,6 +1,7 @@
 // tauq::hal bound to the MPS2 AN385 board (QEMU mps2-an385).
 #include "tauq/hal/hal.hpp"
 
+#include "apb_timer.hpp"
 #include "lockstep.hpp"
 #include "semihosting.hpp"
 #include "systick.hpp"
@@ -13,6 +14,7 @@ using mps2::kUart0;
 void init() {
     kUart0.enable(mps2::kUart0BaudDiv);
     mps2::systick::start();
+    mps2::apb_timer::start();
 }
 
 uint32_t tick_hz() { return mps2::systick::kTickHz; }

@@ -7,8 +7,8 @@ float on the M3; m4f-float: float, hard float on the Cortex-M4F of
 mps2-an386), runs `tauq pil --tick-cost` for the first --duration seconds of
 the first such scenario and reads DIR/target_cost.json. The image brackets
 each tick (estimate + reference + controller + limits + telemetry frame
-build) with SysTick reads; under -icount shift=S one instruction takes 2^S ns
-and SysTick counts the 25 MHz clock, so instructions = counts * 40 / 2^S.
+build) with reads of the board timer (CMSDK APB Timer0, hal/mps2-an385/apb_timer.hpp); under -icount shift=S one instruction takes 2^S ns
+and the timer counts the 25 MHz clock, so instructions = counts * 40 / 2^S.
 These are instructions executed, not cycles. Also records flash/RAM of the
 PIL images (arm-none-eabi-size) and the stack high-water mark of the bench
 images (stack painting). Writes --out (JSON) and prints a Markdown table.
@@ -27,7 +27,7 @@ BUILDS = {
     "m3-float": ("mps2-an385", "Cortex-M3, float (soft float)"),
     "m4f-float": ("mps2-an386", "Cortex-M4F, float (hard float)"),
 }
-SHIFT = 2  # 10 instructions per SysTick count; the 16-bit report holds 655k
+SHIFT = 2  # 10 instructions per timer count; the 16-bit report holds 655k
 
 
 def scenario_pairs(robots):
@@ -88,7 +88,7 @@ def main():
         for build in BUILDS:
             images[robot][build] = size_of(a.size, os.path.join(a.bench_dir, build, robot, "tauq-fw.elf"))
     result = {
-        "unit": "instructions executed per control tick (QEMU -icount, SysTick), not cycles",
+        "unit": "instructions executed per control tick (QEMU -icount, CMSDK APB timer), not cycles",
         "icount_shift": SHIFT,
         "duration_s": a.duration,
         "builds": {k: v[1] for k, v in BUILDS.items()},
