@@ -32,7 +32,7 @@ void report_run(const scenario::Scenario& sc, const runner::SilResult& r, const 
     for (const std::string& note : r.notes) std::cout << "  " << note << '\n';
     char line[512];
     std::snprintf(line, sizeof line,
-                  "%s: %s %s %s, %.3f s (%llu ticks) in %.2f s (%.0fx real time); max rms joint error %.3g rad, "
+                  "%s: %s %s %s, %.3f s (%llu ticks) in %.2f s (%.3gx real time); max rms joint error %.3g rad, "
                   "final EE error %.3g m, state %s; expect: %zu passed, %d failed -> %s\n",
                   sc.name.c_str(), sc.robot.c_str(), r.info.controller.c_str(), r.info.scalar.c_str(), m.duration_s,
                   static_cast<unsigned long long>(m.ticks), r.info.wall_time_s,

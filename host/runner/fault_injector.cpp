@@ -14,11 +14,18 @@ bool sil_injects(const std::string& kind) {
     return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
 }
 
-FaultInjector::FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc)
+bool link_fault(const std::string& kind) { return kind.rfind("frame_", 0) == 0; }
+
+FaultInjector::FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc,
+                             bool over_link)
     : inner_(inner), plant_(plant), half_tick_(0.5 / sc.rate_hz), rng_(sc.plant.seed + 1) {
     for (const auto& j : sc.chain.joints) effort_.push_back(j.tau_max);
     constexpr double kForever = std::numeric_limits<double>::infinity();
     for (const scenario::Fault& f : sc.faults) {
+        if (link_fault(f.kind)) {
+            if (over_link) continue;  // the PIL session's (link_faults.hpp)
+            throw std::runtime_error("fault '" + f.kind + "' acts on the serial link: run the scenario with tauq pil");
+        }
         if (!sil_injects(f.kind))
             throw std::runtime_error("fault '" + f.kind + "' is not injected by this version of tauq (docs/safety.md)");
         if (f.kind == "impact_force" || f.kind == "payload_change") continue;  // the plant's (run_plant.cpp)

@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/robot_id.hpp"
+#include "host/runner/link_faults.hpp"
 #include "host/runner/qemu_process.hpp"
 #include "host/runner/run_plant.hpp"
 #include "host/runner/scenario_program.hpp"
@@ -41,11 +42,11 @@ const char* type_name(proto::MsgType t) {
 
 class Session {
 public:
-    Session(const Scenario& sc, const PilOptions& o) : sc_(sc), o_(o) {}
+    Session(const Scenario& sc, const PilOptions& o) : sc_(sc), o_(o), link_(sc) {}
 
     PilResult go(void (*progress)(double)) {
         const ScenarioProgram program(sc_);
-        RunPlant plant(sc_, program.q0(), program.qd0());
+        RunPlant plant(sc_, program.q0(), program.qd0(), true);
         QemuOptions qo;
         qo.qemu = o_.qemu;
         qo.image = o_.image;
@@ -57,7 +58,7 @@ public:
         n_ = sc_.dof;
         try {
             handshake();
-            tick(plant, nullptr);  // the firmware's first look at the encoders (SIL does the same)
+            tick(plant, nullptr, LinkAction::kSend);  // the firmware's first look at the encoders (SIL does the same)
             for (const Command& c : program.commands()) command(c.message, c.what);
 
             const int64_t ticks = o_.duration_s ? std::min<int64_t>(sc_.ticks, std::llround(*o_.duration_s * sc_.rate_hz))
@@ -72,7 +73,8 @@ public:
             for (int64_t k = 0; k < ticks; ++k) {
                 const std::vector<double> q = plant.q(), qd = plant.qd();
                 proto::Telemetry tel{};
-                const uint16_t cost = tick(plant, &tel);
+                if (link_.releases(k)) exchange(plant, held_, "tick " + std::to_string(k) + " (delayed frame)", &tel_);
+                const uint16_t cost = tick(plant, &tel, link_.action(k));
                 if (o_.tick_cost && tel.state == static_cast<uint8_t>(app::State::kRun)) {
                     result.tick_counts.push_back(cost);
                     result.stack_bytes = std::max<uint32_t>(result.stack_bytes, tel.fault);
@@ -90,6 +92,11 @@ public:
             result.info = program.info(scenario::Scalar::kFixed, wall, state, saturated_ticks);
             result.info.ticks = static_cast<uint64_t>(ticks);
             result.info.duration_s = static_cast<double>(ticks) / sc_.rate_hz;
+            if (!link_.empty())
+                result.notes.push_back("link faults: " + std::to_string(dropped_) + " SENSOR frames dropped, " +
+                                       std::to_string(corrupted_) + " corrupted (NACKed), " +
+                                       std::to_string(delayed_) + " delayed, " + std::to_string(duplicated_) +
+                                       " duplicated");
             return result;
         } catch (const std::exception& e) {
             throw std::runtime_error(std::string(e.what()) + "\n" + dump());
@@ -116,8 +123,7 @@ private:
     }
 
     void send(proto::Message m) {
-        const std::size_t len = host_.encode_next(&m);
-        if (len == 0) throw std::runtime_error(std::string(type_name(m.type)) + ": cannot encode the frame");
+        const std::size_t len = encode(m);
         note("->", m, len);
         last_sent_seq_ = m.seq;
         qemu_->write(host_.tx_data(), len);
@@ -184,9 +190,12 @@ private:
                                      std::to_string(id) + ")");
     }
 
-    // One lockstep tick: SENSOR -> ACTUATOR (+ TELEMETRY), torques to the plant.
-    // Returns ACTUATOR.fault (the tick's cost in bench images).
-    uint16_t tick(RunPlant& plant, proto::Telemetry* telemetry) {
+    // One lockstep tick: SENSOR -> ACTUATOR (+ TELEMETRY), torques to the plant,
+    // with what the link does to the SENSOR frame (link_faults.hpp). When no
+    // answer comes (the frame lost, refused or held back) the plant keeps the
+    // torques last applied and *telemetry the last telemetry. Returns
+    // ACTUATOR.fault (the tick's cost in bench images).
+    uint16_t tick(RunPlant& plant, proto::Telemetry* telemetry, LinkAction act) {
         hal::sil::Backend& b = plant.backend();
         proto::Message s{};
         s.type = proto::MsgType::kSensor;
@@ -194,16 +203,72 @@ private:
         s.sensor.n = static_cast<uint8_t>(n_);
         if (!b.read_encoders(s.sensor.counts, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorEncoderFault;
         if (b.read_velocities(s.sensor.rates, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorHasRates;
-        send(s);
-        const uint16_t seq = last_sent_seq_;
         const std::string what = "tick " + std::to_string(s.sensor.tick);
+        const std::size_t len = encode(s);
+        Frame f{std::vector<uint8_t>(host_.tx_data(), host_.tx_data() + len), s.seq};
+        uint16_t cost = 0;
+        switch (act) {
+            case LinkAction::kSend:
+                cost = exchange(plant, f, what, &tel_);
+                break;
+            case LinkAction::kDuplicate:
+                cost = exchange(plant, f, what, &tel_);
+                note("->", s, len, "  DUPLICATE (injected)");
+                qemu_->write(f.bytes.data(), f.bytes.size());  // the image must drop it: no answer
+                ++duplicated_;
+                break;
+            case LinkAction::kDrop:
+                note("->", s, len, "  DROPPED (injected)");
+                ++dropped_;
+                break;
+            case LinkAction::kHold:
+                note("->", s, len, "  HELD BACK (injected)");
+                held_ = f;
+                ++delayed_;
+                break;
+            case LinkAction::kCorrupt: {
+                corrupt_frame(f.bytes.data(), f.bytes.size());
+                note("->", s, len, "  CORRUPTED (injected)");
+                qemu_->write(f.bytes.data(), f.bytes.size());
+                const proto::Message r = receive(what);
+                if (r.type != proto::MsgType::kNack || r.nack.error >= 0x20)
+                    throw std::runtime_error(what + ": the corrupted SENSOR frame was not refused with a frame error (got " +
+                                             type_name(r.type) + ")");
+                ++corrupted_;
+                break;
+            }
+        }
+        if (telemetry != nullptr) *telemetry = tel_;
+        return cost;
+    }
+
+    struct Frame {
+        std::vector<uint8_t> bytes;  // the wire frame
+        uint16_t seq = 0;
+    };
+    std::size_t encode(proto::Message& m) {
+        const std::size_t len = host_.encode_next(&m);
+        if (len == 0) throw std::runtime_error(std::string(type_name(m.type)) + ": cannot encode the frame");
+        return len;
+    }
+
+    // Sends SENSOR frame f and applies the firmware's answer: ACTUATOR (the
+    // torques; the power stage and brake follow its state, as the HAL calls
+    // do in SIL), then TELEMETRY into *telemetry.
+    uint16_t exchange(RunPlant& plant, const Frame& f, const std::string& what, proto::Telemetry* telemetry) {
+        hal::sil::Backend& b = plant.backend();
+        proto::Message shown{};
+        shown.type = proto::MsgType::kSensor;
+        shown.seq = f.seq;
+        note("->", shown, f.bytes.size());
+        last_sent_seq_ = f.seq;
+        qemu_->write(f.bytes.data(), f.bytes.size());
         const proto::Message a = receive(what);
-        if (a.type != proto::MsgType::kActuator || a.actuator.echoed_seq != seq || a.actuator.n != n_)
-            throw std::runtime_error(what + ": expected the ACTUATOR answer to SENSOR seq " + std::to_string(seq) +
+        if (a.type != proto::MsgType::kActuator || a.actuator.echoed_seq != f.seq || a.actuator.n != n_)
+            throw std::runtime_error(what + ": expected the ACTUATOR answer to SENSOR seq " + std::to_string(f.seq) +
                                      ", got " + type_name(a.type) +
                                      (a.type == proto::MsgType::kNack ? std::string(" (") + error_text(a.nack.error) + ")"
                                                                       : std::string()));
-        // The power stage and brake follow the firmware's state, as its HAL calls do in SIL.
         const auto st = static_cast<app::State>(a.actuator.state);
         const bool off = st == app::State::kStopped || st == app::State::kFault;
         if (off) {
@@ -217,7 +282,7 @@ private:
         if (!off) b.apply_torques(a.actuator.tau, static_cast<unsigned>(n_));
         const proto::Message t = receive(what);
         if (t.type != proto::MsgType::kTelemetry) throw std::runtime_error(what + ": expected TELEMETRY, got " + type_name(t.type));
-        if (telemetry != nullptr) *telemetry = t.telemetry;
+        *telemetry = t.telemetry;
         return a.actuator.fault;
     }
 
@@ -231,6 +296,10 @@ private:
     uint16_t last_sent_seq_ = 0;
     uint32_t sensor_tick_ = 0;
     bool stopped_ = false;
+    LinkFaults link_;
+    Frame held_;               // the frame frame_delay holds back
+    proto::Telemetry tel_{};   // the last telemetry received
+    uint64_t dropped_ = 0, corrupted_ = 0, delayed_ = 0, duplicated_ = 0;
     std::deque<std::string> frames_;
 };
 

@@ -82,11 +82,12 @@ plant::PlantOptions plant_options(const scenario::Scenario& sc) {
 }  // namespace
 
 struct RunPlant::Parts {
-    Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads)
+    Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads,
+          bool over_link)
         : plant(body, plant_options(sc)),
           backend(plant),
           disturbed(backend, plant, std::move(loads)),
-          faults(disturbed, plant, sc) {}
+          faults(disturbed, plant, sc, over_link) {}
     plant::OdePlant plant;
     plant::PlantBackend backend;
     DisturbedBackend disturbed;
@@ -107,8 +108,9 @@ std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
 }
 }  // namespace
 
-RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0)
-    : parts_(new Parts(sc, plant_body(sc), joint_loads(sc))) {
+RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0,
+                   bool over_link)
+    : parts_(new Parts(sc, plant_body(sc), joint_loads(sc), over_link)) {
     parts_->plant.reset(q0.data(), qd0.empty() ? nullptr : qd0.data());
     for (const scenario::Fault& f : sc.faults) {
         if (f.kind != "payload_change") continue;

@@ -15,8 +15,10 @@ namespace tauq::runner {
 
 class RunPlant {
 public:
-    // Throws std::runtime_error for a disturbance the plant cannot model.
-    RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0);
+    // Throws std::runtime_error for a disturbance the plant cannot model, or
+    // a link fault when `over_link` is false (SIL has no link).
+    RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0,
+             bool over_link = false);
     ~RunPlant();
 
     // What the firmware's HAL calls reach (SIL binds it; PIL feeds it the ACTUATOR frames).

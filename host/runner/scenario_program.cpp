@@ -155,6 +155,7 @@ private:
         if (o.stop_decel) stage(ConfigItem::kStopDecel, per_joint(*o.stop_decel), "supervisor.stop_decel");
         if (o.stop_timeout_s) stage(ConfigItem::kStopTimeout, {ticks(*o.stop_timeout_s)}, "supervisor.stop_timeout_s");
         if (o.arithmetic) stage(ConfigItem::kArithmeticMonitor, {*o.arithmetic ? 1 : 0}, "supervisor.arithmetic");
+        if (o.comm_timeout_s) stage(ConfigItem::kLimitCommTimeout, {ticks(*o.comm_timeout_s)}, "supervisor.comm_timeout_s");
     }
 
     void configure(const model::ChainParams<double, N>& pd) {
@@ -538,7 +539,16 @@ const char* error_text(uint8_t code) {
         case proto::Error::kUnknownKind: return "unknown kind";
         case proto::Error::kBadPayload: return "bad payload";
         case proto::Error::kBusy: return "busy";
+        case proto::Error::kStaleSample: return "stale sample";
+        case proto::Error::kOverrun: return "frame overrun";
+        case proto::Error::kCobsCode:
+        case proto::Error::kCobsZero:
+        case proto::Error::kNonCanonical: return "bad COBS";
+        case proto::Error::kTruncated: return "truncated frame";
         case proto::Error::kBadCrc: return "bad CRC";
+        case proto::Error::kWrongVersion: return "wrong version";
+        case proto::Error::kWrongLength: return "wrong length";
+        case proto::Error::kUnknownType: return "unknown type";
         default: return "protocol error";
     }
 }

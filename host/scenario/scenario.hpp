@@ -122,7 +122,7 @@ struct Disturbance {
     double end_s = kForever;  // exclusive
 };
 
-// `supervisor:` limits, sent as CONFIGURE 50..58 (firmware/app/supervisor.hpp);
+// `supervisor:` limits, sent as CONFIGURE 50..61 (firmware/app/supervisor.hpp);
 // an absent field keeps the firmware's default; 0 (or `off`) switches a monitor off.
 struct SupervisorOptions {
     std::optional<std::vector<double>> velocity_limit;   // rad/s (m/s) per joint
@@ -135,6 +135,7 @@ struct SupervisorOptions {
     std::optional<std::vector<double>> stop_decel;       // rad/s^2 (m/s^2), > 0
     std::optional<double> stop_timeout_s;                // > 0
     std::optional<bool> arithmetic;                      // Q16.16 saturation in the control path is a fault
+    std::optional<double> comm_timeout_s;                // longest gap between sensor samples ridden through, s
 };
 
 struct Fault {

@@ -166,6 +166,7 @@ SupervisorOptions read_supervisor(const Field& f, const plant::Chain& chain) {
     if (const auto v = r.get("stop_decel")) o.stop_decel = joint_values_at_least(*v, chain, true, 1e-3);
     if (const auto v = r.get("stop_timeout_s")) o.stop_timeout_s = v->positive();
     if (const auto v = r.get("arithmetic")) o.arithmetic = v->one_of({"on", "off"}) == "on";
+    if (const auto v = r.get("comm_timeout_s")) o.comm_timeout_s = limit_value(*v);
     r.finish("supervisor");
     return o;
 }
