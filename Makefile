@@ -513,6 +513,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
 	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
+	check:safety.link_faults:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_link_faults.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
 	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
 	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \

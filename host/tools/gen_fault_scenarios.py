@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Writes the fault matrix of docs/safety.md: host/scenarios/faults/ROBOT_FAULT.yaml,
 one scenario per injected fault kind and robot (rrr3, omni3, iiwa14), each a
-computed-torque joint move with the fault injected while the joints cruise.
+computed-torque joint move with the fault injected while the joints cruise;
+and host/scenarios/faults_link/ROBOT_FAULT.yaml, the same for the link faults
+(frame_*), which only `tauq pil` injects (PIL is slow: those strike at
+0.4 s, while the joints move, and end 0.4 s later).
 
     host/tools/gen_fault_scenarios.py            # (re)write the files
     host/tools/gen_fault_scenarios.py --check    # exit 1 if a file differs from what it would write
@@ -11,6 +14,7 @@ import os
 import sys
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios", "faults")
+OUT_LINK = OUT + "_link"
 
 # Per robot: the move (rad), the time the fault strikes (the joints cruise then),
 # an impact force that knocks the arm off its path,
@@ -50,26 +54,48 @@ FAULTS = {
                      50, 0.2),
 }
 
+# Link faults (PIL): 20 SENSOR frames lost, refused or late are 20 ms without a
+# sample, beyond the 5 ms comm timeout: comm_loss when the samples return
+# (a lockstep firmware sees the gap when it ends), then a category-1 stop.
+# Repeated frames must be dropped by the image: no fault at all.
+LINK_FAULTS = {
+    "frame_drop": ("{frames: 20}", "comm_loss", 21, 0.2),
+    "frame_corrupt": ("{frames: 20}", "comm_loss", 21, 0.2),
+    "frame_delay": ("{ticks: 20}", "comm_loss", 21, 0.2),
+    "frame_duplicate": ("{frames: 20}", None, 0, 0),
+}
+
 
 def per_robot(v, robot):
     return v[robot] if isinstance(v, dict) else v
 
 
 def scenario(robot, kind):
-    r = ROBOTS[robot]
-    joint, params, code, within, stop = (per_robot(v, robot) for v in FAULTS[kind])
+    r = dict(ROBOTS[robot])
+    link = kind in LINK_FAULTS
+    if link:
+        r["t_fault"] = 0.4
+    if link:
+        joint, (params, code, within, stop) = None, LINK_FAULTS[kind]
+    else:
+        joint, params, code, within, stop = (per_robot(v, robot) for v in FAULTS[kind])
     if params == "jump":
         params = "{counts: %d}" % r["jump"]
     elif params == "impact":
         params = r["impact"]
+    if code is None:
+        must = ["# The image must drop every repeat: no fault, the arm still in RUN, the torque within its limits."]
+    else:
+        must = ["# The firmware must latch %s within %d ticks and end in FAULT, the joints within %g rad of" % (code, within, stop),
+                "# where it was detected, the torque within its limits."]
     lines = [
         "# Fault matrix (docs/safety.md), written by host/tools/gen_fault_scenarios.py: %s on %s." % (kind, robot),
-        "# A computed-torque joint move; the fault strikes at t = %g s while the joints cruise." % r["t_fault"],
-        "# The firmware must latch %s within %d ticks and end in FAULT, the joints within %g rad of" % (code, within, stop),
-        "# where it was detected, the torque within its limits.",
+        "# A computed-torque joint move; the fault strikes at t = %g s while the joints %s." % (
+            r["t_fault"], "move" if link else "cruise"),
+    ] + (["# A link fault: run it with tauq pil (SIL has no link)."] if link else []) + must + [
         "name: %s_%s" % (robot, kind),
         "robot: %s" % robot,
-        "duration_s: 2.5",
+        "duration_s: %g" % (r["t_fault"] + 0.4 if link else 2.5),
         "initial:",
         "  q: %s" % r["q0"],
         "controller:",
@@ -95,14 +121,17 @@ def scenario(robot, kind):
         lines.append("    joint: %d" % joint)
     if params:
         lines.append("    params: %s" % params)
-    lines += [
-        "expect:",
-        "  faults: {includes: [%s]}" % code,
-        "  fault_detection_ticks: {max: %d}" % within,
-        "  final_state: fault",
-        "  stopping_distance: {max: %g}" % stop,
-        "  peak_torque_nm: {max: %s}  # the URDF's effort limits: never exceeded" % r["effort"],
-    ]
+    lines.append("expect:")
+    if code is None:
+        lines += ["  faults: {none: true}", "  final_state: run"]
+    else:
+        lines += [
+            "  faults: {includes: [%s]}" % code,
+            "  fault_detection_ticks: {max: %d}" % within,
+            "  final_state: fault",
+            "  stopping_distance: {max: %g}" % stop,
+        ]
+    lines.append("  peak_torque_nm: {max: %s}  # the URDF's effort limits: never exceeded" % r["effort"])
     return "\n".join(lines) + "\n"
 
 
@@ -110,11 +139,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--check", action="store_true", help="compare instead of writing")
     a = ap.parse_args()
-    os.makedirs(OUT, exist_ok=True)
     stale = []
     for robot in ROBOTS:
-        for kind in FAULTS:
-            path = os.path.join(OUT, "%s_%s.yaml" % (robot, kind))
+        for kind in list(FAULTS) + list(LINK_FAULTS):
+            out = OUT_LINK if kind in LINK_FAULTS else OUT
+            os.makedirs(out, exist_ok=True)
+            path = os.path.join(out, "%s_%s.yaml" % (robot, kind))
             text = scenario(robot, kind)
             if a.check:
                 if not os.path.exists(path) or open(path).read() != text:

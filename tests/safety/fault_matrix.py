@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""The fault matrix of docs/safety.md from a suite run of host/scenarios/faults/:
+"""The fault matrix of docs/safety.md from a SIL suite run of host/scenarios/faults/
+and PIL runs of the link faults in host/scenarios/faults_link/ (each into PIL_OUT/NAME):
 
     build/host/bin/tauq suite host/scenarios/faults -o OUT
-    tests/safety/fault_matrix.py OUT                  # print the table
-    tests/safety/fault_matrix.py OUT --update-doc docs/safety.md
+    tests/safety/test_link_faults.sh --out PIL_OUT    # the PIL runs
+    tests/safety/fault_matrix.py --sil OUT [--pil PIL_OUT]   # print the table
+    tests/safety/fault_matrix.py --sil OUT --pil PIL_OUT --update-doc docs/safety.md
 
 One row per run: the injected fault, the robot, the fault code the scenario
 expects and the codes the firmware latched, the ticks from injection to the
@@ -29,13 +31,16 @@ def efforts(robot):
 
 
 def expected_code(yaml_path):
-    m = re.search(r"faults: \{includes: \[([a-z_]+)\]\}", open(yaml_path).read())
+    text = open(yaml_path).read()
+    if "faults: {none: true}" in text:
+        return "none"
+    m = re.search(r"faults: \{includes: \[([a-z_]+)\]\}", text)
     return m.group(1) if m else "?"
 
 
-def rows(out):
+def rows(out, scenario_dir):
     table, bad = [], []
-    for path in sorted(glob.glob(os.path.join(ROOT, "host", "scenarios", "faults", "*.yaml"))):
+    for path in sorted(glob.glob(os.path.join(ROOT, "host", "scenarios", scenario_dir, "*.yaml"))):
         name = os.path.splitext(os.path.basename(path))[0]
         robot, fault = name.split("_", 1)
         mfile = os.path.join(out, name, "metrics.json")
@@ -54,9 +59,9 @@ def rows(out):
                 if not states or states[-1] != r["state"]:
                     states.append(r["state"])
         det = m["fault_detection_ticks"]
-        dist = max(m["stopping_distance"]) if m["stopping_distance"] else float("nan")
+        dist = "%.4f" % max(m["stopping_distance"]) if m["stopping_distance"] else "-"
         table.append((fault, robot, expected_code(path), ", ".join(m["faults"]) or "none",
-                      "-" if det is None else "%d" % det, "%.4f" % dist, "%.0f %%" % (100 * share),
+                      "-" if det is None else "%d" % det, dist, "%.0f %%" % (100 * share),
                       " → ".join(states)))
     return table, bad
 
@@ -71,10 +76,20 @@ def markdown(table):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out", help="the suite's output directory")
+    ap.add_argument("--sil", metavar="OUT", help="output directory of the SIL suite of host/scenarios/faults")
+    ap.add_argument("--pil", metavar="OUT", help="output directory of the PIL runs of host/scenarios/faults_link")
     ap.add_argument("--update-doc", metavar="MD", help="replace the table between the fault-matrix markers of MD")
     a = ap.parse_args()
-    table, bad = rows(a.out)
+    if not a.sil and not a.pil:
+        ap.error("give --sil OUT, --pil OUT or both")
+    if a.update_doc and not (a.sil and a.pil):
+        ap.error("--update-doc needs both --sil and --pil: the table has every fault")
+    table, bad = [], []
+    for out, scenario_dir in ((a.sil, "faults"), (a.pil, "faults_link")):
+        if out:
+            t, b = rows(out, scenario_dir)
+            table += t
+            bad += b
     text = markdown(table)
     if a.update_doc:
         doc = open(a.update_doc).read()

@@ -11,4 +11,4 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 python3 "$root/host/tools/gen_fault_scenarios.py" --check
 "$tauq" suite "$root/host/scenarios/faults" -o "$out"
-python3 "$root/tests/safety/fault_matrix.py" "$out"
+python3 "$root/tests/safety/fault_matrix.py" --sil "$out"

@@ -4,24 +4,29 @@
 # requires the tau_raw columns of the two log.csv files to be identical on
 # every tick PIL ran. Exit 0 if all match, 1 if one differs or a run failed.
 #
-#   pil_vs_sil.sh [--duration S] [--out DIR] SCENARIO.yaml...
+#   pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] SCENARIO.yaml...
 #
 # --duration S: PIL runs only the first S seconds (SIL runs the whole scenario
-# and the comparison covers PIL's ticks). Environment: TAUQ (the tauq binary).
+# and the comparison covers PIL's ticks). --without-faults: SIL runs the
+# scenario with its faults: section removed (for link faults a firmware must
+# ride through without a trace, e.g. duplicated frames: SIL has no link).
+# Environment: TAUQ (the tauq binary).
 set -uo pipefail
 
 tauq=${TAUQ:-build/host/bin/tauq}
 duration=()
 out=""
+without_faults=0
 while [[ $# -gt 0 ]]; do
     case $1 in
         --duration) duration=(--duration "$2"); shift 2 ;;
         --out) out=$2; shift 2 ;;
+        --without-faults) without_faults=1; shift ;;
         -*) echo "pil_vs_sil.sh: unknown option $1" >&2; exit 2 ;;
         *) break ;;
     esac
 done
-[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] SCENARIO.yaml..." >&2; exit 2; }
+[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] SCENARIO.yaml..." >&2; exit 2; }
 [[ -x $tauq ]] || { echo "pil_vs_sil.sh: no tauq at $tauq" >&2; exit 2; }
 mkdir -p "${out:-.}" || exit 2
 if [[ -z $out ]]; then
@@ -51,7 +56,12 @@ compare() {
 failed=0
 for scenario in "$@"; do
     name=$(basename "$scenario" .yaml)
-    "$tauq" sil "$scenario" --scalar fixed -o "$out/$name/sil" >"$out/$name.sil.txt" 2>&1
+    sil_scenario=$scenario
+    if [[ $without_faults == 1 ]]; then
+        sil_scenario=$out/$name.without-faults.yaml  # (a built-in robot: no relative paths to keep)
+        awk '/^faults:/ { skip = 1; next } skip && /^[^ #-]/ { skip = 0 } !skip' "$scenario" >"$sil_scenario"
+    fi
+    "$tauq" sil "$sil_scenario" --scalar fixed -o "$out/$name/sil" >"$out/$name.sil.txt" 2>&1
     rc=$?
     if [[ $rc -ge 2 ]]; then
         echo "FAIL $name: tauq sil exited $rc"; sed 's/^/    /' "$out/$name.sil.txt"; failed=1; continue
