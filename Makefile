@@ -162,6 +162,7 @@ TAUQ := $(BUILD)/host/bin/tauq
 TARGET_DIR := $(BUILD)/target/mps2-an385
 SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
 TRAP_ELF := $(TARGET_DIR)/tests/tauq-trap.elf
+WATCHDOG_ELF := $(TARGET_DIR)/tests/tauq-watchdog.elf
 HOST_SELFTEST := $(BUILD)/host/bin/tauq-selftest
 
 obj = $(patsubst %.cpp,$(1)/%.o,$(2))
@@ -312,6 +313,8 @@ $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 
 $(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+$(WATCHDOG_ELF): $(call obj,$(TARGET_DIR),tests/target/watchdog_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
 
 # Control images for processor-in-the-loop (docs/pil.md): per built-in robot,
@@ -519,6 +522,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
+	check:watchdog.qemu:"tests/target/expect_trap.sh $(WATCHDOG_ELF) 'kicked 20 times' 'watchdog: the main loop stopped kicking; power stage off, brake on'" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
@@ -529,7 +533,7 @@ TEST_ENTRIES := \
 	check:valgrind.sil:"$(VALGRIND_CMD)" \
 	check:bench.report:"python3 tests/bench/test_bench_report.py"
 
-test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(FUZZ_BINS)
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(WATCHDOG_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)

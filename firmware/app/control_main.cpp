@@ -11,7 +11,9 @@
 // The main loop's own monitors (docs/safety.md): the SENSOR tick numbers
 // show lost samples (the tick is told how many periods passed; too many is
 // comm loss) and a sample that did not advance is NACKed; the board's free-
-// running timer times each tick against the control period (deadline).
+// running timer times each tick against the control period (deadline); the
+// board's watchdog, armed at HELLO and kicked by every pass of the main loop
+// and every tick, cuts torque if the loop ever stops (a hung tick or command).
 // Under QEMU -icount its clock is instruction-driven, so both are
 // deterministic.
 #include <optional>
@@ -22,6 +24,7 @@
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
 #include "mps2-an385/lockstep.hpp"
+#include "mps2-an385/watchdog.hpp"
 #include "mps2-an385/apb_timer.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
@@ -133,6 +136,8 @@ void on_message() {
         g_app.emplace(g_params, rate, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)));
         g_sampled = false;
         g_period_counts = hal::mps2::apb_timer::kClockHz / rate;
+        // 50 control periods without a pass of the main loop: hung, not slow.
+        hal::mps2::watchdog::start(hal::mps2::watchdog::kClockHz / rate * 50u);
     }
     if (!g_app) {
         nack(g_in.seq, proto::Error::kBadState);
@@ -152,6 +157,7 @@ int main() {
     hal::init();
     hal::mps2::lockstep::serve(N);
     for (;;) {
+        hal::watchdog_kick();
         switch (g_link.poll(&g_in)) {
             case proto::RxEvent::kNone: break;
             case proto::RxEvent::kMessage: on_message(); break;

@@ -6,6 +6,7 @@
 #include "semihosting.hpp"
 #include "systick.hpp"
 #include "uart_cmsdk.hpp"
+#include "watchdog.hpp"
 
 namespace tauq::hal {
 
@@ -106,8 +107,8 @@ void motors_enable() { g_lockstep.enabled = true; }
 
 void set_brake(bool engaged) { g_lockstep.brake = engaged; }
 
-// No watchdog is armed, so there is nothing to kick.
-void watchdog_kick() {}
+// Reloads the board's watchdog once a program has armed it (watchdog.hpp).
+void watchdog_kick() { mps2::watchdog::kick(); }
 
 // No e-stop input is wired on this board.
 bool estop_active() { return false; }

@@ -4,6 +4,7 @@
 #include "fault.hpp"
 #include "semihosting.hpp"
 #include "systick.hpp"
+#include "watchdog.hpp"
 
 // Provided by linker.ld.
 extern "C" {
@@ -58,7 +59,7 @@ const VectorTable g_vector_table = {
     &_estack,
     {
         Reset_Handler,
-        Default_Handler,  // NMI
+        NMI_Handler,      // the watchdog (watchdog.cpp)
         Default_Handler,  // HardFault
         Default_Handler,  // MemManage
         Default_Handler,  // BusFault
