@@ -72,6 +72,7 @@ proto::Endpoint g_link;
 std::optional<App> g_app;
 proto::Message g_in, g_out;
 bool g_sampled = false;     // a SENSOR sample has been ticked since HELLO
+uint32_t g_samples = 0, g_samples_lost = 0, g_samples_stale = 0;
 uint32_t g_last_tick = 0;   // its tick number
 uint32_t g_period_counts = 0;  // timer counts per control period (HELLO's rate)
 
@@ -91,9 +92,12 @@ void on_sensor(const proto::Sensor& s) {
     // that did not advance (modulo 2^32) is refused and runs no tick.
     const uint32_t elapsed = g_sampled ? s.tick - g_last_tick : 1u;
     if (elapsed == 0 || elapsed > 0x80000000u) {
+        ++g_samples_stale;
         nack(g_in.seq, proto::Error::kStaleSample);
         return;
     }
+    ++g_samples;
+    g_samples_lost += elapsed - 1;
     g_sampled = true;
     g_last_tick = s.tick;
     hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N,
@@ -126,9 +130,33 @@ void on_sensor(const proto::Sensor& s) {
     }
 }
 
+// STATUS: every counter of the image (proto::StatusReport).
+void on_status() {
+    g_out = {};
+    g_out.type = proto::MsgType::kStatusReport;
+    proto::StatusReport& s = g_out.status;
+    if (g_app) {
+        const app::CommandCounters& c = g_app->command_counters();
+        s.acked = c.acked, s.bad_payload = c.bad_payload, s.bad_state = c.bad_state, s.bad_value = c.bad_value;
+        s.busy = c.busy, s.unknown_kind = c.unknown_kind;
+    }
+    const proto::EndpointCounters& e = g_link.counters();
+    s.rx_messages = e.rx_messages, s.rx_rejected = e.rx_rejected, s.rx_overrun = e.rx_overrun, s.rx_cobs = e.rx_cobs;
+    s.rx_truncated = e.rx_truncated, s.rx_bad_crc = e.rx_bad_crc, s.rx_wrong_version = e.rx_wrong_version;
+    s.rx_wrong_length = e.rx_wrong_length, s.rx_unknown_type = e.rx_unknown_type, s.rx_bad_payload = e.rx_bad_payload;
+    const proto::SeqTracker& q = g_link.rx_seq();
+    s.seq_gaps = q.gaps(), s.seq_lost = q.lost(), s.seq_duplicates = q.duplicates(), s.seq_stale = q.stale();
+    s.samples = g_samples, s.samples_lost = g_samples_lost, s.samples_stale = g_samples_stale;
+    g_link.send(&g_out);
+}
+
 void on_message() {
     if (g_in.type == proto::MsgType::kSensor) {
         on_sensor(g_in.sensor);
+        return;
+    }
+    if (g_in.type == proto::MsgType::kStatus) {
+        on_status();
         return;
     }
     if (g_in.type == proto::MsgType::kHello && !g_app) {

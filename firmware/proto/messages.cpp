@@ -1,6 +1,7 @@
 #include "proto/messages.hpp"
 
 #include <cstring>
+#include <initializer_list>
 
 #include "proto/bytes.hpp"
 
@@ -131,6 +132,15 @@ void telemetry_fields(IO& io, T& m) {
     io.i32s(m.tau, m.n);
 }
 
+template <class IO, class T>
+void status_fields(IO& io, T& m) {
+    for (auto* v : {&m.acked, &m.bad_payload, &m.bad_state, &m.bad_value, &m.busy, &m.unknown_kind, &m.rx_messages,
+                    &m.rx_rejected, &m.rx_overrun, &m.rx_cobs, &m.rx_truncated, &m.rx_bad_crc, &m.rx_wrong_version,
+                    &m.rx_wrong_length, &m.rx_unknown_type, &m.rx_bad_payload, &m.seq_gaps, &m.seq_lost,
+                    &m.seq_duplicates, &m.seq_stale, &m.samples, &m.samples_lost, &m.samples_stale})
+        io.u32(*v);
+}
+
 // Returns false for a type without a layout.
 template <class IO, class M>
 bool message_fields(IO& io, M& m) {
@@ -139,7 +149,8 @@ bool message_fields(IO& io, M& m) {
         case MsgType::kConfigure: param_fields(io, m.configure.params); return true;
         case MsgType::kTrajectory: param_fields(io, m.trajectory.params); return true;
         case MsgType::kStart:
-        case MsgType::kReset: return true;
+        case MsgType::kReset:
+        case MsgType::kStatus: return true;
         case MsgType::kStop: io.u8(m.stop.category); return true;
         case MsgType::kSensor: sensor_fields(io, m.sensor); return true;
         case MsgType::kActuator: actuator_fields(io, m.actuator); return true;
@@ -149,6 +160,7 @@ bool message_fields(IO& io, M& m) {
             io.u16(m.nack.acked_seq);
             io.u8(m.nack.error);
             return true;
+        case MsgType::kStatusReport: status_fields(io, m.status); return true;
     }
     return false;
 }

@@ -90,6 +90,22 @@ struct Nack {
     uint8_t error;  // an Error code
 };
 
+// The firmware's counters, in answer to STATUS: nothing it refused, dropped
+// or missed goes uncounted. All counts since start-up.
+struct StatusReport {
+    // commands, by the application's answer (app::CommandCounters)
+    uint32_t acked, bad_payload, bad_state, bad_value, busy, unknown_kind;
+    // frames received: messages delivered, and refused by code (EndpointCounters)
+    uint32_t rx_messages, rx_rejected, rx_overrun, rx_cobs, rx_truncated, rx_bad_crc, rx_wrong_version,
+        rx_wrong_length, rx_unknown_type, rx_bad_payload;
+    // the host's sequence numbers: gaps, frames lost in them, repeats dropped (SeqTracker)
+    uint32_t seq_gaps, seq_lost, seq_duplicates, seq_stale;
+    // sensor samples ticked, ticks lost between them, stale samples refused (control program)
+    uint32_t samples, samples_lost, samples_stale;
+};
+constexpr std::size_t kStatusReportBytes = 92;  // 23 u32 on the wire, in the order above
+static_assert(sizeof(StatusReport) == kStatusReportBytes, "StatusReport: 23 u32 fields, no padding");
+
 // One received or to-be-sent message; `type` selects the union member.
 // START and RESET have no payload.
 struct Message {
@@ -105,6 +121,7 @@ struct Message {
         Telemetry telemetry;
         Ack ack;
         Nack nack;
+        StatusReport status;
     };
 };
 

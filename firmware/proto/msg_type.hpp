@@ -13,15 +13,17 @@ enum class MsgType : uint8_t {
     kStart = 0x04,
     kStop = 0x05,
     kReset = 0x06,
+    kStatus = 0x07,     // host -> fw: ask for the firmware's counters (no payload)
     kSensor = 0x10,     // plant -> fw: tick, encoder counts, status bits
     kActuator = 0x11,   // fw -> plant: echoed seq, torques, state, fault
     kTelemetry = 0x12,  // fw -> host: q, qd, references, torques, error, state
     kAck = 0x20,        // fw -> host: command accepted
     kNack = 0x21,       // fw -> host: command refused, with an Error code
+    kStatusReport = 0x22,  // fw -> host: the counters (answers STATUS)
 };
 
 constexpr bool is_known_type(uint8_t t) {
-    return (t >= 0x01 && t <= 0x06) || (t >= 0x10 && t <= 0x12) || t == 0x20 || t == 0x21;
+    return (t >= 0x01 && t <= 0x07) || (t >= 0x10 && t <= 0x12) || (t >= 0x20 && t <= 0x22);
 }
 
 }  // namespace tauq::proto

@@ -49,7 +49,9 @@ LinkFaults::LinkFaults(const scenario::Scenario& sc) {
 
 LinkAction LinkFaults::action(int64_t k) const {
     for (const Window& w : windows_)
-        if (k >= w.first && k < w.end) return w.action;
+        if (k >= w.first && k < w.end)
+            // frame_delay: the first frame is held back; the link carries none of the frames behind it.
+            return w.action == LinkAction::kHold && k > w.first ? LinkAction::kDrop : w.action;
     return LinkAction::kSend;
 }
 

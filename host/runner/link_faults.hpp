@@ -5,7 +5,8 @@
 //   frame_corrupt    params.frames (default 1) SENSOR frames from t_s on arrive with
 //                    one byte flipped (the image must refuse them with a NACK)
 //   frame_delay      the SENSOR frame of t_s arrives params.ticks (default 2) ticks
-//                    late, just before the frame of its tick
+//                    late, just before the frame of the tick it arrives in; the
+//                    frames in between are lost behind it (a stalled link)
 //   frame_duplicate  params.frames (default 1) SENSOR frames from t_s on arrive
 //                    twice (the image must drop the repeat)
 //

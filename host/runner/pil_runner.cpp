@@ -31,6 +31,8 @@ const char* type_name(proto::MsgType t) {
         case proto::MsgType::kStart: return "START";
         case proto::MsgType::kStop: return "STOP";
         case proto::MsgType::kReset: return "RESET";
+        case proto::MsgType::kStatus: return "STATUS";
+        case proto::MsgType::kStatusReport: return "STATUS_REPORT";
         case proto::MsgType::kSensor: return "SENSOR";
         case proto::MsgType::kActuator: return "ACTUATOR";
         case proto::MsgType::kTelemetry: return "TELEMETRY";
@@ -92,11 +94,16 @@ public:
             result.info = program.info(scenario::Scalar::kFixed, wall, state, saturated_ticks);
             result.info.ticks = static_cast<uint64_t>(ticks);
             result.info.duration_s = static_cast<double>(ticks) / sc_.rate_hz;
+            result.injected = {dropped_, corrupted_, delayed_, duplicated_};
+            result.firmware = status();
+            const proto::StatusReport& f = result.firmware;
             if (!link_.empty())
-                result.notes.push_back("link faults: " + std::to_string(dropped_) + " SENSOR frames dropped, " +
-                                       std::to_string(corrupted_) + " corrupted (NACKed), " +
-                                       std::to_string(delayed_) + " delayed, " + std::to_string(duplicated_) +
-                                       " duplicated");
+                result.notes.push_back(
+                    "link faults: " + std::to_string(dropped_) + " SENSOR frames dropped, " + std::to_string(corrupted_) +
+                    " corrupted, " + std::to_string(delayed_) + " delayed, " + std::to_string(duplicated_) +
+                    " duplicated; the image counted " + std::to_string(f.rx_rejected) + " refused, " +
+                    std::to_string(f.seq_lost) + " lost in sequence gaps, " + std::to_string(f.seq_duplicates) +
+                    " repeats, " + std::to_string(f.samples_lost) + " ticks without a sample");
             return result;
         } catch (const std::exception& e) {
             throw std::runtime_error(std::string(e.what()) + "\n" + dump());
@@ -171,6 +178,17 @@ private:
         if (got.type != proto::MsgType::kAck && got.type != proto::MsgType::kHello)
             throw std::runtime_error(what + ": unexpected reply " + type_name(got.type));
         return got;
+    }
+
+    // The image's counters (STATUS -> STATUS_REPORT).
+    proto::StatusReport status() {
+        proto::Message m{};
+        m.type = proto::MsgType::kStatus;
+        send(m);
+        const proto::Message r = receive("STATUS");
+        if (r.type != proto::MsgType::kStatusReport)
+            throw std::runtime_error(std::string("STATUS: expected STATUS_REPORT, got ") + type_name(r.type));
+        return r.status;
     }
 
     void handshake() {

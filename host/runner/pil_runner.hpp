@@ -14,6 +14,7 @@
 #include <string>
 
 #include "host/runner/sil_runner.hpp"
+#include "proto/messages.hpp"
 
 namespace tauq::runner {
 
@@ -25,16 +26,22 @@ struct PilOptions {
     double reply_timeout_s = 5;
     std::optional<double> duration_s;  // run only this long (shorter than the scenario)
     std::string machine = "mps2-an385";  // mps2-an386: the Cortex-M4F comparison build
-    bool tick_cost = false;         // a bench image: ACTUATOR.fault = SysTick counts of the tick
+    bool tick_cost = false;         // a bench image: ACTUATOR.fault = timer counts (25 MHz) of the tick
 };
 
 struct PilResult : SilResult {
     explicit PilResult(int dof) : SilResult(dof) {}
-    // With tick_cost: per tick in RUN, the SysTick counts of the firmware's
+    // With tick_cost: per tick in RUN, the timer counts of the firmware's
     // tick (ACTUATOR.fault; 65535 = at least that), and the deepest stack
     // (bytes) the image saw (TELEMETRY.fault).
     std::vector<uint32_t> tick_counts;
     uint32_t stack_bytes = 0;
+    // SENSOR frames the host's link faults dropped, corrupted, held back and duplicated.
+    struct Injected {
+        uint64_t dropped = 0, corrupted = 0, delayed = 0, duplicated = 0;
+    } injected;
+    // The image's counters at the end of the run (its STATUS report).
+    proto::StatusReport firmware{};
 };
 
 PilResult run_pil(const scenario::Scenario& sc, const PilOptions& o, void (*progress)(double) = nullptr);

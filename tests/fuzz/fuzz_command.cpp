@@ -59,7 +59,8 @@ bool known_error(uint8_t e) {
         case proto::Error::kBadState:
         case proto::Error::kBadValue:
         case proto::Error::kBusy:
-        case proto::Error::kUnknownKind: return true;
+        case proto::Error::kUnknownKind:
+        case proto::Error::kStaleSample: return true;
     }
     return false;
 }

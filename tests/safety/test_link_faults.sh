@@ -2,7 +2,8 @@
 # Link faults in PIL (docs/safety.md): every scenario of host/scenarios/faults_link
 # through the Cortex-M3 image in QEMU must meet its expect: bounds (20 SENSOR
 # frames dropped, corrupted or late: comm_loss and a category-1 stop;
-# duplicated: no fault); a duplicated-frame run must be bit-identical to SIL
+# duplicated: no fault) and the image's counters must account for every frame
+# the host dropped, corrupted or duplicated; a duplicated-frame run must be bit-identical to SIL
 # without the fault; a 4-frame drop (inside the 5 ms comm timeout) is ridden
 # through; and a core too slow for the rate (QEMU -icount shift=6, 15.6 M
 # instructions/s of virtual time) latches the deadline fault.
@@ -34,6 +35,8 @@ for f in "$root"/host/scenarios/faults_link/*.yaml; do
     check "$name" "$tauq" pil "$f" -o "$out/$name"
 done
 check table python3 "$root/tests/safety/fault_matrix.py" --pil "$out"
+# Nothing lost silently: the image's own counters (STATUS) against what the host did.
+check counters python3 "$root/tests/safety/check_link_counts.py" "$out"
 
 # 2. Duplicates leave no trace: tau_raw as in SIL without the fault, every tick.
 check duplicate.bitexact env TAUQ="$tauq" "$root/tests/target/pil_vs_sil.sh" --without-faults --out "$out/bitexact" \

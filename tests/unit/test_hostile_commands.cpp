@@ -246,7 +246,7 @@ void frame_attacks(Rig& r) {
     refused_frame(r, frame_bytes(0, start, 503, 0, {}), Error::kWrongVersion, &C::rx_wrong_version, 503);
     refused_frame(r, frame_bytes(v, cfg, 504, uint16_t(kp.size() + 1), kp), Error::kWrongLength, &C::rx_wrong_length, 504);
     refused_frame(r, frame_bytes(v, cfg, 505, 0, kp), Error::kWrongLength, &C::rx_wrong_length, 505);
-    refused_frame(r, frame_bytes(v, 0x07, 506, 0, {}), Error::kUnknownType, &C::rx_unknown_type, 506);
+    refused_frame(r, frame_bytes(v, 0x08, 506, 0, {}), Error::kUnknownType, &C::rx_unknown_type, 506);
     refused_frame(r, frame_bytes(v, 0xFF, 507, 0, {}), Error::kUnknownType, &C::rx_unknown_type, 507);
     // Payload wrong for its type: a count with no values, a count past kMaxParams, START with a payload.
     refused_frame(r, frame_bytes(v, cfg, 508, 2, {1, 3}), Error::kBadPayload, &C::rx_bad_payload, 508);

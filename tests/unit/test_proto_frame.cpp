@@ -92,6 +92,11 @@ int sample_messages(Message* out, uint8_t n) {
     m = make(MsgType::kNack, 11);
     m.nack = {0x4321, static_cast<uint8_t>(Error::kBadCrc)};
     out[k++] = m;
+    out[k++] = make(MsgType::kStatus, 12);
+    m = make(MsgType::kStatusReport, 13);
+    uint32_t* counters = &m.status.acked;  // 23 consecutive u32 fields
+    for (int i = 0; i < 23; ++i) counters[i] = static_cast<uint32_t>(pattern(i + 40));
+    out[k++] = m;
     return k;
 }
 
@@ -100,7 +105,7 @@ void test_every_message_round_trips(void**) {
     int frames = 0;
     for (uint8_t n = 1; n <= kMaxJoints; ++n) {
         const int count = sample_messages(msgs, n);
-        assert_int_equal(count, 11);
+        assert_int_equal(count, 13);
         for (int i = 0; i < count; ++i) {
             uint8_t wire[kMaxWireFrame];
             const std::size_t w = encode_message(msgs[i], wire, sizeof wire);
@@ -114,7 +119,7 @@ void test_every_message_round_trips(void**) {
             ++frames;
         }
     }
-    std::printf("# %d frames (11 types x n = 1..7) round-trip exactly\n", frames);
+    std::printf("# %d frames (13 types x n = 1..7) round-trip exactly\n", frames);
 }
 
 // Payload offsets as documented (docs/protocol.md), for two messages.
@@ -123,6 +128,9 @@ void test_documented_offsets(void**) {
     m.actuator = Actuator{0x1122, 0x3344, 0x55, 2, {0x01020304, -2}};
     uint8_t p[kMaxPayload];
     std::size_t len = 0;
+    Message status = make(MsgType::kStatusReport, 0);
+    assert_true(serialize_payload(status, p, sizeof p, &len));
+    assert_int_equal(len, kStatusReportBytes);
     assert_true(serialize_payload(m, p, sizeof p, &len));
     const uint8_t want[] = {0x22, 0x11, 0x44, 0x33, 0x55, 0x02, 0x04, 0x03, 0x02, 0x01, 0xFE, 0xFF, 0xFF, 0xFF};
     assert_int_equal(len, sizeof want);
@@ -186,7 +194,7 @@ void test_each_error_code_from_a_crafted_frame(void**) {
     expect_error(wire, n, Error::kWrongLength);
     n = craft(kProtocolVersion, 0x20, 1, ack, 2, wire);
     expect_error(wire, n, Error::kWrongLength);
-    for (uint8_t t : {uint8_t{0x00}, uint8_t{0x07}, uint8_t{0x13}, uint8_t{0x22}, uint8_t{0xFF}}) {
+    for (uint8_t t : {uint8_t{0x00}, uint8_t{0x08}, uint8_t{0x13}, uint8_t{0x23}, uint8_t{0xFF}}) {
         n = craft(kProtocolVersion, t, 2, ack, 2, wire);
         expect_error(wire, n, Error::kUnknownType);
     }
