@@ -53,19 +53,15 @@ public:
             y(i) = r.qdd(i) + cfg_.kd(i) * (r.qd(i) - s.qd(i)) + cfg_.kp(i) * (r.q(i) - s.q(i));
         model::VecN<S, N> tau;
         const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
+        // M y + C qd + g is the inverse dynamics at q'' = y: one RNEA pass, no
+        // mass matrix (kGravityOnly: the same at q' = 0, which drops C qd).
         switch (cfg_.variant) {
-            case ComputedTorqueVariant::kFull: {
-                const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by CRBA and RNEA
-                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
-                tau = m * y + model::rnea(p, local, s.qd, zero);
+            case ComputedTorqueVariant::kFull:
+                tau = model::rnea(p, s.q, s.qd, y);
                 break;
-            }
-            case ComputedTorqueVariant::kGravityOnly: {
-                const model::LocalPoses<S, N> local = model::local_poses(p, s.q);
-                const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
-                tau = m * y + model::gravity(p, local);
+            case ComputedTorqueVariant::kGravityOnly:
+                tau = model::rnea(p, s.q, zero, y);
                 break;
-            }
             case ComputedTorqueVariant::kDecentralized:
                 tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, zero);
                 break;

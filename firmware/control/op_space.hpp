@@ -51,19 +51,17 @@ template <typename S>
 OpSpaceCommand<S, 3> op_space_position_torque(const model::ChainParams<S, 3>& p, const JointState<S, 3>& s,
                                               const model::Mat3<S>& jp, const model::Vec3<S>& y_x, S det_min,
                                               const model::VecN<S, 3>& tau_max) {
-    const model::VecN<S, 3> zero = model::VecN<S, 3>::Zero();
     const model::LocalPoses<S, 3> local = model::local_poses(p, s.q);  // shared by the model calls
-    const model::VecN<S, 3> bias = model::rnea(p, local, s.qd, zero);
     const S det = jp.determinant();
     const S abs_det = det < S(0) ? S(-det) : det;
-    if (!(abs_det > det_min)) return {limit_torque(bias, tau_max), true};
+    if (!(abs_det > det_min))  // C qd + g only: the inverse dynamics at q'' = 0
+        return {limit_torque(model::rnea(p, local, s.qd, model::VecN<S, 3>(model::VecN<S, 3>::Zero())), tau_max), true};
     const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, local, s.qd);
     const model::Vec3<S> rhs = y_x - jdqd.template head<3>();
     const model::Mat3<S> jinv = jp.inverse();
     const model::VecN<S, 3> qdd = jinv * rhs;
-    const Eigen::Matrix<S, 3, 3> m = model::mass_matrix(p, local);
-    const model::VecN<S, 3> tau = m * qdd + bias;
-    return {limit_torque(tau, tau_max), false};
+    // M qdd + C qd + g is the inverse dynamics at q'' = qdd: one RNEA pass.
+    return {limit_torque(model::rnea(p, local, s.qd, qdd), tau_max), false};
 }
 
 }  // namespace detail

@@ -60,9 +60,7 @@ public:
 
     OpSpaceCommand<S, N> update(const JointState<S, N>& s, const PoseReference<S>& r) const {
         const model::ChainParams<S, N>& p = *cfg_.model;
-        const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
         const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by the model calls
-        const model::VecN<S, N> bias = model::rnea(p, local, s.qd, zero);
         const model::ChainPoses<S, N> poses = model::forward_kinematics(p, local);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         Vec6<S> e;
@@ -76,11 +74,10 @@ public:
         model::VecN<S, N> qdd, z_null;
         const model::VecN<S, N> z = (cfg_.q_rest - s.q) * cfg_.k_null - s.qd * cfg_.k_null_damping;
         if (!damped_pinv_apply(j, y, l2, qdd) || !null_space_project(j, z, l2, z_null))
-            return {limit_torque(bias, cfg_.tau_max), true};
-        const Eigen::Matrix<S, N, N> m = model::mass_matrix(p, local);
+            return {limit_torque(model::rnea(p, local, s.qd, model::VecN<S, N>(model::VecN<S, N>::Zero())), cfg_.tau_max), true};
+        // B acc + C qd + g is the inverse dynamics at q'' = acc: one RNEA pass.
         const model::VecN<S, N> acc = qdd + z_null;
-        const model::VecN<S, N> tau = m * acc + bias;
-        return {limit_torque(tau, cfg_.tau_max), false};
+        return {limit_torque(model::rnea(p, local, s.qd, acc), cfg_.tau_max), false};
     }
 
     const OpSpacePoseConfig<S, N>& config() const { return cfg_; }
