@@ -18,6 +18,16 @@
 #define TAUQ_ACC_INLINE inline
 #endif
 
+// Fully unrolls the 3-term loops of the 3-vector kernels: -Os keeps a loop
+// (counter, compare, branch, address arithmetic: ~4 instructions per
+// 6-instruction product, and the cross products' (r + 1) % 3 indices computed
+// at run time) that unrolled costs a few bytes of flash each.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TAUQ_UNROLL3 _Pragma("GCC unroll 3")
+#else
+#define TAUQ_UNROLL3
+#endif
+
 namespace tauq::model::detail {
 
 // a0 b0 + a1 b1 + ...: plain arithmetic for floating scalars.

@@ -35,40 +35,48 @@ struct Motion {  // per-link velocity/acceleration, each in its own link frame
     Vec3<S> a[N];  // classical linear acceleration of the link origin
 };
 
-// Outward pass: link velocities and accelerations; base_acc is the base
-// frame's linear acceleration (-gravity to include gravity, 0 without).
+// Outward pass into m: link velocities and accelerations; base_acc is the
+// base frame's linear acceleration (-gravity to include gravity, 0 without).
 // Rotations are applied transposed in place (no 3x3 transpose formed); a
 // revolute joint about its own z axis adds its rate and acceleration to
-// single entries instead of an axis product.
+// single entries instead of an axis product. Each link's vectors are written
+// where they are kept and read back from there by the next link (no copies).
 template <typename S, int N>
-Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const VecN<S, N>& qd,
-                     const VecN<S, N>& qdd, const NonDeducedT<Vec3<S>>& base_acc) {
-    Motion<S, N> m;
-    Vec3<S> w = Vec3<S>::Zero(), wd = Vec3<S>::Zero(), a = base_acc;
+void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const VecN<S, N>& qd,
+             const VecN<S, N>& qdd, const NonDeducedT<Vec3<S>>& base_acc, Motion<S, N>& m) {
+    const Vec3<S> zero(S(0), S(0), S(0));
+    const Vec3<S>* w = &zero;  // the parent's w, wd, a (the base: at rest)
+    const Vec3<S>* wd = &zero;
+    const Vec3<S>* a = &base_acc;
     for (int i = 0; i < N; ++i) {
         const JointParams<S>& j = p.joints[i];
         const Mat3<S>& rot = local[i].rot;
-        Vec3<S> ai = mat_t_vec(rot, point_acceleration(a, wd, w, local[i].pos));
-        Vec3<S> wi = mat_t_vec(rot, w);
-        Vec3<S> wdi;
+        Vec3<S>& wi = m.w[i];
+        Vec3<S>& wdi = m.wd[i];
+        Vec3<S>& ai = m.a[i];
+        Vec3<S> pa;
+        point_acceleration(*a, *wd, *w, local[i].pos, pa);
+        mat_t_vec(rot, pa, ai);
+        mat_t_vec(rot, *w, wi);
         if (revolute_about_z(j)) {
             // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
-            Acc<S> x, y;
+            Acc<S> x, y, z;
             for (int k = 0; k < 3; ++k) {
-                x.add(rot.coeff(k, 0), wd.coeff(k));
-                y.add(rot.coeff(k, 1), wd.coeff(k));
+                x.add(rot.coeff(k, 0), wd->coeff(k));
+                y.add(rot.coeff(k, 1), wd->coeff(k));
+                z.add(rot.coeff(k, 2), wd->coeff(k));
             }
             x.add(wi.coeff(1), qd.coeff(i));
             y.sub(wi.coeff(0), qd.coeff(i));
-            Acc<S> z;
-            for (int k = 0; k < 3; ++k) z.add(rot.coeff(k, 2), wd.coeff(k));
             z.add(qdd.coeff(i));
-            wdi = Vec3<S>(x.get(), y.get(), z.get());
+            wdi.coeffRef(0) = x.get();
+            wdi.coeffRef(1) = y.get();
+            wdi.coeffRef(2) = z.get();
             wi.coeffRef(2) = wi.coeff(2) + qd.coeff(i);
         } else {
             const Vec3<S> axis = load_vec3(j.axis);
             const Vec3<S> rate = axis * qd.coeff(i);
-            wdi = mat_t_vec(rot, wd);
+            mat_t_vec(rot, *wd, wdi);
             if (j.type == JointType::kPrismatic) {
                 ai = ai + axis * qdd.coeff(i) + (wi + wi).cross(rate);
             } else {
@@ -76,34 +84,36 @@ Motion<S, N> outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N],
                 wi = wi + rate;
             }
         }
-        m.w[i] = w = wi;
-        m.wd[i] = wd = wdi;
-        m.a[i] = a = ai;
+        w = &wi;
+        wd = &wdi;
+        a = &ai;
     }
-    return m;
 }
 
-// Inward pass: joint forces from the link motions; optional end-effector
-// wrench (base frame) needs the last link's base-frame rotation. Link i's
-// force and moment, with the child's wrench carried in, are each one sum:
+// Inward pass: joint forces into tau from the link motions; optional
+// end-effector wrench (base frame) needs the last link's base-frame rotation
+// (last_rot, read only with ext). Link i's force and moment, with the
+// child's wrench carried in, are each one sum:
 //   f_i = m a_c + R f,   n_i = I wd + w x (I w) + c x (m a_c) + R n + p x (R f).
+// The child's wrench and link i's are two alternating buffers (no copies).
 template <typename S, int N>
-VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Motion<S, N>& m,
-                  const Wrench<S>* ext, const NonDeducedT<Mat3<S>>& last_rot) {
-    Vec3<S> f = Vec3<S>::Zero(), n = Vec3<S>::Zero();  // exerted on link i+1 by link i, frame i+1
+void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Motion<S, N>& m,
+            const Wrench<S>* ext, const Mat3<S>* last_rot, VecN<S, N>& tau) {
+    Vec3<S> f[2] = {Vec3<S>(S(0), S(0), S(0)), Vec3<S>(S(0), S(0), S(0))};  // exerted on link i+1 by link i,
+    Vec3<S> n[2] = {Vec3<S>(S(0), S(0), S(0)), Vec3<S>(S(0), S(0), S(0))};  // frame i+1: [child], [link i]
+    int child_buf = 0;
     if (ext != nullptr) {
-        const Vec3<S> fe = last_rot.transpose() * ext->force;
-        f = -fe;
-        n = -(last_rot.transpose() * ext->moment + load_vec3(p.ee_xyz).cross(fe));
+        const Vec3<S> fe = last_rot->transpose() * ext->force;
+        f[0] = -fe;
+        n[0] = -(last_rot->transpose() * ext->moment + load_vec3(p.ee_xyz).cross(fe));
     }
-    VecN<S, N> tau;
     for (int i = N - 1; i >= 0; --i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
         const Vec3<S>& w = m.w[i];
         const Vec3<S>& wd = m.wd[i];
-        const Vec3<S> ac = point_acceleration(m.a[i], wd, w, c);
-        Vec3<S> force, iw;
+        Vec3<S> ac, force, iw;
+        point_acceleration(m.a[i], wd, w, c, ac);
         for (int k = 0; k < 3; ++k) {
             force.coeffRef(k) = ac.coeff(k) * j.mass;
             Acc<S> acc;
@@ -111,8 +121,13 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
             iw.coeffRef(k) = acc.get();
         }
         const bool child = i < N - 1;
-        const Vec3<S> fc = child ? mat_vec(local[i + 1].rot, f) : f;  // child's force, frame i
-        Vec3<S> fi, ni;
+        const Vec3<S>& fchild = f[child_buf];
+        const Vec3<S>& nchild = n[child_buf];
+        Vec3<S>& fi = f[child_buf ^ 1];
+        Vec3<S>& ni = n[child_buf ^ 1];
+        Vec3<S> fr;  // the child's force in frame i
+        if (child) mat_vec(local[i + 1].rot, fchild, fr);
+        const Vec3<S>& fc = child ? fr : fchild;
         for (int k = 0; k < 3; ++k) {
             Acc<S> fa;
             fa.add(force.coeff(k));
@@ -124,22 +139,20 @@ VecN<S, N> inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], co
             add_cross(na, c, force, k);
             if (child) {
                 const Mat3<S>& rot = local[i + 1].rot;
-                for (int l = 0; l < 3; ++l) na.add(rot.coeff(k, l), n.coeff(l));
+                for (int l = 0; l < 3; ++l) na.add(rot.coeff(k, l), nchild.coeff(l));
                 add_cross(na, local[i + 1].pos, fc, k);
             } else {
-                na.add(n.coeff(k));
+                na.add(nchild.coeff(k));
             }
             ni.coeffRef(k) = na.get();
         }
-        f = fi;
-        n = ni;
+        child_buf ^= 1;
         if (revolute_about_z(j)) {
-            tau.coeffRef(i) = n.coeff(2);
+            tau.coeffRef(i) = ni.coeff(2);
         } else {
-            tau.coeffRef(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? f : n);
+            tau.coeffRef(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? fi : ni);
         }
     }
-    return tau;
 }
 
 template <typename S, int N>
@@ -157,9 +170,18 @@ Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
 template <typename S, int N>
 VecN<S, N> rnea(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
                 const VecN<S, N>& qdd, const Wrench<S>* ext = nullptr) {
-    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, qdd, Vec3<S>(-load_vec3(p.gravity)));
-    const Mat3<S> last = ext ? detail::last_link_rotation(local.joint) : Mat3<S>::Identity();
-    return detail::inward(p, local.joint, m, ext, last);
+    const Vec3<S> g = load_vec3(p.gravity);
+    const Vec3<S> base_acc(-g.coeff(0), -g.coeff(1), -g.coeff(2));
+    detail::Motion<S, N> m;
+    detail::outward(p, local.joint, qd, qdd, base_acc, m);
+    VecN<S, N> tau;
+    if (ext != nullptr) {
+        const Mat3<S> last = detail::last_link_rotation(local.joint);
+        detail::inward(p, local.joint, m, ext, &last, tau);
+    } else {
+        detail::inward(p, local.joint, m, ext, static_cast<const Mat3<S>*>(nullptr), tau);
+    }
+    return tau;
 }
 
 template <typename S, int N>
@@ -185,8 +207,12 @@ template <typename S, int N>
 VecN<S, N> coriolis(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd) {
     const LocalPoses<S, N> local = local_poses(p, q);
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
-    return detail::inward(p, local.joint, m, static_cast<const Wrench<S>*>(nullptr), Mat3<S>::Identity());
+    detail::Motion<S, N> m;
+    detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero(), m);
+    VecN<S, N> tau;
+    detail::inward(p, local.joint, m, static_cast<const Wrench<S>*>(nullptr), static_cast<const Mat3<S>*>(nullptr),
+                   tau);
+    return tau;
 }
 
 // M(q) by the Composite Rigid Body Algorithm (CRBA), in 3-D vectors.
@@ -336,7 +362,8 @@ template <typename S, int N>
 Eigen::Matrix<S, 6, 1> jdot_qdot(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
                                  const detail::NonDeducedT<Mat3<S>>& last_rot) {
     const VecN<S, N> zero = VecN<S, N>::Zero();
-    const detail::Motion<S, N> m = detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero());
+    detail::Motion<S, N> m;
+    detail::outward(p, local.joint, qd, zero, Vec3<S>::Zero(), m);
     const Vec3<S> e = load_vec3(p.ee_xyz);
     const Vec3<S>& w = m.w[N - 1];
     Eigen::Matrix<S, 6, 1> out;

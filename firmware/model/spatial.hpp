@@ -85,11 +85,10 @@ bool revolute_about_z(const JointParams<S>& j) {
     return j.type == JointType::kRevolute && j.axis[0] == S(0) && j.axis[1] == S(0) && j.axis[2] == S(1);
 }
 
-// R0 Rz(q): columns 0 and 1 of R0 turned by q, column 2 kept; one rounding
-// per entry.
+// R0 Rz(q) into r: columns 0 and 1 of R0 turned by q, column 2 kept; one
+// rounding per entry.
 template <typename S>
-Mat3<S> rotate_about_z(const S (&r0)[3][3], SinCos<S> sc) {
-    Mat3<S> r;
+void rotate_about_z(const S (&r0)[3][3], SinCos<S> sc, Mat3<S>& r) {
     for (int k = 0; k < 3; ++k) {
         detail::Acc<S> c0, c1;
         c0.add(r0[k][0], sc.cos);
@@ -100,16 +99,26 @@ Mat3<S> rotate_about_z(const S (&r0)[3][3], SinCos<S> sc) {
         r.coeffRef(k, 1) = c1.get();
         r.coeffRef(k, 2) = r0[k][2];
     }
-    return r;
 }
 
+// The joint's local pose at q, written into out (in place: at -Os a returned
+// pose is an out-of-line copy of its 12 entries).
 template <typename S>
-LocalPose<S> joint_pose(const JointParams<S>& j, S q) {
-    if (revolute_about_z(j)) return {rotate_about_z(j.rot, sincos_of(q)), load_vec3(j.xyz)};
+void joint_pose(const JointParams<S>& j, S q, LocalPose<S>& out) {
+    if (revolute_about_z(j)) {
+        rotate_about_z(j.rot, sincos_of(q), out.rot);
+        for (int k = 0; k < 3; ++k) out.pos.coeffRef(k) = j.xyz[k];
+        return;
+    }
     const Mat3<S> r0 = load_mat3(j.rot);
     const Vec3<S> axis = load_vec3(j.axis);
-    if (j.type == JointType::kPrismatic) return {r0, load_vec3(j.xyz) + r0 * (axis * q)};
-    return {r0 * axis_rotation(axis, sincos_of(q)), load_vec3(j.xyz)};
+    if (j.type == JointType::kPrismatic) {
+        out.rot = r0;
+        out.pos = load_vec3(j.xyz) + r0 * (axis * q);
+    } else {
+        out.rot = r0 * axis_rotation(axis, sincos_of(q));
+        out.pos = load_vec3(j.xyz);
+    }
 }
 
 // Every joint's local pose at q, computed once per tick and shared by the
@@ -123,7 +132,7 @@ struct LocalPoses {
 template <typename S, int N>
 LocalPoses<S, N> local_poses(const ChainParams<S, N>& p, const VecN<S, N>& q) {
     LocalPoses<S, N> out;
-    for (int i = 0; i < N; ++i) out.joint[i] = joint_pose(p.joints[i], q.coeff(i));
+    for (int i = 0; i < N; ++i) joint_pose(p.joints[i], q.coeff(i), out.joint[i]);
     return out;
 }
 
