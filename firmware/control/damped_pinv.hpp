@@ -4,7 +4,7 @@
 //   J^+ v      = J^T (J J^T + lambda^2 1)^-1 v
 //   lambda^2   = lambda_min^2 + lambda_max^2 (1 - (w / w0)^2)  when w < w0,
 //                lambda_min^2 otherwise;  w = sqrt(det(J J^T)) (Yoshikawa)
-//   (1 - J^+ J) z = z - J^+ (J z)
+//   (1 - J^+ J) z = z - J^+ (J z),   J^+ v + (1 - J^+ J) z = z + J^+ (v - J z)
 // lambda_min = lambda_max = 0 gives the plain pseudoinverse (J of full row
 // rank required). The R x R system is solved by LLT; it failing (rank lost
 // with too little damping) is reported, never divided through.
@@ -66,16 +66,16 @@ bool damped_pinv_apply(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R
     Eigen::Matrix<S, R, 1> vs = v;
     for (int r = 0; r < R; ++r) {
         const bool free = (free_rows & (1u << r)) != 0;
-        a(r, r) = free ? S(1) : a(r, r) + lambda2;
-        if (free) vs(r) = S(0);
+        a.coeffRef(r, r) = free ? S(1) : a.coeff(r, r) + lambda2;
+        if (free) vs.coeffRef(r) = S(0);
     }
     const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(a);
     if (llt.info() != Eigen::Success) return false;
     const Eigen::Matrix<S, R, 1> y = llt.solve(vs);
     for (int i = 0; i < N; ++i) {
         model::detail::Acc<S> acc;
-        for (int r = 0; r < R; ++r) acc.add(js(r, i), y(r));
-        out(i) = acc.get();
+        for (int r = 0; r < R; ++r) acc.add(js.coeff(r, i), y.coeff(r));  // coeff(): no bounds-check call
+        out.coeffRef(i) = acc.get();
     }
     return true;
 }
@@ -88,6 +88,20 @@ bool null_space_project(const Eigen::Matrix<S, R, N>& j, const model::VecN<S, N>
     model::VecN<S, N> back;
     if (!damped_pinv_apply(j, jz, lambda2, back, free_rows)) return false;
     out = z - back;
+    return true;
+}
+
+// out = J^+ v + (1 - J^+ J) z (the task command plus the null-space part of
+// z), as z + J^+ (v - J z): one damped solve instead of one for each term;
+// false if the solve failed.
+template <typename S, int R, int N>
+bool damped_pinv_with_null_space(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R, 1>& v,
+                                 const model::VecN<S, N>& z, S lambda2, model::VecN<S, N>& out,
+                                 uint32_t free_rows = 0) {
+    const Eigen::Matrix<S, R, 1> rest = v - j * z;
+    model::VecN<S, N> task;
+    if (!damped_pinv_apply(j, rest, lambda2, task, free_rows)) return false;
+    out = z + task;
     return true;
 }
 

@@ -71,12 +71,13 @@ public:
         const Vec6<S> jdqd = model::jdot_qdot(p, local, s.qd, poses.link_rot[N - 1]);
         const Vec6<S> y = r.a - jdqd + cfg_.kd.cwiseProduct(ed) + cfg_.kp.cwiseProduct(e);
         const S l2 = damping_squared(j, cfg_.damping);
-        model::VecN<S, N> qdd, z_null;
         const model::VecN<S, N> z = (cfg_.q_rest - s.q) * cfg_.k_null - s.qd * cfg_.k_null_damping;
-        if (!damped_pinv_apply(j, y, l2, qdd) || !null_space_project(j, z, l2, z_null))
-            return {limit_torque(model::rnea(p, local, s.qd, model::VecN<S, N>(model::VecN<S, N>::Zero())), cfg_.tau_max), true};
+        model::VecN<S, N> acc;  // J^+ y + (1 - J^+ J) z, one damped solve
+        if (!damped_pinv_with_null_space(j, y, z, l2, acc)) {
+            const model::VecN<S, N> zero = model::VecN<S, N>::Zero();  // C qd + g only
+            return {limit_torque(model::rnea(p, local, s.qd, zero), cfg_.tau_max), true};
+        }
         // B acc + C qd + g is the inverse dynamics at q'' = acc: one RNEA pass.
-        const model::VecN<S, N> acc = qdd + z_null;
         return {limit_torque(model::rnea(p, local, s.qd, acc), cfg_.tau_max), false};
     }
 

@@ -74,14 +74,16 @@ S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift, int padded = 0) {
 }
 
 // G = A A^T (rows of A) with one rounding per entry, exactly symmetric.
+// Entries through coeff(): operator() checks bounds (eigen_assert, a trap in
+// firmware), an out-of-line call per access at -Os.
 template <typename S, int R, int C>
 Eigen::Matrix<S, R, R> gram_rows(const Eigen::Matrix<S, R, C>& a) {
     Eigen::Matrix<S, R, R> g;
     for (int r = 0; r < R; ++r)
         for (int c = r; c < R; ++c) {
             Acc<S> acc;
-            for (int k = 0; k < C; ++k) acc.add(a(r, k), a(c, k));
-            g(r, c) = g(c, r) = acc.get();
+            for (int k = 0; k < C; ++k) acc.add(a.coeff(r, k), a.coeff(c, k));
+            g.coeffRef(r, c) = g.coeffRef(c, r) = acc.get();
         }
     return g;
 }
@@ -99,7 +101,7 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
         S m(0);
         for (int r = 0; r < R; ++r)
             for (int c = 0; c < C; ++c) {
-                const S v = a(r, c) < S(0) ? S(-a(r, c)) : a(r, c);
+                const S v = a.coeff(r, c) < S(0) ? S(-a.coeff(r, c)) : a.coeff(r, c);
                 if (v > m) m = v;
             }
         const S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));  // |entry| * 2^s <= bound
