@@ -6,12 +6,14 @@
 //                lambda_min^2 otherwise;  w = sqrt(det(J J^T)) (Yoshikawa)
 //   (1 - J^+ J) z = z - J^+ (J z),   J^+ v + (1 - J^+ J) z = z + J^+ (v - J z)
 // lambda_min = lambda_max = 0 gives the plain pseudoinverse (J of full row
-// rank required). The R x R system is solved by LLT; it failing (rank lost
-// with too little damping) is reported, never divided through.
+// rank required). The R x R system is solved by Cholesky (model/cholesky.hpp);
+// it failing (rank lost with too little damping) is reported, never divided
+// through.
 // Works for every scalar; sums of products through model::detail::Acc.
 #pragma once
 
 #include "control/status.hpp"
+#include "model/cholesky.hpp"
 #include "model/manipulability.hpp"
 
 namespace tauq::control {
@@ -69,9 +71,8 @@ bool damped_pinv_apply(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R
         a.coeffRef(r, r) = free ? S(1) : a.coeff(r, r) + lambda2;
         if (free) vs.coeffRef(r) = S(0);
     }
-    const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(a);
-    if (llt.info() != Eigen::Success) return false;
-    const Eigen::Matrix<S, R, 1> y = llt.solve(vs);
+    Eigen::Matrix<S, R, 1> y;
+    if (!model::cholesky_solve<S, R>(a, vs, y)) return false;
     for (int i = 0; i < N; ++i) {
         model::detail::Acc<S> acc;
         for (int r = 0; r < R; ++r) acc.add(js.coeff(r, i), y.coeff(r));  // coeff(): no bounds-check call

@@ -50,6 +50,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "model/cholesky.hpp"
 #include "model/kinematics.hpp"
 #include "model/manipulability.hpp"  // detail::gram_rows, detail::Acc
 
@@ -155,14 +156,13 @@ bool dls_step(const ChainParams<S, N>& p, const Eigen::Matrix<S, R, N>& J, const
         for (int i = 0; i < N; ++i)
             if (blocked[i]) jf.col(i).setZero();
         Eigen::Matrix<S, R, R> a = gram_rows<S, R, N>(jf);
-        for (int r = 0; r < R; ++r) a(r, r) = a(r, r) + lambda2;
-        const Eigen::LLT<Eigen::Matrix<S, R, R>> llt(a);
-        if (llt.info() != Eigen::Success) return false;
-        const Eigen::Matrix<S, R, 1> y = llt.solve(e);
+        for (int r = 0; r < R; ++r) a.coeffRef(r, r) = a.coeff(r, r) + lambda2;
+        Eigen::Matrix<S, R, 1> y;
+        if (!cholesky_solve<S, R>(a, e, y)) return false;
         for (int i = 0; i < N; ++i) {
             Acc<S> acc;
-            for (int r = 0; r < R; ++r) acc.add(jf(r, i), y(r));
-            dq(i) = acc.get();
+            for (int r = 0; r < R; ++r) acc.add(jf.coeff(r, i), y.coeff(r));
+            dq.coeffRef(i) = acc.get();
         }
         const S m = max_abs(dq);
         if (m > o.max_step) {

@@ -9,8 +9,8 @@
 // version mixes m and rad: compare values of one robot only.
 //
 // The determinant is never formed: the Gram matrix G (symmetric positive
-// semi-definite, K <= 6) is factored by LDLT with diagonal pivoting (Eigen
-// picks the largest remaining diagonal first) and w = prod_k sqrt(d_k). A
+// semi-definite, K <= 6) is factored by LDLT with diagonal pivoting (the
+// largest remaining diagonal first; detail::pivots_psd) and w = prod_k sqrt(d_k). A
 // pivot at the rounding-noise level or below (rank lost) gives w = 0 exactly;
 // otherwise, as with any Gram-matrix method, a singular value s is resolved
 // only down to about sqrt(noise of G): ~1e-8 in double.
@@ -29,9 +29,10 @@
 //    project's robots (0 of 2000 random states for rrr3 and iiwa14).
 //  - Resolution: a singular value sigma enters as d ~ sigma^2 4^k; without
 //    the scaling it would be lost below ~4e-3 (d < 1 LSB). Measured against
-//    double over the joint limits: rrr3 relative error of w p95 8e-5
-//    (w > 1e-2), position variant p95 1e-3; iiwa14 (w <= 0.16, small
-//    singular values) p95 1.5e-3 and 3.4e-4. Use it for monitoring and
+//    double over the joint limits: rrr3 relative error of w p95 5.9e-5
+//    (w > 1e-2), position variant p95 7.4e-4; iiwa14 (w <= 0.16, small
+//    singular values) p95 1.2e-3 and 3.0e-4 (Eigen's LDLT, before
+//    pivots_psd: 8.2e-5, 1.0e-3, 1.5e-3, 3.4e-4). Use it for monitoring and
 //    thresholds (e.g. "w below 1e-2"), not for precise comparisons near 0.
 // Floating scalars have no such limits beyond their own precision.
 #pragma once
@@ -47,6 +48,43 @@ namespace tauq::model {
 
 namespace detail {
 
+// The pivots d_0 >= d_1 >= ... of G = P^T L D L^T P with diagonal pivoting
+// (the largest remaining diagonal first, as Eigen's LDLT): symmetric
+// elimination on a copy, D only (L is not kept). Each Schur-complement entry
+// G_ij - l_i G_pj (l_i = G_ip / d) is one rounding. Returns the number of
+// pivots above floor_rel d_0 before the first one at or below it (then stops).
+// Why not Eigen::LDLT: on Fixed at -Os it builds L, the transpositions and an
+// L1 norm through out-of-line Block expressions, ~4x the instructions.
+template <typename S, int K>
+int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
+    Eigen::Matrix<S, K, K> w = g;
+    bool used[K] = {};
+    S floor(0);
+    for (int step = 0; step < K; ++step) {
+        int p = -1;
+        for (int i = 0; i < K; ++i)
+            if (!used[i] && (p < 0 || w.coeff(i, i) > w.coeff(p, p))) p = i;
+        const S dp = w.coeff(p, p);
+        if (step == 0) floor = floor_rel * dp;  // d_0 is the largest pivot
+        if (!(dp > floor)) return step;
+        d[step] = dp;
+        used[p] = true;
+        S l[K];
+        for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : w.coeff(i, p) / dp;
+        for (int i = 0; i < K; ++i) {
+            if (used[i]) continue;
+            for (int j = i; j < K; ++j) {
+                if (used[j]) continue;
+                Acc<S> acc;
+                acc.add(w.coeff(i, j));
+                acc.sub(l[i], w.coeff(p, j));
+                w.coeffRef(i, j) = w.coeffRef(j, i) = acc.get();
+            }
+        }
+    }
+    return K;
+}
+
 // sqrt(det(G)) * 2^(-K shift) of a symmetric positive semi-definite K x K
 // matrix G (the Gram matrix of a Jacobian scaled by 2^shift). A pivot at or
 // below the rounding noise of the factorisation counts as zero (rank lost):
@@ -57,19 +95,13 @@ namespace detail {
 template <typename S, int K>
 S sqrt_det_psd(const Eigen::Matrix<S, K, K>& g, int shift, int padded = 0) {
     using std::sqrt;
-    const Eigen::LDLT<Eigen::Matrix<S, K, K>> ldlt(g);
-    const Eigen::Matrix<S, K, 1> d = ldlt.vectorD();
-    S d_max(0);
-    for (int k = 0; k < K; ++k)
-        if (d(k) > d_max) d_max = d(k);
-    S floor(0);
-    if constexpr (!std::numeric_limits<S>::is_exact) floor = S(K) * std::numeric_limits<S>::epsilon() * d_max;
+    S floor_rel(0);
+    if constexpr (!std::numeric_limits<S>::is_exact) floor_rel = S(K) * std::numeric_limits<S>::epsilon();
+    S d[K];
+    if (pivots_psd<S, K>(g, floor_rel, d) < K) return S(0);
     const S unscale = S(1) / S(1 << shift);  // a power of two: exact in fixed point
     S w(1);
-    for (int k = 0; k < K; ++k) {
-        if (!(d(k) > floor)) return S(0);
-        w = w * (k < K - padded ? sqrt(d(k)) * unscale : sqrt(d(k)));
-    }
+    for (int k = 0; k < K; ++k) w = w * (k < K - padded ? sqrt(d[k]) * unscale : sqrt(d[k]));
     return w;
 }
 
