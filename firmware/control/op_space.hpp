@@ -46,17 +46,19 @@ struct OpSpaceConfig {
 
 namespace detail {
 
-// tau = M (J_p^-1 (y_x - J_p' qd)) + C qd + g, or C qd + g at a singularity.
+// tau = M (J_p^-1 (y_x - J_p' qd)) + C qd + g, or C qd + g at a singularity;
+// local, last_rot: the joint poses at s.q and link 2's base-frame rotation
+// (from the caller's FK).
 template <typename S>
-OpSpaceCommand<S, 3> op_space_position_torque(const model::ChainParams<S, 3>& p, const JointState<S, 3>& s,
-                                              const model::Mat3<S>& jp, const model::Vec3<S>& y_x, S det_min,
-                                              const model::VecN<S, 3>& tau_max) {
-    const model::LocalPoses<S, 3> local = model::local_poses(p, s.q);  // shared by the model calls
+OpSpaceCommand<S, 3> op_space_position_torque(const model::ChainParams<S, 3>& p, const model::LocalPoses<S, 3>& local,
+                                              const model::Mat3<S>& last_rot, const JointState<S, 3>& s,
+                                              const model::Mat3<S>& jp,
+                                              const model::Vec3<S>& y_x, S det_min, const model::VecN<S, 3>& tau_max) {
     const S det = jp.determinant();
     const S abs_det = det < S(0) ? S(-det) : det;
     if (!(abs_det > det_min))  // C qd + g only: the inverse dynamics at q'' = 0
         return {limit_torque(model::rnea(p, local, s.qd, model::VecN<S, 3>(model::VecN<S, 3>::Zero())), tau_max), true};
-    const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, local, s.qd);
+    const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, local, s.qd, last_rot);
     const model::Vec3<S> rhs = y_x - jdqd.template head<3>();
     const model::Mat3<S> jinv = jp.inverse();
     const model::VecN<S, 3> qdd = jinv * rhs;
@@ -81,14 +83,17 @@ public:
 
     OpSpaceCommand<S, 3> update(const JointState<S, 3>& s, const TaskReference3<S>& r) const {
         const model::ChainParams<S, 3>& p = *cfg_.model;
-        const model::ChainPoses<S, 3> poses = model::forward_kinematics(p, s.q);
+        // the joint poses once, for FK and the model calls (a joint not about its own z axis
+        // costs Rodrigues and a 3x3 product each time)
+        const model::LocalPoses<S, 3> local = model::local_poses(p, s.q);
+        const model::ChainPoses<S, 3> poses = model::forward_kinematics(p, local);
         const Eigen::Matrix<S, 6, 3> j = model::jacobian(p, poses);
         const model::Mat3<S> jp = j.template topRows<3>();
         const model::Vec3<S> e = r.x - poses.ee_pos;
         const model::Vec3<S> ed = r.xd - jp * s.qd;
         const model::Vec3<S> kp = effective_kp(e);
         const model::Vec3<S> y = r.xdd + cfg_.kd.cwiseProduct(ed) + kp.cwiseProduct(e);
-        return detail::op_space_position_torque(p, s, jp, y, cfg_.det_min, cfg_.tau_max);
+        return detail::op_space_position_torque(p, local, poses.link_rot[2], s, jp, y, cfg_.det_min, cfg_.tau_max);
     }
 
     // K_P' of the velocity-limiting heuristic for a task error e.
