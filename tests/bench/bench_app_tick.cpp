@@ -8,6 +8,7 @@
 // Names ROBOT.app_tick.CONTROLLER.SCALAR.
 #include "fx/eigen.hpp"
 // after fx/eigen.hpp (the firmware's Eigen configuration comes first)
+#include <cstdio>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -74,7 +75,11 @@ template <typename S, int N>
 void send(app::Application<S, N>& a, const proto::Message& m) {
     proto::Message reply{};
     a.handle(m, &reply);
-    if (reply.type != proto::MsgType::kAck) __builtin_trap();
+    if (reply.type != proto::MsgType::kAck) {
+        std::fprintf(stderr, "bench_app_tick: message %d refused in state %d, faults 0x%x\n", static_cast<int>(m.type),
+                     static_cast<int>(a.state()), static_cast<unsigned>(a.faults()));
+        __builtin_trap();
+    }
 }
 template <typename S, int N>
 void configure(app::Application<S, N>& a, ConfigItem item, std::initializer_list<int32_t> v) {
@@ -107,6 +112,25 @@ void bench_tick(benchmark::State& st, const model::ChainParams<double, N>& pd, c
     for (int i = 0; i < N; ++i) enc.configure.params.values[enc.configure.params.count++] = kCountsPerRev;
     send(*a, enc);
     configure(*a, ConfigItem::kSensors, {1, raw(200)});
+    // The arm stays still, so the supervisor's following-error and
+    // frozen-encoder monitors would latch a fault within a few ticks, and the
+    // encoder-jump monitor sees the first reading (taken before the encoder
+    // resolution is set) jump; the restart below would then be refused. Those
+    // monitors, torque saturation and the arithmetic monitor are off (0) here,
+    // the others on.
+    for (ConfigItem item : {ConfigItem::kLimitFollowing, ConfigItem::kLimitEncoderJump}) {
+        proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(item), {});
+        for (int i = 0; i < N; ++i) m.configure.params.values[m.configure.params.count++] = 0;
+        send(*a, m);
+    }
+    {
+        configure(*a, ConfigItem::kLimitTaskFollowing, {0});
+        configure(*a, ConfigItem::kLimitSaturation, {0});    // the still arm's error grows: torque clamps
+        configure(*a, ConfigItem::kArithmeticMonitor, {0});  // and Q16.16 terms of the op-space laws saturate
+        proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kLimitEncoderStuck), {0});
+        for (int i = 0; i < N; ++i) m.configure.params.values[m.configure.params.count++] = raw(1);
+        send(*a, m);
+    }
     const double wn = 10;
     app::ControllerKind kind = app::ControllerKind::kPid;
     int32_t variant = 0;
