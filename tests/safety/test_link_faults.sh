@@ -5,7 +5,7 @@
 # duplicated: no fault) and the image's counters must account for every frame
 # the host dropped, corrupted or duplicated; a duplicated-frame run must be bit-identical to SIL
 # without the fault; a 4-frame drop (inside the 5 ms comm timeout) is ridden
-# through; and a core too slow for the rate (QEMU -icount shift=6, 15.6 M
+# through; and a core too slow for the rate (QEMU -icount shift=7, 7.8 M
 # instructions/s of virtual time) latches the deadline fault.
 #   TAUQ=build/host/bin/tauq tests/safety/test_link_faults.sh [--out DIR]
 set -uo pipefail
@@ -48,9 +48,9 @@ sed -e 's/name: rrr3_frame_drop/name: rrr3_frame_drop_4/' -e 's/params: {frames:
 printf 'expect:\n  faults: {none: true}\n  final_state: run\n' >>"$out/rrr3_frame_drop_4.yaml"
 check ride_through "$tauq" pil "$out/rrr3_frame_drop_4.yaml" -o "$out/rrr3_frame_drop_4"
 
-# 4. Deadline: rrr3's ~19k-instruction tick takes 1.2 ms at 64 ns per instruction.
+# 4. Deadline: rrr3's ~9.7k-instruction tick takes 1.24 ms at 128 ns per instruction.
 deadline() {
-    "$tauq" pil "$root/host/scenarios/rrr3_js_full.yaml" --duration 0.05 --icount-shift 6 -o "$out/deadline" || return 1
+    "$tauq" pil "$root/host/scenarios/rrr3_js_full.yaml" --duration 0.05 --icount-shift 7 -o "$out/deadline" || return 1
     python3 - "$out/deadline/metrics.json" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
