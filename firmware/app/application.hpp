@@ -479,18 +479,18 @@ private:
         bool ok = false;
         switch (static_cast<TrajItem>(b.kind)) {
             case TrajItem::kHold:
-                ok = b.count == N && read_vec(b, 0, q) && inside_limits(q) && reference_.stage_hold(q);
+                ok = read_vec(b, 0, q) && inside_limits(q) && reference_.stage_hold(q);
                 break;
             case TrajItem::kJointMove:
-                ok = b.count == 2 + 4 * N && b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
+                ok = b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
                      read_vec(b, 2, q) && inside_limits(q) && read_limits(b, 2 + N, lim) &&
                      reference_.stage_joint_move(static_cast<traj::ProfileKind>(b.values[0]),
                                                  static_cast<traj::Tick>(b.values[1]), q, lim);
                 break;
             case TrajItem::kSinusoid: {
                 traj::SineParams<S, N> p;
-                ok = b.count == 4 * N;
-                for (int i = 0; ok && i < N; ++i) {
+                ok = true;
+                for (int i = 0; i < N; ++i) {
                     p.offset[i] = fx::from_raw_q16<S>(b.values[i]);
                     p.amplitude[i] = fx::from_raw_q16<S>(b.values[N + i]);
                     p.freq_hz[i] = fx::from_raw_q16<S>(b.values[2 * N + i]);
@@ -504,30 +504,29 @@ private:
                 break;
             }
             case TrajItem::kWaypointsBegin:
-                ok = b.count == 2 + 3 * N && b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
+                ok = b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
                      read_limits(b, 2, lim) &&
                      reference_.stage_waypoints_begin(static_cast<traj::ProfileKind>(b.values[0]),
                                                       static_cast<traj::Tick>(b.values[1]), lim);
                 break;
             case TrajItem::kWaypoint:
-                ok = b.count == 2 + N && b.values[0] >= 0 && b.values[1] >= 0 && read_vec(b, 2, q) &&
+                ok = b.values[0] >= 0 && b.values[1] >= 0 && read_vec(b, 2, q) &&
                      inside_limits(q) && reference_.stage_waypoint(static_cast<traj::Tick>(b.values[0]),
                                                static_cast<traj::Tick>(b.values[1]), q);
                 break;
             case TrajItem::kWaypointsEnd:
-                ok = b.count == 0 && reference_.stage_waypoints_end(q_);
+                ok = reference_.stage_waypoints_end(q_);
                 break;
             case TrajItem::kEeHold: {
                 model::Vec3<S> x;
-                ok = b.count == 3;
-                for (int i = 0; ok && i < 3; ++i) x(i) = fx::from_raw_q16<S>(b.values[i]);
-                ok = ok && reference_.stage_ee_hold(x);
+                for (int i = 0; i < 3; ++i) x(i) = fx::from_raw_q16<S>(b.values[i]);
+                ok = reference_.stage_ee_hold(x);
                 break;
             }
             case TrajItem::kLine:
             case TrajItem::kCircle: {
                 const bool circle = static_cast<TrajItem>(b.kind) == TrajItem::kCircle;
-                ok = b.count == (circle ? 11 : 7) && b.values[0] >= 0 && b.values[0] <= 2 && b.values[1] > 0 &&
+                ok = b.values[0] >= 0 && b.values[0] <= 2 && b.values[1] > 0 &&
                      b.values[2] >= 0;
                 if (!ok) break;
                 const auto v3 = [&](int at) {
@@ -543,7 +542,7 @@ private:
                 break;
             }
             case TrajItem::kStartDelay:
-                ok = b.count == 1 && b.values[0] >= 0;
+                ok = b.values[0] >= 0;
                 if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
                 break;
             default:
