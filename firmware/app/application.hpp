@@ -80,7 +80,7 @@ public:
             case proto::MsgType::kReset: e = reset(); break;
             default: e = proto::Error::kUnknownKind; break;  // not a command
         }
-        count(e);
+        count_answer(e);
         if (e == proto::Error::kNone) {
             reply->type = proto::MsgType::kAck;
             reply->ack.acked_seq = in.seq;
@@ -178,7 +178,8 @@ public:
     uint32_t ticks() const { return ticks_; }
 
 private:
-    void count(proto::Error e) {
+    // app::CommandCounters: every command once, by its answer.
+    void count_answer(proto::Error e) {
         switch (e) {
             case proto::Error::kNone: ++counters_.acked; break;
             case proto::Error::kBadPayload: ++counters_.bad_payload; break;
@@ -545,8 +546,7 @@ private:
                 ok = b.values[0] >= 0;
                 if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
                 break;
-            default:
-                return proto::Error::kUnknownKind;
+            default: break;  // not reached: trajectory_count() refused unknown kinds
         }
         return ok ? proto::Error::kNone : proto::Error::kBadValue;
     }
