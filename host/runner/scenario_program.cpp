@@ -57,11 +57,16 @@ public:
         r.t = static_cast<double>(k) / sc_.rate_hz;
         r.q = q;
         r.qd = qd;
+        r.q_des.resize(N);
+        r.qd_des.resize(N);
+        r.tau.resize(N);
+        r.tau_raw.resize(N);
         for (int i = 0; i < N; ++i) {
-            r.q_des.push_back(t.q_des[i] / 65536.0);
-            r.qd_des.push_back(t.qd_des[i] / 65536.0);
-            r.tau.push_back(t.tau[i] / 65536.0);
-            r.tau_raw.push_back(t.tau[i]);
+            const auto j = static_cast<std::size_t>(i);
+            r.q_des[j] = t.q_des[i] / 65536.0;
+            r.qd_des[j] = t.qd_des[i] / 65536.0;
+            r.tau[j] = t.tau[i] / 65536.0;
+            r.tau_raw[j] = t.tau[i];
         }
         r.e_norm = t.e_norm / 65536.0;
         r.state = app::state_name(static_cast<app::State>(t.state));

@@ -1,5 +1,5 @@
 // CRC-16/IBM-3740 of the wire protocol: the catalogue check value, hand
-// vectors (computed bit by bit, independently of the nibble table), the
+// vectors (computed bit by bit, independently of the lookup table), the
 // incremental form, and the zero residue of a non-reflected CRC.
 #include <cstdio>
 #include <cstring>
