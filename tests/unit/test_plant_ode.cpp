@@ -79,10 +79,13 @@ struct Comparison {
 };
 
 template <int N>
-Comparison closed_loop(const char* robot, const VecN<double, N>& q0, const VecN<double, N>& amp) {
+Comparison closed_loop(const char* robot, const VecN<double, N>& q0, const VecN<double, N>& amp,
+                       int ode_substeps = PlantOptions().substeps) {
     const Chain chain = chain_of(robot);
     const Tracker<N> ctl{plant::to_params<N>(chain), q0, amp};
-    OdePlant ode(chain);
+    PlantOptions opts;
+    opts.substeps = ode_substeps;
+    OdePlant ode(chain, opts);
     ReferencePlant ref(chain);
     ode.reset(q0.data());
     ref.reset(q0.data());
@@ -101,14 +104,24 @@ Comparison closed_loop(const char* robot, const VecN<double, N>& q0, const VecN<
     }
     assert_int_equal(ode.saturated_ticks(), 0);
     const Comparison c{std::sqrt(sum2 / ticks), max_err, ode_wall / 2.0};
-    printf("[plant] %s closed loop ODE vs RK4 over 2 s: joint RMS %.4f mrad (mm), max %.4f mrad (mm); ODE %.2f ms per simulated s\n",
-           robot, c.rms_rad * 1e3, c.max_rad * 1e3, c.wall_s_per_sim_s * 1e3);
+    printf("[plant] %s closed loop ODE at %d substep(s) per tick vs RK4 over 2 s: joint RMS %.4f mrad (mm), max %.4f mrad (mm); "
+           "ODE %.2f ms per simulated s\n",
+           robot, ode_substeps, c.rms_rad * 1e3, c.max_rad * 1e3, c.wall_s_per_sim_s * 1e3);
     return c;
 }
 
 void test_closed_loop_rrr3(void** /*state*/) {
     const Comparison c =
         closed_loop<3>("rrr3", VecN<double, 3>(0.3, 0.8, -0.5), VecN<double, 3>(0.6, -0.4, 0.5));
+    assert_true(c.rms_rad <= 1e-3);
+}
+
+// The rrr3 seed scenarios run the ODE plant at one substep per tick
+// (host/scenarios/rrr3_*.yaml, plant: substeps: 1): it must meet the same
+// bounds there.
+void test_closed_loop_rrr3_one_substep(void** /*state*/) {
+    const Comparison c =
+        closed_loop<3>("rrr3", VecN<double, 3>(0.3, 0.8, -0.5), VecN<double, 3>(0.6, -0.4, 0.5), 1);
     assert_true(c.rms_rad <= 1e-3);
 }
 
@@ -156,6 +169,13 @@ void swing_both(const char* robot, const VecN<double, N>& q0) {
 }
 
 void test_energy_drift_rrr3(void** /*state*/) { swing_both<3>("rrr3", VecN<double, 3>(0.3, 0.8, -0.5)); }
+
+void test_energy_drift_rrr3_one_substep(void** /*state*/) {
+    PlantOptions opts;
+    opts.substeps = 1;
+    OdePlant ode(chain_of("rrr3"), opts);
+    assert_true(swing_drift<3>(ode, "rrr3 ODE (1 substep)", VecN<double, 3>(0.3, 0.8, -0.5)) <= 1e-3);
+}
 
 void test_energy_drift_iiwa14(void** /*state*/) {
     VecN<double, 7> q0;
@@ -436,9 +456,11 @@ void test_brake_holds(void** /*state*/) {
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_closed_loop_rrr3),
+        cmocka_unit_test(test_closed_loop_rrr3_one_substep),
         cmocka_unit_test(test_closed_loop_iiwa14),
         cmocka_unit_test(test_closed_loop_rprp4),
         cmocka_unit_test(test_energy_drift_rrr3),
+        cmocka_unit_test(test_energy_drift_rrr3_one_substep),
         cmocka_unit_test(test_energy_drift_iiwa14),
         cmocka_unit_test(test_initial_velocity),
         cmocka_unit_test(test_static_gravity_hold),
