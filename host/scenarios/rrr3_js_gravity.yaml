@@ -14,11 +14,6 @@ controller:
 reference:
   kind: step
   q: [pi, pi, pi/2]
-# The plant at one ODE substep per 1 ms tick: rrr3 meets the plant's accuracy
-# bounds there (docs/plant.md: 0.0077 mrad RMS from the RK4 reference plant,
-# energy drift 5.6e-5 of sum m g l) at a quarter of the default 4's cost.
-plant:
-  substeps: 1
 sensors:
   kind: ideal
 # Supervisor: seed 001 (c) has no velocity limit: gravity compensation alone swings the arm at 2.7x the URDF's 15 rad/s.

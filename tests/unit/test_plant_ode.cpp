@@ -116,9 +116,9 @@ void test_closed_loop_rrr3(void** /*state*/) {
     assert_true(c.rms_rad <= 1e-3);
 }
 
-// The rrr3 seed scenarios run the ODE plant at one substep per tick
-// (host/scenarios/rrr3_*.yaml, plant: substeps: 1): it must meet the same
-// bounds there.
+// A scenario may ask for fewer substeps (plant: substeps); rrr3 still meets
+// the same bounds at one (docs/plant.md has what one costs on the violent
+// seed steps).
 void test_closed_loop_rrr3_one_substep(void** /*state*/) {
     const Comparison c =
         closed_loop<3>("rrr3", VecN<double, 3>(0.3, 0.8, -0.5), VecN<double, 3>(0.6, -0.4, 0.5), 1);
