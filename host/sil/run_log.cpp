@@ -2,6 +2,7 @@
 #include "host/sil/run_log.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -10,10 +11,19 @@
 namespace tauq::sil {
 namespace {
 
+// printf's %.9g, by std::to_chars (the same text: general format, 9
+// significant digits), several times faster than snprintf: writing log.csv
+// had taken longer than the run it records.
 void append_double(std::string& out, double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    out += buf;
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+    out.append(buf, r.ptr);
+}
+
+void append_int(std::string& out, long long v) {
+    char buf[24];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
 }
 
 void append_header(std::string& out, int dof) {
@@ -32,7 +42,10 @@ void append_row(std::string& out, const TickRecord& r) {
             append_double(out, x);
         }
     }
-    for (int32_t raw : r.tau_raw) out += "," + std::to_string(raw);
+    for (int32_t raw : r.tau_raw) {
+        out += ',';
+        append_int(out, raw);
+    }
     for (const double* v : {r.x, r.x_des}) {
         for (int a = 0; a < 3; ++a) {
             out += ',';
@@ -41,7 +54,11 @@ void append_row(std::string& out, const TickRecord& r) {
     }
     out += ',';
     append_double(out, r.e_norm);
-    out += "," + r.state + "," + std::to_string(r.fault) + "\n";
+    out += ',';
+    out += r.state;
+    out += ',';
+    append_int(out, r.fault);
+    out += '\n';
 }
 
 }  // namespace
