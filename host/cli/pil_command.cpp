@@ -16,6 +16,7 @@
 #include "host/cli/input_error.hpp"
 #include "host/cli/model_command.hpp"
 #include "host/cli/run_report.hpp"
+#include "host/cli/substeps_option.hpp"
 #include "host/runner/pil_runner.hpp"
 #include "host/runner/qemu_process.hpp"
 #include "host/scenario/scenario_loader.hpp"
@@ -33,6 +34,7 @@ struct PilCliOptions {
     std::string image;  // empty: the built image of the scenario's robot
     int icount_shift = 0;
     double duration_s = 0;  // 0: the scenario's
+    SubstepsOption substeps;
     double timeout_s = 5;
     bool gdb = false;
     std::string machine = "mps2-an385";
@@ -113,7 +115,8 @@ void show_progress(double fraction) {
 void run(const PilCliOptions& o) {
     scenario::LoadOptions options;
     options.robots_dir = robots_dir();
-    const scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    const std::string substeps_note = apply_substeps(o.substeps, &sc);
     runner::PilOptions po;
     po.qemu = o.qemu;
     po.image = o.image.empty() ? default_image(sc.robot) : o.image;
@@ -137,7 +140,8 @@ void run(const PilCliOptions& o) {
         std::fprintf(stderr, "QEMU starts halted; attach with:\n  gdb-multiarch %s -ex 'target remote localhost:1234'\n",
                      po.image.c_str());
     const bool tty = !o.gdb && isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
-    const runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
+    runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
+    if (!substeps_note.empty()) r.notes.push_back(substeps_note);
     if (tty) std::fprintf(stderr, "\r        \r");
     std::error_code mk;
     fs::create_directories(dir, mk);
@@ -166,6 +170,7 @@ void add_pil_command(CLI::App& app) {
     cmd->add_option("--image", o->image,
                     "control image ELF (default: build/target/mps2-an385/<robot>/tauq-fw.elf next to this tauq, "
                     "or under $TAUQ_TARGET_DIR)");
+    add_substeps_option(cmd, &o->substeps);
     cmd->add_option("--duration", o->duration_s, "run only the first S seconds of the scenario (default: all; a shorter run skips its expect: bounds)");
     cmd->add_option("--timeout", o->timeout_s, "seconds (host wall clock) to wait for each reply (default: 5)");
     cmd->add_option("--icount-shift", o->icount_shift, "QEMU -icount shift=S: one instruction = 2^S ns (default 0)");

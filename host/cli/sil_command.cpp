@@ -14,6 +14,7 @@
 #include "host/cli/input_error.hpp"
 #include "host/cli/model_command.hpp"
 #include "host/cli/run_report.hpp"
+#include "host/cli/substeps_option.hpp"
 #include "host/runner/sil_runner.hpp"
 #include "host/scenario/scenario_loader.hpp"
 
@@ -26,6 +27,7 @@ struct SilOptions {
     std::string file;
     std::string out;
     std::string scalar;  // empty: the scenario's
+    SubstepsOption substeps;
 };
 
 scenario::Scalar parse_scalar(const std::string& s) {
@@ -45,11 +47,13 @@ void run(const SilOptions& o) {
     const scenario::Scalar chosen = given ? parse_scalar(o.scalar) : scenario::Scalar::kFixed;
     scenario::LoadOptions options;
     options.robots_dir = robots_dir();
-    const scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    scenario::Scenario sc = scenario::load_scenario(o.file, options);
+    const std::string substeps_note = apply_substeps(o.substeps, &sc);
     const scenario::Scalar scalar = given ? chosen : sc.scalar;
     const fs::path dir = o.out.empty() ? fs::path("out") / sc.name : fs::path(o.out);
     const bool tty = isatty(STDERR_FILENO) != 0 && sc.ticks >= 20000;
-    const runner::SilResult r = runner::run_sil(sc, scalar, tty ? show_progress : nullptr);
+    runner::SilResult r = runner::run_sil(sc, scalar, tty ? show_progress : nullptr);
+    if (!substeps_note.empty()) r.notes.push_back(substeps_note);
     if (tty) std::fprintf(stderr, "\r        \r");
     report_run(sc, r, dir.string());
 }
@@ -63,6 +67,7 @@ void add_sil_command(CLI::App& app) {
     cmd->add_option("scenario", o->file, "scenario file (YAML, docs/scenario-format.md)")->required();
     cmd->add_option("-o,--out", o->out, "output directory (default: out/<scenario name>)");
     cmd->add_option("--scalar", o->scalar, "fixed, double or float (default: the scenario's, else fixed)");
+    add_substeps_option(cmd, &o->substeps);
     cmd->callback([o] { run(*o); });
 }
 

@@ -522,6 +522,7 @@ sil::RunInfo ScenarioProgram::info(scenario::Scalar scalar, double wall_time_s, 
     info.scalar = scenario::scalar_name(scalar);
     info.duration_s = sc.duration_s;
     info.ticks = static_cast<uint64_t>(sc.ticks);
+    info.plant_substeps = sc.plant.substeps;
     info.wall_time_s = wall_time_s;
     info.step_reference = sc.reference.kind == scenario::ReferenceKind::kStep && !p.step_target_.empty();
     if (info.step_reference) {

@@ -138,6 +138,7 @@ RunMetrics compute_metrics(const RunLog& log, const RunInfo& info) {
     m.scalar = info.scalar;
     m.duration_s = info.duration_s;
     m.ticks = info.ticks;
+    m.plant_substeps = info.plant_substeps;
     joint_errors(log, m);
     step_response(log, info, m);
     ee_errors(log, m);

@@ -19,6 +19,7 @@ struct RunInfo {
     std::string scenario, robot, controller, scalar;
     double duration_s = 0;
     uint64_t ticks = 0;
+    int plant_substeps = 0;  // ODE steps per control tick (0: not known)
     double wall_time_s = 0;
     bool step_reference = false;
     std::vector<double> q_start, q_target;  // step references: the step, per joint
@@ -32,6 +33,7 @@ struct RunMetrics {
     std::string scenario, robot, controller, scalar;
     double duration_s = 0;
     uint64_t ticks = 0;
+    int plant_substeps = 0;  // ODE steps per control tick (0: not known)
     std::vector<double> rms_joint_error_rad, max_joint_error_rad;  // [dof]
     std::vector<double> overshoot_pct;                             // [dof], step references only (else empty)
     double settling_time_s = 0;

@@ -66,6 +66,7 @@ std::string metrics_json(const RunMetrics& m) {
       << "  \"scalar\": " << json_quote(m.scalar) << ",\n"
       << "  \"duration_s\": " << json_number(m.duration_s) << ",\n"
       << "  \"ticks\": " << m.ticks << ",\n"
+      << "  \"plant_substeps\": " << m.plant_substeps << ",\n"
       << "  \"rms_joint_error_rad\": " << json_numbers(m.rms_joint_error_rad) << ",\n"
       << "  \"max_joint_error_rad\": " << json_numbers(m.max_joint_error_rad) << ",\n"
       << "  \"overshoot_pct\": " << json_numbers(m.overshoot_pct) << ",\n"
@@ -105,6 +106,7 @@ RunMetrics read_metrics_json(const std::string& path) {
     m.scalar = r.text("scalar");
     m.duration_s = r.number("duration_s");
     m.ticks = r.count("ticks");
+    if (root.find("plant_substeps") != nullptr) m.plant_substeps = static_cast<int>(r.count("plant_substeps"));
     m.rms_joint_error_rad = r.numbers("rms_joint_error_rad");
     m.max_joint_error_rad = r.numbers("max_joint_error_rad");
     m.overshoot_pct = r.numbers("overshoot_pct");

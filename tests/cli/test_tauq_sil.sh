@@ -59,6 +59,32 @@ for r in rows[:50]:
 assert rows[-1]["state"] == "run" and all(r["fault"] == "0" for r in rows)
 print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$tmp/full_fixed/log.csv"
 
+# --substeps: the plant's steps per tick for one run, recorded in metrics.json.
+# Fewer are a first-order (ODE semi-implicit Euler) approximation of more:
+# 1 and 4 substeps must both stay near 16, 4 nearer than 1.
+for n in 1 16; do
+    if expect_ok "--substeps $n" sil "$scen/rrr3_js_full.yaml" -o "$tmp/sub_$n" --substeps $n; then
+        if grep -q "plant: $n ODE substep(s) per tick (--substeps; the scenario's: 4)" "$tmp/out"; then
+            pass "--substeps $n: the run says so: $(grep -m1 'plant:' "$tmp/out")"
+        else
+            fail "--substeps $n: no note of it in the summary" "$(cat "$tmp/out")"
+        fi
+    fi
+done
+check_py "--substeps: recorded and convergent (rrr3_js_full)" '
+import csv, json, sys
+m = {n: json.load(open(sys.argv[i])) for n, i in ((1, 1), (4, 2), (16, 3))}
+assert [m[n]["plant_substeps"] for n in (1, 4, 16)] == [1, 4, 16], [m[n]["plant_substeps"] for n in (1, 4, 16)]
+logs = {n: list(csv.DictReader(open(sys.argv[i]))) for n, i in ((1, 4), (4, 5), (16, 6))}
+cols = ["q1", "q2", "q3"]
+dev = {n: max(abs(float(a[c]) - float(b[c])) for a, b in zip(logs[n], logs[16]) for c in cols) for n in (1, 4)}
+assert dev[4] < dev[1] < 0.2, dev
+settle = {n: m[n]["settling_time_s"] for n in (1, 4, 16)}
+assert abs(settle[4] - settle[16]) < abs(settle[1] - settle[16]) < 0.05, settle
+print("max |q - q(16 substeps)|: 1 substep %.4f rad, 4: %.4f rad; settling 1/4/16: %.4f/%.4f/%.4f s"
+      % (dev[1], dev[4], settle[1], settle[4], settle[16]))' "$tmp/sub_1/metrics.json" "$tmp/full_fixed/metrics.json" \
+    "$tmp/sub_16/metrics.json" "$tmp/sub_1/log.csv" "$tmp/full_fixed/log.csv" "$tmp/sub_16/log.csv"
+
 for s in rrr3_js_gravity rrr3_js_decentral omni3_js_id omni3_js_id_load planar2_pdg_setpoint rrr3_js_move_scurve \
     rrr3_os_a rrr3_os_vlimit omni3_impedance_over omni3_os_traj_id iiwa14_os_circle_trap iiwa14_clik_line_trap; do
     if expect_ok "$s" sil "$scen/$s.yaml" -o "$tmp/$s"; then
@@ -76,6 +102,8 @@ expect_error "missing file" "cannot open" sil "$tmp/none.yaml" -o "$tmp/w/none"
 printf 'robot: iiwa14\nduration_s: 1\ninitial: {q: [0, 0.6, 0, -1.2, 0, 0.9, 0]}\ncontroller: {kind: impedance, wn: 10, zeta: 1}\nreference: {kind: step, ee: [0.5, 0, 0.6]}\n' >"$tmp/imp7.yaml"
 expect_error "controller not for this arm" "impedance runs on 3-joint arms" sil "$tmp/imp7.yaml" -o "$tmp/w/imp7"
 expect_error "bad scalar" "--scalar" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/bad" --scalar half
+expect_error "--substeps 0" "substeps.*1.*1000" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/sub0" --substeps 0
+expect_error "--substeps 1001" "substeps.*1.*1000" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/sub1001" --substeps 1001
 printf 'robot: rrr3\nduration_s: 1\ninitial: {q: [0, 0, 0]}\ncontroller: {kind: pd, kp: 10, kd: 1}\nreference: {kind: step, q: [0, 0, 9]}\n' >"$tmp/limits.yaml"
 expect_error "step outside the joint limits" "limits|outside" sil "$tmp/limits.yaml" -o "$tmp/w/limits"
 if [ -z "$(ls -A "$tmp/w")" ]; then
