@@ -350,12 +350,12 @@ def tables(figs, context, loads):
     t["sil"] = rows
 
     rows = ["| robot | ODE plant, 4 substeps | 2 substeps | 1 substep | firmware tick Q16.16 | firmware tick double "
-            "| telemetry frame | log record | log record, moved |", "|---|---|---|---|---|---|---|---|---|"]
+            "| telemetry frame | tick sample (in the loop) | log record (after the loop) |", "|---|---|---|---|---|---|---|---|---|"]
     main_tick = {"rrr3": "computed_torque", "omni3": "pid", "iiwa14": "op_space_pose"}
     for r in ROBOTS:
         cells = [val(f"{r}.plant_tick.substeps{k}") for k in (4, 2, 1)]
         cells += [val(f"{r}.app_tick.{main_tick[r]}.fixed"), val(f"{r}.app_tick.{main_tick[r]}.double")]
-        cells += [val(f"{r}.telemetry_frame"), val(f"{r}.log_record"), val(f"{r}.log_record_moved")]
+        cells += [val(f"{r}.telemetry_frame"), val(f"{r}.tick_sample"), val(f"{r}.log_record")]
         rows.append(f"| {r} | " + " | ".join(fmt_ns(x) for x in cells) + " |")
     t["sil-parts"] = rows
 

@@ -5,18 +5,21 @@
 //    its HAL backend, under constant torques;
 //  - ROBOT.telemetry_frame: one TELEMETRY message encoded by the
 //    firmware's endpoint and decoded byte by byte by the host's;
-//  - ROBOT.log_record: one tick's sil::TickRecord filled as the SIL runner
-//    fills it and added to the run log (host/sil/run_log.cpp);
-//    ROBOT.log_record_moved: the same with reserved vectors, moved into a
-//    reserved log (what the runner could do).
+//  - ROBOT.tick_sample: what the SIL run loop keeps of a tick, a
+//    runner::TickSample filled from the plant state and the telemetry and
+//    added to a reserved vector (host/runner/tick_sample.hpp);
+//  - ROBOT.log_record: one tick's sil::TickRecord filled and added to the
+//    run log (host/sil/run_log.cpp), which the runner does after the loop.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "host/runner/tick_sample.hpp"
 #include "host/sil/run_log.hpp"
 #include "plant/ode_plant.hpp"
 #include "plant/plant_backend.hpp"
@@ -79,16 +82,15 @@ void telemetry_frame(benchmark::State& st, int dof) {
     }
 }
 
-// As host/runner/sil_runner.cpp fills a record per tick (vectors pushed back
-// joint by joint), then RunLog::add; `moved`: the same with the vectors
-// reserved, the log reserved for the run and the record moved into it. The
-// log grows as in a run; a new one is made every kRestartTicks records (not
-// timed) to bound memory.
-void log_record(benchmark::State& st, int dof, bool moved) {
+// The log grows as in a run; a new one is made every kRestartTicks records
+// (not timed) to bound memory, so its pages are mostly reused: a real run
+// also pays for first touching them (about 13 us per 4 KiB page on the build
+// machine, a VM).
+void log_record(benchmark::State& st, int dof) {
     const std::vector<double> q(static_cast<size_t>(dof), 0.5), qd(static_cast<size_t>(dof), -0.1);
     const auto fresh_log = [&] {
         auto log = std::make_unique<sil::RunLog>(dof);
-        if (moved) log->reserve(kRestartTicks);
+        log->reserve(kRestartTicks);
         return log;
     };
     auto log = fresh_log();
@@ -98,29 +100,43 @@ void log_record(benchmark::State& st, int dof, bool moved) {
         r.t = static_cast<double>(k) / 1000;
         r.q = q;
         r.qd = qd;
-        if (moved) {
-            for (std::vector<double>* v : {&r.q_des, &r.qd_des, &r.tau}) v->reserve(static_cast<size_t>(dof));
-            r.tau_raw.reserve(static_cast<size_t>(dof));
-        }
-        for (int i = 0; i < dof; ++i) {
-            r.q_des.push_back(0.25 * i);
-            r.qd_des.push_back(0.5);
-            r.tau.push_back(1.5);
-            r.tau_raw.push_back(98304);
-        }
+        r.q_des.assign(static_cast<size_t>(dof), 0.25);
+        r.qd_des.assign(static_cast<size_t>(dof), 0.5);
+        r.tau.assign(static_cast<size_t>(dof), 1.5);
+        r.tau_raw.assign(static_cast<size_t>(dof), 98304);
         r.e_norm = 1e-3;
         r.state = "run";
-        if (moved) {
-            log->add(std::move(r));
-        } else {
-            log->add(r);
-        }
+        log->add(std::move(r));
         if (++k % kRestartTicks == 0) {
             st.PauseTiming();
             log = fresh_log();
             st.ResumeTiming();
         }
     }
+}
+
+// The same growth for what the run loop keeps (runner::TickSample).
+template <int N>
+void tick_sample(benchmark::State& st) {
+    const std::vector<double> q(N, 0.5), qd(N, -0.1);
+    proto::Telemetry tel{};
+    tel.n = N;
+    for (int i = 0; i < N; ++i) tel.q_des[i] = tel.qd_des[i] = tel.tau[i] = 98304 + i;
+    std::vector<runner::TickSample<N>> samples;
+    samples.reserve(kRestartTicks);
+    for (auto _ : st) {
+        runner::TickSample<N> s;
+        std::copy_n(q.begin(), N, s.q.begin());
+        std::copy_n(qd.begin(), N, s.qd.begin());
+        s.keep(tel);
+        samples.push_back(s);
+        if (samples.size() == kRestartTicks) {
+            st.PauseTiming();
+            samples.clear();
+            st.ResumeTiming();
+        }
+    }
+    benchmark::DoNotOptimize(samples.data());
 }
 
 const bool registered = [] {
@@ -132,10 +148,10 @@ const bool registered = [] {
         const int dof = std::string(robot) == "iiwa14" ? 7 : 3;
         benchmark::RegisterBenchmark((std::string(robot) + ".telemetry_frame").c_str(),
                                      [dof](benchmark::State& st) { telemetry_frame(st, dof); });
-        for (const bool moved : {false, true}) {
-            benchmark::RegisterBenchmark((std::string(robot) + (moved ? ".log_record_moved" : ".log_record")).c_str(),
-                                         [dof, moved](benchmark::State& st) { log_record(st, dof, moved); });
-        }
+        benchmark::RegisterBenchmark((std::string(robot) + ".log_record").c_str(),
+                                     [dof](benchmark::State& st) { log_record(st, dof); });
+        benchmark::RegisterBenchmark((std::string(robot) + ".tick_sample").c_str(),
+                                     dof == 7 ? tick_sample<7> : tick_sample<3>);
     }
     return true;
 }();
