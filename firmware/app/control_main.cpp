@@ -20,6 +20,28 @@
 
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
+#include "model/bound_params.hpp"
+
+#ifndef TAUQ_ROBOT
+#error "build with -DTAUQ_ROBOT=<robot> (a namespace of build/gen/robots/<robot>.gen.hpp)"
+#endif
+#define TAUQ_STRINGIFY2(x) #x
+#define TAUQ_STRINGIFY(x) TAUQ_STRINGIFY2(x)
+#include TAUQ_STRINGIFY(robots/TAUQ_ROBOT.gen.hpp)
+
+#ifndef TAUQ_SCALAR
+// The image's one robot, bound before any model code is instantiated: the
+// model folds its table's constants (model/bound_params.hpp). The bound
+// (flattened, unrolled) RNEA costs 2-4 KB of flash per joint: up to 3
+// joints; iiwa14's 7 would not fit in 64 KiB, and it stays unbound.
+constexpr int kMaxBoundJoints = 3;
+template <>
+struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
+    static constexpr const ChainParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof>* kParams =
+        tauq::robots::TAUQ_ROBOT::kDof <= kMaxBoundJoints ? &tauq::robots::TAUQ_ROBOT::kParamsQ16 : nullptr;
+};
+#endif
+
 #include "app/application.hpp"
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
@@ -31,13 +53,6 @@
 #ifdef TAUQ_BENCH
 #include "mps2-an385/stack_paint.hpp"
 #endif
-
-#ifndef TAUQ_ROBOT
-#error "build with -DTAUQ_ROBOT=<robot> (a namespace of build/gen/robots/<robot>.gen.hpp)"
-#endif
-#define TAUQ_STRINGIFY2(x) #x
-#define TAUQ_STRINGIFY(x) TAUQ_STRINGIFY2(x)
-#include TAUQ_STRINGIFY(robots/TAUQ_ROBOT.gen.hpp)
 
 namespace {
 

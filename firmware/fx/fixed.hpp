@@ -27,25 +27,30 @@ namespace detail {
 constexpr int32_t kRawMax = std::numeric_limits<int32_t>::max();
 constexpr int32_t kRawMin = std::numeric_limits<int32_t>::min();
 
+// The clamp of saturate(), out of line and cold: results rarely saturate,
+// and inlined after every product and sum it was a third of the model code.
+#if defined(__GNUC__)
+[[gnu::noinline, gnu::cold]]
+#endif
+inline int32_t saturate_clamp(int64_t v) {
+    raise(kSaturated);
+    return v > 0 ? kRawMax : kRawMin;
+}
+
 // Narrows an int64 to int32, clamping (and flagging) what does not fit.
 TAUQ_FX_INLINE constexpr int32_t saturate(int64_t v) {
-    if (v > kRawMax) {
-        raise(kSaturated);
-        return kRawMax;
-    }
-    if (v < kRawMin) {
-        raise(kSaturated);
-        return kRawMin;
-    }
+    if (v != static_cast<int32_t>(v)) return saturate_clamp(v);
     return static_cast<int32_t>(v);
 }
 
 // v / 2^shift rounded to nearest, ties away from zero (keeps odd symmetry:
 // round(-x) == -round(x)). |v| must be < 2^63 - 2^(shift-1).
+// Branch-free: for v < 0, -floor((-v + h) / 2^s) = floor((v + h - 1) / 2^s)
+// (h = 2^(s-1)), so both signs are one add of h - [v < 0] and a shift.
 TAUQ_FX_INLINE constexpr int64_t round_shift(int64_t v, int shift) {
     if (shift <= 0) return v;
     const int64_t half = int64_t{1} << (shift - 1);
-    return v >= 0 ? (v + half) >> shift : -((-v + half) >> shift);
+    return (v + half + (v >> 63)) >> shift;
 }
 
 // Parses a decimal literal (digits, optional '.', optional e/E exponent) into

@@ -56,11 +56,8 @@ struct Acc<fx::Fixed<F>> {
     TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
     TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
     TAUQ_ACC_INLINE fx::Fixed<F> get() const {
-        // round to nearest, ties away from zero (fx::detail::round_shift), by a constant shift
-        constexpr int kShift = F - kGuard;
-        constexpr int64_t kHalf = int64_t{1} << (kShift - 1);
-        const int64_t r = sum >= 0 ? (sum + kHalf) >> kShift : -((-sum + kHalf) >> kShift);
-        return fx::Fixed<F>::from_raw(fx::detail::saturate(r));
+        // round to nearest, ties away from zero, by a constant shift
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kGuard)));
     }
 };
 

@@ -3,6 +3,7 @@
 // tau = M(q) q'' + C(q, q') q' + g(q) - J(q)^T w_ext.
 #pragma once
 
+#include "model/bound_params.hpp"
 #include "model/fused_products.hpp"
 #include "model/kinematics.hpp"
 #include "model/spatial.hpp"
@@ -41,14 +42,14 @@ struct Motion {  // per-link velocity/acceleration, each in its own link frame
 // revolute joint about its own z axis adds its rate and acceleration to
 // single entries instead of an axis product. Each link's vectors are written
 // where they are kept and read back from there by the next link (no copies).
-template <typename S, int N>
+template <bool kUnrolled = false, typename S, int N>
 void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const VecN<S, N>& qd,
              const VecN<S, N>& qdd, const NonDeducedT<Vec3<S>>& base_acc, Motion<S, N>& m) {
     const Vec3<S> zero(S(0), S(0), S(0));
     const Vec3<S>* w = &zero;  // the parent's w, wd, a (the base: at rest)
     const Vec3<S>* wd = &zero;
     const Vec3<S>* a = &base_acc;
-    for (int i = 0; i < N; ++i) {
+    for_index<kUnrolled, N, false>([&](int i) {
         const JointParams<S>& j = p.joints[i];
         const Mat3<S>& rot = local[i].rot;
         Vec3<S>& wi = m.w[i];
@@ -61,11 +62,11 @@ void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const V
         if (revolute_about_z(j)) {
             // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
             Acc<S> x, y, z;
-            for (int k = 0; k < 3; ++k) {
+            for_index<kUnrolled, 3, false>([&](int k) {
                 x.add(rot.coeff(k, 0), wd->coeff(k));
                 y.add(rot.coeff(k, 1), wd->coeff(k));
                 z.add(rot.coeff(k, 2), wd->coeff(k));
-            }
+            });
             x.add(wi.coeff(1), qd.coeff(i));
             y.sub(wi.coeff(0), qd.coeff(i));
             z.add(qdd.coeff(i));
@@ -87,7 +88,7 @@ void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const V
         w = &wi;
         wd = &wdi;
         a = &ai;
-    }
+    });
 }
 
 // Inward pass: joint forces into tau from the link motions; optional
@@ -96,7 +97,7 @@ void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const V
 // child's wrench carried in, are each one sum:
 //   f_i = m a_c + R f,   n_i = I wd + w x (I w) + c x (m a_c) + R n + p x (R f).
 // The child's wrench and link i's are two alternating buffers (no copies).
-template <typename S, int N>
+template <bool kUnrolled = false, typename S, int N>
 void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Motion<S, N>& m,
             const Wrench<S>* ext, const Mat3<S>* last_rot, VecN<S, N>& tau) {
     Vec3<S> f[2] = {Vec3<S>(S(0), S(0), S(0)), Vec3<S>(S(0), S(0), S(0))};  // exerted on link i+1 by link i,
@@ -107,19 +108,19 @@ void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Mo
         f[0] = -fe;
         n[0] = -(last_rot->transpose() * ext->moment + load_vec3(p.ee_xyz).cross(fe));
     }
-    for (int i = N - 1; i >= 0; --i) {
+    for_index<kUnrolled, N, true>([&](int i) {
         const JointParams<S>& j = p.joints[i];
         const Vec3<S> c = load_vec3(j.com);
         const Vec3<S>& w = m.w[i];
         const Vec3<S>& wd = m.wd[i];
         Vec3<S> ac, force, iw;
         point_acceleration(m.a[i], wd, w, c, ac);
-        for (int k = 0; k < 3; ++k) {
+        for_index<kUnrolled, 3, false>([&](int k) {
             force.coeffRef(k) = ac.coeff(k) * j.mass;
             Acc<S> acc;
-            for (int l = 0; l < 3; ++l) acc.add(j.inertia[k][l], w.coeff(l));
+            for_index<kUnrolled, 3, false>([&](int l) { acc.add(j.inertia[k][l], w.coeff(l)); });
             iw.coeffRef(k) = acc.get();
-        }
+        });
         const bool child = i < N - 1;
         const Vec3<S>& fchild = f[child_buf];
         const Vec3<S>& nchild = n[child_buf];
@@ -128,31 +129,31 @@ void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Mo
         Vec3<S> fr;  // the child's force in frame i
         if (child) mat_vec(local[i + 1].rot, fchild, fr);
         const Vec3<S>& fc = child ? fr : fchild;
-        for (int k = 0; k < 3; ++k) {
+        for_index<kUnrolled, 3, false>([&](int k) {
             Acc<S> fa;
             fa.add(force.coeff(k));
             fa.add(fc.coeff(k));
             fi.coeffRef(k) = fa.get();
             Acc<S> na;
-            for (int l = 0; l < 3; ++l) na.add(j.inertia[k][l], wd.coeff(l));
+            for_index<kUnrolled, 3, false>([&](int l) { na.add(j.inertia[k][l], wd.coeff(l)); });
             add_cross(na, w, iw, k);
             add_cross(na, c, force, k);
             if (child) {
                 const Mat3<S>& rot = local[i + 1].rot;
-                for (int l = 0; l < 3; ++l) na.add(rot.coeff(k, l), nchild.coeff(l));
+                for_index<kUnrolled, 3, false>([&](int l) { na.add(rot.coeff(k, l), nchild.coeff(l)); });
                 add_cross(na, local[i + 1].pos, fc, k);
             } else {
                 na.add(nchild.coeff(k));
             }
             ni.coeffRef(k) = na.get();
-        }
+        });
         child_buf ^= 1;
         if (revolute_about_z(j)) {
             tau.coeffRef(i) = ni.coeff(2);
         } else {
             tau.coeffRef(i) = dot3(load_vec3(j.axis), j.type == JointType::kPrismatic ? fi : ni);
         }
-    }
+    });
 }
 
 template <typename S, int N>
@@ -160,6 +161,53 @@ Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
     Mat3<S> r = local[0].rot;
     for (int i = 1; i < N; ++i) r = mat_mat(r, local[i].rot);
     return r;
+}
+
+// The RNEA on parameters p (rnea() below picks p's bound copy when it can).
+template <bool kUnrolled, typename S, int N>
+VecN<S, N> rnea_of(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
+                   const VecN<S, N>& qdd, const Wrench<S>* ext) {
+    const Vec3<S> g = load_vec3(p.gravity);
+    const Vec3<S> base_acc(-g.coeff(0), -g.coeff(1), -g.coeff(2));
+    detail::Motion<S, N> m;
+    detail::outward<kUnrolled>(p, local.joint, qd, qdd, base_acc, m);
+    VecN<S, N> tau;
+    if (ext != nullptr) {
+        const Mat3<S> last = detail::last_link_rotation(local.joint);
+        detail::inward<kUnrolled>(p, local.joint, m, ext, &last, tau);
+    } else {
+        detail::inward<kUnrolled>(p, local.joint, m, ext, static_cast<const Mat3<S>*>(nullptr), tau);
+    }
+    return tau;
+}
+
+// sin and cos of q out of line: the bound copy below is flattened, and
+// three to seven inlined copies of the table lookup would cost more flash
+// than the call.
+template <typename S>
+[[gnu::noinline]] SinCos<S> sincos_out_of_line(S q) {
+    return sincos_of(q);
+}
+
+// rnea_of on the bound table (model/bound_params.hpp), where its constants
+// fold, and so do the joint poses at q (R0 Rz(q) of an axis-aligned origin).
+// One copy only, for the controllers' case: q given, no external wrench (a
+// wrench or the LocalPoses overload would each add a flattened copy of
+// 5-8 KB flash per 3 joints for paths that run generic).
+template <typename S, int N>
+TAUQ_BOUND_FLATTEN VecN<S, N> rnea_bound_at(const VecN<S, N>& q, const VecN<S, N>& qd, const VecN<S, N>& qdd) {
+    const ChainParams<S, N>& p = *BoundParams<S, N>::kParams;
+    LocalPoses<S, N> local;
+    for_index<true, N, false>([&](int i) {
+        const JointParams<S>& j = p.joints[i];
+        if (revolute_about_z(j)) {
+            rotate_about_z(j.rot, sincos_out_of_line(q.coeff(i)), local.joint[i].rot);
+            for (int k = 0; k < 3; ++k) local.joint[i].pos.coeffRef(k) = j.xyz[k];
+        } else {
+            joint_pose(j, q.coeff(i), local.joint[i]);
+        }
+    });
+    return rnea_of<true>(p, local, qd, qdd, static_cast<const Wrench<S>*>(nullptr));
 }
 
 }  // namespace detail
@@ -170,24 +218,15 @@ Mat3<S> last_link_rotation(const LocalPose<S> (&local)[N]) {
 template <typename S, int N>
 VecN<S, N> rnea(const ChainParams<S, N>& p, const LocalPoses<S, N>& local, const VecN<S, N>& qd,
                 const VecN<S, N>& qdd, const Wrench<S>* ext = nullptr) {
-    const Vec3<S> g = load_vec3(p.gravity);
-    const Vec3<S> base_acc(-g.coeff(0), -g.coeff(1), -g.coeff(2));
-    detail::Motion<S, N> m;
-    detail::outward(p, local.joint, qd, qdd, base_acc, m);
-    VecN<S, N> tau;
-    if (ext != nullptr) {
-        const Mat3<S> last = detail::last_link_rotation(local.joint);
-        detail::inward(p, local.joint, m, ext, &last, tau);
-    } else {
-        detail::inward(p, local.joint, m, ext, static_cast<const Mat3<S>*>(nullptr), tau);
-    }
-    return tau;
+    return detail::rnea_of<false>(p, local, qd, qdd, ext);
 }
 
 template <typename S, int N>
 VecN<S, N> rnea(const ChainParams<S, N>& p, const VecN<S, N>& q, const VecN<S, N>& qd, const VecN<S, N>& qdd,
                 const Wrench<S>* ext = nullptr) {
-    return rnea(p, local_poses(p, q), qd, qdd, ext);
+    if constexpr (BoundParams<S, N>::kParams != nullptr)
+        if (ext == nullptr && is_bound(p)) return detail::rnea_bound_at(q, qd, qdd);
+    return detail::rnea_of<false>(p, local_poses(p, q), qd, qdd, ext);
 }
 
 // g(q): joint forces holding the arm still against gravity.
@@ -199,7 +238,8 @@ VecN<S, N> gravity(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
 
 template <typename S, int N>
 VecN<S, N> gravity(const ChainParams<S, N>& p, const VecN<S, N>& q) {
-    return gravity(p, local_poses(p, q));
+    const VecN<S, N> zero = VecN<S, N>::Zero();
+    return rnea(p, q, zero, zero);  // = gravity(p, local_poses(p, q)), bound when p is
 }
 
 // C(q, q') q': Coriolis and centrifugal joint forces (no gravity).

@@ -8,6 +8,7 @@
 #include "fx/eigen.hpp"
 #include "fx/trig.hpp"
 #include "model/accumulator.hpp"
+#include "model/bound_params.hpp"
 #include "model/chain_params.hpp"
 
 namespace tauq::model {
@@ -89,7 +90,7 @@ bool revolute_about_z(const JointParams<S>& j) {
 // rounding per entry.
 template <typename S>
 void rotate_about_z(const S (&r0)[3][3], SinCos<S> sc, Mat3<S>& r) {
-    for (int k = 0; k < 3; ++k) {
+    TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
         detail::Acc<S> c0, c1;
         c0.add(r0[k][0], sc.cos);
         c0.add(r0[k][1], sc.sin);

@@ -69,6 +69,32 @@ void test_mul_rounding_is_odd_symmetric(void**) {
     assert_int_equal((q16::from_raw(-1) * q16::from_raw(32767)).raw(), 0);
 }
 
+// round_shift's branch-free form against the two-branch definition (ties
+// away from zero: round(-x) == -round(x)) for every shift the code uses,
+// at the ties, around zero and at the ends of its precondition.
+void test_round_shift_matches_two_branch_form(void**) {
+    auto two_branch = [](int64_t v, int s) {
+        const int64_t h = int64_t{1} << (s - 1);
+        return v >= 0 ? (v + h) >> s : -((-v + h) >> s);
+    };
+    std::mt19937_64 rng(11);
+    for (int s = 1; s <= 48; ++s) {
+        const int64_t h = int64_t{1} << (s - 1);
+        const int64_t lim = INT64_MAX - h;  // |v| < 2^63 - 2^(s-1)
+        const int64_t around[] = {0, 1, -1, h, -h, h - 1, -(h - 1), h + 1, -(h + 1), 2 * h, -2 * h, 3 * h, -3 * h,
+                                  lim - 1, -(lim - 1)};
+        for (int64_t v : around)
+            if (fx::detail::round_shift(v, s) != two_branch(v, s)) fail_msg("v=%lld s=%d", (long long)v, s);
+        std::uniform_int_distribution<int64_t> any(-(lim - 1), lim - 1);
+        std::uniform_int_distribution<int64_t> near(-8 * h, 8 * h);
+        for (int i = 0; i < 20000; ++i) {
+            const int64_t a = any(rng), b = near(rng);
+            if (fx::detail::round_shift(a, s) != two_branch(a, s)) fail_msg("v=%lld s=%d", (long long)a, s);
+            if (fx::detail::round_shift(b, s) != two_branch(b, s)) fail_msg("v=%lld s=%d", (long long)b, s);
+        }
+    }
+}
+
 void test_div(void**) {
     std::mt19937 rng(7);
     std::uniform_int_distribution<int32_t> any(INT32_MIN, INT32_MAX);
@@ -169,6 +195,7 @@ int main() {
         cmocka_unit_test(test_add_sub),
         cmocka_unit_test(test_mul),
         cmocka_unit_test(test_mul_rounding_is_odd_symmetric),
+        cmocka_unit_test(test_round_shift_matches_two_branch_form),
         cmocka_unit_test(test_div),
         cmocka_unit_test(test_div_by_zero_saturates_and_flags),
         cmocka_unit_test(test_negate_and_abs_of_int32_min),
