@@ -34,12 +34,20 @@ S counts_to_units(int64_t counts, EncoderScale e) {
         constexpr int kF = S::kFracBits;
         constexpr int64_t kLimit = int64_t{1} << 31;  // keeps the products inside int64
         const int64_t c = counts > kLimit ? kLimit : (counts < -kLimit ? -kLimit : counts);
-        if (e.revolute) {
-            constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
-            return S::from_raw(fx::detail::saturate(
-                fx::detail::div_round(c * kTwoPiQ28, int64_t{e.counts} << (28 - kF))));
+        constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
+        const int64_t num = e.revolute ? c * kTwoPiQ28 : c * (int64_t{1} << kF);
+        // A 2^n-count encoder (the usual kind) divides by a power of two: a
+        // shift, where the 64-bit division is a libgcc call of ~100-350
+        // instructions per joint and sample on the M3. The same value: for
+        // den = 2^s and num >= 0, (num + den/2) / den == (num + 2^(s-1)) >> s,
+        // and for num < 0 both negate the result for -num (div_round, round_shift).
+        const uint32_t counts_u = static_cast<uint32_t>(e.counts);  // > 0 (configure())
+        if (counts_u != 0 && (counts_u & (counts_u - 1)) == 0) {
+            const int s = __builtin_ctz(counts_u) + (e.revolute ? 28 - kF : 0);
+            return S::from_raw(fx::detail::saturate(fx::detail::round_shift(num, s)));
         }
-        return S::from_raw(fx::detail::saturate(fx::detail::div_round(c * (int64_t{1} << kF), e.counts)));
+        const int64_t den = e.revolute ? int64_t{e.counts} << (28 - kF) : int64_t{e.counts};
+        return S::from_raw(fx::detail::saturate(fx::detail::div_round(num, den)));
     } else {
         const double scale = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
         return static_cast<S>(static_cast<double>(counts) * scale);

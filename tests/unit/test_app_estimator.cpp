@@ -68,6 +68,38 @@ void test_rate_filter(void**) {
     assert_int_equal(f.qd()(0).raw(), 0);  // restarts at rest
 }
 
+// counts -> units by a shift for 2^n-count encoders: the same raw value as
+// the rounded 64-bit division it replaces (written out here), revolute and
+// prismatic, over every count within +-2^16 and random counts up to the
+// +-2^31 clamp, for 2^0 .. 2^30 counts and for non-powers of two.
+void test_power_of_two_scale_matches_division(void**) {
+    auto by_division = [](int64_t counts, EncoderScale e) {
+        const int64_t lim = int64_t{1} << 31;
+        const int64_t c = counts > lim ? lim : (counts < -lim ? -lim : counts);
+        const int64_t num = e.revolute ? c * 1686629713 : c * 65536;
+        const int64_t den = e.revolute ? int64_t{e.counts} << 12 : int64_t{e.counts};
+        const int64_t q = num >= 0 ? (num + den / 2) / den : -((-num + den / 2) / den);
+        return q > INT32_MAX ? INT32_MAX : (q < INT32_MIN ? INT32_MIN : static_cast<int32_t>(q));
+    };
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<int64_t> any(-(int64_t{1} << 33), int64_t{1} << 33);
+    const int32_t others[] = {1000, 4096 * 3, 1 << 20 | 1, 2000000};
+    auto check = [&](EncoderScale e) {
+        auto one = [&](int64_t c) {
+            const int32_t got = tauq::app::detail::counts_to_units<q16>(c, e).raw();
+            if (got != by_division(c, e))
+                fail_msg("counts %lld scale %d revolute %d: %d want %d", (long long)c, e.counts, e.revolute, got,
+                         by_division(c, e));
+        };
+        for (int64_t c = -(1 << 16); c <= (1 << 16); ++c) one(c);
+        for (int i = 0; i < 20000; ++i) one(any(rng));
+    };
+    for (bool revolute : {true, false}) {
+        for (int n = 0; n <= 30; ++n) check({int32_t{1} << n, revolute});
+        for (int32_t k : others) check({k, revolute});
+    }
+}
+
 void test_bad_configuration(void**) {
     JointEstimator<double, 1> e;
     const EncoderScale good[1] = {{4096, true}}, bad[1] = {{0, true}};
@@ -84,6 +116,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_positions_exact),
         cmocka_unit_test(test_rate_filter),
+        cmocka_unit_test(test_power_of_two_scale_matches_division),
         cmocka_unit_test(test_bad_configuration),
     };
     return cmocka_run_group_tests_name("app: joint estimator", tests, nullptr, nullptr);
