@@ -127,7 +127,7 @@ public:
 
     constexpr Fixed() = default;
     // From an integer value (Eigen writes Scalar(0), Scalar(1)); saturates.
-    constexpr Fixed(int v) : raw_(detail::saturate(static_cast<int64_t>(v) * kOneRaw)) {}
+    TAUQ_FX_INLINE constexpr Fixed(int v) : raw_(detail::saturate(static_cast<int64_t>(v) * kOneRaw)) {}
 
     static constexpr Fixed from_raw(int32_t raw) {
         Fixed f;
@@ -164,13 +164,13 @@ public:
     double to_double() const { return static_cast<double>(raw_) / kOneRaw; }
 
     // --- arithmetic -----------------------------------------------------------
-    friend constexpr Fixed operator+(Fixed a, Fixed b) {
+    friend TAUQ_FX_INLINE constexpr Fixed operator+(Fixed a, Fixed b) {
         return from_raw(detail::saturate(int64_t{a.raw_} + b.raw_));
     }
-    friend constexpr Fixed operator-(Fixed a, Fixed b) {
+    friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a, Fixed b) {
         return from_raw(detail::saturate(int64_t{a.raw_} - b.raw_));
     }
-    friend constexpr Fixed operator-(Fixed a) { return from_raw(detail::saturate(-int64_t{a.raw_})); }
+    friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a) { return from_raw(detail::saturate(-int64_t{a.raw_})); }
     friend constexpr Fixed operator+(Fixed a) { return a; }
     friend constexpr Fixed operator*(Fixed a, Fixed b) {
         return from_raw(detail::saturate(detail::round_shift(int64_t{a.raw_} * b.raw_, F)));
@@ -185,7 +185,7 @@ public:
     constexpr Fixed& operator/=(Fixed b) { return *this = *this / b; }
 
     // abs(INT32_MIN) saturates to max (and flags) instead of overflowing.
-    friend constexpr Fixed abs(Fixed a) { return a.raw_ < 0 ? -a : a; }
+    friend TAUQ_FX_INLINE constexpr Fixed abs(Fixed a) { return a.raw_ < 0 ? -a : a; }
     friend constexpr Fixed abs2(Fixed a) { return a * a; }
 
     friend constexpr bool operator==(Fixed a, Fixed b) { return a.raw_ == b.raw_; }
