@@ -16,6 +16,14 @@
 #define EIGEN_NO_IO
 #endif
 
+// On the target (-Os), Eigen's coefficient accessors, constructors and
+// assignment kernels were out-of-line calls of a few instructions each
+// (~10 % of a tick); Eigen marks them EIGEN_STRONG_INLINE, which GCC takes
+// as a plain hint. Forced there, they cost less flash than the calls.
+#if defined(TAUQ_TARGET) && defined(__GNUC__) && !defined(EIGEN_STRONG_INLINE)
+#define EIGEN_STRONG_INLINE inline __attribute__((always_inline))
+#endif
+
 namespace tauq::fx {
 // A failed Eigen assertion (dimension mismatch, forbidden heap use) stops the
 // program: a HardFault on the board, SIGILL on the host.
