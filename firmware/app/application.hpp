@@ -225,11 +225,14 @@ private:
         const bool task = is_task_space(bank_.active());
         if (task) {
             const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
-            cmd = bank_.update_task({q_, qd_}, pose);
+            model::Vec3<S> ee;  // at q_, from the controller when it has it
+            bool has_ee = false;
+            cmd = bank_.update_task({q_, qd_}, pose, &ee, &has_ee);
             const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
                                    bank_.active() == ControllerKind::kTaskKinematic;
             ref_ = joint_ref ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
-            const model::Vec3<S> e = pose.p - model::forward_kinematics(robot_, q_).ee_pos;
+            if (!has_ee) ee = model::forward_kinematics(robot_, q_).ee_pos;
+            const model::Vec3<S> e = pose.p - ee;
             using std::sqrt;
             e_task_ = sqrt(e.dot(e));
         } else {

@@ -133,7 +133,12 @@ public:
     }
 
     // Task-space controllers: torque for an end-effector pose reference.
-    control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r) {
+    // ee_pos (optional): set to the end-effector position at s.q when the
+    // controller computed it (then returns true in *has_ee_pos), so the
+    // caller need not run forward kinematics again.
+    control::TorqueCommand<S, N> update_task(const control::JointState<S, N>& s, const control::PoseReference<S>& r,
+                                             model::Vec3<S>* ee_pos = nullptr, bool* has_ee_pos = nullptr) {
+        if (has_ee_pos != nullptr) *has_ee_pos = false;
         if (kind_ == ControllerKind::kTaskKinematic) {
             // qd_cmd from the task error, integrated into q_d; the inner computed torque tracks (q_d, qd_cmd).
             const control::VelocityCommand<S, N> v =
@@ -157,7 +162,10 @@ public:
             if (kind_ == ControllerKind::kOpSpace) return osp_.update(s, t).torque;
             if (kind_ == ControllerKind::kImpedance) return imp_.update(s, t).torque;
         } else if constexpr (N >= 6) {
-            if (kind_ == ControllerKind::kOpSpace) return pose_.update(s, r).torque;
+            if (kind_ == ControllerKind::kOpSpace) {
+                if (has_ee_pos != nullptr) *has_ee_pos = ee_pos != nullptr;
+                return pose_.update(s, r, ee_pos).torque;
+            }
         }
         return {Vec::Zero(), 0};
     }

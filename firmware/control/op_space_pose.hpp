@@ -58,10 +58,14 @@ public:
         return ControlStatus::kOk;
     }
 
-    OpSpaceCommand<S, N> update(const JointState<S, N>& s, const PoseReference<S>& r) const {
+    // ee_pos (optional): the end-effector position at s.q it computed, for
+    // callers that need it too (forward_kinematics(p, s.q).ee_pos).
+    OpSpaceCommand<S, N> update(const JointState<S, N>& s, const PoseReference<S>& r,
+                                model::Vec3<S>* ee_pos = nullptr) const {
         const model::ChainParams<S, N>& p = *cfg_.model;
         const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by the model calls
         const model::ChainPoses<S, N> poses = model::forward_kinematics(p, local);
+        if (ee_pos != nullptr) *ee_pos = poses.ee_pos;
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         Vec6<S> e;
         e.template head<3>() = r.p - poses.ee_pos;
