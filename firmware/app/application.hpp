@@ -225,7 +225,7 @@ private:
         const bool task = is_task_space(bank_.active());
         if (task) {
             const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
-            model::Vec3<S> ee;  // at q_, from the controller when it has it
+            model::Vec3<S> ee = model::Vec3<S>::Zero();  // at q_, from the controller when it has it
             bool has_ee = false;
             cmd = bank_.update_task({q_, qd_}, pose, &ee, &has_ee);
             const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
