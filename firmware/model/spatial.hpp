@@ -8,7 +8,6 @@
 #include "fx/eigen.hpp"
 #include "fx/trig.hpp"
 #include "model/accumulator.hpp"
-#include "model/bound_params.hpp"
 #include "model/chain_params.hpp"
 
 namespace tauq::model {
