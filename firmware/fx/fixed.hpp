@@ -50,7 +50,7 @@ TAUQ_FX_INLINE constexpr int32_t saturate(int64_t v) {
 TAUQ_FX_INLINE constexpr int64_t round_shift(int64_t v, int shift) {
     if (shift <= 0) return v;
     const int64_t half = int64_t{1} << (shift - 1);
-    return (v + half + (v >> 63)) >> shift;
+    return (v + half - (v < 0 ? 1 : 0)) >> shift;
 }
 
 // Parses a decimal literal (digits, optional '.', optional e/E exponent) into
