@@ -5,8 +5,9 @@
 # duplicated: no fault) and the image's counters must account for every frame
 # the host dropped, corrupted or duplicated; a duplicated-frame run must be bit-identical to SIL
 # without the fault; a 4-frame drop (inside the 5 ms comm timeout) is ridden
-# through; and a core too slow for the rate (QEMU -icount shift=7, 7.8 M
-# instructions/s of virtual time) latches the deadline fault.
+# through; and a core too slow for the rate (QEMU -icount shift=9, 2 M
+# instructions/s of virtual time: rrr3's 4.2k-instruction tick takes
+# 2.1 ms) latches the deadline fault.
 #   TAUQ=build/host/bin/tauq tests/safety/test_link_faults.sh [--out DIR]
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -50,7 +51,7 @@ check ride_through "$tauq" pil "$out/rrr3_frame_drop_4.yaml" -o "$out/rrr3_frame
 
 # 4. Deadline: rrr3's ~9.7k-instruction tick takes 1.24 ms at 128 ns per instruction.
 deadline() {
-    "$tauq" pil "$root/host/scenarios/rrr3_js_full.yaml" --duration 0.05 --icount-shift 7 -o "$out/deadline" || return 1
+    "$tauq" pil "$root/host/scenarios/rrr3_js_full.yaml" --duration 0.05 --icount-shift 9 -o "$out/deadline" || return 1
     python3 - "$out/deadline/metrics.json" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
