@@ -99,8 +99,7 @@ public:
         const auto t0 = std::chrono::steady_clock::now();
         for (int64_t k = 0; k < sc_.ticks; ++k) {
             TickSample<N> s;
-            std::copy_n(plant.q().begin(), N, s.q.begin());  // the plant's state of this tick
-            std::copy_n(plant.qd().begin(), N, s.qd.begin());
+            s.keep_state(plant.q(), plant.qd());  // before plant.tick() moves it on
             app_->tick();
             proto::Message tel{};
             if (app_->telemetry(&tel)) fw_.send(&tel);

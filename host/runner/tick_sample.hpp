@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "proto/messages.hpp"
 
@@ -24,6 +25,11 @@ struct TickSample {
     uint16_t fault = 0;
     uint8_t state = 0;
 
+    // The plant's state of this tick (n = N entries each).
+    void keep_state(const std::vector<double>& q_now, const std::vector<double>& qd_now) {
+        std::copy_n(q_now.begin(), N, q.begin());
+        std::copy_n(qd_now.begin(), N, qd.begin());
+    }
     void keep(const proto::Telemetry& t) {
         std::copy_n(t.q_des, N, q_des.begin());
         std::copy_n(t.qd_des, N, qd_des.begin());

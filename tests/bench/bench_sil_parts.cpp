@@ -126,8 +126,7 @@ void tick_sample(benchmark::State& st) {
     samples.reserve(kRestartTicks);
     for (auto _ : st) {
         runner::TickSample<N> s;
-        std::copy_n(q.begin(), N, s.q.begin());
-        std::copy_n(qd.begin(), N, s.qd.begin());
+        s.keep_state(q, qd);
         s.keep(tel);
         samples.push_back(s);
         if (samples.size() == kRestartTicks) {
