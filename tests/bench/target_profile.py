@@ -10,7 +10,9 @@ caller), the instructions of each block:
   --view self   instructions per tick by the function each block belongs to;
   --view tree   inclusive instructions per tick along call paths below tick()
                 (a block ending in bl/blx pushes its return address, a block
-                starting at a pushed return address pops), to --depth levels.
+                starting at a pushed return address pops), to --depth levels;
+  --view line   instructions per tick by source line, inlined code counted
+                at its innermost line (addr2line -i).
 
 Debian's qemu-system-arm ships no TCG plugins, hence the log. Counts are
 instructions executed (not cycles) and slightly below the SysTick figure of
@@ -37,13 +39,15 @@ TRACE = re.compile(r"\[[0-9a-f]+/([0-9a-f]+)/[^\]]*\]\s*(\S*)")
 def tick_address(nm, elf):
     out = subprocess.run([nm, "-C", elf], check=True, capture_output=True, text=True).stdout
     for line in out.splitlines():
-        if re.search(r"Application<.*>::tick\(\)$", line):
+        if re.search(r"Application<.*>::tick\([^)]*\)$", line):
             return int(line.split()[0], 16)
     sys.exit(f"{elf}: no Application<...>::tick() symbol")
 
 
 def profile(log, tick, depth):
     blocks = {}  # block start -> (instructions, last mnemonic, last address, last length)
+    block_addrs = collections.defaultdict(list)  # block start -> its instruction addresses
+    insn_counts = collections.Counter()  # instruction address -> executions inside tick()
     start = None
     count = 0
     self_counts = collections.Counter()
@@ -60,6 +64,9 @@ def profile(log, tick, depth):
                 addr = int(m.group(1), 16)
                 start = addr if start is None else start
                 count += 1
+                if count == 1:
+                    block_addrs[start] = []
+                block_addrs[start].append(addr)
                 blocks[start] = (count, m.group(4), addr, len(m.group(2)) // 2 + (2 if m.group(3) else 0))
                 continue
             if not line.startswith("Trace"):
@@ -86,13 +93,31 @@ def profile(log, tick, depth):
                 stack[-1][0], name_next = sym, False
             n, mnemonic, last, length = blocks.get(pc, (0, "", 0, 2))
             self_counts[sym] += n
+            for addr in block_addrs.get(pc, [])[:n]:
+                insn_counts[addr] += 1
             paths[tuple(s for s, _ in stack[:depth])] += n
             if mnemonic.startswith("bl"):
                 stack.append(["?", last + length])
                 name_next = True
             prev_sym = sym
             continue
-    return ticks, self_counts, paths
+    return ticks, self_counts, paths, insn_counts
+
+
+def by_line(addr2line, elf, insn_counts):
+    addrs = sorted(insn_counts)
+    out = subprocess.run([addr2line, "-a", "-i", "-f", "-C", "-e", elf], input="\n".join(hex(a) for a in addrs),
+                         capture_output=True, text=True, check=True).stdout.splitlines()
+    lines = collections.Counter()
+    k = 0
+    for addr in addrs:  # each answer: the address, then (function, file:line) pairs, innermost first
+        while k < len(out) and not out[k].startswith("0x"):
+            k += 1
+        k += 1
+        func, where = (out[k], out[k + 1]) if k + 1 < len(out) else ("?", "?")
+        where = re.sub(r" \(discriminator \d+\)", "", where)
+        lines[f"{os.path.relpath(where) if where.startswith('/') else where}  {re.sub(r'[(<].*', '', func)}"] += insn_counts[addr]
+    return lines
 
 
 def demangle(names):
@@ -111,7 +136,8 @@ def main():
     ap.add_argument("--machine", default="mps2-an385")
     ap.add_argument("--nm", default="arm-none-eabi-nm")
     ap.add_argument("--duration", type=float, default=0.03)
-    ap.add_argument("--view", choices=["self", "tree"], default="tree")
+    ap.add_argument("--addr2line", default="arm-none-eabi-addr2line")
+    ap.add_argument("--view", choices=["self", "tree", "line"], default="tree")
     ap.add_argument("--depth", type=int, default=3)
     ap.add_argument("--top", type=int, default=30)
     a = ap.parse_args()
@@ -128,11 +154,15 @@ def main():
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode >= 2:
             sys.exit(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
-        ticks, self_counts, paths = profile(log, tick, a.depth)
+        ticks, self_counts, paths, insn_counts = profile(log, tick, a.depth)
     if ticks == 0:
         sys.exit("no tick executed")
     total = sum(self_counts.values())
     print(f"{ticks} ticks, {total / ticks:.0f} instructions per tick (QEMU block log; instructions, not cycles)")
+    if a.view == "line":
+        for where, n in by_line(a.addr2line, a.image, insn_counts).most_common(a.top):
+            print(f"{n / ticks:9.0f} {100 * n / total:5.1f}%  {where[:140]}")
+        return
     if a.view == "self":
         top = self_counts.most_common(a.top)
         for (name, n), pretty in zip(top, demangle([k for k, _ in top])):
