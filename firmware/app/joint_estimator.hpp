@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "fx/generic.hpp"
 #include "model/spatial.hpp"
@@ -27,32 +28,50 @@ struct EncoderScale {
 
 namespace detail {
 
-// counts -> rad or m, one rounding.
+// counts -> rad or m, one rounding; what configure() prepares per joint is
+// made once, here, from the encoder's scale.
 template <typename S>
-S counts_to_units(int64_t counts, EncoderScale e) {
-    if constexpr (fx::kIsFixed<S>) {
-        constexpr int kF = S::kFracBits;
-        constexpr int64_t kLimit = int64_t{1} << 31;  // keeps the products inside int64
-        const int64_t c = counts > kLimit ? kLimit : (counts < -kLimit ? -kLimit : counts);
-        constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
-        const int64_t num = e.revolute ? c * kTwoPiQ28 : c * (int64_t{1} << kF);
-        // A 2^n-count encoder (the usual kind) divides by a power of two: a
-        // shift, where the 64-bit division is a libgcc call of ~100-350
-        // instructions per joint and sample on the M3. The same value: for
-        // den = 2^s and num >= 0, (num + den/2) / den == (num + 2^(s-1)) >> s,
-        // and for num < 0 both negate the result for -num (div_round, round_shift).
-        const uint32_t counts_u = static_cast<uint32_t>(e.counts);  // > 0 (configure())
-        if (counts_u != 0 && (counts_u & (counts_u - 1)) == 0) {
-            const int s = __builtin_ctz(counts_u) + (e.revolute ? 28 - kF : 0);
-            return S::from_raw(fx::detail::saturate(fx::detail::round_shift(num, s)));
+class CountsToUnits {
+public:
+    CountsToUnits() = default;
+    explicit CountsToUnits(EncoderScale e) {
+        if constexpr (fx::kIsFixed<S>) {
+            constexpr int kF = S::kFracBits;
+            mul_ = e.revolute ? kTwoPiQ28 : int64_t{1} << kF;
+            den_ = e.revolute ? int64_t{e.counts} << (28 - kF) : int64_t{e.counts};
+            // A 2^n-count encoder (the usual kind) divides by a power of two: a
+            // shift, where the 64-bit division is a libgcc call of ~100-350
+            // instructions per joint and sample on the M3. The same value: for
+            // den = 2^s and num >= 0, (num + den/2) / den == (num + 2^(s-1)) >> s,
+            // and for num < 0 both negate the result for -num (div_round, round_shift).
+            const uint32_t counts_u = static_cast<uint32_t>(e.counts);  // > 0 (configure())
+            shift_ = counts_u != 0 && (counts_u & (counts_u - 1)) == 0
+                         ? __builtin_ctz(counts_u) + (e.revolute ? 28 - kF : 0)
+                         : -1;
+        } else {
+            scale_ = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
         }
-        const int64_t den = e.revolute ? int64_t{e.counts} << (28 - kF) : int64_t{e.counts};
-        return S::from_raw(fx::detail::saturate(fx::detail::div_round(num, den)));
-    } else {
-        const double scale = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
-        return static_cast<S>(static_cast<double>(counts) * scale);
     }
-}
+
+    // Inlined: with the counts of a sample (int32) the clamp folds away.
+    TAUQ_FX_INLINE S operator()(int64_t counts) const {
+        if constexpr (fx::kIsFixed<S>) {
+            constexpr int64_t kLimit = int64_t{1} << 31;  // keeps the products inside int64
+            const int64_t c = counts > kLimit ? kLimit : (counts < -kLimit ? -kLimit : counts);
+            const int64_t num = c * mul_;
+            return S::from_raw(fx::detail::saturate(shift_ >= 0 ? fx::detail::round_shift(num, shift_)
+                                                                : fx::detail::div_round(num, den_)));
+        } else {
+            return static_cast<S>(static_cast<double>(counts) * scale_);
+        }
+    }
+
+private:
+    static constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
+    int64_t mul_ = 0, den_ = 1;  // fixed: num = counts mul, units = num / den
+    int shift_ = -1;             // den = 2^shift_, or -1
+    std::conditional_t<fx::kIsFixed<S>, int32_t, double> scale_ = 0;  // floating scalars only
+};
 
 }  // namespace detail
 
@@ -72,7 +91,7 @@ public:
         const S two_tau_rate = S(static_cast<int>(rate_hz)) / (fx::ratio<S>(314159265, 100000000) * cutoff_hz);
         a_ = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
         half_b_ = (S(1) - a_) / S(2);
-        for (int i = 0; i < N; ++i) scale_[i] = scale[i];
+        for (int i = 0; i < N; ++i) to_units_[i] = detail::CountsToUnits<S>(scale[i]);
         rate_ = rate_hz;
         primed_ = false;
         return EstimatorStatus::kOk;
@@ -85,11 +104,10 @@ public:
     // more than 1 when samples were lost, so the difference spans that time.
     void update(const int32_t (&counts)[N], uint32_t elapsed = 1) {
         for (int i = 0; i < N; ++i) {
-            q_(i) = detail::counts_to_units<S>(counts[i], scale_[i]);
+            q_(i) = to_units_[i](counts[i]);
             const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
             const int64_t scaled = step * rate_;
-            const S x = detail::counts_to_units<S>(elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled,
-                                                   scale_[i]);
+            const S x = to_units_[i](elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled);
             qd_(i) = primed_ ? a_ * qd_(i) + half_b_ * (x + x_prev_(i)) : S(0);
             x_prev_(i) = x;
             last_[i] = counts[i];
@@ -101,7 +119,7 @@ public:
     const Vec& qd() const { return qd_; }
 
 private:
-    EncoderScale scale_[N] = {};
+    detail::CountsToUnits<S> to_units_[N];
     Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), x_prev_ = Vec::Zero();
     S a_{0}, half_b_{0};
     int32_t last_[N] = {};

@@ -85,8 +85,9 @@ void test_power_of_two_scale_matches_division(void**) {
     std::uniform_int_distribution<int64_t> any(-(int64_t{1} << 33), int64_t{1} << 33);
     const int32_t others[] = {1000, 4096 * 3, 1 << 20 | 1, 2000000};
     auto check = [&](EncoderScale e) {
+        const tauq::app::detail::CountsToUnits<q16> to_units(e);
         auto one = [&](int64_t c) {
-            const int32_t got = tauq::app::detail::counts_to_units<q16>(c, e).raw();
+            const int32_t got = to_units(c).raw();
             if (got != by_division(c, e))
                 fail_msg("counts %lld scale %d revolute %d: %d want %d", (long long)c, e.counts, e.revolute, got,
                          by_division(c, e));
