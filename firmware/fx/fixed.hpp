@@ -125,12 +125,15 @@ public:
     static constexpr int kFracBits = F;
     static constexpr int32_t kOneRaw = int32_t{1} << F;
 
-    constexpr Fixed() = default;
+    // Trivial, as for float: `Fixed x;` (and Eigen's default-constructed
+    // matrices) are indeterminate until written; `Fixed x{}` and `S(0)` are 0.
+    // Why: zeroing every temporary was ~4 % of a control tick on the M3.
+    Fixed() = default;
     // From an integer value (Eigen writes Scalar(0), Scalar(1)); saturates.
     TAUQ_FX_INLINE constexpr Fixed(int v) : raw_(detail::saturate(static_cast<int64_t>(v) * kOneRaw)) {}
 
     static constexpr Fixed from_raw(int32_t raw) {
-        Fixed f;
+        Fixed f{};
         f.raw_ = raw;
         return f;
     }
@@ -221,7 +224,7 @@ private:
         return negative ? -mag : mag;
     }
 
-    int32_t raw_ = 0;
+    int32_t raw_;
 };
 
 // The format of kinematic quantities (rad, m, rad/s, N·m): Q16.16.
