@@ -43,12 +43,34 @@ TAUQ_FX_INLINE constexpr int32_t saturate(int64_t v) {
     return static_cast<int32_t>(v);
 }
 
+// a + b and a - b, clamped (and flagged) where the int32 overflows: the
+// overflow flag of one 32-bit add (adds + bvs on the M3) instead of an int64
+// sum narrowed by saturate(). On overflow the true result has the sign of a
+// (for a - b: of a, as a and -b then have the same sign).
+TAUQ_FX_INLINE constexpr int32_t add_saturated(int32_t a, int32_t b) {
+    int32_t r = 0;
+    if (__builtin_add_overflow(a, b, &r)) return saturate_clamp(a < 0 ? -1 : 1);
+    return r;
+}
+TAUQ_FX_INLINE constexpr int32_t sub_saturated(int32_t a, int32_t b) {
+    int32_t r = 0;
+    if (__builtin_sub_overflow(a, b, &r)) return saturate_clamp(a < 0 ? -1 : 1);
+    return r;
+}
+
 // v / 2^shift rounded to nearest, ties away from zero (keeps odd symmetry:
 // round(-x) == -round(x)). |v| must be < 2^63 - 2^(shift-1).
 // Branch-free: for v < 0, -floor((-v + h) / 2^s) = floor((v + h - 1) / 2^s)
 // (h = 2^(s-1)), so both signs are one add of h - [v < 0] and a shift.
+// For shift <= 32, h - [v < 0] is formed in 32 bits from the sign of v's
+// high word and added once (4 instructions on the M3 instead of 5).
 TAUQ_FX_INLINE constexpr int64_t round_shift(int64_t v, int shift) {
     if (shift <= 0) return v;
+    if (shift <= 32) {
+        const int32_t high = static_cast<int32_t>(static_cast<uint64_t>(v) >> 32);
+        const uint32_t bias = (uint32_t{1} << (shift - 1)) + static_cast<uint32_t>(high >> 31);  // h or h - 1
+        return (v + int64_t{bias}) >> shift;
+    }
     const int64_t half = int64_t{1} << (shift - 1);
     return (v + half - (v < 0 ? 1 : 0)) >> shift;
 }
@@ -168,12 +190,12 @@ public:
 
     // --- arithmetic -----------------------------------------------------------
     friend TAUQ_FX_INLINE constexpr Fixed operator+(Fixed a, Fixed b) {
-        return from_raw(detail::saturate(int64_t{a.raw_} + b.raw_));
+        return from_raw(detail::add_saturated(a.raw_, b.raw_));
     }
     friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a, Fixed b) {
-        return from_raw(detail::saturate(int64_t{a.raw_} - b.raw_));
+        return from_raw(detail::sub_saturated(a.raw_, b.raw_));
     }
-    friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a) { return from_raw(detail::saturate(-int64_t{a.raw_})); }
+    friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a) { return from_raw(detail::sub_saturated(0, a.raw_)); }
     friend constexpr Fixed operator+(Fixed a) { return a; }
     friend constexpr Fixed operator*(Fixed a, Fixed b) {
         return from_raw(detail::saturate(detail::round_shift(int64_t{a.raw_} * b.raw_, F)));
