@@ -18,29 +18,41 @@ namespace detail {
 constexpr int kFracShift = 30 - tables::kTableBits;  // interpolation bits below the index
 constexpr int64_t kPiQ30 = (tables::kPiQ61 + (int64_t{1} << 30)) >> 31;
 
-// Table lookup at a Q30 position in [0, 2^30], interpolated linearly.
-constexpr int64_t lookup_q30(const int32_t* table, uint32_t pos_q30) {
+// Table lookup at a Q30 position in [0, 2^30], interpolated linearly. The
+// values are Q30 (|v| <= 2^30): int32 except for the step times the fraction.
+constexpr int32_t lookup_q30(const int32_t* table, uint32_t pos_q30) {
     const uint32_t i = pos_q30 >> kFracShift;
-    const int64_t frac = pos_q30 & ((uint32_t{1} << kFracShift) - 1);
+    const uint32_t frac = pos_q30 & ((uint32_t{1} << kFracShift) - 1);
     if (frac == 0) return table[i];  // also covers the last entry
-    const int64_t a = table[i];
-    return a + (((table[i + 1] - a) * frac) >> kFracShift);
+    const int32_t a = table[i];
+    return a + static_cast<int32_t>((int64_t{table[i + 1] - a} * frac) >> kFracShift);
 }
 
 // sin of a binary angle, in Q30.
-constexpr int64_t sin_bam_q30(uint32_t bam) {
+constexpr int32_t sin_bam_q30(uint32_t bam) {
     const uint32_t quadrant = bam >> 30;
     uint32_t pos = bam & 0x3FFFFFFFu;
     if (quadrant & 1u) pos = (uint32_t{1} << 30) - pos;  // mirror: sin(pi/2 + a) = sin(pi/2 - a)
-    const int64_t v = lookup_q30(tables::kSinQ30, pos);
+    const int32_t v = lookup_q30(tables::kSinQ30, pos);
     return quadrant & 2u ? -v : v;
+}
+
+// A Q30 value (|v| <= 2^30) in Q-F, rounded as round_shift() does, in int32.
+template <int F>
+TAUQ_FX_INLINE constexpr Fixed<F> from_q30(int32_t v) {
+    constexpr int kShift = 30 - F;
+    if constexpr (kShift == 0) {
+        return Fixed<F>::from_raw(v);
+    } else {
+        return Fixed<F>::from_raw((v + (int32_t{1} << (kShift - 1)) - (v < 0 ? 1 : 0)) >> kShift);
+    }
 }
 
 }  // namespace detail
 
 // Radians (Q-F) to a binary angle: one turn = 2^32, modulo a turn.
 template <int F>
-constexpr uint32_t to_binary_angle(Fixed<F> x) {
+TAUQ_FX_INLINE constexpr uint32_t to_binary_angle(Fixed<F> x) {
     const int64_t turns33 = int64_t{x.raw()} * tables::kRadToBam33;
     // int64 -> uint32 keeps the low 32 bits: that is the modulo we want.
     return static_cast<uint32_t>(detail::round_shift(turns33, F + 1));
@@ -48,14 +60,12 @@ constexpr uint32_t to_binary_angle(Fixed<F> x) {
 
 template <int F>
 constexpr Fixed<F> sin(Fixed<F> x) {
-    return Fixed<F>::from_raw(
-        static_cast<int32_t>(detail::round_shift(detail::sin_bam_q30(to_binary_angle(x)), 30 - F)));
+    return detail::from_q30<F>(detail::sin_bam_q30(to_binary_angle(x)));
 }
 
 template <int F>
 constexpr Fixed<F> cos(Fixed<F> x) {
-    return Fixed<F>::from_raw(static_cast<int32_t>(
-        detail::round_shift(detail::sin_bam_q30(to_binary_angle(x) + (uint32_t{1} << 30)), 30 - F)));
+    return detail::from_q30<F>(detail::sin_bam_q30(to_binary_angle(x) + (uint32_t{1} << 30)));
 }
 
 template <int F>
@@ -64,17 +74,17 @@ struct SinCos {
     Fixed<F> cos;
 };
 
-// sin and cos of a binary angle (2^32 = one turn).
+// sin and cos of a binary angle (2^32 = one turn); inlined (a call would
+// cost about as much as the two rounding steps around the table lookups).
 template <int F>
-constexpr SinCos<F> sincos_bam(uint32_t bam) {
-    return {Fixed<F>::from_raw(static_cast<int32_t>(detail::round_shift(detail::sin_bam_q30(bam), 30 - F))),
-            Fixed<F>::from_raw(static_cast<int32_t>(
-                detail::round_shift(detail::sin_bam_q30(bam + (uint32_t{1} << 30)), 30 - F)))};
+TAUQ_FX_INLINE constexpr SinCos<F> sincos_bam(uint32_t bam) {
+    return {detail::from_q30<F>(detail::sin_bam_q30(bam)),
+            detail::from_q30<F>(detail::sin_bam_q30(bam + (uint32_t{1} << 30)))};
 }
 
 // Both at the cost of one angle conversion.
 template <int F>
-constexpr SinCos<F> sincos(Fixed<F> x) {
+TAUQ_FX_INLINE constexpr SinCos<F> sincos(Fixed<F> x) {
     return sincos_bam<F>(to_binary_angle(x));
 }
 

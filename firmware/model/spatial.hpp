@@ -41,7 +41,7 @@ struct SinCos {
 inline SinCos<double> sincos_of(double x) { return {std::sin(x), std::cos(x)}; }
 inline SinCos<float> sincos_of(float x) { return {std::sin(x), std::cos(x)}; }
 template <int F>
-SinCos<fx::Fixed<F>> sincos_of(fx::Fixed<F> x) {
+TAUQ_FX_INLINE inline SinCos<fx::Fixed<F>> sincos_of(fx::Fixed<F> x) {
     const auto r = fx::sincos(x);
     return {r.sin, r.cos};
 }
@@ -80,8 +80,9 @@ struct LocalPose {
 
 // A revolute joint about its link's own +z axis (every joint of the built-in
 // robots): its rotation needs no Rodrigues formula and no 3x3 product.
+// Inlined: it is a handful of compares, asked per joint by every pass.
 template <typename S>
-bool revolute_about_z(const JointParams<S>& j) {
+TAUQ_ACC_INLINE bool revolute_about_z(const JointParams<S>& j) {
     return j.type == JointType::kRevolute && j.axis[0] == S(0) && j.axis[1] == S(0) && j.axis[2] == S(1);
 }
 
