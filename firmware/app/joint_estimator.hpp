@@ -37,7 +37,7 @@ public:
     explicit CountsToUnits(EncoderScale e) {
         if constexpr (fx::kIsFixed<S>) {
             constexpr int kF = S::kFracBits;
-            mul_ = e.revolute ? kTwoPiQ28 : int64_t{1} << kF;
+            mul_ = e.revolute ? kTwoPiQ28 : int32_t{1} << kF;
             den_ = e.revolute ? int64_t{e.counts} << (28 - kF) : int64_t{e.counts};
             // A 2^n-count encoder (the usual kind) divides by a power of two: a
             // shift, where the 64-bit division is a libgcc call of ~100-350
@@ -53,23 +53,41 @@ public:
         }
     }
 
-    // Inlined: with the counts of a sample (int32) the clamp folds away.
+    // Counts of a sample: one 32 x 32-bit product.
+    TAUQ_FX_INLINE S operator()(int32_t counts) const {
+        if constexpr (fx::kIsFixed<S>) {
+            return from_product(int64_t{counts} * mul_);
+        } else {
+            return static_cast<S>(static_cast<double>(counts) * scale_);
+        }
+    }
+
+    // Any count (a rate's difference times the rate), clamped to +-2^31 so
+    // that the product stays inside int64.
     TAUQ_FX_INLINE S operator()(int64_t counts) const {
         if constexpr (fx::kIsFixed<S>) {
-            constexpr int64_t kLimit = int64_t{1} << 31;  // keeps the products inside int64
-            const int64_t c = counts > kLimit ? kLimit : (counts < -kLimit ? -kLimit : counts);
-            const int64_t num = c * mul_;
-            return S::from_raw(fx::detail::saturate(shift_ >= 0 ? fx::detail::round_shift(num, shift_)
-                                                                : fx::detail::div_round(num, den_)));
+            if (counts == static_cast<int32_t>(counts)) return (*this)(static_cast<int32_t>(counts));
+            constexpr int64_t kLimit = int64_t{1} << 31;
+            return from_product((counts > 0 ? kLimit : -kLimit) * mul_);
         } else {
             return static_cast<S>(static_cast<double>(counts) * scale_);
         }
     }
 
 private:
-    static constexpr int64_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
-    int64_t mul_ = 0, den_ = 1;  // fixed: num = counts mul, units = num / den
-    int shift_ = -1;             // den = 2^shift_, or -1
+    // num / den, rounded. A 2^20-count revolute encoder (the default) is a
+    // shift by 32: the product's high word and a carry.
+    TAUQ_FX_INLINE S from_product(int64_t num) const {
+        const int64_t r = shift_ == 32  ? fx::detail::round_shift(num, 32)
+                          : shift_ >= 0 ? fx::detail::round_shift(num, shift_)
+                                        : fx::detail::div_round(num, den_);
+        return S::from_raw(fx::detail::saturate(r));
+    }
+
+    static constexpr int32_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
+    int32_t mul_ = 0;  // fixed: num = counts mul, units = num / den
+    int64_t den_ = 1;
+    int shift_ = -1;  // den = 2^shift_, or -1
     std::conditional_t<fx::kIsFixed<S>, int32_t, double> scale_ = 0;  // floating scalars only
 };
 
