@@ -74,6 +74,56 @@ void test_wrap_interval(void**) {
     }
 }
 
+// floor(sqrt(v)) checked by its definition, r^2 <= v < (r + 1)^2 (in 128
+// bits), on both sides of every path of detail::isqrt64: below 2^32 (Newton),
+// 2^32 .. 2^56 (Newton on the top bits + digit recurrence), beyond (digits).
+bool is_floor_sqrt(uint64_t v, uint64_t r) {
+    const unsigned __int128 lo = static_cast<unsigned __int128>(r) * r;
+    const unsigned __int128 hi = static_cast<unsigned __int128>(r + 1) * (r + 1);
+    return lo <= v && v < hi;
+}
+
+void test_isqrt64_exact(void**) {
+    long checked = 0;
+    auto check = [&](uint64_t v) {
+        ++checked;
+        const uint32_t r = fx::detail::isqrt64(v);
+        if (!is_floor_sqrt(v, r)) fail_msg("isqrt64(%llu) = %u", static_cast<unsigned long long>(v), r);
+    };
+    for (uint64_t v = 0; v < (1u << 20); ++v) check(v);
+    // each side of perfect squares, roots spread over 0 .. 2^32
+    for (uint64_t r = 1; r < (uint64_t{1} << 32); r += 1 + (r >> 6)) {
+        check(r * r - 1);
+        check(r * r);
+        check(r * r + 2 * r);  // (r + 1)^2 - 1
+    }
+    for (int b = 1; b < 64; ++b) {
+        const uint64_t p = uint64_t{1} << b;
+        check(p - 1);
+        check(p);
+        check(p + 1);
+    }
+    check(~uint64_t{0});
+    uint64_t x = 88172645463325252ull;  // xorshift64: values of every magnitude
+    for (int k = 0; k < 200000; ++k) {
+        x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+        check(x >> (x % 64));
+    }
+    print_message("isqrt64: %ld values exact\n", checked);
+}
+
+// Q16.16 sqrt is round-to-nearest of sqrt(raw 2^16): (2r - 1)^2 < 4v < (2r + 1)^2.
+void test_sqrt_rounded_exactly(void**) {
+    for (int64_t raw = 0; raw <= INT32_MAX; raw += 1 + (raw >> 10)) {
+        const uint64_t v = static_cast<uint64_t>(raw) << 16;
+        const int64_t r = fx::sqrt(q16::from_raw(static_cast<int32_t>(raw))).raw();
+        const unsigned __int128 v4 = static_cast<unsigned __int128>(v) * 4;
+        const unsigned __int128 below = static_cast<unsigned __int128>(2 * r - 1) * (2 * r - 1);
+        const unsigned __int128 above = static_cast<unsigned __int128>(2 * r + 1) * (2 * r + 1);
+        if (!((r == 0 || below < v4) && v4 < above)) fail_msg("sqrt(raw %lld) = raw %lld", static_cast<long long>(raw), static_cast<long long>(r));
+    }
+}
+
 }  // namespace
 
 int main() {
@@ -83,6 +133,7 @@ int main() {
         cmocka_unit_test(test_sqrt),              cmocka_unit_test(test_wrap),
         cmocka_unit_test(test_quadrant_points_exact), cmocka_unit_test(test_atan2_axes_and_range),
         cmocka_unit_test(test_sqrt_domain),       cmocka_unit_test(test_wrap_interval),
+        cmocka_unit_test(test_isqrt64_exact),     cmocka_unit_test(test_sqrt_rounded_exactly),
     };
     return cmocka_run_group_tests_name("fx math", tests, nullptr, nullptr);
 }
