@@ -7,12 +7,14 @@
 // entry of L and of the two triangular solves is one detail::Acc sum (int64,
 // one rounding) followed by the division by the pivot, the same operations
 // as Eigen's unblocked LLT but rounded once per entry instead of per product.
-// Fails (false, x untouched) exactly where LLT does: a pivot
+// The divisions go through fx::divide (the same quotients as operator/,
+// without a libgcc 64-bit division each). Fails (false, x untouched) exactly where LLT does: a pivot
 // A_jj - sum_k L_jk^2 that is not positive.
 #pragma once
 
 #include <cmath>
 
+#include "fx/divide.hpp"
 #include "fx/sqrt.hpp"
 #include "model/accumulator.hpp"
 #include "model/spatial.hpp"
@@ -36,7 +38,7 @@ bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1
             detail::Acc<S> acc;
             acc.add(a.coeff(i, j));
             for (int k = 0; k < j; ++k) acc.sub(l.coeff(i, k), l.coeff(j, k));
-            l.coeffRef(i, j) = acc.get() / ljj;
+            l.coeffRef(i, j) = fx::divide(acc.get(), ljj);
         }
     }
     Eigen::Matrix<S, K, 1> y;  // L y = b
@@ -44,13 +46,13 @@ bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1
         detail::Acc<S> acc;
         acc.add(b.coeff(i));
         for (int k = 0; k < i; ++k) acc.sub(l.coeff(i, k), y.coeff(k));
-        y.coeffRef(i) = acc.get() / l.coeff(i, i);
+        y.coeffRef(i) = fx::divide(acc.get(), l.coeff(i, i));
     }
     for (int i = K - 1; i >= 0; --i) {  // L^T x = y
         detail::Acc<S> acc;
         acc.add(y.coeff(i));
         for (int k = i + 1; k < K; ++k) acc.sub(l.coeff(k, i), x.coeff(k));
-        x.coeffRef(i) = acc.get() / l.coeff(i, i);
+        x.coeffRef(i) = fx::divide(acc.get(), l.coeff(i, i));
     }
     return true;
 }

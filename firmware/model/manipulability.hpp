@@ -40,6 +40,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fx/divide.hpp"
 #include "fx/eigen.hpp"
 #include "model/dynamics.hpp"  // detail::Acc
 #include "model/spatial.hpp"
@@ -70,7 +71,7 @@ int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
         d[step] = dp;
         used[p] = true;
         S l[K];
-        for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : w.coeff(i, p) / dp;
+        for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : fx::divide(w.coeff(i, p), dp);
         for (int i = 0; i < K; ++i) {
             if (used[i]) continue;
             for (int j = i; j < K; ++j) {
