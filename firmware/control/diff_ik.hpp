@@ -106,12 +106,12 @@ private:
     bool advance(const Eigen::Matrix<S, R, N>& j, const Eigen::Matrix<S, R, 1>& a, JointReference<S, N>& out) {
         model::VecN<S, N> qdd;
         const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
-        const S l2 = damping_squared(j, cfg_.damping);
-        bool ok = damped_pinv_apply(j, a, l2, qdd);
+        const DampedPinv<S, R, N> pinv(j, cfg_.damping);  // one J J^T and factor for both solves
+        bool ok = pinv.apply(a, qdd);
         if (ok && cfg_.k_null_damping > S(0)) {
             const model::VecN<S, N> z = qd_.value() * S(-cfg_.k_null_damping);
             model::VecN<S, N> zn;
-            ok = null_space_project(j, z, l2, zn);
+            ok = pinv.project_null(z, zn);
             if (ok) qdd = qdd + zn;
         }
         if (!ok) qdd = zero;

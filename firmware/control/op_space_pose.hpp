@@ -74,10 +74,10 @@ public:
         const Vec6<S> ed = r.v - jqd;
         const Vec6<S> jdqd = model::jdot_qdot(p, local, s.qd, poses.link_rot[N - 1]);
         const Vec6<S> y = r.a - jdqd + cfg_.kd.cwiseProduct(ed) + cfg_.kp.cwiseProduct(e);
-        const S l2 = damping_squared(j, cfg_.damping);
+        const DampedPinv<S, 6, N> pinv(j, cfg_.damping);  // J J^T shared with the manipulability
         const model::VecN<S, N> z = (cfg_.q_rest - s.q) * cfg_.k_null - s.qd * cfg_.k_null_damping;
         model::VecN<S, N> acc;  // J^+ y + (1 - J^+ J) z, one damped solve
-        if (!damped_pinv_with_null_space(j, y, z, l2, acc)) {
+        if (!pinv.apply_with_null_space(y, z, acc)) {
             const model::VecN<S, N> zero = model::VecN<S, N>::Zero();  // C qd + g only
             return {limit_torque(model::rnea(p, local, s.qd, zero), cfg_.tau_max), true};
         }

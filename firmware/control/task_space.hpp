@@ -72,14 +72,16 @@ public:
             const model::Vec3<S> ke = e * cfg_.gain;
             qd = jv.transpose() * ke;  // a free axis has a zero row in jv
         } else {
-            const S l2 =
-                cfg_.method == TaskSpaceMethod::kPseudoinverse ? S(0) : damping_squared(jv, cfg_.damping, free);
+            // one J J^T and factor for both solves (J J^T shared with the manipulability)
+            const DampedPinv<S, 3, N> pinv = cfg_.method == TaskSpaceMethod::kPseudoinverse
+                                                  ? DampedPinv<S, 3, N>(jv, S(0), free)
+                                                  : DampedPinv<S, 3, N>(jv, cfg_.damping, free);
             const model::Vec3<S> v = r.xd + e * cfg_.gain;
-            if (!damped_pinv_apply(jv, v, l2, qd, free)) return {model::VecN<S, N>::Zero(), 0u, true};
+            if (!pinv.apply(v, qd)) return {model::VecN<S, N>::Zero(), 0u, true};
             if (cfg_.method == TaskSpaceMethod::kNullSpace) {
                 const model::VecN<S, N> z = (cfg_.q_rest - q) * cfg_.k_null;
                 model::VecN<S, N> zn;
-                if (!null_space_project(jv, z, l2, zn, free)) return {model::VecN<S, N>::Zero(), 0u, true};
+                if (!pinv.project_null(z, zn)) return {model::VecN<S, N>::Zero(), 0u, true};
                 qd = qd + zn;
             }
         }

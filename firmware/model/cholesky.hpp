@@ -21,11 +21,12 @@
 
 namespace tauq::model {
 
+// A = L L^T: the lower triangle of l (the upper one is left as it was);
+// false at the first pivot that is not positive.
 template <typename S, int K>
-bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1>& b, Eigen::Matrix<S, K, 1>& x) {
+bool cholesky_factor(const Eigen::Matrix<S, K, K>& a, Eigen::Matrix<S, K, K>& l) {
     static_assert(K <= 16, "detail::Acc sums at most 16 terms");
     using std::sqrt;
-    Eigen::Matrix<S, K, K> l;  // lower triangle used
     for (int j = 0; j < K; ++j) {
         detail::Acc<S> d;
         d.add(a.coeff(j, j));
@@ -41,6 +42,12 @@ bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1
             l.coeffRef(i, j) = fx::divide(acc.get(), ljj);
         }
     }
+    return true;
+}
+
+// x = (L L^T)^-1 b for the factor of cholesky_factor (lower triangle of l).
+template <typename S, int K>
+void cholesky_substitute(const Eigen::Matrix<S, K, K>& l, const Eigen::Matrix<S, K, 1>& b, Eigen::Matrix<S, K, 1>& x) {
     Eigen::Matrix<S, K, 1> y;  // L y = b
     for (int i = 0; i < K; ++i) {
         detail::Acc<S> acc;
@@ -54,6 +61,15 @@ bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1
         for (int k = i + 1; k < K; ++k) acc.sub(l.coeff(k, i), x.coeff(k));
         x.coeffRef(i) = fx::divide(acc.get(), l.coeff(i, i));
     }
+}
+
+// Factor and substitute; a factor shared by several right-hand sides is
+// cholesky_factor once and cholesky_substitute per vector.
+template <typename S, int K>
+bool cholesky_solve(const Eigen::Matrix<S, K, K>& a, const Eigen::Matrix<S, K, 1>& b, Eigen::Matrix<S, K, 1>& x) {
+    Eigen::Matrix<S, K, K> l;
+    if (!cholesky_factor<S, K>(a, l)) return false;
+    cholesky_substitute<S, K>(l, b, x);
     return true;
 }
 

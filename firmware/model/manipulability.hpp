@@ -42,6 +42,7 @@
 
 #include "fx/divide.hpp"
 #include "fx/eigen.hpp"
+#include "fx/generic.hpp"  // kIsFixed
 #include "model/dynamics.hpp"  // detail::Acc
 #include "model/spatial.hpp"
 
@@ -121,6 +122,25 @@ Eigen::Matrix<S, R, R> gram_rows(const Eigen::Matrix<S, R, C>& a) {
     return g;
 }
 
+// 2^shift x, exactly: the caller keeps it in range (gram_shift). Fixed
+// point: the raw value times 2^shift, which is what x * S(2^shift) rounds to.
+template <typename S>
+S scaled_pow2(S x, int shift) {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(x.raw() * (int32_t{1} << shift));
+    } else {
+        return x * S(1 << shift);
+    }
+}
+
+template <typename S, int R, int C>
+Eigen::Matrix<S, R, C> scaled_pow2(const Eigen::Matrix<S, R, C>& a, int shift) {
+    Eigen::Matrix<S, R, C> out;
+    for (int c = 0; c < C; ++c)
+        for (int r = 0; r < R; ++r) out.coeffRef(r, c) = scaled_pow2(a.coeff(r, c), shift);
+    return out;
+}
+
 // Fixed point: the power of two (at most 2^8) by which A can be scaled so
 // that its Gram matrix (at most C products per entry) stays below a quarter
 // of the format's range; it buys the pivots up to 16 bits of resolution.
@@ -137,11 +157,43 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
                 const S v = a.coeff(r, c) < S(0) ? S(-a.coeff(r, c)) : a.coeff(r, c);
                 if (v > m) m = v;
             }
-        const S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));  // |entry| * 2^s <= bound
+        // |entry| * 2^s <= bound; a constant (no run-time sqrt or division)
+        constexpr S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));
+        // m * 2^(shift+1) is exact in int64 (the Fixed product would round it
+        // to the same value, or saturate where it exceeds bound anyway)
         int shift = 0;
-        while (shift < 8 && m * S(2 << shift) <= bound) ++shift;
+        while (shift < 8 && (int64_t{m.raw()} << (shift + 1)) <= bound.raw()) ++shift;
         return shift;
     }
+}
+
+// G = A A^T and Gs = (2^shift A)(2^shift A)^T, each entry as gram_rows gives
+// it, in one pass: the damped pseudoinverse needs G, the manipulability
+// Gs (gram_shift's scaling); the same products, read once.
+template <typename S, int R, int C>
+void gram_rows_and_scaled(const Eigen::Matrix<S, R, C>& a, int shift, Eigen::Matrix<S, R, R>& g,
+                          Eigen::Matrix<S, R, R>& gs) {
+    const Eigen::Matrix<S, R, C> as = scaled_pow2(a, shift);
+    for (int r = 0; r < R; ++r)
+        for (int c = r; c < R; ++c) {
+            Acc<S> acc, accs;
+            for (int k = 0; k < C; ++k) {
+                acc.add(a.coeff(r, k), a.coeff(c, k));
+                accs.add(as.coeff(r, k), as.coeff(c, k));
+            }
+            g.coeffRef(r, c) = g.coeffRef(c, r) = acc.get();
+            gs.coeffRef(r, c) = gs.coeffRef(c, r) = accs.get();
+        }
+}
+
+// yoshikawa() (R <= C) from the Gram matrix gs of the A scaled by 2^shift:
+// the free rows' diagonal entries set to 1, then sqrt_det_psd.
+template <typename S, int R>
+S yoshikawa_of_scaled_gram(Eigen::Matrix<S, R, R> gs, int shift, uint32_t free_rows) {
+    int padded = 0;
+    for (int r = 0; r < R; ++r)
+        if (free_rows & (1u << r)) gs.coeffRef(r, r) = S(1), ++padded;
+    return sqrt_det_psd<S, R>(gs, shift, padded);
 }
 
 // sqrt(det(A A^T)) if R <= C, else sqrt(det(A^T A)): the smaller Gram matrix.
@@ -151,13 +203,9 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
 template <typename S, int R, int C>
 S yoshikawa(const Eigen::Matrix<S, R, C>& a, uint32_t free_rows = 0) {
     const int shift = gram_shift<S, R, C>(a);
-    const Eigen::Matrix<S, R, C> as = a * S(1 << shift);
+    const Eigen::Matrix<S, R, C> as = scaled_pow2(a, shift);
     if constexpr (R <= C) {
-        Eigen::Matrix<S, R, R> g = gram_rows<S, R, C>(as);
-        int padded = 0;
-        for (int r = 0; r < R; ++r)
-            if (free_rows & (1u << r)) g(r, r) = S(1), ++padded;
-        return sqrt_det_psd<S, R>(g, shift, padded);
+        return yoshikawa_of_scaled_gram<S, R>(gram_rows<S, R, C>(as), shift, free_rows);
     } else {
         const Eigen::Matrix<S, C, R> at = as.transpose();
         return sqrt_det_psd<S, C>(gram_rows<S, C, R>(at), shift);

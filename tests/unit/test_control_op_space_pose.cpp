@@ -129,6 +129,74 @@ void test_damping_schedule(void**) {
     assert_true((j_good * ns).norm() < 1e-10);
 }
 
+// DampedPinv (one J J^T, shared with the manipulability, one factor for
+// several solves) gives in Q16.16 exactly what the separate steps give:
+// lambda^2 = damping_squared, J^+ v by its own Gram matrix and
+// cholesky_solve, the null-space projection, over random iiwa14 poses (near
+// and away from the schedule's w0 so both branches run); and J^+ v matches
+// double within 1e-2 relative to |J^+ v| (measured 5e-3: lambda^2 ~ 1e-2
+// near q = 0).
+void test_shared_factor_q16(void**) {
+    using Q7 = tauq::model::VecN<q16, 7>;
+    using QJ = Eigen::Matrix<q16, 6, 7>;
+    const auto& iiwa_q = tauq::robots::iiwa14::q16_raw::kParamsQ16;
+    const DampingConfig<q16> dq{q16::from_double(0.05), q16::from_double(0.1), q16::from_double(0.001)};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    int damped = 0;
+    double worst_rel = 0;
+    for (int k = 0; k < 300; ++k) {
+        V7 qd_;
+        for (int i = 0; i < 7; ++i) qd_(i) = u(rng) * (k % 3 == 0 ? 0.1 : 1.0);  // near q = 0: small w
+        const Q7 q = tauq::test::to_q16(qd_);
+        const QJ j = tauq::model::jacobian(iiwa_q, q);
+        const DampedPinv<q16, 6, 7> pinv(j, dq);
+        const q16 l2 = damping_squared(j, dq);
+        assert_int_equal(pinv.lambda2().raw(), l2.raw());
+        if (l2.raw() != (dq.lambda_min * dq.lambda_min).raw()) ++damped;
+        Vec6<q16> v;
+        for (int r = 0; r < 6; ++r) v(r) = q16::from_double(0.2 * u(rng));
+        // the separate steps, spelled out
+        Eigen::Matrix<q16, 6, 6> a = tauq::model::detail::gram_rows<q16, 6, 7>(j);
+        for (int r = 0; r < 6; ++r) a(r, r) = a(r, r) + l2;
+        Vec6<q16> y;
+        assert_true((tauq::model::cholesky_solve<q16, 6>(a, v, y)));
+        Q7 want;
+        for (int i = 0; i < 7; ++i) {
+            tauq::model::detail::Acc<q16> acc;
+            for (int r = 0; r < 6; ++r) acc.add(j(r, i), y(r));
+            want(i) = acc.get();
+        }
+        Q7 got, ns, ns_want;
+        assert_true(pinv.apply(v, got));
+        for (int i = 0; i < 7; ++i) assert_int_equal(got(i).raw(), want(i).raw());
+        const Q7 z = Q7::Constant(q16::from_double(0.3));
+        assert_true(pinv.project_null(z, ns));
+        Q7 back;
+        const Vec6<q16> jz = j * z;
+        assert_true((DampedPinv<q16, 6, 7>(j, l2).apply(jz, back)));
+        ns_want = z - back;
+        for (int i = 0; i < 7; ++i) assert_int_equal(ns(i).raw(), ns_want(i).raw());
+        // against double
+        Eigen::Matrix<double, 6, 7> jd;
+        V6 vd;
+        V7 gotd;
+        for (int r = 0; r < 6; ++r) {
+            vd(r) = v(r).to_double();
+            for (int i = 0; i < 7; ++i) jd(r, i) = j(r, i).to_double();
+        }
+        for (int i = 0; i < 7; ++i) gotd(i) = got(i).to_double();
+        const Eigen::Matrix<double, 6, 6> ad =
+            jd * jd.transpose() + Eigen::Matrix<double, 6, 6>::Identity() * l2.to_double();
+        const V7 ref = jd.transpose() * ad.llt().solve(vd);
+        worst_rel = std::max(worst_rel, (gotd - ref).norm() / std::max(ref.norm(), 1e-3));
+    }
+    print_message("DampedPinv Q16: 300 poses (%d damped) bit-identical to the separate steps; "
+                  "J^+ v vs double: worst %.2e relative\n", damped, worst_rel);
+    assert_true(damped > 0 && damped < 300);
+    assert_true(worst_rel < 1e-2);  // measured 5.0e-3 (lambda^2 ~ 1e-2 near q = 0)
+}
+
 void test_invalid(void**) {
     OpSpacePose<double, 7> ctl;
     const OpSpacePoseConfig<double, 7> good = config(1, 1, kNoDamping);
@@ -198,6 +266,7 @@ int main() {
         cmocka_unit_test(test_position_closed_form_with_posture),
         cmocka_unit_test(test_orientation_step),
         cmocka_unit_test(test_damping_schedule),
+        cmocka_unit_test(test_shared_factor_q16),
         cmocka_unit_test(test_invalid),
         cmocka_unit_test(test_q16_vs_double),
     };
