@@ -15,6 +15,38 @@ struct ChainPoses {
     Vec3<S> ee_pos;
 };
 
+namespace detail {
+
+// a b and a v skipping the zero entries of b (v): a joint's local rotation
+// about an axis-aligned origin has 4 zeros of 9, its offset 2 of 3. Bit for
+// bit mat_mat / mat_vec: a zero product adds exactly nothing to the sum.
+template <typename S>
+void mat_mat_sparse_rhs(const Mat3<S>& a, const Mat3<S>& b, Mat3<S>& out) {
+    for (int c = 0; c < 3; ++c) {
+        Acc<S> acc[3];
+        TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
+            const S bk = b.coeff(k, c);
+            if (bk == S(0)) continue;
+            TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) acc[r].add(a.coeff(r, k), bk);
+        }
+        TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) out.coeffRef(r, c) = acc[r].get();
+    }
+}
+
+// base + a v, each entry one rounding of a v added to base (as base + mat_vec(a, v)).
+template <typename S>
+void add_mat_vec_sparse_rhs(const Vec3<S>& base, const Mat3<S>& a, const Vec3<S>& v, Vec3<S>& out) {
+    Acc<S> acc[3];
+    TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
+        const S vk = v.coeff(k);
+        if (vk == S(0)) continue;
+        TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) acc[r].add(a.coeff(r, k), vk);
+    }
+    TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) out.coeffRef(r) = base.coeff(r) + acc[r].get();
+}
+
+}  // namespace detail
+
 template <typename S, int N>
 ChainPoses<S, N> forward_kinematics(const ChainParams<S, N>& p, const LocalPoses<S, N>& local) {
     ChainPoses<S, N> out;
@@ -22,13 +54,13 @@ ChainPoses<S, N> forward_kinematics(const ChainParams<S, N>& p, const LocalPoses
     out.link_pos[0] = local.joint[0].pos;
     for (int i = 1; i < N; ++i) {
         const Mat3<S>& rot = out.link_rot[i - 1];
-        out.link_pos[i] = out.link_pos[i - 1] + detail::mat_vec(rot, local.joint[i].pos);
-        out.link_rot[i] = detail::mat_mat(rot, local.joint[i].rot);
+        detail::add_mat_vec_sparse_rhs(out.link_pos[i - 1], rot, local.joint[i].pos, out.link_pos[i]);
+        detail::mat_mat_sparse_rhs(rot, local.joint[i].rot, out.link_rot[i]);
     }
     const Mat3<S>& rot = out.link_rot[N - 1];
     const Vec3<S>& pos = out.link_pos[N - 1];
-    out.ee_pos = pos + detail::mat_vec(rot, load_vec3(p.ee_xyz));
-    out.ee_rot = detail::mat_mat(rot, load_mat3(p.ee_rot));
+    detail::add_mat_vec_sparse_rhs(pos, rot, load_vec3(p.ee_xyz), out.ee_pos);
+    detail::mat_mat_sparse_rhs(rot, load_mat3(p.ee_rot), out.ee_rot);
     return out;
 }
 
