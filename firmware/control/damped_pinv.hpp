@@ -116,7 +116,7 @@ public:
         model::cholesky_substitute<S, R>(l_, vs, y);
         for (int i = 0; i < N; ++i) {
             model::detail::Acc<S> acc;
-            for (int r = 0; r < R; ++r) acc.add(js_.coeff(r, i), y.coeff(r));  // coeff(): no bounds-check call
+            TAUQ_UNROLL_ROW for (int r = 0; r < R; ++r) acc.add(js_.coeff(r, i), y.coeff(r));  // coeff(): no bounds check
             out.coeffRef(i) = acc.get();
         }
         return true;

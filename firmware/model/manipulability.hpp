@@ -48,6 +48,15 @@
 
 namespace tauq::model {
 
+// Fully unrolls the short loops over a row or column of these matrices (at
+// most 7 entries): at -Os a loop's counter, compare and address arithmetic
+// cost about as much as the one or two products in its body.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TAUQ_UNROLL_ROW _Pragma("GCC unroll 7")
+#else
+#define TAUQ_UNROLL_ROW
+#endif
+
 namespace detail {
 
 // The pivots d_0 >= d_1 >= ... of G = P^T L D L^T P with diagonal pivoting
@@ -64,7 +73,7 @@ int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
     S floor(0);
     for (int step = 0; step < K; ++step) {
         int p = -1;
-        for (int i = 0; i < K; ++i)
+        TAUQ_UNROLL_ROW for (int i = 0; i < K; ++i)
             if (!used[i] && (p < 0 || w.coeff(i, i) > w.coeff(p, p))) p = i;
         const S dp = w.coeff(p, p);
         if (step == 0) floor = floor_rel * dp;  // d_0 is the largest pivot
@@ -72,7 +81,7 @@ int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
         d[step] = dp;
         used[p] = true;
         S l[K];
-        for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : fx::divide(w.coeff(i, p), dp);
+        TAUQ_UNROLL_ROW for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : fx::divide(w.coeff(i, p), dp);
         for (int i = 0; i < K; ++i) {
             if (used[i]) continue;
             for (int j = i; j < K; ++j) {
@@ -116,7 +125,7 @@ Eigen::Matrix<S, R, R> gram_rows(const Eigen::Matrix<S, R, C>& a) {
     for (int r = 0; r < R; ++r)
         for (int c = r; c < R; ++c) {
             Acc<S> acc;
-            for (int k = 0; k < C; ++k) acc.add(a.coeff(r, k), a.coeff(c, k));
+            TAUQ_UNROLL_ROW for (int k = 0; k < C; ++k) acc.add(a.coeff(r, k), a.coeff(c, k));
             g.coeffRef(r, c) = g.coeffRef(c, r) = acc.get();
         }
     return g;
@@ -177,7 +186,7 @@ void gram_rows_and_scaled(const Eigen::Matrix<S, R, C>& a, int shift, Eigen::Mat
     for (int r = 0; r < R; ++r)
         for (int c = r; c < R; ++c) {
             Acc<S> acc, accs;
-            for (int k = 0; k < C; ++k) {
+            TAUQ_UNROLL_ROW for (int k = 0; k < C; ++k) {
                 acc.add(a.coeff(r, k), a.coeff(c, k));
                 accs.add(as.coeff(r, k), as.coeff(c, k));
             }
