@@ -146,7 +146,7 @@ template <typename S, int R, int C>
 Eigen::Matrix<S, R, C> scaled_pow2(const Eigen::Matrix<S, R, C>& a, int shift) {
     Eigen::Matrix<S, R, C> out;
     for (int c = 0; c < C; ++c)
-        for (int r = 0; r < R; ++r) out.coeffRef(r, c) = scaled_pow2(a.coeff(r, c), shift);
+        TAUQ_UNROLL_ROW for (int r = 0; r < R; ++r) out.coeffRef(r, c) = scaled_pow2(a.coeff(r, c), shift);
     return out;
 }
 
@@ -161,8 +161,8 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
     } else {
         using std::sqrt;
         S m(0);
-        for (int r = 0; r < R; ++r)
-            for (int c = 0; c < C; ++c) {
+        for (int c = 0; c < C; ++c)
+            TAUQ_UNROLL_ROW for (int r = 0; r < R; ++r) {
                 const S v = a.coeff(r, c) < S(0) ? S(-a.coeff(r, c)) : a.coeff(r, c);
                 if (v > m) m = v;
             }
