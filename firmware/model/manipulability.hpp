@@ -40,11 +40,22 @@
 #include <cmath>
 #include <limits>
 
+#include "fx/divide.hpp"
 #include "fx/eigen.hpp"
+#include "fx/generic.hpp"  // kIsFixed
 #include "model/dynamics.hpp"  // detail::Acc
 #include "model/spatial.hpp"
 
 namespace tauq::model {
+
+// Fully unrolls the short loops over a row or column of these matrices (at
+// most 7 entries): at -Os a loop's counter, compare and address arithmetic
+// cost about as much as the one or two products in its body.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TAUQ_UNROLL_ROW _Pragma("GCC unroll 7")
+#else
+#define TAUQ_UNROLL_ROW
+#endif
 
 namespace detail {
 
@@ -62,7 +73,7 @@ int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
     S floor(0);
     for (int step = 0; step < K; ++step) {
         int p = -1;
-        for (int i = 0; i < K; ++i)
+        TAUQ_UNROLL_ROW for (int i = 0; i < K; ++i)
             if (!used[i] && (p < 0 || w.coeff(i, i) > w.coeff(p, p))) p = i;
         const S dp = w.coeff(p, p);
         if (step == 0) floor = floor_rel * dp;  // d_0 is the largest pivot
@@ -70,7 +81,7 @@ int pivots_psd(const Eigen::Matrix<S, K, K>& g, S floor_rel, S (&d)[K]) {
         d[step] = dp;
         used[p] = true;
         S l[K];
-        for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : w.coeff(i, p) / dp;
+        TAUQ_UNROLL_ROW for (int i = 0; i < K; ++i) l[i] = used[i] ? S(0) : fx::divide(w.coeff(i, p), dp);
         for (int i = 0; i < K; ++i) {
             if (used[i]) continue;
             for (int j = i; j < K; ++j) {
@@ -114,10 +125,29 @@ Eigen::Matrix<S, R, R> gram_rows(const Eigen::Matrix<S, R, C>& a) {
     for (int r = 0; r < R; ++r)
         for (int c = r; c < R; ++c) {
             Acc<S> acc;
-            for (int k = 0; k < C; ++k) acc.add(a.coeff(r, k), a.coeff(c, k));
+            TAUQ_UNROLL_ROW for (int k = 0; k < C; ++k) acc.add(a.coeff(r, k), a.coeff(c, k));
             g.coeffRef(r, c) = g.coeffRef(c, r) = acc.get();
         }
     return g;
+}
+
+// 2^shift x, exactly: the caller keeps it in range (gram_shift). Fixed
+// point: the raw value times 2^shift, which is what x * S(2^shift) rounds to.
+template <typename S>
+S scaled_pow2(S x, int shift) {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(x.raw() * (int32_t{1} << shift));
+    } else {
+        return x * S(1 << shift);
+    }
+}
+
+template <typename S, int R, int C>
+Eigen::Matrix<S, R, C> scaled_pow2(const Eigen::Matrix<S, R, C>& a, int shift) {
+    Eigen::Matrix<S, R, C> out;
+    for (int c = 0; c < C; ++c)
+        TAUQ_UNROLL_ROW for (int r = 0; r < R; ++r) out.coeffRef(r, c) = scaled_pow2(a.coeff(r, c), shift);
+    return out;
 }
 
 // Fixed point: the power of two (at most 2^8) by which A can be scaled so
@@ -131,16 +161,48 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
     } else {
         using std::sqrt;
         S m(0);
-        for (int r = 0; r < R; ++r)
-            for (int c = 0; c < C; ++c) {
+        for (int c = 0; c < C; ++c)
+            TAUQ_UNROLL_ROW for (int r = 0; r < R; ++r) {
                 const S v = a.coeff(r, c) < S(0) ? S(-a.coeff(r, c)) : a.coeff(r, c);
                 if (v > m) m = v;
             }
-        const S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));  // |entry| * 2^s <= bound
+        // |entry| * 2^s <= bound; a constant (no run-time sqrt or division)
+        constexpr S bound = sqrt(std::numeric_limits<S>::max() / S(4) / S(C));
+        // m * 2^(shift+1) is exact in int64 (the Fixed product would round it
+        // to the same value, or saturate where it exceeds bound anyway)
         int shift = 0;
-        while (shift < 8 && m * S(2 << shift) <= bound) ++shift;
+        while (shift < 8 && (int64_t{m.raw()} << (shift + 1)) <= bound.raw()) ++shift;
         return shift;
     }
+}
+
+// G = A A^T and Gs = (2^shift A)(2^shift A)^T, each entry as gram_rows gives
+// it, in one pass: the damped pseudoinverse needs G, the manipulability
+// Gs (gram_shift's scaling); the same products, read once.
+template <typename S, int R, int C>
+void gram_rows_and_scaled(const Eigen::Matrix<S, R, C>& a, int shift, Eigen::Matrix<S, R, R>& g,
+                          Eigen::Matrix<S, R, R>& gs) {
+    const Eigen::Matrix<S, R, C> as = scaled_pow2(a, shift);
+    for (int r = 0; r < R; ++r)
+        for (int c = r; c < R; ++c) {
+            Acc<S> acc, accs;
+            TAUQ_UNROLL_ROW for (int k = 0; k < C; ++k) {
+                acc.add(a.coeff(r, k), a.coeff(c, k));
+                accs.add(as.coeff(r, k), as.coeff(c, k));
+            }
+            g.coeffRef(r, c) = g.coeffRef(c, r) = acc.get();
+            gs.coeffRef(r, c) = gs.coeffRef(c, r) = accs.get();
+        }
+}
+
+// yoshikawa() (R <= C) from the Gram matrix gs of the A scaled by 2^shift:
+// the free rows' diagonal entries set to 1, then sqrt_det_psd.
+template <typename S, int R>
+S yoshikawa_of_scaled_gram(Eigen::Matrix<S, R, R> gs, int shift, uint32_t free_rows) {
+    int padded = 0;
+    for (int r = 0; r < R; ++r)
+        if (free_rows & (1u << r)) gs.coeffRef(r, r) = S(1), ++padded;
+    return sqrt_det_psd<S, R>(gs, shift, padded);
 }
 
 // sqrt(det(A A^T)) if R <= C, else sqrt(det(A^T A)): the smaller Gram matrix.
@@ -150,13 +212,9 @@ int gram_shift(const Eigen::Matrix<S, R, C>& a) {
 template <typename S, int R, int C>
 S yoshikawa(const Eigen::Matrix<S, R, C>& a, uint32_t free_rows = 0) {
     const int shift = gram_shift<S, R, C>(a);
-    const Eigen::Matrix<S, R, C> as = a * S(1 << shift);
+    const Eigen::Matrix<S, R, C> as = scaled_pow2(a, shift);
     if constexpr (R <= C) {
-        Eigen::Matrix<S, R, R> g = gram_rows<S, R, C>(as);
-        int padded = 0;
-        for (int r = 0; r < R; ++r)
-            if (free_rows & (1u << r)) g(r, r) = S(1), ++padded;
-        return sqrt_det_psd<S, R>(g, shift, padded);
+        return yoshikawa_of_scaled_gram<S, R>(gram_rows<S, R, C>(as), shift, free_rows);
     } else {
         const Eigen::Matrix<S, C, R> at = as.transpose();
         return sqrt_det_psd<S, C>(gram_rows<S, C, R>(at), shift);
