@@ -71,4 +71,44 @@ struct Acc<fx::Fixed<F>> {
     }
 };
 
+// a0 b0 + a1 b1 + ... summed exactly, rounded once: the accumulator of the
+// kinematic and dynamic kernels (model/fused_products.hpp, dynamics.hpp,
+// spatial.hpp). Floating scalars: plain arithmetic, as Acc.
+template <typename S>
+struct ExactAcc : Acc<S> {};
+
+// For Fixed<F>: each product is added exactly (2F fraction bits; one smlal
+// on the M3, where Acc's guard shift costs four more instructions), in
+// unsigned (mod 2^64) arithmetic, and the sum is rounded to nearest (ties
+// away from zero) and saturated once. Error: at most 0.5 LSB.
+// Range: modular addition makes the result exact whenever the true final
+// sum is inside int64, |sum a_i b_i| < 2^63, i.e. < 2^31 in real units^2
+// for Q16.16, whatever the partial sums do; beyond that it wraps and the
+// result is wrong instead of clamped. The kernels that use it multiply
+// rotations (|r| <= 1), link constants of the robot table and the arm's
+// motion and wrenches: a sum of 2^31 (e.g. more than two products of
+// 32768 x 32768) needs rates or torques of tens of thousands of rad/s or
+// N m, which Q16.16 cannot hold in the kernels' outputs anyway. The solvers
+// (cholesky, damped least squares, IK), whose intermediates grow without
+// bound near a singularity, keep the guarded Acc, which cannot overflow.
+template <int F>
+struct ExactAcc<fx::Fixed<F>> {
+    static_assert(F > 0 && F <= 32, "ExactAcc rounds by a shift of 1..32 bits");
+    uint64_t sum = 0;
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) {
+        sum += static_cast<uint64_t>(int64_t{a.raw()} * b.raw());
+    }
+    TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) {
+        sum -= static_cast<uint64_t>(int64_t{a.raw()} * b.raw());
+    }
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += static_cast<uint64_t>(int64_t{a.raw()}) << F; }  // exact
+    TAUQ_ACC_INLINE fx::Fixed<F> get() const {
+        // fx::detail::round_shift(sum, F), with the bias added mod 2^64
+        const int32_t high = static_cast<int32_t>(sum >> 32);
+        const uint32_t bias = (uint32_t{1} << (F - 1)) + static_cast<uint32_t>(high >> 31);  // h or h - 1
+        const int64_t rounded = static_cast<int64_t>(sum + bias) >> F;
+        return fx::Fixed<F>::from_raw(fx::detail::saturate(rounded));
+    }
+};
+
 }  // namespace tauq::model::detail

@@ -61,7 +61,7 @@ void outward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const V
         mat_t_vec(rot, *w, wi);
         if (revolute_about_z(j)) {
             // wd_i = R^T wd + z qdd + w_i x (z qd), w_i = R^T w + z qd
-            Acc<S> x, y, z;
+            ExactAcc<S> x, y, z;
             for_index<kUnrolled, 3, false>([&](int k) {
                 x.add(rot.coeff(k, 0), wd->coeff(k));
                 y.add(rot.coeff(k, 1), wd->coeff(k));
@@ -117,7 +117,7 @@ void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Mo
         point_acceleration(m.a[i], wd, w, c, ac);
         for_index<kUnrolled, 3, false>([&](int k) {
             force.coeffRef(k) = ac.coeff(k) * j.mass;
-            Acc<S> acc;
+            ExactAcc<S> acc;
             for_index<kUnrolled, 3, false>([&](int l) { acc.add(j.inertia[k][l], w.coeff(l)); });
             iw.coeffRef(k) = acc.get();
         });
@@ -130,11 +130,11 @@ void inward(const ChainParams<S, N>& p, const LocalPose<S> (&local)[N], const Mo
         if (child) mat_vec(local[i + 1].rot, fchild, fr);
         const Vec3<S>& fc = child ? fr : fchild;
         for_index<kUnrolled, 3, false>([&](int k) {
-            Acc<S> fa;
+            ExactAcc<S> fa;
             fa.add(force.coeff(k));
             fa.add(fc.coeff(k));
             fi.coeffRef(k) = fa.get();
-            Acc<S> na;
+            ExactAcc<S> na;
             for_index<kUnrolled, 3, false>([&](int l) { na.add(j.inertia[k][l], wd.coeff(l)); });
             add_cross(na, w, iw, k);
             add_cross(na, c, force, k);
@@ -300,7 +300,7 @@ void add_composite(const JointParams<S>& j, const LocalPose<S>* child, S child_m
     }
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
-            Acc<S> acc;
+            ExactAcc<S> acc;
             acc.add(j.inertia[a < b ? a : b][a < b ? b : a]);  // upper triangle: symmetric by construction
             if (a == b) {
                 for (int k = 0; k < 3; ++k)
@@ -327,7 +327,7 @@ void add_composite(const JointParams<S>& j, const LocalPose<S>* child, S child_m
             inertia->coeffRef(a, b) = inertia->coeffRef(b, a) = acc.get();
         }
     for (int k = 0; k < 3; ++k) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         acc.add(mc.coeff(k));
         if (child != nullptr) {
             acc.add(hc.coeff(k));

@@ -14,7 +14,7 @@ namespace tauq::model::detail {
 
 template <typename S>
 S dot3(const Vec3<S>& a, const Vec3<S>& b) {
-    Acc<S> acc;
+    ExactAcc<S> acc;
     for (int k = 0; k < 3; ++k) acc.add(a.coeff(k), b.coeff(k));
     return acc.get();
 }
@@ -28,7 +28,7 @@ S dot3(const Vec3<S>& a, const Vec3<S>& b) {
 template <typename S>
 void mat_vec(const Mat3<S>& m, const Vec3<S>& v, Vec3<S>& out) {
     TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) acc.add(m.coeff(r, k), v.coeff(k));
         out.coeffRef(r) = acc.get();
     }
@@ -45,7 +45,7 @@ Vec3<S> mat_vec(const Mat3<S>& m, const Vec3<S>& v) {
 template <typename S>
 void mat_t_vec(const Mat3<S>& m, const Vec3<S>& v, Vec3<S>& out) {
     TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) acc.add(m.coeff(k, r), v.coeff(k));
         out.coeffRef(r) = acc.get();
     }
@@ -70,7 +70,7 @@ Mat3<S> mat_mat(const Mat3<S>& a, const Mat3<S>& b) {
     Mat3<S> out;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
-            Acc<S> acc;
+            ExactAcc<S> acc;
             TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) acc.add(a.coeff(r, k), b.coeff(k, c));
             out.coeffRef(r, c) = acc.get();
         }
@@ -79,7 +79,7 @@ Mat3<S> mat_mat(const Mat3<S>& a, const Mat3<S>& b) {
 
 // acc(r) += (a x b)(r): two products of the cross product's row r.
 template <typename S>
-TAUQ_ACC_INLINE void add_cross(Acc<S>& acc, const Vec3<S>& a, const Vec3<S>& b, int r) {
+TAUQ_ACC_INLINE void add_cross(ExactAcc<S>& acc, const Vec3<S>& a, const Vec3<S>& b, int r) {
     const int u = (r + 1) % 3, w = (r + 2) % 3;
     acc.add(a.coeff(u), b.coeff(w));
     acc.sub(a.coeff(w), b.coeff(u));
@@ -89,7 +89,7 @@ template <typename S>
 Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
     Vec3<S> out;
     TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         add_cross(acc, a, b, r);
         out.coeffRef(r) = acc.get();
     }
@@ -103,12 +103,12 @@ template <typename S>
 void point_acceleration(const Vec3<S>& a, const Vec3<S>& wd, const Vec3<S>& w, const Vec3<S>& r, Vec3<S>& out) {
     Vec3<S> wr;
     TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         add_cross(acc, w, r, k);
         wr.coeffRef(k) = acc.get();
     }
     TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         acc.add(a.coeff(k));
         add_cross(acc, wd, r, k);
         add_cross(acc, w, wr, k);
@@ -129,7 +129,7 @@ template <typename S>
 Vec3<S> carried_moment(const Mat3<S>& r, const Vec3<S>& n, const Vec3<S>& p, const Vec3<S>& f) {
     Vec3<S> out;
     TAUQ_UNROLL3 for (int a = 0; a < 3; ++a) {
-        Acc<S> acc;
+        ExactAcc<S> acc;
         TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) acc.add(r.coeff(a, k), n.coeff(k));
         add_cross(acc, p, f, a);
         out.coeffRef(a) = acc.get();

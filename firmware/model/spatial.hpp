@@ -91,7 +91,7 @@ TAUQ_ACC_INLINE bool revolute_about_z(const JointParams<S>& j) {
 template <typename S>
 void rotate_about_z(const S (&r0)[3][3], SinCos<S> sc, Mat3<S>& r) {
     TAUQ_UNROLL3 for (int k = 0; k < 3; ++k) {
-        detail::Acc<S> c0, c1;
+        detail::ExactAcc<S> c0, c1;
         c0.add(r0[k][0], sc.cos);
         c0.add(r0[k][1], sc.sin);
         c1.add(r0[k][1], sc.cos);
