@@ -126,7 +126,7 @@ public:
             const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
             const int64_t scaled = step * rate_;
             const S x = to_units_[i](elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled);
-            qd_(i) = primed_ ? a_ * qd_(i) + half_b_ * (x + x_prev_(i)) : S(0);
+            qd_(i) = primed_ ? filter_step(qd_(i), x + x_prev_(i)) : S(0);
             x_prev_(i) = x;
             last_[i] = counts[i];
         }
@@ -137,6 +137,16 @@ public:
     const Vec& qd() const { return qd_; }
 
 private:
+    // a v + (1 - a)/2 (x_k + x_{k-1}); fixed point: its two products inlined
+    // (this runs per joint every tick).
+    S filter_step(S v, S x_sum) const {
+        if constexpr (fx::kIsFixed<S>) {
+            return mul_inline(a_, v) + mul_inline(half_b_, x_sum);
+        } else {
+            return a_ * v + half_b_ * x_sum;
+        }
+    }
+
     detail::CountsToUnits<S> to_units_[N];
     Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), x_prev_ = Vec::Zero();
     S a_{0}, half_b_{0};

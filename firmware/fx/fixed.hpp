@@ -197,9 +197,12 @@ public:
     }
     friend TAUQ_FX_INLINE constexpr Fixed operator-(Fixed a) { return from_raw(detail::sub_saturated(0, a.raw_)); }
     friend constexpr Fixed operator+(Fixed a) { return a; }
-    friend constexpr Fixed operator*(Fixed a, Fixed b) {
+    // operator* is a call (inlined everywhere it cost ~6 KB of flash);
+    // mul_inline() is the same product inlined, for the few hot loops.
+    friend TAUQ_FX_INLINE constexpr Fixed mul_inline(Fixed a, Fixed b) {
         return from_raw(detail::saturate(detail::round_shift(int64_t{a.raw_} * b.raw_, F)));
     }
+    friend constexpr Fixed operator*(Fixed a, Fixed b) { return mul_inline(a, b); }
     friend constexpr Fixed operator/(Fixed a, Fixed b) {
         return from_raw(detail::saturate(divide_raw(a.raw_, b.raw_, F)));
     }
