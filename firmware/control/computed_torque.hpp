@@ -52,18 +52,18 @@ public:
         for (int i = 0; i < N; ++i)
             y(i) = r.qdd(i) + cfg_.kd(i) * (r.qd(i) - s.qd(i)) + cfg_.kp(i) * (r.q(i) - s.q(i));
         model::VecN<S, N> tau;
-        const model::VecN<S, N> zero = model::VecN<S, N>::Zero();
         // M y + C qd + g is the inverse dynamics at q'' = y: one RNEA pass, no
         // mass matrix (kGravityOnly: the same at q' = 0, which drops C qd).
+        // The zero vector is made only where it is used.
         switch (cfg_.variant) {
             case ComputedTorqueVariant::kFull:
                 tau = model::rnea(p, s.q, s.qd, y);
                 break;
             case ComputedTorqueVariant::kGravityOnly:
-                tau = model::rnea(p, s.q, zero, y);
+                tau = model::rnea(p, s.q, model::VecN<S, N>::Zero().eval(), y);
                 break;
             case ComputedTorqueVariant::kDecentralized:
-                tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, zero);
+                tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, model::VecN<S, N>::Zero().eval());
                 break;
         }
         return limit_torque(tau, cfg_.tau_max);
