@@ -67,8 +67,8 @@ TAUQ_FX_INLINE constexpr int32_t sub_saturated(int32_t a, int32_t b) {
 TAUQ_FX_INLINE constexpr int64_t round_shift(int64_t v, int shift) {
     if (shift <= 0) return v;
     if (shift <= 32) {
-        const int32_t high = static_cast<int32_t>(static_cast<uint64_t>(v) >> 32);
-        const uint32_t bias = (uint32_t{1} << (shift - 1)) + static_cast<uint32_t>(high >> 31);  // h or h - 1
+        const uint32_t negative = static_cast<uint32_t>(static_cast<uint64_t>(v) >> 63);  // the high word's sign
+        const uint32_t bias = (uint32_t{1} << (shift - 1)) - negative;                       // h or h - 1
         return (v + int64_t{bias}) >> shift;
     }
     const int64_t half = int64_t{1} << (shift - 1);

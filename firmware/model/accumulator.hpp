@@ -104,8 +104,8 @@ struct ExactAcc<fx::Fixed<F>> {
     TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += static_cast<uint64_t>(int64_t{a.raw()}) << F; }  // exact
     TAUQ_ACC_INLINE fx::Fixed<F> get() const {
         // fx::detail::round_shift(sum, F), with the bias added mod 2^64
-        const int32_t high = static_cast<int32_t>(sum >> 32);
-        const uint32_t bias = (uint32_t{1} << (F - 1)) + static_cast<uint32_t>(high >> 31);  // h or h - 1
+        const uint32_t negative = static_cast<uint32_t>(sum >> 63);  // the sum's sign
+        const uint32_t bias = (uint32_t{1} << (F - 1)) - negative;  // h or h - 1
         const int64_t rounded = static_cast<int64_t>(sum + bias) >> F;
         return fx::Fixed<F>::from_raw(fx::detail::saturate(rounded));
     }
