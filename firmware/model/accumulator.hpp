@@ -52,19 +52,9 @@ struct Acc<fx::Fixed<F>> {
     static_assert(F > 3, "accumulator needs F > 3");
     static constexpr int kGuard = 4;
     int64_t sum = 0;
-    TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += guarded_product(a.raw(), b.raw()); }
-    TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= guarded_product(a.raw(), b.raw()); }
+    TAUQ_ACC_INLINE void add(fx::Fixed<F> a, fx::Fixed<F> b) { sum += (int64_t{a.raw()} * b.raw()) >> kGuard; }
+    TAUQ_ACC_INLINE void sub(fx::Fixed<F> a, fx::Fixed<F> b) { sum -= (int64_t{a.raw()} * b.raw()) >> kGuard; }
     TAUQ_ACC_INLINE void add(fx::Fixed<F> a) { sum += int64_t{a.raw()} * (int64_t{1} << (F - kGuard)); }  // exact
-    // (a b) >> kGuard. A factor known at compile time (a bound robot table's
-    // entry, model/bound_params.hpp) that is a multiple of 2^kGuard takes the
-    // shift itself, exactly: (a 16c) >> 4 = a c. The product is then one
-    // multiply-accumulate (smlal) instead of a multiply and a 64-bit shift.
-    static TAUQ_ACC_INLINE int64_t guarded_product(int32_t a, int32_t b) {
-        constexpr int32_t kMask = (int32_t{1} << kGuard) - 1;
-        if (__builtin_constant_p(b) && (b & kMask) == 0) return int64_t{a} * (b >> kGuard);
-        if (__builtin_constant_p(a) && (a & kMask) == 0) return int64_t{b} * (a >> kGuard);
-        return (int64_t{a} * b) >> kGuard;
-    }
     TAUQ_ACC_INLINE fx::Fixed<F> get() const {
         // round to nearest, ties away from zero, by a constant shift
         return fx::Fixed<F>::from_raw(fx::detail::saturate(fx::detail::round_shift(sum, F - kGuard)));
