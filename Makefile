@@ -145,6 +145,12 @@ HOST_CODE_TESTS += test_sil_metrics
 TEST_LINK_test_sil_metrics := $(SIL_HOST_SRC) $(SCENARIO_SRC) $(PLANT_SRC)
 TEST_LIBS_test_sil_metrics := $(URDF_LIBS) $(SCENARIO_LIBS)
 
+# Identification (host/identify/; docs/identification.md): regressor, base parameters, excitation, least squares.
+IDENTIFY_SRC := $(wildcard host/identify/*.cpp)
+HOST_CODE_TESTS += test_identify
+TEST_LINK_test_identify := $(IDENTIFY_SRC) $(PLANT_SRC) $(PLANT_ODE_SRC)
+TEST_LIBS_test_identify := $(URDF_LIBS) $(ODE_LIBS) -lorocos-kdl
+
 # Plots, replay and run report (host/report/, host/plot/; docs/plots.md): run-directory reader, link FK, the
 # replay page, whose HTML template is embedded in tauq as a generated header.
 REPORT_SRC := $(wildcard host/report/*.cpp)
@@ -277,7 +283,7 @@ $(SELFTEST_MODEL_VECTORS): $(BUILD)/host/bin/gen_selftest_model_vectors
 # Host programs
 # The SIL runner (host/runner/): the firmware application, its protocol and the SIL HAL on the ODE plant.
 RUNNER_SRC := $(wildcard host/runner/*.cpp) $(FW_PROTO_SRC) $(HAL_SIL_SRC) $(PLANT_ODE_SRC)
-$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(PLANT_SRC) $(SCENARIO_SRC) $(SIL_HOST_SRC) $(RUNNER_SRC))
+$(TAUQ): $(call obj,$(BUILD)/host,$(TAUQ_SRC) $(IDENTIFY_SRC) $(PLANT_SRC) $(SCENARIO_SRC) $(SIL_HOST_SRC) $(RUNNER_SRC))
 	@mkdir -p $(@D)
 	$(HOST_CXX) $^ $(URDF_LIBS) $(SCENARIO_LIBS) $(ODE_LIBS) -o $@
 

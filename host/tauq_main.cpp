@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "host/cli/gains_command.hpp"
+#include "host/cli/identify_command.hpp"
 #include "host/cli/model_command.hpp"
 #include "host/cli/plot_command.hpp"
 #include "host/cli/replay_command.hpp"
@@ -45,6 +46,8 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_plot_command(app);
     tauq::cli::add_replay_command(app);
     tauq::cli::add_report_command(app);
+    tauq::cli::add_identify_command(app);
+    tauq::cli::add_excite_command(app);
 }
 
 // "tauq" or "tauq model": the command the message is about.

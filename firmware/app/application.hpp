@@ -310,6 +310,21 @@ private:
             case ConfigItem::kMassDiag: return stage(g.mass_diag);
             case ConfigItem::kBackCalc: return stage(g.back_calc);
             case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
+            case ConfigItem::kFriction: {
+                if (b.count == 0) {
+                    g.friction = false;
+                    return proto::Error::kNone;
+                }
+                control::JointFriction<S, N> f;
+                if (b.count != 4 * N || !read_vec(b, 0, f.viscous) || !read_vec(b, N, f.coulomb) ||
+                    !read_vec(b, 2 * N, f.offset) || !read_vec(b, 3 * N, f.band))
+                    return proto::Error::kBadPayload;
+                control::FrictionModel<S, N> probe;
+                if (probe.configure(f) != control::ControlStatus::kOk) return proto::Error::kBadValue;
+                g.friction = true;
+                g.friction_params = f;
+                return proto::Error::kNone;
+            }
             case ConfigItem::kTaskKp:
             case ConfigItem::kTaskKd: {
                 if (b.count != 3 && b.count != 6) return proto::Error::kBadPayload;
@@ -456,7 +471,7 @@ private:
     }
 
     // The parameter count of each TRAJECTORY kind (commands.hpp); -1: no such kind.
-    static int trajectory_count(TrajItem kind) {
+    int trajectory_count(TrajItem kind) const {
         switch (kind) {
             case TrajItem::kHold: return N;
             case TrajItem::kJointMove: return 2 + 4 * N;
@@ -468,6 +483,8 @@ private:
             case TrajItem::kEeHold: return 3;
             case TrajItem::kLine: return 7;
             case TrajItem::kCircle: return 11;
+            case TrajItem::kFourierBegin: return 2;
+            case TrajItem::kFourierJoint: return 2 + 2 * reference_.fourier_harmonics();
         }
         return -1;
     }
@@ -543,6 +560,20 @@ private:
                                            fx::from_raw_q16<S>(b.values[3]), circle ? zero : v3(4),
                                            circle ? fx::from_raw_q16<S>(b.values[4]) : S(0), circle ? v3(5) : zero,
                                            circle ? v3(8) : zero);
+                break;
+            }
+            case TrajItem::kFourierBegin:
+                ok = reference_.stage_fourier_begin(static_cast<uint32_t>(b.values[0] > 0 ? b.values[0] : 0),
+                                                    b.values[1]);
+                break;
+            case TrajItem::kFourierJoint: {
+                const int harmonics = reference_.fourier_harmonics();
+                S a[traj::kMaxHarmonics], c[traj::kMaxHarmonics];
+                for (int l = 0; l < harmonics; ++l) {
+                    a[l] = fx::from_raw_q16<S>(b.values[2 + l]);
+                    c[l] = fx::from_raw_q16<S>(b.values[2 + harmonics + l]);
+                }
+                ok = harmonics > 0 && reference_.stage_fourier_joint(b.values[0], fx::from_raw_q16<S>(b.values[1]), a, c);
                 break;
             }
             case TrajItem::kStartDelay:

@@ -24,6 +24,8 @@ enum class ConfigItem : uint8_t {
     kMassDiag = 8,       // decentralized computed torque: constant diagonal mass (all 0: diag M(0))
     kBackCalc = 9,       // pid back-calculation gain 1/Tt, 1/s
     kIntegratorMax = 10, // pid integrator clamp, N·m
+    kFriction = 11,      // friction model (control/friction.hpp): [] off, or [viscous: N, coulomb: N, offset: N,
+                         // band: N] (N·m s/rad >= 0, N·m >= 0, N·m, rad/s > 0); used by the next kController
     // sensing and telemetry
     kEncoders = 20,      // N values: counts per revolution (revolute) or per metre (prismatic), int32 > 0
     kSensors = 21,       // [mode: 0 encoders, 1 ideal (plant velocity), cutoff_hz raw Q16.16]
@@ -100,6 +102,9 @@ enum class TrajItem : uint8_t {
     kEeHold = 8,          // [x: 3]: step to an EE position and hold it, m
     kLine = 9,            // [profile, duration ticks, accel ticks (trapezoid; 0: from amax), amax m/s^2, to: 3]
     kCircle = 10,         // [profile, duration ticks, accel ticks, amax, radius (0: centre given), centre: 3, normal: 3]
+    // Fourier series joint reference (traj/fourier.hpp): a begin, then one item per joint (all N)
+    kFourierBegin = 11,   // [period ticks (> 1), harmonics L (1..6)]
+    kFourierJoint = 12,   // [joint 0..N-1, offset q0, a: L, b: L] (rad, rad/s); the last joint checks the limits
 };
 
 // Supervisor states as reported in ACTUATOR / TELEMETRY (app/application.hpp).

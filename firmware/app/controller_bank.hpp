@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "control/computed_torque.hpp"
 #include "control/diff_ik.hpp"
+#include "control/friction.hpp"
 #include "control/impedance.hpp"
 #include "control/op_space.hpp"
 #include "control/op_space_pose.hpp"
@@ -34,6 +35,9 @@ struct StagedGains {
     S null_damping{0};
     Vec rest_pose = Vec::Zero();
     S rest_gain{0};
+    // Friction compensation (CONFIGURE kFriction): validated when staged.
+    bool friction = false;
+    control::JointFriction<S, N> friction_params{Vec::Zero(), Vec::Zero(), Vec::Zero(), Vec::Ones()};
     uint8_t task_free_axes = 0;  // task-space kinematic controllers: axes left out (bit 0 x, 1 y, 2 z)
     // Damped pseudoinverses (task-space, IK, pose): w0, lambda_max, lambda_min.
     control::DampingConfig<S> damping{fx::ratio<S>(2, 100), fx::ratio<S>(5, 100), fx::ratio<S>(1, 1000)};
@@ -56,6 +60,11 @@ public:
     control::ControlStatus apply(ControllerKind kind, uint8_t variant, uint8_t anti_windup) {
         const StagedGains<S, N>& g = staged_;
         control::ControlStatus st = control::ControlStatus::kOk;
+        // The friction model the new controller compensates: built aside, taken only if it accepts.
+        control::FrictionModel<S, N> friction;
+        if (g.friction && friction.configure(g.friction_params) != control::ControlStatus::kOk)
+            return control::ControlStatus::kInvalidModel;
+        const control::FrictionModel<S, N>* fm = g.friction ? &friction_ : nullptr;
         switch (kind) {
             case ControllerKind::kNone:
                 break;
@@ -65,6 +74,7 @@ public:
                 c.kp = g.kp, c.ki = g.ki, c.kd = g.kd, c.tf = g.filter_time, c.kt = g.back_calc;
                 c.i_max = g.integrator_max, c.tau_max = g.tau_max, c.ff_vel = g.ff_vel, c.ff_acc = g.ff_acc;
                 c.anti_windup = anti_windup == 0 ? control::AntiWindup::kBackCalculation : control::AntiWindup::kConditional;
+                c.friction = fm;
                 control::Pid<S, N> fresh;  // a fresh controller: no integrator history from an older run
                 st = fresh.configure(c);
                 if (st == control::ControlStatus::kOk) pid_ = fresh;
@@ -72,24 +82,24 @@ public:
             }
             case ControllerKind::kPd:
             case ControllerKind::kPdGravity: {
-                const control::PdConfig<S, N> c{g.kp, g.kd, kind == ControllerKind::kPdGravity, g.tau_max, &robot_};
+                const control::PdConfig<S, N> c{g.kp, g.kd, kind == ControllerKind::kPdGravity, g.tau_max, &robot_, fm};
                 st = pd_.configure(c);
                 break;
             }
             case ControllerKind::kComputedTorque: {
                 if (variant > 2) return control::ControlStatus::kInvalidGain;
                 const control::ComputedTorqueConfig<S, N> c{static_cast<control::ComputedTorqueVariant>(variant), g.kp,
-                                                           g.kd, g.mass_diag, g.tau_max, &robot_};
+                                                           g.kd, g.mass_diag, g.tau_max, &robot_, fm};
                 st = ct_.configure(c);
                 break;
             }
             case ControllerKind::kOpSpace:
-                st = apply_op_space();
+                st = apply_op_space(fm);
                 break;
             case ControllerKind::kIkComputedTorque: {
                 if (variant > 1) return control::ControlStatus::kInvalidGain;
                 const control::ComputedTorqueConfig<S, N> c{control::ComputedTorqueVariant::kFull, g.kp, g.kd,
-                                                           g.mass_diag, g.tau_max, &robot_};
+                                                           g.mass_diag, g.tau_max, &robot_, fm};
                 const control::DiffIkConfig<S> ik{variant == 1, g.task_kp(0), g.task_kd(0), g.damping,
                                                   static_cast<int32_t>(rate_), g.null_damping};
                 control::ComputedTorque<S, N> ct = ct_;
@@ -108,7 +118,7 @@ public:
                                                        g.task_free_axes};
                 // The inner loop: computed torque with the full model (seed 003: M (kp e + kd e') + c + g).
                 const control::ComputedTorqueConfig<S, N> inner{control::ComputedTorqueVariant::kFull, g.kp, g.kd,
-                                                               g.mass_diag, g.tau_max, &robot_};
+                                                               g.mass_diag, g.tau_max, &robot_, fm};
                 control::TaskSpaceController<S, N> fresh;
                 control::ComputedTorque<S, N> ct = ct_;
                 st = fresh.configure(t);
@@ -126,9 +136,13 @@ public:
                 }
                 break;
             default:
-                return control::ControlStatus::kInvalidGain;
+                st = control::ControlStatus::kInvalidGain;
+                break;
         }
-        if (st == control::ControlStatus::kOk) kind_ = kind;
+        if (st == control::ControlStatus::kOk) {
+            kind_ = kind;
+            friction_ = friction;  // the controllers hold &friction_ (a refusal leaves the running one's)
+        }
         return st;
     }
 
@@ -173,15 +187,15 @@ public:
     // |det J_p| below this is singular for the 3-joint position controllers, m^3.
     static S kDetMin() { return fx::ratio<S>(1, 10000); }
 
-    control::ControlStatus apply_op_space() {
+    control::ControlStatus apply_op_space(const control::FrictionModel<S, N>* fm) {
         const StagedGains<S, N>& g = staged_;
         if constexpr (N == 3) {
             const control::OpSpaceConfig<S> c{g.task_kp.template head<3>(), g.task_kd.template head<3>(), g.task_vmax,
-                                              kDetMin(), g.tau_max, &robot_};
+                                              kDetMin(), g.tau_max, &robot_, fm};
             return osp_.configure(c);
         } else if constexpr (N >= 6) {
             const control::OpSpacePoseConfig<S, N> c{g.task_kp, g.task_kd, g.damping, Vec::Zero(), S(0), g.null_damping,
-                                                     g.tau_max, &robot_};
+                                                     g.tau_max, &robot_, fm};
             return pose_.configure(c);
         } else {
             return control::ControlStatus::kInvalidModel;
@@ -237,6 +251,7 @@ private:
     control::OpSpacePosition<S> osp_;
     control::Impedance<S> imp_;
     control::OpSpacePose<S, N> pose_;
+    control::FrictionModel<S, N> friction_;  // the active controller's, when it compensates friction
     control::SecondOrderIk<S, N> ik_;
     control::TaskSpaceController<S, N> task_;
     control::TickIntegrator<S, N> task_q_;  // q_d of the task-space kinematic controllers

@@ -11,6 +11,7 @@
 #include "control/types.hpp"
 #include "model/kinematics.hpp"
 #include "traj/cartesian_path.hpp"
+#include "traj/fourier.hpp"
 #include "traj/joint_move.hpp"
 #include "traj/sinusoid.hpp"
 #include "traj/waypoints.hpp"
@@ -23,7 +24,7 @@ public:
     using Vec = model::VecN<S, N>;
     static constexpr int kMaxPoints = 16;
 
-    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle };
+    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kFourier };
 
     ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
 
@@ -92,6 +93,40 @@ public:
     }
     void set_start_delay(traj::Tick ticks) { delay_ = ticks; }
 
+    // Fourier series: begin, then every joint once; the series is planned
+    // (and its reach checked against the joint limits) when the last arrives.
+    bool stage_fourier_begin(uint32_t period_ticks, int harmonics) {
+        if (period_ticks < 2 || harmonics < 1 || harmonics > traj::kMaxHarmonics) return false;
+        fourier_params_ = traj::FourierParams<S, N>{};
+        fourier_params_.period_ticks = period_ticks;
+        fourier_params_.harmonics = harmonics;
+        fourier_joints_ = 0;
+        return true;
+    }
+    int fourier_harmonics() const { return fourier_params_.harmonics; }
+    bool stage_fourier_joint(int joint, S offset, const S* a, const S* b) {
+        if (fourier_params_.harmonics == 0 || joint < 0 || joint >= N) return false;
+        fourier_params_.offset[joint] = offset;
+        for (int l = 0; l < fourier_params_.harmonics; ++l) {
+            fourier_params_.a[joint][l] = a[l];
+            fourier_params_.b[joint][l] = b[l];
+        }
+        fourier_joints_ |= 1u << joint;
+        if (fourier_joints_ != (1u << N) - 1u) return true;
+        traj::FourierSeries<S, N> probe;
+        if (probe.configure(fourier_params_, rate_) != traj::TrajError::kOk) return false;
+        for (int i = 0; i < N; ++i) {
+            const S reach = probe.position_reach(i);
+            if (probe.offset(i) - reach < robot_.joints[i].q_min || probe.offset(i) + reach > robot_.joints[i].q_max) {
+                fourier_joints_ &= ~(1u << joint);  // refused: the joint must be sent again
+                return false;
+            }
+        }
+        fourier_ = probe;
+        request_ = Kind::kFourier;
+        return true;
+    }
+
     Kind requested() const { return request_; }
 
     // --- START: plan from the measured position --------------------------
@@ -106,6 +141,7 @@ public:
             case Kind::kNone:
             case Kind::kHold:
             case Kind::kSinusoid:
+            case Kind::kFourier:
                 break;
             case Kind::kJointMove: {
                 traj::JointMove<S, N> m;
@@ -179,6 +215,7 @@ public:
             case Kind::kHold: return control::JointReference<S, N>::hold(hold_q_);
             case Kind::kJointMove: s = move_.sample(tick); break;
             case Kind::kSinusoid: s = sine_.sample(t); break;
+            case Kind::kFourier: s = fourier_.sample(t); break;
             case Kind::kWaypoints: s = path_.sample(tick); break;
             default: return control::JointReference<S, N>::hold(start_q_);
         }
@@ -206,6 +243,9 @@ private:
     traj::JointLimits<S, N> limits_;
     traj::JointMove<S, N> move_;
     traj::Sinusoid<S, N> sine_;
+    traj::FourierParams<S, N> fourier_params_;  // being staged
+    uint32_t fourier_joints_ = 0;               // joints staged (bit i)
+    traj::FourierSeries<S, N> fourier_;
     traj::Waypoint<S, N> points_[kMaxPoints];
     int count_ = 0;
     bool staging_points_ = false;

@@ -5,10 +5,12 @@
 //   kDecentralized: tau = D y + C(q, qd) qd + g(q),  D constant diagonal:
 //                   diag M(q = 0) (seed 001's D_average, off-diagonal dropped)
 //                   when mass_diag is all zero, else mass_diag (> 0)
-// then the effort limits. Gains from wn, zeta: second_order_gains()
+// plus the friction model's torque at the measured qd when one is given
+// (control/friction.hpp), then the effort limits. Gains from wn, zeta: second_order_gains()
 // (K_P = wn^2, K_D = 2 zeta wn), in 1/s^2 and 1/s (y is an acceleration).
 #pragma once
 
+#include "control/friction.hpp"
 #include "control/gain_design.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
@@ -27,6 +29,7 @@ struct ComputedTorqueConfig {
     model::VecN<S, N> mass_diag;  // kDecentralized: all 0 -> diag M(0); else each > 0 (kg m^2)
     model::VecN<S, N> tau_max;    // effort limits, > 0
     const model::ChainParams<S, N>* model;  // required; must outlive the controller
+    const FrictionModel<S, N>* friction = nullptr;  // compensated when given; must outlive the controller
 };
 
 template <typename S, int N>
@@ -66,6 +69,7 @@ public:
                 tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, model::VecN<S, N>::Zero().eval());
                 break;
         }
+        if (cfg_.friction != nullptr) tau = tau + cfg_.friction->torque(s.qd);
         return limit_torque(tau, cfg_.tau_max);
     }
 

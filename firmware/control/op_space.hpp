@@ -3,7 +3,8 @@
 //   x~  = x_d - x(q),  x~' = xd_d - J_p qd
 //   y_x = xdd_d + K_D x~' + K_P' x~
 //   qdd = J_p^-1 (y_x - J_p' qd),  tau = limit(M(q) qdd + C(q, qd) qd + g(q))
-// which decouples the task error: x~'' + K_D x~' + K_P' x~ = 0 (perfect model,
+// (plus the friction model's torque at the measured qd when one is given,
+// control/friction.hpp), which decouples the task error: x~'' + K_D x~' + K_P' x~ = 0 (perfect model,
 // away from singularities). Velocity-limiting heuristic (seed 001 (c)), on
 // when v_max > 0: K_P'_i = min(K_P_i, K_D_i v_max / |x~|), so that the
 // approach speed K_P'/K_D |x~| does not exceed v_max.
@@ -13,6 +14,7 @@
 // then gravity + C qd only and `singular` is set.
 #pragma once
 
+#include "control/friction.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
 #include "control/types.hpp"
@@ -42,6 +44,7 @@ struct OpSpaceConfig {
     S det_min;                  // |det J_p| below this counts as singular, m^3, >= 0
     model::VecN<S, 3> tau_max;  // > 0
     const model::ChainParams<S, 3>* model;  // required
+    const FrictionModel<S, 3>* friction = nullptr;  // compensated when given; must outlive the controller
 };
 
 namespace detail {
@@ -53,17 +56,21 @@ template <typename S>
 OpSpaceCommand<S, 3> op_space_position_torque(const model::ChainParams<S, 3>& p, const model::LocalPoses<S, 3>& local,
                                               const model::Mat3<S>& last_rot, const JointState<S, 3>& s,
                                               const model::Mat3<S>& jp,
-                                              const model::Vec3<S>& y_x, S det_min, const model::VecN<S, 3>& tau_max) {
+                                              const model::Vec3<S>& y_x, S det_min, const model::VecN<S, 3>& tau_max,
+                                              const FrictionModel<S, 3>* friction = nullptr) {
+    const auto limited = [&](const model::VecN<S, 3>& tau) {
+        return limit_torque(friction != nullptr ? model::VecN<S, 3>(tau + friction->torque(s.qd)) : tau, tau_max);
+    };
     const S det = jp.determinant();
     const S abs_det = det < S(0) ? S(-det) : det;
     if (!(abs_det > det_min))  // C qd + g only: the inverse dynamics at q'' = 0
-        return {limit_torque(model::rnea(p, local, s.qd, model::VecN<S, 3>(model::VecN<S, 3>::Zero())), tau_max), true};
+        return {limited(model::rnea(p, local, s.qd, model::VecN<S, 3>(model::VecN<S, 3>::Zero()))), true};
     const Eigen::Matrix<S, 6, 1> jdqd = model::jdot_qdot(p, local, s.qd, last_rot);
     const model::Vec3<S> rhs = y_x - jdqd.template head<3>();
     const model::Mat3<S> jinv = jp.inverse();
     const model::VecN<S, 3> qdd = jinv * rhs;
     // M qdd + C qd + g is the inverse dynamics at q'' = qdd: one RNEA pass.
-    return {limit_torque(model::rnea(p, local, s.qd, qdd), tau_max), false};
+    return {limited(model::rnea(p, local, s.qd, qdd)), false};
 }
 
 }  // namespace detail
@@ -93,7 +100,8 @@ public:
         const model::Vec3<S> ed = r.xd - jp * s.qd;
         const model::Vec3<S> kp = effective_kp(e);
         const model::Vec3<S> y = r.xdd + cfg_.kd.cwiseProduct(ed) + kp.cwiseProduct(e);
-        return detail::op_space_position_torque(p, local, poses.link_rot[2], s, jp, y, cfg_.det_min, cfg_.tau_max);
+        return detail::op_space_position_torque(p, local, poses.link_rot[2], s, jp, y, cfg_.det_min, cfg_.tau_max,
+                                                cfg_.friction);
     }
 
     // K_P' of the velocity-limiting heuristic for a task error e.

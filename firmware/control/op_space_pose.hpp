@@ -6,13 +6,15 @@
 //   y   = xdd_d - J' qd + K_D x~' + K_P x~                      (6-vector)
 //   tau = limit(B (J^+ y + (1 - J^+ J) z) + C qd + g)
 //   z   = K_null (q_rest - q) - K_n qd                          (null-space posture)
-// J^+ the damped pseudoinverse of control/damped_pinv.hpp (damping grows as
+// (plus the friction model's torque at the measured qd when one is given,
+// control/friction.hpp). J^+ the damped pseudoinverse of control/damped_pinv.hpp (damping grows as
 // the manipulability falls below w0). An LLT failure (no damping at a
 // singularity) gives tau = limit(C qd + g) and `singular`.
 #pragma once
 
 #include "control/damped_pinv.hpp"
 #include "control/op_space.hpp"  // OpSpaceCommand
+#include "control/friction.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
 #include "control/types.hpp"
@@ -42,6 +44,7 @@ struct OpSpacePoseConfig {
     S k_null_damping;          // K_n, 1/s, >= 0
     model::VecN<S, N> tau_max;  // > 0
     const model::ChainParams<S, N>* model;  // required
+    const FrictionModel<S, N>* friction = nullptr;  // compensated when given; must outlive the controller
 };
 
 template <typename S, int N>
@@ -79,15 +82,20 @@ public:
         model::VecN<S, N> acc;  // J^+ y + (1 - J^+ J) z, one damped solve
         if (!pinv.apply_with_null_space(y, z, acc)) {
             const model::VecN<S, N> zero = model::VecN<S, N>::Zero();  // C qd + g only
-            return {limit_torque(model::rnea(p, local, s.qd, zero), cfg_.tau_max), true};
+            return {limited(model::rnea(p, local, s.qd, zero), s.qd), true};
         }
         // B acc + C qd + g is the inverse dynamics at q'' = acc: one RNEA pass.
-        return {limit_torque(model::rnea(p, local, s.qd, acc), cfg_.tau_max), false};
+        return {limited(model::rnea(p, local, s.qd, acc), s.qd), false};
     }
 
     const OpSpacePoseConfig<S, N>& config() const { return cfg_; }
 
 private:
+    TorqueCommand<S, N> limited(const model::VecN<S, N>& tau, const model::VecN<S, N>& qd) const {
+        if (cfg_.friction == nullptr) return limit_torque(tau, cfg_.tau_max);
+        return limit_torque(model::VecN<S, N>(tau + cfg_.friction->torque(qd)), cfg_.tau_max);
+    }
+
     OpSpacePoseConfig<S, N> cfg_{};
 };
 

@@ -4,9 +4,12 @@
 //   v   = filtered derivative of the measurement q (Tustin discretisation of
 //         s / (T_f s + 1), dt = 1 / rate_hz):  v_k = a v_{k-1} + b (q_k - q_{k-1}),
 //         a = (2 T_f - dt) / (2 T_f + dt),  b = 2 / (2 T_f + dt)
-//   u   = kp e + I - kd v + ff_vel qd_ref + ff_acc qdd_ref + tau_ref
+//   u   = kp e + I - kd v + ff_vel qd_ref + ff_acc qdd_ref + tau_ref [+ tau_f(qd_ref)]
 //   tau = limit_torque(u, tau_max)                      (output clamp)
 //   I  <- clamp(I + ki dt e [+ kt dt (tau - u)], +-i_max)  after the output
+//
+// tau_f: the friction model's torque at the reference velocity, when one
+// is given (control/friction.hpp): a feedforward, free of measurement noise.
 //
 // Derivative on the measurement: a step in q_ref gives no derivative kick.
 // (Setting ff_vel = kd adds kd qd_ref and so recovers kd d(e)/dt for a
@@ -33,6 +36,7 @@
 
 #include <cstdint>
 
+#include "control/friction.hpp"
 #include "control/status.hpp"
 #include "control/torque_limit.hpp"
 #include "control/types.hpp"
@@ -55,6 +59,7 @@ struct PidConfig {
     model::VecN<S, N> tau_max;  // output clamp (effort limit), N m, > 0
     model::VecN<S, N> ff_vel;   // N m per rad/s of reference velocity (any finite value)
     model::VecN<S, N> ff_acc;   // N m per rad/s^2 of reference acceleration (any finite value)
+    const FrictionModel<S, N>* friction = nullptr;  // feedforward at qd_ref when given; must outlive the controller
 };
 
 // Zero gains, T_f = 2 dt, conditional integration, kt = 0, i_max = tau_max =
@@ -163,11 +168,12 @@ public:
             primed_ = true;
         }
         Vec u;
+        const Vec ff = cfg_.friction != nullptr ? cfg_.friction->torque(r.qd) : Vec::Zero().eval();
         for (int i = 0; i < N; ++i) {
             v_(i) = a_(i) * v_(i) + b_(i) * (s.q(i) - q_prev_(i));
             e_(i) = r.q(i) - s.q(i);
             u(i) = cfg_.kp(i) * e_(i) + integ_[i].get() - cfg_.kd(i) * v_(i) + cfg_.ff_vel(i) * r.qd(i) +
-                   cfg_.ff_acc(i) * r.qdd(i) + r.tau(i);
+                   cfg_.ff_acc(i) * r.qdd(i) + r.tau(i) + ff(i);
         }
         q_prev_ = s.q;
         TorqueCommand<S, N> out = limit_torque(u, cfg_.tau_max);  // not const: returned by move

@@ -3,6 +3,7 @@
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
 #include "app/commands.hpp"
+#include "control/friction.hpp"
 #include "control/gain_design.hpp"
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
@@ -278,8 +279,29 @@ private:
         } else {
             throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
         }
+        friction(pd);
         emit(block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kController), {int32_t(ck), variant, anti_windup}),
              "CONFIGURE controller " + kind);
+    }
+
+    // controller.friction (firmware/control/friction.hpp): model takes the
+    // robot file's viscous and Coulomb friction (offset 0, the firmware's band).
+    void friction(const model::ChainParams<double, N>& pd) {
+        const scenario::FrictionSpec& f = sc_.controller.friction;
+        if (f.mode == "off") return;
+        std::vector<double> v = f.viscous, c = f.coulomb, o = f.offset, b = f.band;
+        if (f.mode == "model") {
+            v.clear(), c.clear();
+            for (int i = 0; i < N; ++i) v.push_back(pd.joints[i].viscous), c.push_back(pd.joints[i].coulomb);
+            o.assign(N, 0.0);
+            b.assign(N, control::default_friction_band<double>());
+        }
+        std::vector<int32_t> x;
+        for (const std::vector<double>* p : {&v, &c, &o, &b}) {
+            const std::vector<int32_t> r = per_joint(*p);
+            x.insert(x.end(), r.begin(), r.end());
+        }
+        stage(ConfigItem::kFriction, x, "friction");
     }
 
     // Seed 002 eq. 3-7: Km = 1/F, Tm = B/F with B = diag M(0), F the joint's
@@ -389,6 +411,26 @@ private:
                     v.insert(v.end(), y.begin(), y.end());
                 }
                 traj(TrajItem::kSinusoid, v, "sinusoid");
+                break;
+            }
+            case scenario::ReferenceKind::kFourier: {
+                const int harmonics = static_cast<int>(r.fourier_a.front().size());
+                const double w = 2 * M_PI / r.period_s;
+                std::vector<double> offset = r.offset;
+                if (offset.empty()) {  // from an IK-solved start: begin at q0
+                    offset = q0_;
+                    for (int i = 0; i < N; ++i)
+                        for (int l = 0; l < harmonics; ++l)
+                            offset[static_cast<size_t>(i)] += r.fourier_b[static_cast<size_t>(i)][static_cast<size_t>(l)] / (w * (l + 1));
+                }
+                traj(TrajItem::kFourierBegin, {ticks_of(r.period_s, rate), harmonics}, "fourier");
+                for (int i = 0; i < N; ++i) {
+                    const auto u = static_cast<size_t>(i);
+                    std::vector<int32_t> v = {i, raw(offset[u])};
+                    for (double a : r.fourier_a[u]) v.push_back(raw(a));
+                    for (double b : r.fourier_b[u]) v.push_back(raw(b));
+                    traj(TrajItem::kFourierJoint, v, "fourier joint");
+                }
                 break;
             }
             default:

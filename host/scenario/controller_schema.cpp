@@ -64,6 +64,33 @@ unsigned task_axes(const Field& f) {
     return mask;
 }
 
+// `friction: off | model | {viscous, coulomb, offset, band}` (the map's
+// absent entries: 0, band the firmware's default 0.01 rad/s).
+FrictionSpec read_friction(const Field& f, const plant::Chain& chain) {
+    FrictionSpec s;
+    const size_t n = static_cast<size_t>(chain.dof());
+    if (f.is_scalar()) {
+        s.mode = f.one_of({"off", "model"});
+        return s;
+    }
+    MapReader m(f);
+    s.mode = "values";
+    s.viscous = std::vector<double>(n, 0.0);
+    s.coulomb = s.viscous;
+    s.offset = s.viscous;
+    s.band = std::vector<double>(n, 0.01);
+    if (const auto v = m.get("viscous")) s.viscous = joint_values_at_least(*v, chain, true, 0);
+    if (const auto v = m.get("coulomb")) s.coulomb = joint_values_at_least(*v, chain, true, 0);
+    if (const auto v = m.get("offset")) s.offset = joint_values(*v, chain, true);
+    if (const auto v = m.get("band")) {
+        s.band = joint_values(*v, chain, true);
+        for (double b : s.band)
+            if (!(b > 0)) v->fail("every band must be > 0 rad/s");
+    }
+    m.finish("controller.friction");
+    return s;
+}
+
 }  // namespace
 
 const std::vector<std::string>& controller_kinds() {
@@ -79,6 +106,7 @@ Controller read_controller(const Field& f, const plant::Chain& chain) {
     c.kind = r.require("kind").one_of(controller_kinds());
     const size_t n = static_cast<size_t>(chain.dof());
     if (c.kind == "os_id" || c.kind == "clik" || c.kind == "js_id_ik") read_orientation(r, c);
+    if (const auto fr = r.get("friction")) c.friction = read_friction(*fr, chain);
     Reader g{r, c, n, c.orientation ? size_t{6} : size_t{3}};
 
     if (c.kind == "p") {

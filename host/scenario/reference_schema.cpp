@@ -91,6 +91,52 @@ void read_sinusoid(MapReader& r, const plant::Chain& chain, const std::vector<do
     }
 }
 
+// fourier: period_s, a and b (a list per joint, one value per harmonic, the
+// same count 1..6 for all), offset (default: the one that starts the series
+// at the initial q). Every joint's reach |offset| + sum (|a| + |b|) / (w l)
+// must stay inside its limits.
+void read_fourier(MapReader& r, const plant::Chain& chain, const std::vector<double>& initial_q, Reference& ref) {
+    const size_t n = static_cast<size_t>(chain.dof());
+    ref.period_s = r.require("period_s").positive();
+    const double w = 2 * M_PI / ref.period_s;
+    size_t harmonics = 0;
+    const auto coefficients = [&](const char* key, std::vector<std::vector<double>>& out) {
+        const Field f = r.require(key);
+        const std::vector<Field> rows = f.items();
+        if (rows.size() != n) f.fail("expected one list per joint (" + std::to_string(n) + "), got " + std::to_string(rows.size()));
+        for (const Field& row : rows) {
+            const std::vector<double> v = row.numbers(0);
+            if (harmonics == 0) harmonics = v.size();
+            if (v.size() != harmonics || v.size() > 6)
+                row.fail("expected " + std::string(harmonics > 6 ? "1 to 6" : std::to_string(harmonics)) +
+                         " coefficients (one per harmonic, the same count for every joint), got " + std::to_string(v.size()));
+            out.push_back(v);
+        }
+    };
+    coefficients("a", ref.fourier_a);
+    coefficients("b", ref.fourier_b);
+    std::optional<Field> off = r.get("offset");
+    if (off) {
+        ref.offset = joint_values(*off, chain, true);
+    } else if (!initial_q.empty()) {
+        ref.offset = initial_q;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t l = 0; l < harmonics; ++l) ref.offset[i] += ref.fourier_b[i][l] / (w * static_cast<double>(l + 1));
+    } else {
+        return;  // from an IK-solved start: the runner checks
+    }
+    for (const double sign : {1.0, -1.0}) {
+        std::vector<double> q(n);
+        for (size_t i = 0; i < n; ++i) {
+            double reach = 0;
+            for (size_t l = 0; l < harmonics; ++l)
+                reach += (std::fabs(ref.fourier_a[i][l]) + std::fabs(ref.fourier_b[i][l])) / (w * static_cast<double>(l + 1));
+            q[i] = ref.offset[i] + sign * reach;
+        }
+        check_joint_limits(off ? *off : r.self(), chain, q);
+    }
+}
+
 }  // namespace
 
 Reference read_reference(const Field& f, const plant::Chain& chain, const std::vector<double>& initial_q,
@@ -98,7 +144,7 @@ Reference read_reference(const Field& f, const plant::Chain& chain, const std::v
     MapReader r(f);
     Reference ref;
     const std::string kind =
-        r.require("kind").one_of({"step", "joint_move", "waypoints", "sinusoid", "line", "circle"});
+        r.require("kind").one_of({"step", "joint_move", "waypoints", "sinusoid", "fourier", "line", "circle"});
     if (const auto s = r.get("start_s")) {
         ref.start_s = s->number_at_least(0);
         if (ref.start_s >= duration_s) {
@@ -127,6 +173,9 @@ Reference read_reference(const Field& f, const plant::Chain& chain, const std::v
     } else if (kind == "sinusoid") {
         ref.kind = ReferenceKind::kSinusoid;
         read_sinusoid(r, chain, initial_q, ref);
+    } else if (kind == "fourier") {
+        ref.kind = ReferenceKind::kFourier;
+        read_fourier(r, chain, initial_q, ref);
     } else if (kind == "line") {
         ref.kind = ReferenceKind::kLine;
         if (const auto p = r.get("from")) ref.from = vec3(*p);

@@ -20,6 +20,7 @@ const char* reference_name(ReferenceKind k) {
         case ReferenceKind::kJointMove: return "joint_move";
         case ReferenceKind::kWaypoints: return "waypoints";
         case ReferenceKind::kSinusoid: return "sinusoid";
+        case ReferenceKind::kFourier: return "fourier";
         case ReferenceKind::kLine: return "line";
         case ReferenceKind::kCircle: return "circle";
     }

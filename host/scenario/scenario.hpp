@@ -39,6 +39,14 @@ struct Gain {
     double at(size_t i) const { return values.size() == 1 ? values[0] : values.at(i); }
 };
 
+// `controller.friction`: the friction model the controller compensates
+// (firmware/control/friction.hpp). off (default); model: the robot file's
+// <dynamics damping friction> per joint; or explicit per-joint values.
+struct FrictionSpec {
+    std::string mode = "off";  // off | model | values
+    std::vector<double> viscous, coulomb, offset, band;  // mode values: DOF entries each
+};
+
 struct Controller {
     std::string kind;          // pid, p, pd, pd_gravity, computed_torque, clik, js_id_ik, os_id, impedance, task_*
     std::string variant;       // computed_torque: full | gravity | decentralized; else empty
@@ -48,6 +56,7 @@ struct Controller {
     std::map<std::string, Gain> gains;  // name -> value (kp, kd, wn, zeta, kp_task, kn, vmax, ...)
     std::vector<double> rest;           // task_nullspace: resting posture (DOF entries), else empty
     unsigned task_axes = 7;             // task_*: controlled position axes, bit 0 x, 1 y, 2 z
+    FrictionSpec friction;              // compensated by computed_torque, os_id, pd_gravity, pid (feedforward), ...
 
     bool has(const std::string& gain) const { return gains.count(gain) != 0; }
 };
@@ -63,7 +72,7 @@ struct WaypointSpec {
     std::optional<double> duration_s;  // of the move into this point (default: minimum time)
 };
 
-enum class ReferenceKind { kStep, kJointMove, kWaypoints, kSinusoid, kLine, kCircle };
+enum class ReferenceKind { kStep, kJointMove, kWaypoints, kSinusoid, kLine, kCircle, kFourier };
 const char* reference_name(ReferenceKind k);  // "step", "joint_move", ...
 
 struct Reference {
@@ -85,6 +94,11 @@ struct Reference {
 
     // sinusoid: q_des = offset + amplitude sin(2 pi freq t + phase); offset defaults to the initial q
     std::vector<double> offset, amplitude, freq_hz, phase;
+
+    // fourier (firmware/traj/fourier.hpp): q = offset + sum_l a_l/(w l) sin(w l t) - b_l/(w l) cos(w l t),
+    // w = 2 pi / period_s; `offset` above; a, b: per joint, one value per harmonic
+    double period_s = 0;
+    std::vector<std::vector<double>> fourier_a, fourier_b;
 
     // line / circle
     std::optional<Vec3> from;            // default: the end effector at start_s

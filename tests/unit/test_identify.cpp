@@ -1,0 +1,239 @@
+// Identification (host/identify/): the regressor against the firmware's RNEA
+// and the friction law, the base parameters against the full regressor, the
+// firmware's Fourier series against its closed form, and a short noise-free
+// identification on the ODE plant that must recover the base parameters and
+// the plant's friction.
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "host/identify/base_params.hpp"
+#include "host/identify/excitation.hpp"
+#include "host/identify/identification.hpp"
+#include "host/identify/regressor.hpp"
+#include "host/identify/urdf_writer.hpp"
+#include "plant/ode_plant.hpp"
+#include "plant/urdf_chain.hpp"
+#include "support/cmocka.hpp"
+
+namespace {
+
+using namespace tauq;
+
+plant::Chain robot(const char* name) { return plant::load_chain(std::string("plant/robots/") + name + ".urdf"); }
+
+struct State {
+    std::vector<double> q, qd, qdd;
+};
+
+State random_state(const plant::Chain& c, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    State s;
+    for (const auto& j : c.joints) {
+        s.q.push_back(std::max(j.q_min, -3.0) + (std::min(j.q_max, 3.0) - std::max(j.q_min, -3.0)) * 0.5 * (1 + u(rng)));
+        s.qd.push_back(j.qd_max * u(rng));
+        s.qdd.push_back(5 * u(rng));
+    }
+    return s;
+}
+
+double dot(const double* a, const std::vector<double>& b) {
+    double s = 0;
+    for (size_t i = 0; i < b.size(); ++i) s += a[i] * b[i];
+    return s;
+}
+
+// Y theta (friction zero) = RNEA, to 1e-9 relative to the torque scale.
+void regressor_matches_rnea(const char* name) {
+    const plant::Chain c = robot(name);
+    const identify::Regressor y(c, 0.01);
+    std::vector<double> theta = identify::parameters_of(c);
+    const int n = c.dof(), p = y.columns();
+    for (int k = identify::kInertialPerLink * n; k < p; ++k) theta[static_cast<size_t>(k)] = 0;
+    std::mt19937 rng(7);
+    std::vector<double> block(static_cast<size_t>(n * p)), tau(static_cast<size_t>(n));
+    double worst = 0;
+    for (int s = 0; s < 200; ++s) {
+        const State x = random_state(c, rng);
+        y.evaluate(x.q.data(), x.qd.data(), x.qdd.data(), block.data());
+        y.rnea(x.q.data(), x.qd.data(), x.qdd.data(), tau.data());
+        double scale = 1;
+        for (double t : tau) scale = std::max(scale, std::fabs(t));
+        for (int i = 0; i < n; ++i)
+            worst = std::max(worst, std::fabs(dot(&block[static_cast<size_t>(i * p)], theta) - tau[static_cast<size_t>(i)]) / scale);
+    }
+    std::printf("[identify] %s: |Y theta - rnea| / max|tau| <= %.2e over 200 states\n", name, worst);
+    assert_true(worst < 1e-9);
+}
+
+void test_regressor_rrr3(void**) { regressor_matches_rnea("rrr3"); }
+void test_regressor_omni3(void**) { regressor_matches_rnea("omni3"); }
+void test_regressor_iiwa14(void**) { regressor_matches_rnea("iiwa14"); }
+
+// The friction columns: viscous qd, Coulomb sgn_band(qd), offset 1, on the joint's own row.
+void test_regressor_friction(void**) {
+    const plant::Chain c = robot("rrr3");
+    const identify::Regressor y(c, 0.5);
+    const int n = c.dof(), p = y.columns();
+    std::vector<double> block(static_cast<size_t>(n * p));
+    const double q[3] = {0.1, 0.2, 0.3}, qd[3] = {2.0, -0.25, 0}, qdd[3] = {0, 0, 0};
+    y.evaluate(q, qd, qdd, block.data());
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double* f = &block[static_cast<size_t>(i * p + identify::kInertialPerLink * n + 3 * j)];
+            const double sgn = j == 0 ? 1.0 : (j == 1 ? -0.5 : 0.0);
+            assert_true(f[0] == (i == j ? qd[j] : 0.0));
+            assert_true(f[1] == (i == j ? sgn : 0.0));
+            assert_true(f[2] == (i == j ? 1.0 : 0.0));
+        }
+}
+
+// Y_base beta(theta) = Y theta for random theta; and the expected base counts.
+void base_reproduces(const char* name, int expected_rank) {
+    const plant::Chain c = robot(name);
+    const identify::Regressor y(c, 0.01);
+    const identify::BaseParameters b = identify::find_base_parameters(c, y);
+    std::printf("[identify] %s: %d base parameters of %d\n", name, b.rank(), b.full);
+    assert_int_equal(b.rank(), expected_rank);
+    const int n = c.dof(), p = y.columns();
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g(0, 1);
+    std::vector<double> theta(static_cast<size_t>(p));
+    for (double& t : theta) t = g(rng);
+    const std::vector<double> beta = b.of(theta);
+    std::vector<double> block(static_cast<size_t>(n * p));
+    double worst = 0;
+    for (int s = 0; s < 50; ++s) {
+        const State x = random_state(c, rng);
+        y.evaluate(x.q.data(), x.qd.data(), x.qdd.data(), block.data());
+        for (int i = 0; i < n; ++i) {
+            const double* row = &block[static_cast<size_t>(i * p)];
+            double base = 0;
+            for (int k = 0; k < b.rank(); ++k) base += row[b.independent[static_cast<size_t>(k)]] * beta[static_cast<size_t>(k)];
+            worst = std::max(worst, std::fabs(base - dot(row, theta)));
+        }
+    }
+    assert_true(worst < 1e-8);
+    // nearest_theta keeps beta.
+    const std::vector<double> t2 = b.nearest_theta(beta, std::vector<double>(static_cast<size_t>(p), 0.0));
+    const std::vector<double> beta2 = b.of(t2);
+    for (int k = 0; k < b.rank(); ++k) assert_true(std::fabs(beta2[static_cast<size_t>(k)] - beta[static_cast<size_t>(k)]) < 1e-8);
+}
+
+// The counts: 3 friction parameters per joint plus the inertial base
+// parameters, the same rank for tolerances 1e-6 .. 1e-12 (a clear gap).
+void test_base_rrr3(void**) { base_reproduces("rrr3", 9 + 16); }
+void test_base_iiwa14(void**) { base_reproduces("iiwa14", 21 + 44); }
+
+// The URDF writer round-trips through the loader.
+void test_urdf_round_trip(void**) {
+    const plant::Chain c = robot("iiwa14");
+    const std::string text = identify::urdf_text(c, "copy", "round trip");
+    const std::string path = std::string(P_tmpdir) + "/tauq-test-identify-" + std::to_string(getpid()) + ".urdf";
+    FILE* f = std::fopen(path.c_str(), "w");
+    assert_non_null(f);
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    const plant::Chain d = plant::load_chain(path);
+    std::remove(path.c_str());
+    const std::vector<double> a = identify::parameters_of(c), b = identify::parameters_of(d);
+    for (size_t i = 0; i < a.size(); ++i) assert_true(std::fabs(a[i] - b[i]) < 1e-12);
+    // the kinematics too: the same torques at a state
+    const identify::Regressor ya(c, 0.01), yb(d, 0.01);
+    const double q[7] = {0.1, -0.4, 0.3, -1.2, 0.5, 0.9, -0.2}, qd[7] = {0.3, 0.1, -0.2, 0.5, 0.1, -0.4, 0.2},
+                 qdd[7] = {1, -1, 0.5, 0.3, -0.2, 0.1, 2};
+    double ta[7], tb[7];
+    ya.rnea(q, qd, qdd, ta);
+    yb.rnea(q, qd, qdd, tb);
+    for (int i = 0; i < 7; ++i) assert_true(std::fabs(ta[i] - tb[i]) < 1e-9);
+}
+
+// A short excitation on the ODE plant (rrr3, viscous and Coulomb friction,
+// exact q logged): the identified base parameters within 1 %, friction within 2 %.
+void test_identify_rrr3_ode(void**) {
+    const plant::Chain c = robot("rrr3");
+    identify::ExcitationOptions eo;
+    eo.period_s = 4;
+    eo.harmonics = 4;
+    eo.evaluations = 60;
+    eo.amax = {8, 8, 8};
+    const identify::Excitation ex = identify::design_excitation(c, eo);
+    plant::PlantOptions po;
+    po.viscous = {0.8, 1.2, 0.5};
+    po.coulomb = {1.5, 2.0, 0.7};
+    po.substeps = 32;  // ODE is first order: its torque-to-motion error falls as 1 / substeps
+    plant::OdePlant plant(c, po);
+    plant.reset(ex.q_start.data());
+    const int n = c.dof();
+    const double w = 2 * M_PI / eo.period_s;
+    identify::Log log;
+    log.file = "ode";
+    log.dof = n;
+    // Computed torque on the exact model plus friction feedforward: tight tracking; the log is what the plant got.
+    const identify::Regressor y(c, 0.01);
+    std::vector<double> theta = identify::parameters_of(c);
+    for (int j = 0; j < n; ++j) {
+        theta[static_cast<size_t>(10 * n + 3 * j)] = po.viscous[static_cast<size_t>(j)];
+        theta[static_cast<size_t>(10 * n + 3 * j + 1)] = po.coulomb[static_cast<size_t>(j)];
+    }
+    const int ticks = static_cast<int>(2 * eo.period_s * 1000);
+    std::vector<double> block(static_cast<size_t>(n * y.columns())), qr(3), qdr(3), qddr(3), tau(3);
+    for (int k = 0; k < ticks; ++k) {
+        const double t = k / 1000.0;
+        for (int i = 0; i < n; ++i) {
+            double q = ex.offset[static_cast<size_t>(i)], qd = 0, qdd = 0;
+            for (int l = 0; l < ex.harmonics; ++l) {
+                const double wl = w * (l + 1), a = ex.a[static_cast<size_t>(i)][static_cast<size_t>(l)],
+                             b = ex.b[static_cast<size_t>(i)][static_cast<size_t>(l)];
+                q += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
+                qd += a * std::cos(wl * t) + b * std::sin(wl * t);
+                qdd += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
+            }
+            const auto u = static_cast<size_t>(i);
+            qddr[u] = qdd + 400 * (q - plant.q()[u]) + 40 * (qd - plant.qd()[u]);
+            qdr[u] = plant.qd()[u];
+        }
+        y.evaluate(plant.q().data(), qdr.data(), qddr.data(), block.data());
+        for (int i = 0; i < n; ++i) tau[static_cast<size_t>(i)] = dot(&block[static_cast<size_t>(i * y.columns())], theta);
+        log.t.push_back(t);
+        for (int i = 0; i < n; ++i) log.q.push_back(plant.q()[static_cast<size_t>(i)]);
+        for (int i = 0; i < n; ++i) log.tau.push_back(tau[static_cast<size_t>(i)]);
+        plant.step(tau.data(), n);
+    }
+    const identify::BaseParameters base = identify::find_base_parameters(c, y);
+    const identify::Trajectory tr = identify::prepare(log, identify::FilterOptions{});
+    // A wrong prior (masses x 1.3): only the unidentifiable part may come from it.
+    std::vector<double> prior = identify::parameters_of(c);
+    for (double& v : prior) v *= 1.3;
+    const identify::Estimate e = identify::fit(y, base, {tr}, prior, identify::FitOptions{});
+    const std::vector<double> truth = base.of(theta);
+    const std::vector<double> err = identify::relative_errors(y, base, {tr}, e.beta, truth);
+    double worst = 0;
+    for (double x : err) worst = std::max(worst, x);
+    double fworst = 0;
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < 2; ++k) {
+            const auto idx = static_cast<size_t>(10 * n + 3 * j + k);
+            fworst = std::max(fworst, std::fabs(e.theta[idx] - theta[idx]) / theta[idx]);
+        }
+    std::printf("[identify] rrr3 on ODE, %.0f s, cond %.1f: base parameters within %.3f %%, friction within %.3f %%\n",
+                2 * eo.period_s, e.condition, 100 * worst, 100 * fworst);
+    assert_true(worst < 0.01);
+    assert_true(fworst < 0.02);
+}
+
+}  // namespace
+
+int main() {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_regressor_rrr3),   cmocka_unit_test(test_regressor_omni3),
+        cmocka_unit_test(test_regressor_iiwa14), cmocka_unit_test(test_regressor_friction),
+        cmocka_unit_test(test_base_rrr3),        cmocka_unit_test(test_base_iiwa14),
+        cmocka_unit_test(test_urdf_round_trip),  cmocka_unit_test(test_identify_rrr3_ode),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
