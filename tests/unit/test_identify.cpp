@@ -11,6 +11,9 @@
 
 #include <unistd.h>
 
+#include "fx/eigen.hpp"
+#include "control/friction.hpp"
+#include "traj/fourier.hpp"
 #include "host/identify/base_params.hpp"
 #include "host/identify/excitation.hpp"
 #include "host/identify/identification.hpp"
@@ -226,6 +229,76 @@ void test_identify_rrr3_ode(void**) {
     assert_true(fworst < 0.02);
 }
 
+// The firmware's Fourier series in Q16.16 against its closed form in double
+// over a whole period, and its start at rest; and the friction law in Q16.16.
+void test_fourier_and_friction_q16(void**) {
+    using Q = fx::q16;
+    traj::FourierParams<Q, 2> p;
+    traj::FourierParams<double, 2> pd;
+    p.period_ticks = pd.period_ticks = 5000;  // 5 s at 1 kHz
+    p.harmonics = pd.harmonics = 3;
+    const double a[2][3] = {{0.4, -0.1, -0.3}, {-0.2, 0.5, -0.3}}, b[2][3] = {{0.3, 0.0, -0.1}, {0.6, -0.6, 0.2}};
+    for (int i = 0; i < 2; ++i) {
+        pd.offset[i] = 0.2 * (i + 1);
+        p.offset[i] = Q::from_double(pd.offset[i]);
+        for (int l = 0; l < 3; ++l) {
+            pd.a[i][l] = a[i][l], pd.b[i][l] = b[i][l];
+            p.a[i][l] = Q::from_double(a[i][l]), p.b[i][l] = Q::from_double(b[i][l]);
+        }
+    }
+    traj::FourierSeries<Q, 2> fq;
+    assert_true(fq.configure(p, 1000) == traj::TrajError::kOk);
+    const double w = 2 * M_PI / 5.0;
+    double eq = 0, ev = 0, ea = 0;
+    for (uint64_t k = 0; k <= 10000; k += 7) {
+        const traj::JointSample<Q, 2> x = fq.sample(k);
+        const double t = static_cast<double>(k) / 1000;
+        for (int i = 0; i < 2; ++i) {
+            double q = pd.offset[i], qd = 0, qdd = 0;
+            for (int l = 0; l < 3; ++l) {
+                const double wl = w * (l + 1);
+                q += a[i][l] / wl * std::sin(wl * t) - b[i][l] / wl * std::cos(wl * t);
+                qd += a[i][l] * std::cos(wl * t) + b[i][l] * std::sin(wl * t);
+                qdd += wl * (b[i][l] * std::cos(wl * t) - a[i][l] * std::sin(wl * t));
+            }
+            eq = std::max(eq, std::fabs(x.q(i).to_double() - q));
+            ev = std::max(ev, std::fabs(x.qd(i).to_double() - qd));
+            ea = std::max(ea, std::fabs(x.qdd(i).to_double() - qdd));
+        }
+    }
+    std::printf("[identify] Fourier series Q16.16 vs double over 2 periods: |q| %.2e rad, |qd| %.2e rad/s, |qdd| %.2e rad/s^2\n",
+                eq, ev, ea);
+    assert_true(eq < 2e-4 && ev < 2e-4 && ea < 5e-4);
+    // a period later, the same sample exactly (integer phase)
+    assert_true(fq.sample(123).q(1) == fq.sample(123 + 5000).q(1));
+    traj::FourierParams<Q, 2> bad = p;
+    bad.harmonics = 7;
+    assert_true(fq.configure(bad, 1000) == traj::TrajError::kBadKind);
+
+    control::FrictionModel<Q, 2> fm;
+    control::JointFriction<Q, 2> f{model::VecN<Q, 2>(Q::from_double(0.8), Q::from_double(1.5)),
+                                   model::VecN<Q, 2>(Q::from_double(2.0), Q::from_double(0.7)),
+                                   model::VecN<Q, 2>(Q::from_double(0.1), Q::from_double(-0.2)),
+                                   model::VecN<Q, 2>(Q::from_double(0.01), Q::from_double(0.05))};
+    assert_true(fm.configure(f) == control::ControlStatus::kOk);
+    double ef = 0;
+    for (double v = -2; v <= 2; v += 0.001) {
+        const model::VecN<Q, 2> t = fm.torque(model::VecN<Q, 2>(Q::from_double(v), Q::from_double(v)));
+        const double want0 = 0.8 * v + 2.0 * control::smooth_sign(v, 0.01) + 0.1;
+        const double want1 = 1.5 * v + 0.7 * control::smooth_sign(v, 0.05) - 0.2;
+        ef = std::max(ef, std::max(std::fabs(t(0).to_double() - want0), std::fabs(t(1).to_double() - want1)));
+    }
+    std::printf("[identify] friction law Q16.16 vs double, |qd| <= 2 rad/s: %.2e N m\n", ef);
+    assert_true(ef < 4e-3);  // one LSB of qd (1.5e-5 rad/s) times coulomb / band (200 N m s/rad) is 3e-3
+    control::JointFriction<Q, 2> g = f;
+    g.band(0) = Q(0);
+    assert_true(fm.configure(g) == control::ControlStatus::kInvalidModel);  // refused, unchanged
+    g = f;
+    g.coulomb(0) = Q(300);  // 300 / 0.01 does not fit Q16.16
+    assert_true(fm.configure(g) == control::ControlStatus::kInvalidModel);
+    assert_true(fm.params().coulomb(0) == f.coulomb(0));
+}
+
 }  // namespace
 
 int main() {
@@ -234,6 +307,7 @@ int main() {
         cmocka_unit_test(test_regressor_iiwa14), cmocka_unit_test(test_regressor_friction),
         cmocka_unit_test(test_base_rrr3),        cmocka_unit_test(test_base_iiwa14),
         cmocka_unit_test(test_urdf_round_trip),  cmocka_unit_test(test_identify_rrr3_ode),
+        cmocka_unit_test(test_fourier_and_friction_q16),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
