@@ -517,6 +517,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_model:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_model.sh" \
 	check:cli.tauq_traj:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_traj.sh" \
 	check:cli.tauq_gains:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_gains.sh" \
+	check:cli.tauq_identify:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_identify.sh" \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \

@@ -198,6 +198,9 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         j += (first ? "" : ", ") + json_quote(names[static_cast<size_t>(d)]);
         first = false;
     }
+    j += "],\n  \"not_excited\": [";
+    for (size_t i = 0; i < e.not_excited.size(); ++i)
+        j += (i ? ", " : "") + json_quote(base.describe(e.not_excited[i], names));
     j += "],\n  \"friction\": [\n";
     for (int k = 0; k < n; ++k) {
         const std::size_t f = static_cast<size_t>(identify::kInertialPerLink * n + identify::kFrictionPerJoint * k);
@@ -268,6 +271,11 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         s << "against the truth: base parameters within " << fmt("%.3f", 100 * worst)
           << " % (error % of max(|true|, the value giving 1 % of the RMS torque)), friction within "
           << fmt("%.3f", 100 * fworst) << " %\n";
+    }
+    if (!e.not_excited.empty()) {
+        s << "not excited by these logs (kept at the prior's value):";
+        for (int c : e.not_excited) s << " " << base.describe(c, names);
+        s << "\n";
     }
     s << "not identifiable on their own (folded into the base parameters or no effect):";
     for (int d : base.dependent) s << " " << names[static_cast<size_t>(d)];
@@ -343,15 +351,22 @@ void add_excite_command(CLI::App& app) {
     cmd->add_option("--harmonics", o->harmonics, "harmonics per joint, 2..6 (default 5)");
     cmd->add_option("--start", *start, "start (and rest) position, rad, comma-separated (default: mid-range)");
     cmd->add_option("--margin", o->margin, "distance kept from the position limits, rad (default 0.1)");
-    cmd->add_option("--vmax", *vmax, "velocity limits, rad/s (default 0.8 of the robot's)");
-    cmd->add_option("--amax", *amax, "acceleration limits, rad/s^2 (default 5)");
+    cmd->add_option("--vmax", *vmax, "velocity limits, rad/s, one or per joint (default 0.8 of the robot's)");
+    cmd->add_option("--amax", *amax, "acceleration limits, rad/s^2, one or per joint (default 5)");
     cmd->add_option("--evaluations", o->evaluations, "condition-number evaluations (default 400)");
     cmd->add_option("--seed", o->seed, "optimiser seed (default 1)");
     cmd->callback([=] {
         const plant::Chain chain = plant::load_chain(resolve_robot(*robot));
         if (!start->empty()) o->q_start = parse_joint_values("--start", *start, chain, false);
-        if (!vmax->empty()) o->vmax = parse_joint_values("--vmax", *vmax, chain, false);
-        if (!amax->empty()) o->amax = parse_joint_values("--amax", *amax, chain, false);
+        // one value stands for every joint
+        const auto limits = [&](const char* name, const std::string& text) {
+            const bool one = text.find(',') == std::string::npos;
+            std::string all = text;
+            for (int i = 1; one && i < chain.dof(); ++i) all += "," + text;
+            return parse_joint_values(name, all, chain, false);
+        };
+        if (!vmax->empty()) o->vmax = limits("--vmax", *vmax);
+        if (!amax->empty()) o->amax = limits("--amax", *amax);
         const identify::Excitation e = identify::design_excitation(chain, *o);
         const auto list = [](const std::vector<double>& v) {
             std::string s = "[";

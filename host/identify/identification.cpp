@@ -123,11 +123,15 @@ void stack(const Regressor& y, const BaseParameters& base, const std::vector<Tra
         }
 }
 
-double condition_scaled(Eigen::MatrixXd a) {
-    for (Eigen::Index c = 0; c < a.cols(); ++c) {
-        const double nc = a.col(c).norm();
-        if (nc > 0) a.col(c) /= nc;
-    }
+// Of the columns that are not zero.
+double condition_scaled(const Eigen::MatrixXd& full) {
+    std::vector<Eigen::Index> keep;
+    double top = 0;
+    for (Eigen::Index c = 0; c < full.cols(); ++c) top = std::max(top, full.col(c).norm());
+    for (Eigen::Index c = 0; c < full.cols(); ++c)
+        if (full.col(c).norm() > 1e-9 * top) keep.push_back(c);
+    Eigen::MatrixXd a(full.rows(), static_cast<Eigen::Index>(keep.size()));
+    for (std::size_t k = 0; k < keep.size(); ++k) a.col(static_cast<Eigen::Index>(k)) = full.col(keep[k]) / full.col(keep[k]).norm();
     // The singular values of A are those of its R factor (cheaper than an SVD of A).
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
     const Eigen::MatrixXd r = qr.matrixQR().topRows(a.cols()).triangularView<Eigen::Upper>();
@@ -148,9 +152,22 @@ Estimate fit(const Regressor& y, const BaseParameters& base, const std::vector<T
     if (a.rows() < 2 * r)
         throw std::runtime_error("too few equations (" + std::to_string(a.rows()) + ") for " + std::to_string(r) +
                                  " base parameters: a longer or faster log is needed");
-    Eigen::VectorXd beta = a.colPivHouseholderQr().solve(b);
     Estimate e;
     e.equations = static_cast<std::size_t>(a.rows());
+    // A base column the logs leave (numerically) zero cannot be estimated
+    // from them: it keeps the prior's value and drops out of the fit.
+    const std::vector<double> beta_prior = base.of(prior);
+    {
+        double top = 0;
+        for (Eigen::Index c = 0; c < a.cols(); ++c) top = std::max(top, a.col(c).norm());
+        for (Eigen::Index c = 0; c < a.cols(); ++c)
+            if (a.col(c).norm() <= 1e-9 * top) {
+                e.not_excited.push_back(static_cast<int>(c));
+                b -= a.col(c) * beta_prior[static_cast<size_t>(c)];
+                a.col(c).setZero();
+            }
+    }
+    Eigen::VectorXd beta = a.colPivHouseholderQr().solve(b);
     std::vector<double> sigma(static_cast<size_t>(n), 1.0);
     const auto residual_sigma = [&](const Eigen::VectorXd& est) {
         const Eigen::VectorXd res = b - a * est;
@@ -171,29 +188,29 @@ Estimate fit(const Regressor& y, const BaseParameters& base, const std::vector<T
         double smax = 0;
         for (double s : sigma) smax = std::max(smax, s);
         const double floor = std::max(1e-12, 1e-6 * smax);
-        Eigen::MatrixXd aw = a;
-        Eigen::VectorXd bw = b;
         for (Eigen::Index i = 0; i < a.rows(); ++i) {
             const double w = 1 / std::max(floor, sigma[static_cast<size_t>(joint[static_cast<size_t>(i)])]);
-            aw.row(i) *= w;
-            bw(i) *= w;
+            a.row(i) *= w;
+            b(i) *= w;
         }
-        beta = aw.colPivHouseholderQr().solve(bw);
-        residual_sigma(beta);
-        const Eigen::VectorXd res = bw - aw * beta;
-        const double s2 = res.squaredNorm() / std::max<double>(1.0, static_cast<double>(aw.rows() - r));
-        const Eigen::MatrixXd cov = s2 * (aw.transpose() * aw).inverse();
-        e.beta_std.resize(static_cast<size_t>(r));
-        for (int i = 0; i < r; ++i) e.beta_std[static_cast<size_t>(i)] = std::sqrt(std::max(0.0, cov(i, i)));
-        e.condition = condition_scaled(aw);
-    } else {
-        const Eigen::VectorXd res = b - a * beta;
-        const double s2 = res.squaredNorm() / std::max<double>(1.0, static_cast<double>(a.rows() - r));
-        const Eigen::MatrixXd cov = s2 * (a.transpose() * a).inverse();
-        e.beta_std.resize(static_cast<size_t>(r));
-        for (int i = 0; i < r; ++i) e.beta_std[static_cast<size_t>(i)] = std::sqrt(std::max(0.0, cov(i, i)));
-        e.condition = condition_scaled(a);
+        const std::vector<double> ols_sigma = sigma;
+        beta = a.colPivHouseholderQr().solve(b);
+        residual_sigma(beta);  // in the weighted units: back to N m below
+        for (int j = 0; j < n; ++j) sigma[static_cast<size_t>(j)] *= std::max(floor, ols_sigma[static_cast<size_t>(j)]);
     }
+    // Standard deviations from the (weighted) residual: sigma^2 (A^T A)^-1.
+    const Eigen::VectorXd res = b - a * beta;
+    const double s2 = res.squaredNorm() / std::max<double>(1.0, static_cast<double>(a.rows() - r));
+    Eigen::MatrixXd ata = a.transpose() * a;
+    for (int c : e.not_excited) ata(c, c) = 1;  // (its row and column are 0)
+    const Eigen::MatrixXd cov = s2 * ata.inverse();
+    e.beta_std.resize(static_cast<size_t>(r));
+    for (int i = 0; i < r; ++i) e.beta_std[static_cast<size_t>(i)] = std::sqrt(std::max(0.0, cov(i, i)));
+    for (int c : e.not_excited) {
+        beta(c) = beta_prior[static_cast<size_t>(c)];
+        e.beta_std[static_cast<size_t>(c)] = NAN;
+    }
+    e.condition = condition_scaled(a);
     e.beta.assign(beta.data(), beta.data() + r);
     e.joint_sigma = sigma;
     e.theta = base.nearest_theta(e.beta, prior);

@@ -48,6 +48,7 @@ struct Estimate {
     std::vector<double> beta, beta_std;  // base parameters and their standard deviations
     std::vector<double> theta;           // the full parameters nearest the prior with these base parameters
     std::vector<double> joint_sigma;     // residual standard deviation per joint, N m
+    std::vector<int> not_excited;        // base parameters (indices) the logs do not move: kept at the prior's value
     double condition = 0;                // of the weighted base regressor
     std::size_t equations = 0;
 };
