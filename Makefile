@@ -112,13 +112,17 @@ TEST_LINK_test_model_ik := $(PLANT_SRC)
 TEST_LIBS_test_model_ik := $(URDF_LIBS)
 TEST_LIBS_test_traj_kdl := -lorocos-kdl
 ODE_LIBS := -lode
-PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/ode_plant.cpp plant/reference_plant.cpp \
+PLANT_ODE_SRC := plant/plant.cpp plant/encoders.cpp plant/payload.cpp plant/perturbation.cpp plant/ode_plant.cpp plant/reference_plant.cpp \
 	plant/plant_backend.cpp
 HOST_CODE_TESTS += test_plant_ode test_plant_io
 TEST_LINK_test_plant_ode := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_ode := $(URDF_LIBS) $(ODE_LIBS)
 TEST_LINK_test_plant_io := $(PLANT_SRC) $(PLANT_ODE_SRC)
 TEST_LIBS_test_plant_io := $(URDF_LIBS) $(ODE_LIBS)
+# Model mismatch (plant.perturb) against closed forms on both plants.
+HOST_CODE_TESTS += test_plant_mismatch
+TEST_LINK_test_plant_mismatch := $(PLANT_SRC) $(PLANT_ODE_SRC)
+TEST_LIBS_test_plant_mismatch := $(URDF_LIBS) $(ODE_LIBS)
 # The firmware application through the SIL HAL on the plant.
 HOST_CODE_TESTS += test_app_loop
 TEST_LINK_test_app_loop := $(PLANT_SRC) $(PLANT_ODE_SRC) $(HAL_SIL_SRC)
@@ -172,7 +176,7 @@ HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
 # ODE), which would double the build time for code that no target runs,
 # and test_fx_eigen (Eigen numerics of q16: five minutes to compile each time).
 ASAN_SKIP := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables test_model_dh \
-	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen test_soak
+	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen test_soak test_plant_mismatch
 ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
@@ -514,6 +518,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_scenario:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_scenario.sh" \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
+	check:cli.tauq_mismatch:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_mismatch.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
 	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
 	check:safety.link_faults:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_link_faults.sh" \

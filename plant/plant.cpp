@@ -22,6 +22,7 @@ Plant::Plant(const Chain& chain, const PlantOptions& opts) : chain_(chain), opts
     for (double c : opts.coulomb)
         if (!(c >= 0)) bad("coulomb friction must be >= 0");
     if (!(opts.brake_torque >= 0)) bad("brake_torque must be >= 0");
+    if (!(opts.coulomb_speed > 0) || !std::isfinite(opts.coulomb_speed)) bad("coulomb_speed must be > 0");
     q_.assign(n, 0);
     qd_.assign(n, 0);
     applied_.assign(n, 0);

@@ -42,9 +42,12 @@ struct PlantOptions {
     // Joint friction per joint (empty: none). viscous: N·m·s/rad (N·s/m),
     // applied as -b·q̇ before every substep; keep b·h/I ≪ 1. coulomb: N·m (N);
     // the ODE plant models it as a zero-velocity joint motor (stiction
-    // included); the reference plant ignores it.
+    // included); the reference plant as −c·tanh(q̇ / coulomb_speed), smooth
+    // so RK4 does not chatter (keep c·h / (I·coulomb_speed) below about 2,
+    // RK4's stability bound on that stiff term).
     std::vector<double> viscous;
     std::vector<double> coulomb;
+    double coulomb_speed = 0.01;  // rad/s (m/s): |q̇| at which tanh reaches 0.76 of c
 
     EeWrench wrench;
 

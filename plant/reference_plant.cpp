@@ -13,8 +13,8 @@ namespace tauq::plant {
 struct ReferencePlant::Integrator {
     virtual ~Integrator() = default;
     // One RK4 step of h from (q, qd) under tau, in place; wrench may be null.
-    virtual void advance(double* q, double* qd, const double* tau, const double* viscous,
-                         const model::Wrench<double>* wrench, double h) const = 0;
+    virtual void advance(double* q, double* qd, const double* tau, const double* viscous, const double* coulomb,
+                         double coulomb_speed, const model::Wrench<double>* wrench, double h) const = 0;
 };
 
 namespace {
@@ -24,16 +24,18 @@ class Rk4 final : public ReferencePlant::Integrator {
 public:
     explicit Rk4(const Chain& chain) : p_(to_params<N>(chain)) {}
 
-    void advance(double* q_io, double* qd_io, const double* tau_in, const double* viscous,
-                 const model::Wrench<double>* wrench, double h) const override {
+    void advance(double* q_io, double* qd_io, const double* tau_in, const double* viscous, const double* coulomb,
+                 double coulomb_speed, const model::Wrench<double>* wrench, double h) const override {
         using V = model::VecN<double, N>;
         const V q = Eigen::Map<const V>(q_io), qd = Eigen::Map<const V>(qd_io);
         const V tau = Eigen::Map<const V>(tau_in), b = Eigen::Map<const V>(viscous);
+        const V c = Eigen::Map<const V>(coulomb);
         const V zero = V::Zero();
-        // q̈ = M⁻¹(τ − b∘q̇ − (C q̇ + g − Jᵀw)).
+        // q̈ = M⁻¹(τ − b∘q̇ − c∘tanh(q̇/v_c) − (C q̇ + g − Jᵀw)).
         auto acc = [&](const V& qq, const V& vv) -> V {
             const V bias = model::rnea(p_, qq, vv, zero, wrench);
-            const V rhs = tau - b.cwiseProduct(vv) - bias;
+            const V dry = c.cwiseProduct((vv / coulomb_speed).array().tanh().matrix());
+            const V rhs = tau - b.cwiseProduct(vv) - dry - bias;
             return model::mass_matrix(p_, qq).ldlt().solve(rhs);
         };
         const V k1v = acc(q, qd);
@@ -91,14 +93,15 @@ void ReferencePlant::set_brake(bool engaged) {
 void ReferencePlant::step(const double* tau, int n) {
     clamp_torques(tau, n);
     if (!brake_) {
-        std::vector<double> b(q_.size());
-        for (int i = 0; i < dof(); ++i) b[static_cast<size_t>(i)] = viscous(i);
+        std::vector<double> b(q_.size()), c(q_.size());
+        for (int i = 0; i < dof(); ++i) b[static_cast<size_t>(i)] = viscous(i), c[static_cast<size_t>(i)] = coulomb(i);
         const double h = substep(), t0 = time();
         const EeWrench& e = opts_.wrench;
         const model::Wrench<double> w{model::Vec3<double>(e.force[0], e.force[1], e.force[2]),
                                       model::Vec3<double>(e.moment[0], e.moment[1], e.moment[2])};
         for (int k = 0; k < opts_.substeps; ++k) {
-            rk4_->advance(q_.data(), qd_.data(), applied_.data(), b.data(), wrench_active(t0 + k * h) ? &w : nullptr, h);
+            rk4_->advance(q_.data(), qd_.data(), applied_.data(), b.data(), c.data(), opts_.coulomb_speed,
+                          wrench_active(t0 + k * h) ? &w : nullptr, h);
         }
     }
     end_tick();

@@ -5,10 +5,11 @@
 // of control_period / substeps.
 //
 // Options it models: effort clamp, viscous friction (−b·q̇ in the
-// derivative), the ee wrench (through RNEA's external wrench, window checked
-// at each substep's start as in the ODE plant), encoders and noise. It
-// ignores Coulomb friction (not smooth: RK4 would chatter) and ERP/CFM; its
-// brake freezes every joint (q̇ = 0).
+// derivative), Coulomb friction with a smooth sign (−c·tanh(q̇/coulomb_speed):
+// a true sign would chatter under RK4; no stiction), the ee wrench (through
+// RNEA's external wrench, window checked at each substep's start as in the
+// ODE plant), encoders and noise. It ignores ERP/CFM; its brake freezes every
+// joint (q̇ = 0).
 #pragma once
 
 #include <memory>

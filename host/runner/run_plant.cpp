@@ -7,6 +7,7 @@
 #include "host/runner/fault_injector.hpp"
 #include "plant/ode_plant.hpp"
 #include "plant/payload.hpp"
+#include "plant/perturbation.hpp"
 #include "plant/plant_backend.hpp"
 #include "tauq/hal/hal.hpp"
 
@@ -98,7 +99,9 @@ struct RunPlant::Parts {
 namespace {
 plant::Chain plant_body(const scenario::Scenario& sc) {
     const double ee_offset[3] = {0, 0, 0};
-    return sc.plant.payload_kg > 0 ? plant::with_payload(sc.chain, sc.plant.payload_kg, ee_offset) : sc.chain;
+    // The model mismatch: plant.robot's body (default the firmware's), perturbed.
+    const plant::Chain body = plant::perturbed(sc.plant.body ? *sc.plant.body : sc.chain, sc.plant.perturb);
+    return sc.plant.payload_kg > 0 ? plant::with_payload(body, sc.plant.payload_kg, ee_offset) : body;
 }
 std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
     std::vector<scenario::Disturbance> loads;

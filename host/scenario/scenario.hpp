@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/perturbation.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace tauq::scenario {
@@ -106,6 +107,13 @@ struct PlantOptions {
     double noise_counts = 0;                    // standard deviation of encoder noise
     uint64_t seed = 1;                          // of every random draw in the plant
     bool brake = false;                         // the arm has a holding brake
+    // Model mismatch (host/scenario/plant_mismatch.hpp): the body the plant
+    // simulates when it is not the firmware's model. viscous / coulomb above
+    // already include plant.perturb's friction.
+    std::string robot;                  // plant.robot as written; empty: the scenario's robot
+    std::string urdf_path;              // plant.robot resolved; empty: the scenario's
+    std::optional<plant::Chain> body;   // plant.robot's chain, when given
+    plant::Perturbation perturb;        // per link: mass, inertia, COM
 };
 
 enum class SensorKind { kEncoders, kIdeal };

@@ -14,6 +14,7 @@
 #include "host/scenario/controller_schema.hpp"
 #include "host/scenario/expectations.hpp"
 #include "host/scenario/joint_fields.hpp"
+#include "host/scenario/plant_mismatch.hpp"
 #include "host/scenario/reference_schema.hpp"
 
 namespace tauq::scenario {
@@ -35,33 +36,6 @@ void check_name(const Field& f, const std::string& name) {
     }
 }
 
-plant::Chain load_robot(const Field& f, const std::string& robot, const std::string& display_name,
-                        const LoadOptions& options, std::string& urdf_path) {
-    const auto& names = builtin_robot_names();
-    std::error_code ec;
-    if (std::find(names.begin(), names.end(), robot) != names.end()) {
-        urdf_path = (fs::path(options.robots_dir) / (robot + ".urdf")).string();
-        if (!fs::is_regular_file(urdf_path, ec)) {
-            f.fail("built-in robot '" + robot + "': " + urdf_path + " not found (robots directory " +
-                   options.robots_dir + ")");
-        }
-    } else {
-        fs::path p(robot);
-        if (p.is_relative()) p = fs::path(display_name).parent_path() / p;
-        urdf_path = p.string();
-        if (!fs::is_regular_file(urdf_path, ec)) {
-            std::string list;
-            for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-            f.fail("unknown robot '" + robot + "': not a built-in robot (" + list + ") and no file " + urdf_path);
-        }
-    }
-    try {
-        return plant::load_chain(urdf_path);
-    } catch (const plant::ModelError& e) {
-        f.fail(std::string("cannot load the robot: ") + e.what());
-    }
-}
-
 Initial read_initial(const Field& f, const plant::Chain& chain) {
     MapReader r(f);
     Initial in;
@@ -80,7 +54,8 @@ Initial read_initial(const Field& f, const plant::Chain& chain) {
     return in;
 }
 
-PlantOptions read_plant(const Field& f, const plant::Chain& chain) {
+PlantOptions read_plant(const Field& f, const plant::Chain& chain, const std::string& display_name,
+                        const LoadOptions& options) {
     MapReader r(f);
     PlantOptions p;
     const size_t n = static_cast<size_t>(chain.dof());
@@ -104,6 +79,7 @@ PlantOptions read_plant(const Field& f, const plant::Chain& chain) {
     }
     if (const auto s = r.get("seed")) p.seed = static_cast<uint64_t>(s->integer(0, int64_t{1} << 53));
     if (const auto b = r.get("brake")) p.brake = b->boolean();
+    read_plant_mismatch(r, chain, display_name, options, p);
     r.finish("plant");
     return p;
 }
@@ -242,7 +218,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     s.reference = read_reference(r.require("reference"), s.chain, s.initial.q, s.duration_s);
     s.plant.viscous.assign(static_cast<size_t>(s.dof), 0.0);
     s.plant.coulomb.assign(static_cast<size_t>(s.dof), 0.0);
-    if (const auto f = r.get("plant")) s.plant = read_plant(*f, s.chain);
+    if (const auto f = r.get("plant")) s.plant = read_plant(*f, s.chain, display_name, options);
     if (const auto f = r.get("sensors")) s.sensors = read_sensors(*f, s.rate_hz);
     if (const auto f = r.get("disturbances")) s.disturbances = read_disturbances(*f, s.chain);
     if (const auto f = r.get("supervisor")) s.supervisor = read_supervisor(*f, s.chain);
@@ -278,6 +254,33 @@ TextShape text_shape(const std::string& text) {
 }
 
 }  // namespace
+
+plant::Chain load_robot(const Field& f, const std::string& robot, const std::string& display_name,
+                        const LoadOptions& options, std::string& urdf_path) {
+    const auto& names = builtin_robot_names();
+    std::error_code ec;
+    if (std::find(names.begin(), names.end(), robot) != names.end()) {
+        urdf_path = (fs::path(options.robots_dir) / (robot + ".urdf")).string();
+        if (!fs::is_regular_file(urdf_path, ec)) {
+            f.fail("built-in robot '" + robot + "': " + urdf_path + " not found (robots directory " +
+                   options.robots_dir + ")");
+        }
+    } else {
+        fs::path p(robot);
+        if (p.is_relative()) p = fs::path(display_name).parent_path() / p;
+        urdf_path = p.string();
+        if (!fs::is_regular_file(urdf_path, ec)) {
+            std::string list;
+            for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+            f.fail("unknown robot '" + robot + "': not a built-in robot (" + list + ") and no file " + urdf_path);
+        }
+    }
+    try {
+        return plant::load_chain(urdf_path);
+    } catch (const plant::ModelError& e) {
+        f.fail(std::string("cannot load the robot: ") + e.what());
+    }
+}
 
 const std::vector<std::string>& builtin_robot_names() {
     static const std::vector<std::string> names{"rrr3", "planar2", "rprp4", "omni3", "iiwa14"};

@@ -18,6 +18,11 @@ struct LoadOptions {
 
 const std::vector<std::string>& builtin_robot_names();
 
+// A built-in robot name or a URDF path (relative to display_name's
+// directory), loaded; fails at f. Sets urdf_path to the file read.
+plant::Chain load_robot(const Field& f, const std::string& robot, const std::string& display_name,
+                        const LoadOptions& options, std::string& urdf_path);
+
 Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
 
 // The same from text; `display_name` stands for the file in messages and

@@ -225,6 +225,59 @@ void full_sections(void** /*state*/) {
     assert_int_equal(s.expect[0].column, 3);
 }
 
+// plant.robot and plant.perturb (host/scenario/plant_mismatch.hpp): values
+// read back, perturb friction adds to plant.friction, and each bad field
+// gives its located message.
+void model_mismatch(void** /*state*/) {
+    const std::string plant = std::string(kBase) +
+                              "plant:\n"                                                       // 12
+                              "  robot: rrr3\n"                                                // 13
+                              "  friction: {viscous: [1, 2, 3], coulomb: 0.5}\n"               // 14
+                              "  perturb:\n"                                                   // 15
+                              "    mass_scale: [1.2, 1, 0.8]\n"                                // 16
+                              "    inertia_scale: 1.5\n"                                       // 17
+                              "    com_offset: [[0, 0, 0.01], [0, 0, 0], [0.02, 0, 0]]\n"      // 18
+                              "    viscous: [0.5, -1, 0]\n"                                    // 19
+                              "    coulomb: 0.25\n";                                           // 20
+    const sc::Scenario s = load(plant);
+    assert_string_equal(s.plant.robot.c_str(), "rrr3");
+    assert_true(s.plant.body.has_value() && s.plant.body->dof() == 3);
+    assert_true(s.plant.perturb.mass_scale == std::vector<double>({1.2, 1, 0.8}));
+    assert_true(s.plant.perturb.inertia_scale == std::vector<double>(3, 1.5));
+    assert_true(s.plant.perturb.com_offset[2][0] == 0.02 && s.plant.perturb.com_offset[0][2] == 0.01);
+    assert_true(s.plant.viscous == std::vector<double>({1.5, 1, 3}));
+    assert_true(s.plant.coulomb == std::vector<double>(3, 0.75));
+    const sc::Scenario nominal = load(kBase);
+    assert_false(nominal.plant.body.has_value());
+    assert_true(nominal.plant.perturb.empty());
+
+    const std::vector<ErrorCase> cases = {
+        {replace(plant, "  robot: rrr3\n", "  robot: planar2\n"),
+         "dir/t.yaml:13:10: field 'plant.robot': robot 'planar2' has 2 movable joints, the scenario's robot 'rrr3' 3; "
+         "the plant must have the firmware's joints"},
+        {replace(plant, "  robot: rrr3\n", "  robot: nosuch\n"),
+         "dir/t.yaml:13:10: field 'plant.robot': unknown robot 'nosuch': not a built-in robot (rrr3, planar2, rprp4, "
+         "omni3, iiwa14) and no file dir/nosuch"},
+        {replace(plant, "mass_scale: [1.2, 1, 0.8]", "mass_scale: [1.2, 0, 0.8]"),
+         "dir/t.yaml:16:23: field 'plant.perturb.mass_scale[1]': must be greater than 0, got 0"},
+        {replace(plant, "mass_scale: [1.2, 1, 0.8]", "mass_scale: [1.2, 1]"),
+         "dir/t.yaml:16:17: field 'plant.perturb.mass_scale': expected 3 values (one per link of rrr3), got 2"},
+        {replace(plant, "[0.02, 0, 0]]", "[0.02, 0]]"),
+         "dir/t.yaml:18:43: field 'plant.perturb.com_offset[2]': expected 3 values, got 2"},
+        {replace(plant, "viscous: [0.5, -1, 0]", "viscous: [0.5, -3, 0]"),
+         "dir/t.yaml:19:20: field 'plant.perturb.viscous[1]': joint 2: plant.friction.viscous + this is -1, friction "
+         "must stay >= 0"},
+        {replace(plant, "    coulomb: 0.25\n", "    coulomb: 0.25\n    mass: 2\n"),
+         "dir/t.yaml:21:5: field 'plant.perturb.mass': unknown field for plant.perturb (fields: com_offset, coulomb, "
+         "inertia_scale, mass_scale, viscous)"},
+    };
+    for (const ErrorCase& c : cases) {
+        const std::string got = error_of(c.text);
+        if (got != c.message) std::fprintf(stderr, "got:  %s\nwant: %s\n", got.c_str(), c.message.c_str());
+        assert_string_equal(got.c_str(), c.message.c_str());
+    }
+}
+
 void numbers_with_pi(void** /*state*/) {
     const auto is = [](const char* t, double v) {
         const std::optional<double> got = sc::parse_number(t);
@@ -483,6 +536,7 @@ int main() {
         cmocka_unit_test(loading_a_file),
         cmocka_unit_test(expectations_pass_and_fail),
         cmocka_unit_test(mutations_give_scenario_errors),
+        cmocka_unit_test(model_mismatch),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
