@@ -568,6 +568,12 @@ run: $(HOST_SELFTEST) $(SELFTEST_ELF) $(TAUQ)
 figures: $(TAUQ)
 	host/plot/key_figures.sh $(TAUQ) $(OUT) docs/figures
 
+# Identification seed experiments (issue 24, docs/identification.md): excitation runs, tauq identify, the
+# identified URDFs of host/scenarios/identify/, and the (a) no friction / (b) identified / (c) exact comparisons.
+.PHONY: identify-seeds
+identify-seeds: $(TAUQ)
+	TAUQ=$(CURDIR)/$(TAUQ) OUT=$(OUT)/identify host/tools/identify_seeds.sh
+
 clean:
 	rm -rf $(BUILD) $(OUT)
 

@@ -116,8 +116,7 @@ public:
         traj::FourierSeries<S, N> probe;
         if (probe.configure(fourier_params_, rate_) != traj::TrajError::kOk) return false;
         for (int i = 0; i < N; ++i) {
-            const S reach = probe.position_reach(i);
-            if (probe.offset(i) - reach < robot_.joints[i].q_min || probe.offset(i) + reach > robot_.joints[i].q_max) {
+            if (!probe.inside(i, robot_.joints[i].q_min, robot_.joints[i].q_max, rate_)) {
                 fourier_joints_ &= ~(1u << joint);  // refused: the joint must be sent again
                 return false;
             }

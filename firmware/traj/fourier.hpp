@@ -65,13 +65,23 @@ public:
         return TrajError::kOk;
     }
 
-    // The largest |q - q0| the series can reach (sum of the position amplitudes), per joint.
-    S position_reach(int i) const {
-        S r(0);
-        for (int l = 0; l < harmonics_; ++l) r = r + abs_of(qs_[i][l]) + abs_of(qc_[i][l]);
-        return r;
+    // Joint i stays inside [lo, hi] over a period: checked at kChecks ticks
+    // spread over it, each with a margin of the largest speed (sum of the
+    // velocity amplitudes) times half their spacing. At staging only: N L
+    // kChecks table sin/cos.
+    static constexpr uint32_t kChecks = 512;
+    bool inside(int i, S lo, S hi, uint32_t rate_hz) const {
+        S vmax(0);
+        for (int l = 0; l < harmonics_; ++l) vmax = vmax + abs_of(vc_[i][l]) + abs_of(vs_[i][l]);
+        // half the spacing between checks, s: period / (2 kChecks rate)
+        const S margin = vmax * S(static_cast<int32_t>(period_ / kChecks + 1)) / S(static_cast<int32_t>(2 * rate_hz));
+        for (uint32_t c = 0; c < kChecks; ++c) {
+            const uint64_t k = static_cast<uint64_t>(c) * period_ / kChecks;
+            const S q = sample(k).q(i);
+            if (q - margin < lo || q + margin > hi) return false;
+        }
+        return true;
     }
-    S offset(int i) const { return offset_[i]; }
 
     JointSample<S, N> sample(uint64_t k) const {
         JointSample<S, N> out;

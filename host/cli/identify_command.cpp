@@ -24,6 +24,7 @@
 #include "host/sil/json.hpp"
 #include "host/sil/run_log.hpp"
 #include "plant/encoders.hpp"
+#include "plant/perturbation.hpp"
 
 namespace fs = std::filesystem;
 
@@ -91,12 +92,13 @@ Validation validate(const identify::Regressor& y, const Trajectory& tr, const st
     return v;
 }
 
-// The plant's parameters of a SIL scenario: its robot, with the scenario's plant friction.
+// The plant's parameters of a SIL scenario: its body, with the scenario's plant friction.
 std::vector<double> truth_of(const std::string& file, const plant::Chain& prior) {
     scenario::LoadOptions lo;
     lo.robots_dir = robots_dir();
     const scenario::Scenario sc = scenario::load_scenario(file, lo);
-    plant::Chain truth = sc.chain;
+    // The plant's body: plant.robot (default the scenario's robot), perturbed (as host/runner/run_plant.cpp builds it).
+    plant::Chain truth = plant::perturbed(sc.plant.body ? *sc.plant.body : sc.chain, sc.plant.perturb);
     if (truth.dof() != prior.dof())
         throw InputError("--truth-scenario " + file + ": robot has " + std::to_string(truth.dof()) + " joints, --robot " +
                          std::to_string(prior.dof()));

@@ -93,8 +93,9 @@ void read_sinusoid(MapReader& r, const plant::Chain& chain, const std::vector<do
 
 // fourier: period_s, a and b (a list per joint, one value per harmonic, the
 // same count 1..6 for all), offset (default: the one that starts the series
-// at the initial q). Every joint's reach |offset| + sum (|a| + |b|) / (w l)
-// must stay inside its limits.
+// at the initial q). Every joint must stay inside its limits over a period
+// (sampled at 4096 points, each with a margin of the largest speed times
+// half their spacing; the firmware checks the same at 512 points).
 void read_fourier(MapReader& r, const plant::Chain& chain, const std::vector<double>& initial_q, Reference& ref) {
     const size_t n = static_cast<size_t>(chain.dof());
     ref.period_s = r.require("period_s").positive();
@@ -125,15 +126,24 @@ void read_fourier(MapReader& r, const plant::Chain& chain, const std::vector<dou
     } else {
         return;  // from an IK-solved start: the runner checks
     }
-    for (const double sign : {1.0, -1.0}) {
-        std::vector<double> q(n);
-        for (size_t i = 0; i < n; ++i) {
-            double reach = 0;
-            for (size_t l = 0; l < harmonics; ++l)
-                reach += (std::fabs(ref.fourier_a[i][l]) + std::fabs(ref.fourier_b[i][l])) / (w * static_cast<double>(l + 1));
-            q[i] = ref.offset[i] + sign * reach;
+    constexpr int kChecks = 4096;
+    for (size_t i = 0; i < n; ++i) {
+        double vmax = 0;
+        for (size_t l = 0; l < harmonics; ++l) vmax += std::fabs(ref.fourier_a[i][l]) + std::fabs(ref.fourier_b[i][l]);
+        const double margin = vmax * ref.period_s / (2 * kChecks);
+        std::vector<double> q = ref.offset;
+        for (int c = 0; c < kChecks; ++c) {
+            const double t = ref.period_s * c / kChecks;
+            double x = ref.offset[i];
+            for (size_t l = 0; l < harmonics; ++l) {
+                const double wl = w * static_cast<double>(l + 1);
+                x += ref.fourier_a[i][l] / wl * std::sin(wl * t) - ref.fourier_b[i][l] / wl * std::cos(wl * t);
+            }
+            for (const double sign : {1.0, -1.0}) {
+                q[i] = x + sign * margin;
+                check_joint_limits(off ? *off : r.self(), chain, q);
+            }
         }
-        check_joint_limits(off ? *off : r.self(), chain, q);
     }
 }
 

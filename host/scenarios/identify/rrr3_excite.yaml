@@ -1,4 +1,4 @@
-# rrr3 excitation for identification: computed torque on the file's model, plant friction (viscous, Coulomb), 2 periods.
+# rrr3 excitation (issue 24) for identification: computed torque on the file's model, plant friction (viscous, Coulomb), 2 periods.
 # Excitation: tauq excite --robot rrr3 --period 5 --harmonics 4 --start 0,0.5,-1 --amax 6 --seed 1
 #   tauq excite --robot rrr3: condition number 6.201 (best random start 7.007)
 #   per joint over a period: q in [-0.010, 3.026] [-2.518, 0.500] [-1.865, 0.347]
