@@ -64,30 +64,41 @@ void apply_encoders(identify::Log& log, const plant::Chain& chain, double counts
 
 struct Validation {
     std::string source;
-    std::vector<double> rms_error, rms_torque;  // per joint, N m
+    // per joint, N m: over the samples where the joint moves at least min_speed (the model's
+    // domain: a joint slower than that may stick), and over all samples
+    std::vector<double> rms_error, rms_torque, rms_error_all, rms_torque_all;
     Trajectory traj;
     std::vector<double> predicted;
 };
 
 Validation validate(const identify::Regressor& y, const Trajectory& tr, const std::vector<double>& theta,
-                    const std::string& source) {
+                    const std::string& source, double min_speed) {
     Validation v;
     v.source = source;
     v.traj = tr;
     v.predicted = identify::predict(y, tr, theta);
     const int n = tr.dof;
-    v.rms_error.assign(static_cast<size_t>(n), 0.0);
-    v.rms_torque = v.rms_error;
+    const auto z = std::vector<double>(static_cast<size_t>(n), 0.0);
+    v.rms_error = v.rms_torque = v.rms_error_all = v.rms_torque_all = z;
+    std::vector<double> count = z;
     for (std::size_t k = 0; k < tr.size(); ++k)
         for (int j = 0; j < n; ++j) {
-            const std::size_t o = k * static_cast<size_t>(n) + static_cast<size_t>(j);
+            const auto u = static_cast<size_t>(j);
+            const std::size_t o = k * static_cast<size_t>(n) + u;
             const double e = v.predicted[o] - tr.tau[o];
-            v.rms_error[static_cast<size_t>(j)] += e * e;
-            v.rms_torque[static_cast<size_t>(j)] += tr.tau[o] * tr.tau[o];
+            v.rms_error_all[u] += e * e;
+            v.rms_torque_all[u] += tr.tau[o] * tr.tau[o];
+            if (std::fabs(tr.qd[o]) < min_speed) continue;
+            v.rms_error[u] += e * e;
+            v.rms_torque[u] += tr.tau[o] * tr.tau[o];
+            count[u] += 1;
         }
     for (int j = 0; j < n; ++j) {
-        v.rms_error[static_cast<size_t>(j)] = std::sqrt(v.rms_error[static_cast<size_t>(j)] / tr.size());
-        v.rms_torque[static_cast<size_t>(j)] = std::sqrt(v.rms_torque[static_cast<size_t>(j)] / tr.size());
+        const auto u = static_cast<size_t>(j);
+        v.rms_error[u] = std::sqrt(v.rms_error[u] / std::max(1.0, count[u]));
+        v.rms_torque[u] = std::sqrt(v.rms_torque[u] / std::max(1.0, count[u]));
+        v.rms_error_all[u] = std::sqrt(v.rms_error_all[u] / static_cast<double>(tr.size()));
+        v.rms_torque_all[u] = std::sqrt(v.rms_torque_all[u] / static_cast<double>(tr.size()));
     }
     return v;
 }
@@ -164,8 +175,9 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
     fit.weighted = !o.ols;
     const identify::Estimate e = identify::fit(y, base, data, prior, fit);
     const std::vector<std::string> failures = identify::consistency_failures(e.theta, n);
-    Validation v = o.validate.empty() ? validate(y, data.front(), e.theta, o.logs.front() + " (training data)")
-                                      : validate(y, load(o.validate), e.theta, o.validate);
+    Validation v = o.validate.empty()
+                       ? validate(y, data.front(), e.theta, o.logs.front() + " (training data)", o.min_speed)
+                       : validate(y, load(o.validate), e.theta, o.validate, o.min_speed);
     const plant::Chain identified = identify::chain_with(chain, e.theta);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -217,7 +229,9 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
     j += "},\n  \"consistency_failures\": [";
     for (size_t i = 0; i < failures.size(); ++i) j += (i ? ", " : "") + json_quote(failures[i]);
     j += "],\n  \"validation\": {\"log\": " + json_quote(v.source) + ", \"rms_error\": " + json_numbers(v.rms_error) +
-         ", \"rms_torque\": " + json_numbers(v.rms_torque) + "},\n";
+         ", \"rms_torque\": " + json_numbers(v.rms_torque) + ", \"min_speed\": " + json_number(o.min_speed) +
+         ", \"rms_error_all_samples\": " + json_numbers(v.rms_error_all) +
+         ", \"rms_torque_all_samples\": " + json_numbers(v.rms_torque_all) + "},\n";
     j += "  \"seconds\": " + json_number(seconds) + "\n}\n";
 
     const std::string urdf = identify::urdf_text(
@@ -262,17 +276,20 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         s << "  " << base.describe(i, names) << "\n";
     }
     if (!beta_true.empty()) {
-        double worst = 0;
-        for (double x : beta_error) worst = std::max(worst, x);
-        double fworst = 0;
-        for (int k = 0; k < n; ++k)
-            for (int m = 0; m < 2; ++m) {
-                const std::size_t f = static_cast<size_t>(identify::kInertialPerLink * n + identify::kFrictionPerJoint * k + m);
-                if (truth[f] > 0) fworst = std::max(fworst, std::fabs(e.theta[f] - truth[f]) / truth[f]);
-            }
-        s << "against the truth: base parameters within " << fmt("%.3f", 100 * worst)
-          << " % (error % of max(|true|, the value giving 1 % of the RMS torque)), friction within "
-          << fmt("%.3f", 100 * fworst) << " %\n";
+        // inertial base parameters; friction (viscous, Coulomb) relative; offsets (true 0) absolute
+        double worst = 0, fworst = 0, oworst = 0;
+        for (int i = 0; i < base.rank(); ++i)
+            if (base.independent[static_cast<size_t>(i)] < identify::kInertialPerLink * n)
+                worst = std::max(worst, beta_error[static_cast<size_t>(i)]);
+        for (int k = 0; k < n; ++k) {
+            const std::size_t f = static_cast<size_t>(identify::kInertialPerLink * n + identify::kFrictionPerJoint * k);
+            for (std::size_t m = 0; m < 2; ++m)
+                if (truth[f + m] > 0) fworst = std::max(fworst, std::fabs(e.theta[f + m] - truth[f + m]) / truth[f + m]);
+            oworst = std::max(oworst, std::fabs(e.theta[f + 2] - truth[f + 2]));
+        }
+        s << "against the truth: inertial base parameters within " << fmt("%.3f", 100 * worst)
+          << " % (of max(|true|, the value giving 1 % of the RMS torque)), friction (viscous, Coulomb) within "
+          << fmt("%.3f", 100 * fworst) << " %, offsets within " << fmt("%.3g", oworst) << " N m\n";
     }
     if (!e.not_excited.empty()) {
         s << "not excited by these logs (kept at the prior's value):";
@@ -295,11 +312,13 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         s << "physical consistency FAILS (the base parameters are still valid for the model):\n";
         for (const std::string& f : failures) s << "  " << f << "\n";
     }
-    s << "validation on " << v.source << ": torque RMS error per joint (N m, % of the joint's RMS torque):\n";
+    s << "validation on " << v.source << ": torque RMS error per joint (N m, % of the joint's RMS torque) while it "
+      << "moves faster than " << fmt("%g", o.min_speed) << " rad/s; [over all samples, sticking included]:\n";
     for (int k = 0; k < n; ++k) {
         const auto u = static_cast<size_t>(k);
         s << "  joint " << k + 1 << ": " << fmt("%.4g", v.rms_error[u]) << "  ("
-          << fmt("%.2f", 100 * v.rms_error[u] / std::max(1e-12, v.rms_torque[u])) << " %)\n";
+          << fmt("%.2f", 100 * v.rms_error[u] / std::max(1e-12, v.rms_torque[u])) << " %)  ["
+          << fmt("%.2f", 100 * v.rms_error_all[u] / std::max(1e-12, v.rms_torque_all[u])) << " %]\n";
     }
     s << "wrote " << (fs::path(o.out_dir) / "identified.json").string() << ", "
       << (fs::path(o.out_dir) / "identified.urdf").string() << ", " << vcsv << (figure.empty() ? "" : ", " + figure)

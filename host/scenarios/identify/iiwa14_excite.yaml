@@ -41,3 +41,5 @@ plant:
     coulomb: [2.0, 2.0, 1.5, 1.5, 0.8, 0.4, 0.4]
 sensors:
   kind: ideal
+supervisor:
+  encoder_stuck_s: 0  # off: unmodelled Coulomb friction holds the light distal joints at reversals
