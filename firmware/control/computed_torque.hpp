@@ -5,8 +5,10 @@
 //   kDecentralized: tau = D y + C(q, qd) qd + g(q),  D constant diagonal:
 //                   diag M(q = 0) (seed 001's D_average, off-diagonal dropped)
 //                   when mass_diag is all zero, else mass_diag (> 0)
-// plus the friction model's torque at the measured qd when one is given
-// (control/friction.hpp), then the effort limits. Gains from wn, zeta: second_order_gains()
+// plus the friction model's torque at the reference velocity qd_ref when one
+// is given (control/friction.hpp: a feedforward, so a joint the reference
+// moves is not held by stiction, and no measurement noise enters), then the
+// effort limits. Gains from wn, zeta: second_order_gains()
 // (K_P = wn^2, K_D = 2 zeta wn), in 1/s^2 and 1/s (y is an acceleration).
 #pragma once
 
@@ -69,7 +71,7 @@ public:
                 tau = cfg_.mass_diag.cwiseProduct(y) + model::rnea(p, s.q, s.qd, model::VecN<S, N>::Zero().eval());
                 break;
         }
-        if (cfg_.friction != nullptr) tau = tau + cfg_.friction->torque(s.qd);
+        if (cfg_.friction != nullptr) tau = tau + cfg_.friction->torque(r.qd);
         return limit_torque(tau, cfg_.tau_max);
     }
 

@@ -49,12 +49,13 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
     const int n = log.dof;
     const std::size_t m = log.size();
     if (m < 16) throw std::runtime_error(log.file + ": too short to identify from (" + std::to_string(m) + " samples)");
-    const double h = (log.t[m - 1] - log.t[0]) / static_cast<double>(m - 1);
-    if (!(h > 0)) throw std::runtime_error(log.file + ": time does not increase");
+    // The period of the first two rows; every row must keep it (line k + 2: the header is line 1).
+    const double h = log.t[1] - log.t[0];
+    if (!(h > 0)) throw std::runtime_error(log.file + ":3: column 't': time does not increase");
     for (std::size_t k = 1; k < m; ++k)
         if (std::fabs(log.t[k] - log.t[k - 1] - h) > 1e-3 * h + 1e-9)
-            throw std::runtime_error(log.file + ": row " + std::to_string(k + 2) + ": t = " +
-                                     std::to_string(log.t[k]) + " is off the constant sample period " +
+            throw std::runtime_error(log.file + ":" + std::to_string(k + 2) + ": column 't': " +
+                                     std::to_string(log.t[k] - log.t[k - 1]) + " s after the previous row, not the sample period " +
                                      std::to_string(h) + " s (resample the log first)");
     const double rate = 1 / h;
     if (opt.cutoff_hz >= 0.5 * rate) throw std::runtime_error("--cutoff must be below half the sample rate");

@@ -102,7 +102,7 @@ expect_error "missing column" "two.csv:1: no column 'q3'" identify "$tmp/two.csv
 sed '5s/^0.0030,[^,]*/0.0030,abc/' "$tmp/log.csv" >"$tmp/nan.csv"
 expect_error "not a number" "nan.csv:5: column 'q1': 'abc' is not a finite number" identify "$tmp/nan.csv" --robot rrr3 -o "$tmp/bad2"
 head -100 "$tmp/log.csv" | sed '50d' >"$tmp/gap.csv"
-expect_error "sample period" "gap.csv: row 50: .* off the constant sample period" identify "$tmp/gap.csv" --robot rrr3 -o "$tmp/bad3"
+expect_error "sample period" "gap.csv:50: column .t.: .* not the sample period" identify "$tmp/gap.csv" --robot rrr3 -o "$tmp/bad3"
 expect_error "short log" "too (short|few)" identify "$tmp/two.csv" --robot planar2 -o "$tmp/bad4"
 expect_error "unknown robot" "robot" identify "$tmp/log.csv" --robot nosuch -o "$tmp/bad5"
 expect_error "missing file" "cannot open" identify "$tmp/none.csv" --robot rrr3 -o "$tmp/bad6"

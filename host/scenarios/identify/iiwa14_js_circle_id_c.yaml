@@ -25,3 +25,5 @@ plant:
     coulomb: [2.0, 2.0, 1.5, 1.5, 0.8, 0.4, 0.4]
 sensors:
   kind: ideal
+supervisor:
+  encoder_stuck_s: 0  # off: Coulomb stiction holds the joints the circle barely moves (a stuck-encoder false alarm)
