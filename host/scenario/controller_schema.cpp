@@ -106,7 +106,9 @@ Controller read_controller(const Field& f, const plant::Chain& chain) {
     c.kind = r.require("kind").one_of(controller_kinds());
     const size_t n = static_cast<size_t>(chain.dof());
     if (c.kind == "os_id" || c.kind == "clik" || c.kind == "js_id_ik") read_orientation(r, c);
-    if (const auto fr = r.get("friction")) c.friction = read_friction(*fr, chain);
+    // every kind but impedance compensates a friction model (firmware/app/controller_bank.hpp)
+    if (c.kind != "impedance")
+        if (const auto fr = r.get("friction")) c.friction = read_friction(*fr, chain);
     Reader g{r, c, n, c.orientation ? size_t{6} : size_t{3}};
 
     if (c.kind == "p") {

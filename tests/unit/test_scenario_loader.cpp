@@ -306,7 +306,7 @@ void error_messages(void** /*state*/) {
          "disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, "
          "sensors, supervisor)"},
         {replace(b, "  kd: 1\n", "  kd: 1\n  ki: 3\n"),
-         "dir/t.yaml:9:3: field 'controller.ki': unknown field for controller kind 'pd' (fields: kd, kind, kp)"},
+         "dir/t.yaml:9:3: field 'controller.ki': unknown field for controller kind 'pd' (fields: friction, kd, kind, kp)"},
         // Wrong type.
         {replace(b, "duration_s: 1", "duration_s: soon"),
          "dir/t.yaml:2:13: field 'duration_s': expected a number (decimal, or a product/quotient with pi such "
