@@ -103,8 +103,9 @@ enum class TrajItem : uint8_t {
     kLine = 9,            // [profile, duration ticks, accel ticks (trapezoid; 0: from amax), amax m/s^2, to: 3]
     kCircle = 10,         // [profile, duration ticks, accel ticks, amax, radius (0: centre given), centre: 3, normal: 3]
     // Fourier series joint reference (traj/fourier.hpp): a begin, then one item per joint (all N)
-    kFourierBegin = 11,   // [period ticks (> 1), harmonics L (1..6)]
-    kFourierJoint = 12,   // [joint 0..N-1, offset q0, a: L, b: L] (rad, rad/s); the last joint checks the limits
+    // (11 is anystate's joint_velocity in the session codec)
+    kFourierBegin = 12,   // [period ticks (> 1), harmonics L (1..6)]
+    kFourierJoint = 13,   // [joint 0..N-1, offset q0, a: L, b: L] (rad, rad/s); the last joint checks the limits
 };
 
 // Supervisor states as reported in ACTUATOR / TELEMETRY (app/application.hpp).
