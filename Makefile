@@ -90,6 +90,8 @@ TEST_LINK_test_proto_fuzz := $(FW_PROTO_CODEC_SRC)
 TEST_LINK_test_proto_endpoint := $(FW_PROTO_SRC)
 # Hostile input: command frames through the endpoint into the application (FakePlant behind the SIL HAL).
 TEST_LINK_test_hostile_commands := $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
+# The control loop of the image and of SIL (firmware/app/control_loop.hpp), over the HAL link.
+TEST_LINK_test_control_loop := $(FW_PROTO_SRC) $(HAL_SIL_SRC)
 
 # Tests of host-only code (the URDF loader, the KDL oracle): built with
 # exceptions and linked with their libraries.
@@ -164,6 +166,7 @@ SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
 TRAP_ELF := $(TARGET_DIR)/tests/tauq-trap.elf
 WATCHDOG_ELF := $(TARGET_DIR)/tests/tauq-watchdog.elf
 HOST_SELFTEST := $(BUILD)/host/bin/tauq-selftest
+GEN_PROTOCOL_DOC := $(BUILD)/host/bin/gen_protocol_doc
 
 obj = $(patsubst %.cpp,$(1)/%.o,$(2))
 HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
@@ -208,7 +211,7 @@ $(DEPS_STAMP): Makefile host/tools/deps.sh
 	@host/tools/deps.sh ensure $(DEB_PACKAGES)
 	@mkdir -p $(@D) && touch $@
 
-all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json
+all: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS) $(BUILD)/compile_commands.json $(GEN_PROTOCOL_DOC)
 
 firmware: $(SELFTEST_ELF) size
 
@@ -291,6 +294,14 @@ $(BUILD)/host/tests/%: $(BUILD)/host/tests/unit/%.o $$(call obj,$(BUILD)/host,$$
 
 $(BUILD)/asan/tests/%: $(BUILD)/asan/tests/unit/%.o $$(call obj,$(BUILD)/asan,$$(TEST_LINK_%))
 	$(HOST_CXX) $(ASAN_LDFLAGS) $^ $(TEST_LIBS_$*) -lcmocka -o $@
+
+# docs/protocol.md's parameter-block tables, from the codec's item tables (firmware/proto/*_items.hpp).
+$(GEN_PROTOCOL_DOC): host/tools/gen_protocol_doc.cpp $(wildcard firmware/proto/*.hpp) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(HOST_CXX) -std=c++17 -O2 $(WARN) $(INCLUDES) $< -o $@
+.PHONY: protocol-doc
+protocol-doc: $(GEN_PROTOCOL_DOC)
+	@tests/tools/protocol_doc.sh $< docs/protocol.md --write
 
 FX_REPORT := $(BUILD)/host/bin/fx_error_report
 $(FX_REPORT): $(BUILD)/host/tests/tools/fx_error_report.o
@@ -420,7 +431,7 @@ FUZZ_TARGETS := frame command scenario urdf
 FUZZ_TEST_TARGETS := command scenario urdf
 FUZZ_SRC_frame := tests/fuzz/fuzz_frame.cpp firmware/proto/cobs.cpp firmware/proto/frame.cpp firmware/proto/messages.cpp
 FUZZ_FLAGS_frame := $(FW_RULES)
-FUZZ_SRC_command := tests/fuzz/fuzz_command.cpp $(FW_PROTO_CODEC_SRC) $(HAL_SIL_SRC)
+FUZZ_SRC_command := tests/fuzz/fuzz_command.cpp $(FW_PROTO_SRC) $(HAL_SIL_SRC)
 FUZZ_FLAGS_command := $(FW_RULES)
 FUZZ_SRC_scenario := tests/fuzz/fuzz_scenario.cpp $(SCENARIO_SRC) $(PLANT_SRC)
 FUZZ_LIBS_scenario := $(SCENARIO_LIBS) $(URDF_LIBS)
@@ -496,10 +507,12 @@ bench: $(BENCH) $(TAUQ)
 		--benchmark_min_time=$(BENCH_MIN_TIME) --benchmark_report_aggregates_only=true \
 		--benchmark_out=$(BENCH_DIR)/gbench.json --benchmark_out_format=json
 	@rm -rf $(BENCH_DIR)/sil && mkdir -p $(BENCH_DIR)/sil
-	@echo "== SIL: $(BENCH_SIL_SCENARIOS) x fixed, double x $(BENCH_SIL_RUNS) runs -> $(BENCH_DIR)/sil/"
+	@echo "== SIL: $(BENCH_SIL_SCENARIOS) x fixed, double x ODE, reference plant x $(BENCH_SIL_RUNS) runs -> $(BENCH_DIR)/sil/"
 	@for i in $$(seq $(BENCH_SIL_RUNS)); do for s in $(BENCH_SIL_SCENARIOS); do for sc in fixed double; do \
 		$(TAUQ) sil host/scenarios/$$s.yaml --scalar $$sc -o $(BENCH_DIR)/sil/$$s.$$sc.$$i > /dev/null; \
-		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc failed ($$rc)"; exit 1; }; done; done; done
+		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc failed ($$rc)"; exit 1; }; \
+		$(TAUQ) sil host/scenarios/$$s.yaml --scalar $$sc --plant reference -o $(BENCH_DIR)/sil/$$s.$$sc.reference.$$i > /dev/null; \
+		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc --plant reference failed ($$rc)"; exit 1; }; done; done; done
 	@python3 $(BENCH_REPORT) --gbench $(BENCH_DIR)/gbench.json --sil $(BENCH_DIR)/sil --target $(BENCH_DIR)/target.json \
 		--load "$$(cat $(BENCH_DIR)/load-start.txt)" --load "$$(uptime)" --out $(BENCH_DIR)/bench.json --doc docs/performance.md
 
@@ -531,7 +544,8 @@ TEST_ENTRIES := \
 	$(FUZZ_TEST_ENTRIES) \
 	check:lint:"tests/lint/run_lint.sh $(GEN)" \
 	check:valgrind.sil:"$(VALGRIND_CMD)" \
-	check:bench.report:"python3 tests/bench/test_bench_report.py"
+	check:bench.report:"python3 tests/bench/test_bench_report.py" \
+	check:protocol.doc:"tests/tools/protocol_doc.sh $(GEN_PROTOCOL_DOC) docs/protocol.md"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(WATCHDOG_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)

@@ -31,12 +31,12 @@
 #include "app/supervisor.hpp"
 #include "fx/generic.hpp"
 #include "proto/error.hpp"
+#include "proto/configure_items.hpp"
 #include "proto/messages.hpp"
+#include "proto/trajectory_items.hpp"
 #include "tauq/hal/hal.hpp"
 
 namespace tauq::app {
-
-constexpr uint8_t kProtocolVersion = 1;
 
 template <typename S, int N>
 class Application {
@@ -71,7 +71,7 @@ public:
         switch (in.type) {
             case proto::MsgType::kHello:
                 reply->type = proto::MsgType::kHello;
-                reply->hello = {kProtocolVersion, static_cast<uint8_t>(N), rate_, robot_id_};
+                reply->hello = {proto::kProtocolVersion, static_cast<uint8_t>(N), rate_, robot_id_};
                 return;
             case proto::MsgType::kConfigure: e = configure(in.configure.params); break;
             case proto::MsgType::kTrajectory: e = trajectory(in.trajectory.params); break;
@@ -184,26 +184,37 @@ private:
             case proto::Error::kNone: ++counters_.acked; break;
             case proto::Error::kBadPayload: ++counters_.bad_payload; break;
             case proto::Error::kBadState: ++counters_.bad_state; break;
-            case proto::Error::kBadValue: ++counters_.bad_value; break;
+            case proto::Error::kBadValue:
+            case proto::Error::kInfeasibleMove:  // the refinements of bad value
+            case proto::Error::kBadGain:
+            case proto::Error::kLimitOutOfRange: ++counters_.bad_value; break;
             case proto::Error::kBusy: ++counters_.busy; break;
             default: ++counters_.unknown_kind; break;  // the handler gives no other code
         }
     }
 
-    static bool read_vec(const proto::ParamBlock& b, int offset, Vec& out) {
-        if (b.count < offset + N) return false;
-        for (int i = 0; i < N; ++i) out(i) = fx::from_raw_q16<S>(b.values[offset + i]);
+    // A wire vector (raw Q16.16, the robot's N values) in S.
+    static Vec vec(const int32_t (&raw)[proto::kMaxJoints]) {
+        Vec v;
+        for (int i = 0; i < N; ++i) v(i) = fx::from_raw_q16<S>(raw[i]);
+        return v;
+    }
+    static model::Vec3<S> vec3(const int32_t (&raw)[3]) {
+        return model::Vec3<S>(fx::from_raw_q16<S>(raw[0]), fx::from_raw_q16<S>(raw[1]), fx::from_raw_q16<S>(raw[2]));
+    }
+    // Every one of the N raw values >= 0 (> 0 when `positive`).
+    static bool all_at_least(const int32_t (&raw)[proto::kMaxJoints], bool positive) {
+        for (int i = 0; i < N; ++i)
+            if (raw[i] < 0 || (positive && raw[i] == 0)) return false;
         return true;
     }
     // Move limits v, a, j: each > 0 (refused when staged, not only at START).
-    static bool read_limits(const proto::ParamBlock& b, int offset, traj::JointLimits<S, N>& lim) {
-        if (b.count != offset + 3 * N) return false;
+    static bool read_limits(const proto::trajectory::MoveLimits& m, traj::JointLimits<S, N>& lim) {
+        if (!all_at_least(m.vmax, true) || !all_at_least(m.amax, true) || !all_at_least(m.jmax, true)) return false;
         for (int i = 0; i < N; ++i) {
-            if (b.values[offset + i] <= 0 || b.values[offset + N + i] <= 0 || b.values[offset + 2 * N + i] <= 0)
-                return false;
-            lim.v[i] = fx::from_raw_q16<S>(b.values[offset + i]);
-            lim.a[i] = fx::from_raw_q16<S>(b.values[offset + N + i]);
-            lim.j[i] = fx::from_raw_q16<S>(b.values[offset + 2 * N + i]);
+            lim.v[i] = fx::from_raw_q16<S>(m.vmax[i]);
+            lim.a[i] = fx::from_raw_q16<S>(m.amax[i]);
+            lim.j[i] = fx::from_raw_q16<S>(m.jmax[i]);
         }
         return true;
     }
@@ -228,9 +239,7 @@ private:
             model::Vec3<S> ee = model::Vec3<S>::Zero();  // at q_, from the controller when it has it
             bool has_ee = false;
             cmd = bank_.update_task({q_, qd_}, pose, &ee, &has_ee);
-            const bool joint_ref = bank_.active() == ControllerKind::kIkComputedTorque ||
-                                   bank_.active() == ControllerKind::kTaskKinematic;
-            ref_ = joint_ref ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
+            ref_ = has_ik_reference(bank_.active()) ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
             if (!has_ee) ee = model::forward_kinematics(robot_, q_).ee_pos;
             const model::Vec3<S> e = pose.p - ee;
             using std::sqrt;
@@ -283,275 +292,258 @@ private:
         state_ = next;
     }
 
+    // --- CONFIGURE: one handler per item of proto::config::ConfigureItems --------
     proto::Error configure(const proto::ParamBlock& b) {
-        StagedGains<S, N>& g = bank_.staged();
-        Vec v;
-        const auto stage = [&](Vec& dst) {
-            if (b.count != N || !read_vec(b, 0, v)) return proto::Error::kBadPayload;
-            dst = v;
-            return proto::Error::kNone;
-        };
-        switch (static_cast<ConfigItem>(b.kind)) {
-            case ConfigItem::kKp: return stage(g.kp);
-            case ConfigItem::kKi: return stage(g.ki);
-            case ConfigItem::kKd: return stage(g.kd);
-            case ConfigItem::kFilterTime: return stage(g.filter_time);
-            case ConfigItem::kTauMax: {
-                // Within (0, the robot's effort limit]: the host may lower the torque limit, never raise it.
-                if (b.count != N || !read_vec(b, 0, v)) return proto::Error::kBadPayload;
-                const Vec effort = control::effort_limits(robot_);
-                for (int i = 0; i < N; ++i)
-                    if (!(v(i) > S(0)) || v(i) > effort(i)) return proto::Error::kBadValue;
-                g.tau_max = v;
-                return proto::Error::kNone;
-            }
-            case ConfigItem::kFfVel: return stage(g.ff_vel);
-            case ConfigItem::kFfAcc: return stage(g.ff_acc);
-            case ConfigItem::kMassDiag: return stage(g.mass_diag);
-            case ConfigItem::kBackCalc: return stage(g.back_calc);
-            case ConfigItem::kIntegratorMax: return stage(g.integrator_max);
-            case ConfigItem::kTaskKp:
-            case ConfigItem::kTaskKd: {
-                if (b.count != 3 && b.count != 6) return proto::Error::kBadPayload;
-                control::Vec6<S>& dst = static_cast<ConfigItem>(b.kind) == ConfigItem::kTaskKp ? g.task_kp : g.task_kd;
-                for (int i = 0; i < 6; ++i) dst(i) = fx::from_raw_q16<S>(b.values[b.count == 6 ? i : i % 3]);
-                return proto::Error::kNone;
-            }
-            case ConfigItem::kTaskVmax:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                g.task_vmax = fx::from_raw_q16<S>(b.values[0]);
-                return proto::Error::kNone;
-            case ConfigItem::kTaskMd:
-                if (b.count != 3) return proto::Error::kBadPayload;
-                for (int i = 0; i < 3; ++i) g.task_md(i) = fx::from_raw_q16<S>(b.values[i]);
-                return proto::Error::kNone;
-            case ConfigItem::kRestPose: return stage(g.rest_pose);
-            case ConfigItem::kRestGain:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                g.rest_gain = fx::from_raw_q16<S>(b.values[0]);
-                return proto::Error::kNone;
-            case ConfigItem::kTaskDamping: {
-                if (b.count != 3) return proto::Error::kBadPayload;
-                const control::DampingConfig<S> d{fx::from_raw_q16<S>(b.values[0]), fx::from_raw_q16<S>(b.values[1]),
-                                                  fx::from_raw_q16<S>(b.values[2])};
-                if (!control::detail::valid_damping(d)) return proto::Error::kBadValue;
-                g.damping = d;
-                return proto::Error::kNone;
-            }
-            case ConfigItem::kTaskAxes:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                if (b.values[0] < 1 || b.values[0] > 7) return proto::Error::kBadValue;
-                g.task_free_axes = static_cast<uint8_t>(7 & ~b.values[0]);
-                return proto::Error::kNone;
-            case ConfigItem::kNullDamping:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                g.null_damping = fx::from_raw_q16<S>(b.values[0]);
-                return proto::Error::kNone;
-            case ConfigItem::kEncoders: {
-                if (!staging_allowed()) return proto::Error::kBadState;
-                if (b.count != N) return proto::Error::kBadPayload;
-                EncoderScale scale[N];
-                for (int i = 0; i < N; ++i) scale[i] = {b.values[i], scale_[i].revolute};
-                if (estimator_.configure(scale, cutoff_, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
-                for (int i = 0; i < N; ++i) scale_[i] = scale[i];
-                return proto::Error::kNone;
-            }
-            case ConfigItem::kSensors: {
-                if (!staging_allowed()) return proto::Error::kBadState;
-                if (b.count != 2 || b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
-                const S cutoff = fx::from_raw_q16<S>(b.values[1]);
-                if (estimator_.configure(scale_, cutoff, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
-                cutoff_ = cutoff;
-                ideal_rates_ = b.values[0] == 1;
-                return proto::Error::kNone;
-            }
-            case ConfigItem::kTelemetry:
-                if (b.count != 1 || b.values[0] < 0) return proto::Error::kBadValue;
-                telemetry_every_ = static_cast<uint32_t>(b.values[0]);
-                return proto::Error::kNone;
-            case ConfigItem::kLimitVelocity:
-            case ConfigItem::kLimitPositionMargin:
-            case ConfigItem::kLimitFollowing:
-            case ConfigItem::kLimitTaskFollowing:
-            case ConfigItem::kLimitSaturation:
-            case ConfigItem::kLimitEncoderJump:
-            case ConfigItem::kLimitEncoderStuck:
-            case ConfigItem::kStopDecel:
-            case ConfigItem::kStopTimeout:
-            case ConfigItem::kRestSpeed:
-            case ConfigItem::kArithmeticMonitor:
-            case ConfigItem::kLimitCommTimeout:
-                return configure_limit(static_cast<ConfigItem>(b.kind), b);
-            case ConfigItem::kController: {
-                if (!staging_allowed()) return proto::Error::kBadState;
-                if (b.count != 3 || b.values[0] < 0 || b.values[0] > 255 || b.values[1] < 0 || b.values[1] > 255 ||
-                    b.values[2] < 0 || b.values[2] > 255)
-                    return proto::Error::kBadValue;
-                const auto kind = static_cast<ControllerKind>(b.values[0]);
-                if (b.values[0] > static_cast<int32_t>(ControllerKind::kTaskKinematic)) return proto::Error::kUnknownKind;
-                return bank_.apply(kind, static_cast<uint8_t>(b.values[1]), static_cast<uint8_t>(b.values[2])) ==
-                               control::ControlStatus::kOk
-                           ? proto::Error::kNone
-                           : proto::Error::kBadValue;
-            }
-        }
-        return proto::Error::kUnknownKind;
+        return proto::dispatch_item<proto::config::ConfigureItems>(b, N,
+                                                                   [this](const auto& item) { return apply(item); });
+    }
+    template <uint8_t K>
+    proto::Error stage(const proto::config::JointVector<K>& x, Vec& dst) {
+        dst = vec(x.v);
+        return proto::Error::kNone;
+    }
+    StagedGains<S, N>& staged() { return bank_.staged(); }
+    proto::Error apply(const proto::config::Kp& x) { return stage(x, staged().kp); }
+    proto::Error apply(const proto::config::Ki& x) { return stage(x, staged().ki); }
+    proto::Error apply(const proto::config::Kd& x) { return stage(x, staged().kd); }
+    proto::Error apply(const proto::config::FilterTime& x) { return stage(x, staged().filter_time); }
+    proto::Error apply(const proto::config::TauMax& x) {
+        // Within (0, the robot's effort limit]: the host may lower the torque limit, never raise it.
+        const Vec v = vec(x.v), effort = control::effort_limits(robot_);
+        for (int i = 0; i < N; ++i)
+            if (!(v(i) > S(0)) || v(i) > effort(i)) return proto::Error::kLimitOutOfRange;
+        staged().tau_max = v;
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::FfVel& x) { return stage(x, staged().ff_vel); }
+    proto::Error apply(const proto::config::FfAcc& x) { return stage(x, staged().ff_acc); }
+    proto::Error apply(const proto::config::MassDiag& x) { return stage(x, staged().mass_diag); }
+    proto::Error apply(const proto::config::BackCalc& x) { return stage(x, staged().back_calc); }
+    proto::Error apply(const proto::config::IntegratorMax& x) { return stage(x, staged().integrator_max); }
+    template <uint8_t K>
+    static void task_gains(const proto::config::TaskGains<K>& x, control::Vec6<S>& dst) {
+        for (int i = 0; i < 6; ++i) dst(i) = fx::from_raw_q16<S>(x.v[x.count == 6 ? i : i % 3]);
+    }
+    proto::Error apply(const proto::config::TaskKp& x) {
+        task_gains(x, staged().task_kp);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::TaskKd& x) {
+        task_gains(x, staged().task_kd);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::TaskVmax& x) {
+        staged().task_vmax = fx::from_raw_q16<S>(x.v);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::TaskMd& x) {
+        staged().task_md = vec3(x.md);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::NullDamping& x) {
+        staged().null_damping = fx::from_raw_q16<S>(x.kn);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::RestPose& x) { return stage(x, staged().rest_pose); }
+    proto::Error apply(const proto::config::RestGain& x) {
+        staged().rest_gain = fx::from_raw_q16<S>(x.k);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::TaskDamping& x) {
+        const control::DampingConfig<S> d{fx::from_raw_q16<S>(x.w0), fx::from_raw_q16<S>(x.lambda_max),
+                                          fx::from_raw_q16<S>(x.lambda_min)};
+        if (!control::detail::valid_damping(d)) return proto::Error::kBadGain;
+        staged().damping = d;
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::TaskAxes& x) {
+        if (x.mask < 1 || x.mask > 7) return proto::Error::kBadValue;
+        staged().task_free_axes = static_cast<uint8_t>(7 & ~x.mask);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::Encoders& x) {
+        if (!staging_allowed()) return proto::Error::kBadState;
+        EncoderScale scale[N];
+        for (int i = 0; i < N; ++i) scale[i] = {x.v[i], scale_[i].revolute};
+        if (estimator_.configure(scale, cutoff_, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
+        for (int i = 0; i < N; ++i) scale_[i] = scale[i];
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::Sensors& x) {
+        if (!staging_allowed()) return proto::Error::kBadState;
+        if (x.mode < 0 || x.mode > 1) return proto::Error::kBadValue;
+        const S cutoff = fx::from_raw_q16<S>(x.cutoff_hz);
+        if (estimator_.configure(scale_, cutoff, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
+        cutoff_ = cutoff;
+        ideal_rates_ = x.mode == 1;
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::Telemetry& x) {
+        if (x.every < 0) return proto::Error::kBadValue;
+        telemetry_every_ = static_cast<uint32_t>(x.every);
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::Controller& x) {
+        if (!staging_allowed()) return proto::Error::kBadState;
+        for (int32_t v : {x.kind, x.variant, x.anti_windup})
+            if (v < 0 || v > 255) return proto::Error::kBadValue;
+        if (!is_controller_kind(x.kind)) return proto::Error::kUnknownKind;
+        return bank_.apply(static_cast<ControllerKind>(x.kind), static_cast<uint8_t>(x.variant),
+                           static_cast<uint8_t>(x.anti_windup)) == control::ControlStatus::kOk
+                   ? proto::Error::kNone
+                   : proto::Error::kBadGain;
     }
 
-    // One supervisor limit; refused as a whole (state unchanged) if any value is out of range.
-    proto::Error configure_limit(ConfigItem item, const proto::ParamBlock& b) {
+    // Supervisor limits: only while unpowered; refused as a whole (state
+    // unchanged) if any value is out of range.
+    template <typename F>
+    proto::Error set_limit(F&& change) {
         if (!staging_allowed()) return proto::Error::kBadState;
         SupervisorLimits<S, N> l = supervisor_.limits();
-        const auto vec = [&](int offset, Vec& dst, bool positive) {
-            if (b.count != offset + N) return proto::Error::kBadPayload;
-            for (int i = 0; i < N; ++i)
-                if (b.values[offset + i] < 0 || (positive && b.values[offset + i] == 0)) return proto::Error::kBadValue;
-            read_vec(b, offset, dst);
-            return proto::Error::kNone;
-        };
-        const auto count = [&](uint32_t& dst, bool positive) {
-            if (b.count < 1) return proto::Error::kBadPayload;
-            if (b.values[0] < 0 || (positive && b.values[0] == 0)) return proto::Error::kBadValue;
-            dst = static_cast<uint32_t>(b.values[0]);
-            return proto::Error::kNone;
-        };
-        proto::Error e = proto::Error::kNone;
-        switch (item) {
-            case ConfigItem::kLimitVelocity: e = vec(0, l.qd_max, false); break;
-            case ConfigItem::kLimitPositionMargin:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                l.position_margin = fx::from_raw_q16<S>(b.values[0]);
-                break;
-            case ConfigItem::kLimitFollowing: e = vec(0, l.follow_max, false); break;
-            case ConfigItem::kLimitTaskFollowing:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                if (b.values[0] < 0) return proto::Error::kBadValue;
-                l.task_follow_max = fx::from_raw_q16<S>(b.values[0]);
-                break;
-            case ConfigItem::kLimitSaturation:
-                e = b.count == 1 ? count(l.saturation_ticks, false) : proto::Error::kBadPayload;
-                break;
-            case ConfigItem::kLimitEncoderJump: e = vec(0, l.jump_max, false); break;
-            case ConfigItem::kLimitEncoderStuck:
-                e = count(l.stuck_ticks, false);
-                if (e == proto::Error::kNone) e = vec(1, l.stuck_speed, false);
-                break;
-            case ConfigItem::kStopDecel: e = vec(0, l.stop_decel, true); break;
-            case ConfigItem::kStopTimeout:
-                e = b.count == 1 ? count(l.stop_timeout_ticks, true) : proto::Error::kBadPayload;
-                break;
-            case ConfigItem::kRestSpeed: e = vec(0, l.rest_speed, true); break;
-            case ConfigItem::kArithmeticMonitor:
-                if (b.count != 1) return proto::Error::kBadPayload;
-                if (b.values[0] < 0 || b.values[0] > 1) return proto::Error::kBadValue;
-                l.arithmetic = b.values[0] == 1;
-                break;
-            case ConfigItem::kLimitCommTimeout:
-                e = b.count == 1 ? count(l.comm_timeout_ticks, false) : proto::Error::kBadPayload;
-                break;
-            default: return proto::Error::kUnknownKind;
-        }
-        if (e == proto::Error::kNone) supervisor_.limits() = l;
-        return e;
+        if (!change(l)) return proto::Error::kLimitOutOfRange;
+        supervisor_.limits() = l;
+        return proto::Error::kNone;
+    }
+    // A per-joint limit, every value >= 0 (> 0 when `positive`).
+    template <uint8_t K>
+    proto::Error set_limit(const proto::config::JointVector<K>& x, Vec SupervisorLimits<S, N>::*field, bool positive) {
+        return set_limit([&](SupervisorLimits<S, N>& l) {
+            if (!all_at_least(x.v, positive)) return false;
+            l.*field = vec(x.v);
+            return true;
+        });
+    }
+    // A tick count >= 0 (> 0 when `positive`).
+    proto::Error set_limit(const proto::config::Ticks& x, uint32_t SupervisorLimits<S, N>::*field, bool positive) {
+        return set_limit([&](SupervisorLimits<S, N>& l) {
+            if (x.ticks < 0 || (positive && x.ticks == 0)) return false;
+            l.*field = static_cast<uint32_t>(x.ticks);
+            return true;
+        });
+    }
+    using Limits = SupervisorLimits<S, N>;
+    proto::Error apply(const proto::config::LimitVelocity& x) { return set_limit(x, &Limits::qd_max, false); }
+    proto::Error apply(const proto::config::LimitPositionMargin& x) {
+        return set_limit([&](Limits& l) {
+            l.position_margin = fx::from_raw_q16<S>(x.margin);
+            return true;
+        });
+    }
+    proto::Error apply(const proto::config::LimitFollowing& x) { return set_limit(x, &Limits::follow_max, false); }
+    proto::Error apply(const proto::config::LimitTaskFollowing& x) {
+        return set_limit([&](Limits& l) {
+            if (x.e < 0) return false;
+            l.task_follow_max = fx::from_raw_q16<S>(x.e);
+            return true;
+        });
+    }
+    proto::Error apply(const proto::config::LimitSaturation& x) { return set_limit(x, &Limits::saturation_ticks, false); }
+    proto::Error apply(const proto::config::LimitEncoderJump& x) { return set_limit(x, &Limits::jump_max, false); }
+    proto::Error apply(const proto::config::LimitEncoderStuck& x) {
+        return set_limit([&](Limits& l) {
+            if (x.ticks < 0 || !all_at_least(x.speed, false)) return false;
+            l.stuck_ticks = static_cast<uint32_t>(x.ticks);
+            l.stuck_speed = vec(x.speed);
+            return true;
+        });
+    }
+    proto::Error apply(const proto::config::StopDecel& x) { return set_limit(x, &Limits::stop_decel, true); }
+    proto::Error apply(const proto::config::StopTimeout& x) { return set_limit(x, &Limits::stop_timeout_ticks, true); }
+    proto::Error apply(const proto::config::RestSpeed& x) { return set_limit(x, &Limits::rest_speed, true); }
+    proto::Error apply(const proto::config::ArithmeticMonitor& x) {
+        if (!staging_allowed()) return proto::Error::kBadState;
+        if (x.on < 0 || x.on > 1) return proto::Error::kBadValue;
+        supervisor_.limits().arithmetic = x.on == 1;
+        return proto::Error::kNone;
+    }
+    proto::Error apply(const proto::config::LimitCommTimeout& x) {
+        return set_limit(x, &Limits::comm_timeout_ticks, false);
     }
 
-    // The parameter count of each TRAJECTORY kind (commands.hpp); -1: no such kind.
-    static int trajectory_count(TrajItem kind) {
-        switch (kind) {
-            case TrajItem::kHold: return N;
-            case TrajItem::kJointMove: return 2 + 4 * N;
-            case TrajItem::kSinusoid: return 4 * N;
-            case TrajItem::kWaypointsBegin: return 2 + 3 * N;
-            case TrajItem::kWaypoint: return 2 + N;
-            case TrajItem::kWaypointsEnd: return 0;
-            case TrajItem::kStartDelay: return 1;
-            case TrajItem::kEeHold: return 3;
-            case TrajItem::kLine: return 7;
-            case TrajItem::kCircle: return 11;
-        }
-        return -1;
-    }
-
+    // --- TRAJECTORY: one handler per kind of proto::trajectory::TrajectoryItems --
     proto::Error trajectory(const proto::ParamBlock& b) {
         if (!staging_allowed()) return proto::Error::kBadState;
-        // A wrong parameter count is a malformed payload (as for CONFIGURE), not a bad value.
-        const int want = trajectory_count(static_cast<TrajItem>(b.kind));
-        if (want < 0) return proto::Error::kUnknownKind;
-        if (b.count != want) return proto::Error::kBadPayload;
-        Vec q;
+        return proto::dispatch_item<proto::trajectory::TrajectoryItems>(
+            b, N, [this](const auto& item) { return stage_reference(item); });
+    }
+    static bool joint_profile(int32_t p) { return p >= 0 && p <= 3; }
+    proto::Error stage_reference(const proto::trajectory::Hold& x) {
+        const Vec q = vec(x.q);
+        if (!inside_limits(q)) return proto::Error::kBadValue;
+        reference_.stage_hold(q);
+        return proto::Error::kNone;
+    }
+    proto::Error stage_reference(const proto::trajectory::JointMove& x) {
+        const Vec q = vec(x.q1);
         traj::JointLimits<S, N> lim;
-        bool ok = false;
-        switch (static_cast<TrajItem>(b.kind)) {
-            case TrajItem::kHold:
-                ok = read_vec(b, 0, q) && inside_limits(q) && reference_.stage_hold(q);
-                break;
-            case TrajItem::kJointMove:
-                ok = b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
-                     read_vec(b, 2, q) && inside_limits(q) && read_limits(b, 2 + N, lim) &&
-                     reference_.stage_joint_move(static_cast<traj::ProfileKind>(b.values[0]),
-                                                 static_cast<traj::Tick>(b.values[1]), q, lim);
-                break;
-            case TrajItem::kSinusoid: {
-                traj::SineParams<S, N> p;
-                ok = true;
-                for (int i = 0; i < N; ++i) {
-                    p.offset[i] = fx::from_raw_q16<S>(b.values[i]);
-                    p.amplitude[i] = fx::from_raw_q16<S>(b.values[N + i]);
-                    p.freq_hz[i] = fx::from_raw_q16<S>(b.values[2 * N + i]);
-                    p.phase[i] = fx::from_raw_q16<S>(b.values[3 * N + i]);
-                }
-                for (int i = 0; ok && i < N; ++i) {
-                    const S a = p.amplitude[i] < S(0) ? S(-p.amplitude[i]) : p.amplitude[i];
-                    ok = p.offset[i] - a >= robot_.joints[i].q_min && p.offset[i] + a <= robot_.joints[i].q_max;
-                }
-                ok = ok && reference_.stage_sinusoid(p);
-                break;
-            }
-            case TrajItem::kWaypointsBegin:
-                ok = b.values[0] >= 0 && b.values[0] <= 3 && b.values[1] >= 0 &&
-                     read_limits(b, 2, lim) &&
-                     reference_.stage_waypoints_begin(static_cast<traj::ProfileKind>(b.values[0]),
-                                                      static_cast<traj::Tick>(b.values[1]), lim);
-                break;
-            case TrajItem::kWaypoint:
-                ok = b.values[0] >= 0 && b.values[1] >= 0 && read_vec(b, 2, q) &&
-                     inside_limits(q) && reference_.stage_waypoint(static_cast<traj::Tick>(b.values[0]),
-                                               static_cast<traj::Tick>(b.values[1]), q);
-                break;
-            case TrajItem::kWaypointsEnd:
-                ok = reference_.stage_waypoints_end(q_);
-                break;
-            case TrajItem::kEeHold: {
-                model::Vec3<S> x;
-                for (int i = 0; i < 3; ++i) x(i) = fx::from_raw_q16<S>(b.values[i]);
-                ok = reference_.stage_ee_hold(x);
-                break;
-            }
-            case TrajItem::kLine:
-            case TrajItem::kCircle: {
-                const bool circle = static_cast<TrajItem>(b.kind) == TrajItem::kCircle;
-                ok = b.values[0] >= 0 && b.values[0] <= 2 && b.values[1] > 0 &&
-                     b.values[2] >= 0;
-                if (!ok) break;
-                const auto v3 = [&](int at) {
-                    return model::Vec3<S>(fx::from_raw_q16<S>(b.values[at]), fx::from_raw_q16<S>(b.values[at + 1]),
-                                          fx::from_raw_q16<S>(b.values[at + 2]));
-                };
-                const model::Vec3<S> zero = model::Vec3<S>::Zero();
-                ok = reference_.stage_path(circle, static_cast<traj::ProfileKind>(b.values[0]),
-                                           static_cast<traj::Tick>(b.values[1]), static_cast<traj::Tick>(b.values[2]),
-                                           fx::from_raw_q16<S>(b.values[3]), circle ? zero : v3(4),
-                                           circle ? fx::from_raw_q16<S>(b.values[4]) : S(0), circle ? v3(5) : zero,
-                                           circle ? v3(8) : zero);
-                break;
-            }
-            case TrajItem::kStartDelay:
-                ok = b.values[0] >= 0;
-                if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
-                break;
-            default: break;  // not reached: trajectory_count() refused unknown kinds
+        if (!joint_profile(x.profile) || x.duration_ticks < 0 || !inside_limits(q)) return proto::Error::kBadValue;
+        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        return reference_.stage_joint_move(static_cast<traj::ProfileKind>(x.profile),
+                                           static_cast<traj::Tick>(x.duration_ticks), q, lim)
+                   ? proto::Error::kNone
+                   : proto::Error::kInfeasibleMove;
+    }
+    proto::Error stage_reference(const proto::trajectory::Sinusoid& x) {
+        traj::SineParams<S, N> p;
+        for (int i = 0; i < N; ++i) {
+            p.offset[i] = fx::from_raw_q16<S>(x.offset[i]);
+            p.amplitude[i] = fx::from_raw_q16<S>(x.amplitude[i]);
+            p.freq_hz[i] = fx::from_raw_q16<S>(x.freq_hz[i]);
+            p.phase[i] = fx::from_raw_q16<S>(x.phase[i]);
         }
-        return ok ? proto::Error::kNone : proto::Error::kBadValue;
+        for (int i = 0; i < N; ++i) {
+            if (p.freq_hz[i] < S(0)) return proto::Error::kBadValue;
+            const S a = p.amplitude[i] < S(0) ? S(-p.amplitude[i]) : p.amplitude[i];
+            if (p.offset[i] - a < robot_.joints[i].q_min || p.offset[i] + a > robot_.joints[i].q_max)
+                return proto::Error::kBadValue;
+        }
+        return reference_.stage_sinusoid(p) ? proto::Error::kNone : proto::Error::kInfeasibleMove;
+    }
+    proto::Error stage_reference(const proto::trajectory::WaypointsBegin& x) {
+        traj::JointLimits<S, N> lim;
+        if (!joint_profile(x.profile) || x.start_hold_ticks < 0) return proto::Error::kBadValue;
+        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        return reference_.stage_waypoints_begin(static_cast<traj::ProfileKind>(x.profile),
+                                                static_cast<traj::Tick>(x.start_hold_ticks), lim)
+                   ? proto::Error::kNone
+                   : proto::Error::kBadValue;
+    }
+    proto::Error stage_reference(const proto::trajectory::Waypoint& x) {
+        const Vec q = vec(x.q);
+        if (x.hold_ticks < 0 || x.duration_ticks < 0 || !inside_limits(q)) return proto::Error::kBadValue;
+        return reference_.stage_waypoint(static_cast<traj::Tick>(x.hold_ticks),
+                                         static_cast<traj::Tick>(x.duration_ticks), q)
+                   ? proto::Error::kNone
+                   : proto::Error::kBadValue;  // no WAYPOINTS_BEGIN, or too many points
+    }
+    proto::Error stage_reference(const proto::trajectory::WaypointsEnd&) {
+        if (!reference_.waypoints_staged()) return proto::Error::kBadValue;
+        return reference_.stage_waypoints_end(q_) ? proto::Error::kNone : proto::Error::kInfeasibleMove;
+    }
+    proto::Error stage_reference(const proto::trajectory::StartDelay& x) {
+        if (x.ticks < 0) return proto::Error::kBadValue;
+        reference_.set_start_delay(static_cast<traj::Tick>(x.ticks));
+        return proto::Error::kNone;
+    }
+    proto::Error stage_reference(const proto::trajectory::EeHold& x) {
+        reference_.stage_ee_hold(vec3(x.x));
+        return proto::Error::kNone;
+    }
+    proto::Error stage_path(const proto::trajectory::PathProfile& p, bool circle, const model::Vec3<S>& to, S radius,
+                            const model::Vec3<S>& centre, const model::Vec3<S>& normal) {
+        if (p.profile < 0 || p.profile > 2 || p.duration_ticks <= 0 || p.accel_ticks < 0) return proto::Error::kBadValue;
+        return reference_.stage_path(circle, static_cast<traj::ProfileKind>(p.profile),
+                                     static_cast<traj::Tick>(p.duration_ticks), static_cast<traj::Tick>(p.accel_ticks),
+                                     fx::from_raw_q16<S>(p.amax), to, radius, centre, normal)
+                   ? proto::Error::kNone
+                   : proto::Error::kBadValue;
+    }
+    proto::Error stage_reference(const proto::trajectory::Line& x) {
+        const model::Vec3<S> zero = model::Vec3<S>::Zero();
+        return stage_path(x, false, vec3(x.to), S(0), zero, zero);
+    }
+    proto::Error stage_reference(const proto::trajectory::Circle& x) {
+        return stage_path(x, true, model::Vec3<S>::Zero(), fx::from_raw_q16<S>(x.radius), vec3(x.centre), vec3(x.normal));
     }
 
     proto::Error start() {
@@ -560,7 +552,7 @@ private:
         const bool task = is_task_space(bank_.active());
         if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())
             return proto::Error::kBadState;
-        if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kBadValue;
+        if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kInfeasibleMove;
         bank_.start(q_);
         run_ticks_ = 0;
         hal::set_brake(false);

@@ -203,16 +203,14 @@ public:
 
     // The active controller tracks a joint reference (itself or through its inner computed torque).
     bool tracks_joints() const {
-        return kind_ == ControllerKind::kPid || kind_ == ControllerKind::kPd || kind_ == ControllerKind::kPdGravity ||
-               kind_ == ControllerKind::kComputedTorque || kind_ == ControllerKind::kIkComputedTorque ||
-               kind_ == ControllerKind::kTaskKinematic;
+        return kind_ != ControllerKind::kNone && (!is_task_space(kind_) || has_ik_reference(kind_));
     }
 
     // A category-1 stop (tracks_joints()): the joint controller, or the inner
     // computed torque of the IK-based kinds, follows the stop ramp.
     control::TorqueCommand<S, N> update_stopping(const control::JointState<S, N>& s,
                                                  const control::JointReference<S, N>& r) {
-        if (kind_ == ControllerKind::kIkComputedTorque || kind_ == ControllerKind::kTaskKinematic) return ct_.update(s, r);
+        if (has_ik_reference(kind_)) return ct_.update(s, r);
         return update(s, r);
     }
 

@@ -80,6 +80,8 @@ public:
         ++count_;
         return true;
     }
+    // A WAYPOINTS_BEGIN and at least one point staged.
+    bool waypoints_staged() const { return staging_points_ && count_ >= 2; }
     // Checks the staged points from `q_now` (the arm's current position).
     bool stage_waypoints_end(const Vec& q_now) {
         if (!staging_points_ || count_ < 2) return false;

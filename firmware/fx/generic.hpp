@@ -116,14 +116,17 @@ constexpr int64_t ceil_ticks(T seconds, uint32_t rate_hz) {
     }
 }
 
-// A value as raw Q16.16 (the wire format: value * 65536), rounded and
+// Raw Q16.16 units per SI unit (the wire format's scale).
+constexpr double kQ16Scale = 65536.0;
+
+// A value as raw Q16.16 (the wire format: value * kQ16Scale), rounded and
 // saturated, and back.
 template <typename T>
 int32_t to_raw_q16(T x) {
     if constexpr (kIsFixed<T>) {
         return convert<Fixed<16>>(x).raw();
     } else {
-        const double v = std::round(static_cast<double>(x) * 65536.0);
+        const double v = std::round(static_cast<double>(x) * kQ16Scale);
         if (!(v == v)) return 0;
         return v >= 2147483647.0 ? detail::kRawMax : (v <= -2147483648.0 ? detail::kRawMin : static_cast<int32_t>(v));
     }
@@ -133,7 +136,7 @@ T from_raw_q16(int32_t raw) {
     if constexpr (kIsFixed<T>) {
         return convert<T>(Fixed<16>::from_raw(raw));
     } else {
-        return static_cast<T>(static_cast<double>(raw) / 65536.0);
+        return static_cast<T>(static_cast<double>(raw) / kQ16Scale);
     }
 }
 

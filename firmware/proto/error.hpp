@@ -29,6 +29,36 @@ enum class Error : uint8_t {
     kBusy = 0x42,          // command queue full: retry later, nothing dropped
     kUnknownKind = 0x43,   // controller / generator kind not known
     kStaleSample = 0x44,   // SENSOR sample not newer than the last one (tick number did not advance)
+    // refinements of kBadValue: the lower layer's reason (counted as bad_value in STATUS_REPORT)
+    kInfeasibleMove = 0x45,   // a move or path the generator cannot plan (limits, duration, frequency, segments)
+    kBadGain = 0x46,          // gains the controller refuses (negative, zero where positive, invalid damping)
+    kLimitOutOfRange = 0x47,  // a supervisor or effort limit outside its range
 };
+
+// An error code in words, for logs and host messages ("bad state", "bad CRC", ...).
+constexpr const char* error_name(Error e) {
+    switch (e) {
+        case Error::kNone: return "none";
+        case Error::kOverrun: return "frame overrun";
+        case Error::kCobsCode:
+        case Error::kCobsZero:
+        case Error::kNonCanonical: return "bad COBS";
+        case Error::kTruncated: return "truncated frame";
+        case Error::kBadCrc: return "bad CRC";
+        case Error::kWrongVersion: return "wrong version";
+        case Error::kWrongLength: return "wrong length";
+        case Error::kUnknownType: return "unknown type";
+        case Error::kBadPayload: return "bad payload";
+        case Error::kBadState: return "bad state";
+        case Error::kBadValue: return "bad value";
+        case Error::kBusy: return "busy";
+        case Error::kUnknownKind: return "unknown kind";
+        case Error::kStaleSample: return "stale sample";
+        case Error::kInfeasibleMove: return "infeasible move";
+        case Error::kBadGain: return "bad gain";
+        case Error::kLimitOutOfRange: return "limit out of range";
+    }
+    return "protocol error";
+}
 
 }  // namespace tauq::proto

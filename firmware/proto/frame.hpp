@@ -17,7 +17,7 @@
 
 namespace tauq::proto {
 
-constexpr uint8_t kProtocolVersion = 1;
+constexpr uint8_t kProtocolVersion = 2;  // 2: ACTUATOR flags and tick_cost, STATUS_REPORT stack_bytes
 constexpr std::size_t kHeaderSize = 6;
 constexpr std::size_t kCrcSize = 2;
 constexpr std::size_t kMaxPayload = 248;

@@ -60,10 +60,19 @@ struct Sensor {
     int32_t rates[kMaxJoints];   // raw Q16.16 rad/s (m/s); on the wire only with kSensorHasRates
 };
 
+// ACTUATOR flags bits: the controller clamped a torque to its limit this
+// tick; the power stage is closed; the brake is engaged (the plant's drive
+// and brake follow these, as they follow the HAL calls on a board).
+constexpr uint8_t kActuatorSaturated = 1u << 0;
+constexpr uint8_t kActuatorEnabled = 1u << 1;
+constexpr uint8_t kActuatorBrake = 1u << 2;
+
 struct Actuator {
     uint16_t echoed_seq;  // sequence number of the SENSOR frame this answers
-    uint16_t fault;
+    uint16_t fault;       // latched fault bits (app/fault_codes.hpp)
     uint8_t state;
+    uint8_t flags;        // kActuatorSaturated, kActuatorEnabled, kActuatorBrake
+    uint16_t tick_cost;   // timer counts (25 MHz) of the tick in bench images (65535: at least that); 0: not measured
     uint8_t n;
     int32_t tau[kMaxJoints];  // raw Q16.16 N·m
 };
@@ -102,9 +111,11 @@ struct StatusReport {
     uint32_t seq_gaps, seq_lost, seq_duplicates, seq_stale;
     // sensor samples ticked, ticks lost between them, stale samples refused (control program)
     uint32_t samples, samples_lost, samples_stale;
+    // the deepest stack the program has used, bytes (bench images; 0: not measured)
+    uint32_t stack_bytes;
 };
-constexpr std::size_t kStatusReportBytes = 92;  // 23 u32 on the wire, in the order above
-static_assert(sizeof(StatusReport) == kStatusReportBytes, "StatusReport: 23 u32 fields, no padding");
+constexpr std::size_t kStatusReportBytes = 96;  // 24 u32 on the wire, in the order above
+static_assert(sizeof(StatusReport) == kStatusReportBytes, "StatusReport: 24 u32 fields, no padding");
 
 // One received or to-be-sent message; `type` selects the union member.
 // START and RESET have no payload.

@@ -26,4 +26,24 @@ constexpr bool is_known_type(uint8_t t) {
     return (t >= 0x01 && t <= 0x07) || (t >= 0x10 && t <= 0x12) || (t >= 0x20 && t <= 0x22);
 }
 
+// The type's name as docs/protocol.md writes it.
+constexpr const char* type_name(MsgType t) {
+    switch (t) {
+        case MsgType::kHello: return "HELLO";
+        case MsgType::kConfigure: return "CONFIGURE";
+        case MsgType::kTrajectory: return "TRAJECTORY";
+        case MsgType::kStart: return "START";
+        case MsgType::kStop: return "STOP";
+        case MsgType::kReset: return "RESET";
+        case MsgType::kStatus: return "STATUS";
+        case MsgType::kSensor: return "SENSOR";
+        case MsgType::kActuator: return "ACTUATOR";
+        case MsgType::kTelemetry: return "TELEMETRY";
+        case MsgType::kAck: return "ACK";
+        case MsgType::kNack: return "NACK";
+        case MsgType::kStatusReport: return "STATUS_REPORT";
+    }
+    return "?";
+}
+
 }  // namespace tauq::proto

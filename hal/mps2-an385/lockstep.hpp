@@ -8,6 +8,8 @@
 
 #include <cstdint>
 
+#include "tauq/hal/lockstep_mailbox.hpp"
+
 namespace tauq::hal::mps2::lockstep {
 
 // Joints the HAL serves from now on (0 until called: the self-test image).
@@ -17,12 +19,7 @@ void serve(unsigned joints);
 void deliver(const int32_t* counts, const int32_t* rates, unsigned n, bool valid = true);
 
 // What the firmware did to the actuators since the last deliver().
-struct Actuation {
-    const int32_t* torques;  // raw Q16.16 N·m, served-joint entries (0 while disabled)
-    bool commanded;          // command_torques was called this tick
-    bool enabled;            // power stage closed (motors_enable, not yet disabled)
-    bool brake;              // brake engaged
-};
+using Actuation = LockstepMailbox::Actuation;
 Actuation actuation();
 
 }  // namespace tauq::hal::mps2::lockstep

@@ -1,6 +1,8 @@
 // `tauq model`: see model_command.hpp.
 #include "host/cli/model_command.hpp"
+
 #include "host/cli/number_list.hpp"
+#include "host/scenario/scenario_loader.hpp"
 #include "host/sil/json.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration (EIGEN_NO_MALLOC,
@@ -242,15 +244,6 @@ std::string help_footer() {
 
 // ---------------------------------------------------------------------------
 
-const char* scalar_name(Scalar s) {
-    switch (s) {
-        case Scalar::kDouble: return "double";
-        case Scalar::kFloat: return "float";
-        case Scalar::kFixed: return "fixed";
-    }
-    return "?";
-}
-
 Scalar parse_scalar(const std::string& name) {
     for (Scalar s : {Scalar::kDouble, Scalar::kFloat, Scalar::kFixed}) {
         if (name == scalar_name(s)) return s;
@@ -258,10 +251,7 @@ Scalar parse_scalar(const std::string& name) {
     throw InputError("--scalar: '" + name + "' is not one of double, float, fixed");
 }
 
-const std::vector<std::string>& builtin_robots() {
-    static const std::vector<std::string> names{"rrr3", "planar2", "rprp4", "omni3", "iiwa14"};
-    return names;
-}
+const std::vector<std::string>& builtin_robots() { return scenario::builtin_robot_names(); }
 
 std::string robots_dir() {
     if (const char* env = std::getenv("TAUQ_ROBOTS_DIR"); env != nullptr && *env != '\0') return env;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "host/cli/input_error.hpp"
+#include "host/scenario/scenario.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace CLI {
@@ -29,12 +30,12 @@ namespace tauq::cli {
 // Registers the `model` subcommand on the tauq application.
 void add_model_command(CLI::App& app);
 
-enum class Scalar { kDouble, kFloat, kFixed };
+// The scalar enum and its names are the scenario's (host/scenario/scenario.hpp).
+using scenario::Scalar;
+using scenario::scalar_name;
+Scalar parse_scalar(const std::string& name);  // throws InputError naming --scalar
 
-const char* scalar_name(Scalar s);             // "double", "float", "fixed"
-Scalar parse_scalar(const std::string& name);  // throws InputError
-
-// The built-in robots, plant/robots/NAME.urdf.
+// The built-in robots, plant/robots/NAME.urdf (scenario::builtin_robot_names).
 const std::vector<std::string>& builtin_robots();
 
 // Where built-in robots are looked up: $TAUQ_ROBOTS_DIR if set and not

@@ -42,7 +42,7 @@ struct PilCliOptions {
 };
 
 // DIR/target_cost.json of a bench image's run: instructions per tick in RUN.
-void write_tick_cost(const runner::PilResult& r, int shift, const fs::path& dir) {
+void write_tick_cost(const runner::RunResult& r, int shift, const fs::path& dir) {
     std::vector<uint32_t> c = r.tick_counts;
     if (c.empty()) throw std::runtime_error("--tick-cost: no tick in RUN was measured");
     std::sort(c.begin(), c.end());
@@ -59,32 +59,6 @@ void write_tick_cost(const runner::PilResult& r, int shift, const fs::path& dir)
                   c[c.size() / 2] * per_count, c.back() * per_count, c.back() >= 0xFFFFu ? "true" : "false",
                   r.stack_bytes);
     sil::write_file_atomic((dir / "target_cost.json").string(), text);
-}
-
-// link.json: what the host's link faults did to the SENSOR frames and what
-// the image counted (its STATUS report), so a test can hold the two together.
-void write_link_counts(const runner::PilResult& r, const fs::path& dir) {
-    const proto::StatusReport& f = r.firmware;
-    const runner::PilResult::Injected& i = r.injected;
-    std::string s = "{\n  \"injected\": {\"dropped\": " + std::to_string(i.dropped) +
-                    ", \"corrupted\": " + std::to_string(i.corrupted) + ", \"delayed\": " + std::to_string(i.delayed) +
-                    ", \"duplicated\": " + std::to_string(i.duplicated) + "},\n  \"firmware\": {";
-    const std::pair<const char*, uint32_t> fields[] = {
-        {"acked", f.acked}, {"bad_payload", f.bad_payload}, {"bad_state", f.bad_state}, {"bad_value", f.bad_value},
-        {"busy", f.busy}, {"unknown_kind", f.unknown_kind}, {"rx_messages", f.rx_messages},
-        {"rx_rejected", f.rx_rejected}, {"rx_overrun", f.rx_overrun}, {"rx_cobs", f.rx_cobs},
-        {"rx_truncated", f.rx_truncated}, {"rx_bad_crc", f.rx_bad_crc}, {"rx_wrong_version", f.rx_wrong_version},
-        {"rx_wrong_length", f.rx_wrong_length}, {"rx_unknown_type", f.rx_unknown_type},
-        {"rx_bad_payload", f.rx_bad_payload}, {"seq_gaps", f.seq_gaps}, {"seq_lost", f.seq_lost},
-        {"seq_duplicates", f.seq_duplicates}, {"seq_stale", f.seq_stale}, {"samples", f.samples},
-        {"samples_lost", f.samples_lost}, {"samples_stale", f.samples_stale}};
-    bool first = true;
-    for (const auto& [name, value] : fields) {
-        s += std::string(first ? "" : ", ") + "\"" + name + "\": " + std::to_string(value);
-        first = false;
-    }
-    s += "}\n}\n";
-    sil::write_file_atomic((dir / "link.json").string(), s);
 }
 
 // build/target/mps2-an385/<robot>/tauq-fw.elf next to this binary (build/host/bin/tauq),
@@ -140,13 +114,12 @@ void run(const PilCliOptions& o) {
         std::fprintf(stderr, "QEMU starts halted; attach with:\n  gdb-multiarch %s -ex 'target remote localhost:1234'\n",
                      po.image.c_str());
     const bool tty = !o.gdb && isatty(STDERR_FILENO) != 0 && sc.ticks >= 2000;
-    runner::PilResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
+    runner::RunResult r = runner::run_pil(sc, po, tty ? show_progress : nullptr);
     if (!substeps_note.empty()) r.notes.push_back(substeps_note);
     if (tty) std::fprintf(stderr, "\r        \r");
     std::error_code mk;
     fs::create_directories(dir, mk);
     if (o.tick_cost) write_tick_cost(r, o.icount_shift, dir);
-    write_link_counts(r, dir);
     // The expect: bounds are about the whole run: a shortened one is not judged by them.
     scenario::Scenario judged = sc;
     if (po.duration_s && *po.duration_s * sc.rate_hz < static_cast<double>(sc.ticks)) {

@@ -6,16 +6,49 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <utility>
 
 #include "host/cli/input_error.hpp"
 #include "host/scenario/expectations.hpp"
 #include "host/sil/metrics.hpp"
+#include "host/sil/run_log.hpp"
 
 namespace tauq::cli {
 
 namespace fs = std::filesystem;
 
-void report_run(const scenario::Scenario& sc, const runner::SilResult& r, const std::string& out) {
+namespace {
+
+// link.json: what the host's link faults did to the SENSOR frames and what
+// the firmware counted (its STATUS report), so a test can hold the two together.
+void write_link_counts(const runner::RunResult& r, const fs::path& dir) {
+    const proto::StatusReport& f = r.firmware;
+    const runner::RunResult::Injected& i = r.injected;
+    std::string s = "{\n  \"injected\": {\"dropped\": " + std::to_string(i.dropped) +
+                    ", \"corrupted\": " + std::to_string(i.corrupted) + ", \"delayed\": " + std::to_string(i.delayed) +
+                    ", \"duplicated\": " + std::to_string(i.duplicated) + "},\n  \"firmware\": {";
+    const std::pair<const char*, uint32_t> fields[] = {
+        {"acked", f.acked}, {"bad_payload", f.bad_payload}, {"bad_state", f.bad_state}, {"bad_value", f.bad_value},
+        {"busy", f.busy}, {"unknown_kind", f.unknown_kind}, {"rx_messages", f.rx_messages},
+        {"rx_rejected", f.rx_rejected}, {"rx_overrun", f.rx_overrun}, {"rx_cobs", f.rx_cobs},
+        {"rx_truncated", f.rx_truncated}, {"rx_bad_crc", f.rx_bad_crc}, {"rx_wrong_version", f.rx_wrong_version},
+        {"rx_wrong_length", f.rx_wrong_length}, {"rx_unknown_type", f.rx_unknown_type},
+        {"rx_bad_payload", f.rx_bad_payload}, {"seq_gaps", f.seq_gaps}, {"seq_lost", f.seq_lost},
+        {"seq_duplicates", f.seq_duplicates}, {"seq_stale", f.seq_stale}, {"samples", f.samples},
+        {"samples_lost", f.samples_lost}, {"samples_stale", f.samples_stale}};
+    bool first = true;
+    for (const auto& [name, value] : fields) {
+        s += std::string(first ? "" : ", ") + "\"" + name + "\": " + std::to_string(value);
+        first = false;
+    }
+    s += "}\n}\n";
+    sil::write_file_atomic((dir / "link.json").string(), s);
+}
+
+}  // namespace
+
+void report_run(const scenario::Scenario& sc, const runner::RunResult& r, const std::string& out) {
     const fs::path dir(out);
     const sil::RunMetrics m = sil::compute_metrics(r.log, r.info);
     std::error_code ec;
@@ -23,6 +56,7 @@ void report_run(const scenario::Scenario& sc, const runner::SilResult& r, const 
     if (ec) throw InputError("cannot create " + dir.string() + ": " + ec.message());
     r.log.write_csv((dir / "log.csv").string());
     m.write_metrics_json((dir / "metrics.json").string());
+    write_link_counts(r, dir);
 
     const std::vector<scenario::CheckResult> checks = scenario::evaluate(sc.expect, sil::to_expectation_metrics(m));
     int failed = 0;

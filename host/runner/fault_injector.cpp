@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fx/generic.hpp"
+
 namespace tauq::runner {
 
 bool sil_injects(const std::string& kind) {
@@ -16,16 +18,12 @@ bool sil_injects(const std::string& kind) {
 
 bool link_fault(const std::string& kind) { return kind.rfind("frame_", 0) == 0; }
 
-FaultInjector::FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc,
-                             bool over_link)
+FaultInjector::FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc)
     : inner_(inner), plant_(plant), half_tick_(0.5 / sc.rate_hz), rng_(sc.plant.seed + 1) {
     for (const auto& j : sc.chain.joints) effort_.push_back(j.tau_max);
     constexpr double kForever = std::numeric_limits<double>::infinity();
     for (const scenario::Fault& f : sc.faults) {
-        if (link_fault(f.kind)) {
-            if (over_link) continue;  // the PIL session's (link_faults.hpp)
-            throw std::runtime_error("fault '" + f.kind + "' acts on the serial link: run the scenario with tauq pil");
-        }
+        if (link_fault(f.kind)) continue;  // the session's (link_faults.hpp)
         if (!sil_injects(f.kind))
             throw std::runtime_error("fault '" + f.kind + "' is not injected by this version of tauq (docs/safety.md)");
         if (f.kind == "impact_force" || f.kind == "payload_change") continue;  // the plant's (run_plant.cpp)
@@ -83,7 +81,7 @@ void FaultInjector::apply_torques(const int32_t* torque_raw, unsigned n) {
         } else if (k == "torque_weak") {
             t = static_cast<int32_t>(std::llround(t * param(a.fault, "factor", 0.3)));
         } else if (k == "actuator_saturation") {
-            const double lim = param(a.fault, "limit", param(a.fault, "limit_fraction", 0.05) * effort_.at(a.joint)) * 65536.0;
+            const double lim = param(a.fault, "limit", param(a.fault, "limit_fraction", 0.05) * effort_.at(a.joint)) * fx::kQ16Scale;
             t = static_cast<int32_t>(std::clamp<double>(t, -lim, lim));
         }
     }

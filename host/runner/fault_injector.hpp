@@ -13,9 +13,8 @@
 //   actuator_saturation  the joint's torque clamped to +-params.limit (N·m), or params.limit_fraction of its effort limit (default 0.05)
 // impact_force (a plant wrench) and payload_change (params.kg, a point mass
 // fixed at the end effector from t_s on) act on the plant (run_plant.cpp).
-// The frame_* kinds act on the serial link, so only a PIL run has them
-// (host/runner/link_faults.hpp); a SIL run that asks for one fails before it
-// starts.
+// The frame_* kinds act on the link: the session injects them
+// (host/runner/link_faults.hpp), in SIL and PIL alike.
 #pragma once
 
 #include <cstdint>
@@ -31,9 +30,8 @@ namespace tauq::runner {
 
 class FaultInjector final : public hal::sil::Backend {
 public:
-    // Throws std::runtime_error for a fault kind this run cannot inject
-    // (a link fault when `over_link` is false: the run has no link).
-    FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc, bool over_link);
+    // Throws std::runtime_error for a fault kind this version cannot inject.
+    FaultInjector(hal::sil::Backend& inner, const plant::Plant& plant, const scenario::Scenario& sc);
 
     unsigned joint_count() const override { return inner_.joint_count(); }
     bool read_encoders(int32_t* counts, unsigned n) const override;
@@ -64,7 +62,7 @@ private:
 
 // The fault kinds a SIL or PIL run injects at the plant.
 bool sil_injects(const std::string& kind);
-// The link faults (frame_*), which only a PIL run injects.
+// The link faults (frame_*), which the session injects.
 bool link_fault(const std::string& kind);
 
 }  // namespace tauq::runner

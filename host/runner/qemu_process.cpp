@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -143,17 +144,15 @@ void QemuProcess::write(const uint8_t* data, std::size_t len) {
     }
 }
 
-std::vector<uint8_t> QemuProcess::read(double timeout_s) {
+std::size_t QemuProcess::read(uint8_t* buf, std::size_t cap, double timeout_s) {
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(timeout_s * 1000));
     if (ready < 0 && errno != EINTR) throw std::runtime_error("poll: " + errno_text());
-    if (ready <= 0) return {};
-    std::vector<uint8_t> buf(4096);
-    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+    if (ready <= 0) return 0;
+    const ssize_t n = ::recv(fd_, buf, cap, 0);
     if (n < 0) throw std::runtime_error("reading QEMU's UART: " + errno_text());
     if (n == 0) throw std::runtime_error("QEMU closed the UART (it exited)\n  QEMU said: " + log_tail());
-    buf.resize(static_cast<std::size_t>(n));
-    return buf;
+    return static_cast<std::size_t>(n);
 }
 
 std::string QemuProcess::log_tail() const {

@@ -10,7 +10,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <vector>
+
+#include "host/runner/transport.hpp"
 
 namespace tauq::runner {
 
@@ -23,19 +24,21 @@ struct QemuOptions {
     double connect_timeout_s = 5;
 };
 
-class QemuProcess {
+// The PIL transport: the image's UART0.
+class QemuProcess final : public Transport {
 public:
     // Starts QEMU and waits (at most connect_timeout_s) for its UART to
     // connect; throws std::runtime_error with QEMU's log if it does not.
     explicit QemuProcess(const QemuOptions& o);
-    ~QemuProcess();
+    ~QemuProcess() override;
     QemuProcess(const QemuProcess&) = delete;
     QemuProcess& operator=(const QemuProcess&) = delete;
 
-    void write(const uint8_t* data, std::size_t len);
-    // Bytes received within timeout_s (host wall clock); empty on timeout.
+    void write(const uint8_t* data, std::size_t len) override;
+    // Bytes received within timeout_s (host wall clock); 0 on timeout.
     // Throws if QEMU closed the UART (it exited).
-    std::vector<uint8_t> read(double timeout_s);
+    std::size_t read(uint8_t* buf, std::size_t cap, double timeout_s) override;
+    std::string describe() const override { return "QEMU: " + command_line_; }
 
     // The command line, for messages.
     const std::string& command_line() const { return command_line_; }

@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <memory>
 #include <string>
 
 #include "host/runner/fault_injector.hpp"
 #include "plant/ode_plant.hpp"
+#include "plant/reference_plant.hpp"
 #include "plant/payload.hpp"
 #include "plant/plant_backend.hpp"
+#include "fx/generic.hpp"
 #include "tauq/hal/hal.hpp"
 
 namespace tauq::runner {
@@ -27,7 +30,7 @@ public:
             double extra = 0;
             for (const scenario::Disturbance& d : loads_)
                 if (t >= d.start_s && t < d.end_s) extra += d.value[j];
-            sum[j] = static_cast<int32_t>(torque_raw[j] + std::llround(extra * 65536.0));
+            sum[j] = static_cast<int32_t>(torque_raw[j] + fx::to_raw_q16(extra));
         }
         inner_.apply_torques(sum, n);
     }
@@ -78,17 +81,27 @@ plant::PlantOptions plant_options(const scenario::Scenario& sc) {
     return o;
 }
 
+// The scenario's engine (plant.engine): ODE, or the RK4 reference plant,
+// which models neither Coulomb friction nor a payload picked up mid-run.
+std::unique_ptr<plant::Plant> make_plant(const scenario::Scenario& sc, const plant::Chain& body) {
+    if (sc.plant.engine == scenario::PlantEngine::kOde) return std::make_unique<plant::OdePlant>(body, plant_options(sc));
+    for (double c : sc.plant.coulomb)
+        if (c != 0) throw std::runtime_error("plant.engine reference has no Coulomb friction: use plant.engine ode");
+    for (const scenario::Fault& f : sc.faults)
+        if (f.kind == "payload_change")
+            throw std::runtime_error("fault payload_change needs plant.engine ode (the reference plant's body is fixed)");
+    return std::make_unique<plant::ReferencePlant>(body, plant_options(sc));
+}
 
 }  // namespace
 
 struct RunPlant::Parts {
-    Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads,
-          bool over_link)
-        : plant(body, plant_options(sc)),
-          backend(plant),
-          disturbed(backend, plant, std::move(loads)),
-          faults(disturbed, plant, sc, over_link) {}
-    plant::OdePlant plant;
+    Parts(const scenario::Scenario& sc, const plant::Chain& body, std::vector<scenario::Disturbance> loads)
+        : plant(make_plant(sc, body)),
+          backend(*plant),
+          disturbed(backend, *plant, std::move(loads)),
+          faults(disturbed, *plant, sc) {}
+    std::unique_ptr<plant::Plant> plant;
     plant::PlantBackend backend;
     DisturbedBackend disturbed;
     FaultInjector faults;  // what the firmware's HAL reaches
@@ -108,10 +121,9 @@ std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
 }
 }  // namespace
 
-RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0,
-                   bool over_link)
-    : parts_(new Parts(sc, plant_body(sc), joint_loads(sc), over_link)) {
-    parts_->plant.reset(q0.data(), qd0.empty() ? nullptr : qd0.data());
+RunPlant::RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0)
+    : parts_(new Parts(sc, plant_body(sc), joint_loads(sc))) {
+    parts_->plant->reset(q0.data(), qd0.empty() ? nullptr : qd0.data());
     for (const scenario::Fault& f : sc.faults) {
         if (f.kind != "payload_change") continue;
         const auto kg = f.params.find("kg");
@@ -128,19 +140,19 @@ hal::sil::Backend& RunPlant::backend() { return parts_->faults; }
 void RunPlant::tick() {
     std::vector<scenario::Fault>& p = parts_->payloads;
     for (auto it = p.begin(); it != p.end();) {
-        if (parts_->plant.time() >= it->t_s - half_tick_) {
-            parts_->plant.attach_payload(it->params.at("kg"));
+        if (parts_->plant->time() >= it->t_s - half_tick_) {
+            static_cast<plant::OdePlant&>(*parts_->plant).attach_payload(it->params.at("kg"));  // ODE only (make_plant)
             it = p.erase(it);
         } else {
             ++it;
         }
     }
     parts_->backend.tick();
-    if (parts_->plant.diverged())
-        throw std::runtime_error("the plant diverged at t = " + std::to_string(parts_->plant.time()) + " s");
+    if (parts_->plant->diverged())
+        throw std::runtime_error("the plant diverged at t = " + std::to_string(parts_->plant->time()) + " s");
 }
 
-const std::vector<double>& RunPlant::q() const { return parts_->plant.q(); }
-const std::vector<double>& RunPlant::qd() const { return parts_->plant.qd(); }
+const std::vector<double>& RunPlant::q() const { return parts_->plant->q(); }
+const std::vector<double>& RunPlant::qd() const { return parts_->plant->qd(); }
 
 }  // namespace tauq::runner

@@ -1,4 +1,5 @@
-// The plant side of a SIL or PIL run: the ODE plant of the scenario (payload,
+// The plant side of a SIL or PIL run: the plant of the scenario (plant.engine:
+// ODE or the RK4 reference plant; payload,
 // friction, encoder model, end-effector force) at its initial state, behind a
 // hal::sil::Backend that adds the scenario's joint-torque disturbances to
 // whatever the firmware commands and injects its faults
@@ -15,13 +16,11 @@ namespace tauq::runner {
 
 class RunPlant {
 public:
-    // Throws std::runtime_error for a disturbance the plant cannot model, or
-    // a link fault when `over_link` is false (SIL has no link).
-    RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0,
-             bool over_link = false);
+    // Throws std::runtime_error for a disturbance the plant cannot model.
+    RunPlant(const scenario::Scenario& sc, const std::vector<double>& q0, const std::vector<double>& qd0);
     ~RunPlant();
 
-    // What the firmware's HAL calls reach (SIL binds it; PIL feeds it the ACTUATOR frames).
+    // What the session reads the SENSOR samples from and applies the ACTUATOR frames to.
     hal::sil::Backend& backend();
     // One control period under the held torques; throws if the plant diverged.
     void tick();

@@ -3,6 +3,9 @@
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
 #include "app/commands.hpp"
+#include "fx/generic.hpp"
+#include "proto/configure_items.hpp"
+#include "proto/trajectory_items.hpp"
 #include "control/gain_design.hpp"
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
@@ -19,15 +22,17 @@
 namespace tauq::runner {
 namespace {
 
-using app::ConfigItem;
-using app::TrajItem;
+namespace cfg = proto::config;
+namespace trj = proto::trajectory;
 using scenario::Scenario;
 
 int32_t raw(double v) {
-    const double r = std::round(v * 65536.0);
-    if (!(std::fabs(r) < 2147483647.0)) throw std::runtime_error("value " + std::to_string(v) + " does not fit Q16.16");
-    return static_cast<int32_t>(r);
+    const int32_t r = fx::to_raw_q16(v);
+    if (r == INT32_MAX || r == INT32_MIN || !std::isfinite(v))
+        throw std::runtime_error("value " + std::to_string(v) + " does not fit Q16.16");
+    return r;
 }
+double real(int32_t raw) { return fx::from_raw_q16<double>(raw); }
 int32_t ticks_of(double seconds, uint32_t rate) { return static_cast<int32_t>(std::llround(seconds * rate)); }
 
 // The program of one scenario for an N-joint robot.
@@ -63,12 +68,12 @@ public:
         r.tau_raw.resize(N);
         for (int i = 0; i < N; ++i) {
             const auto j = static_cast<std::size_t>(i);
-            r.q_des[j] = t.q_des[i] / 65536.0;
-            r.qd_des[j] = t.qd_des[i] / 65536.0;
-            r.tau[j] = t.tau[i] / 65536.0;
+            r.q_des[j] = real(t.q_des[i]);
+            r.qd_des[j] = real(t.qd_des[i]);
+            r.tau[j] = real(t.tau[i]);
             r.tau_raw[j] = t.tau[i];
         }
-        r.e_norm = t.e_norm / 65536.0;
+        r.e_norm = real(t.e_norm);
         r.state = app::state_name(static_cast<app::State>(t.state));
         r.fault = t.fault;
         ee(pd_, r.q, r.x);
@@ -108,28 +113,45 @@ private:
         m.type = type;
         return m;
     }
-    static proto::Message block(proto::MsgType type, uint8_t kind, const std::vector<int32_t>& values) {
-        proto::Message m = command(type);
-        proto::ParamBlock& b = type == proto::MsgType::kConfigure ? m.configure.params : m.trajectory.params;
-        if (values.size() > proto::kMaxParams) throw std::runtime_error("too many parameters in one block");
-        b.kind = kind;
-        b.count = static_cast<uint8_t>(values.size());
-        for (size_t i = 0; i < values.size(); ++i) b.values[i] = values[i];
-        return m;
+    // One CONFIGURE item or TRAJECTORY kind (proto/configure_items.hpp, proto/trajectory_items.hpp).
+    template <class Item>
+    void stage(const Item& item, const std::string& what) {
+        proto::Message m = command(proto::MsgType::kConfigure);
+        if (!proto::encode_item(item, N, &m.configure.params)) throw std::runtime_error(what + ": too many values");
+        emit(m, "CONFIGURE " + what);
     }
-
-    void stage(ConfigItem item, const std::vector<int32_t>& v, const char* name) {
-        emit(block(proto::MsgType::kConfigure, static_cast<uint8_t>(item), v), std::string("CONFIGURE ") + name);
+    template <class Item>
+    void traj(const Item& item, const std::string& what) {
+        proto::Message m = command(proto::MsgType::kTrajectory);
+        if (!proto::encode_item(item, N, &m.trajectory.params)) throw std::runtime_error(what + ": too many values");
+        emit(m, "TRAJECTORY " + what);
     }
-    std::vector<int32_t> per_joint(const scenario::Gain& g) const {
-        std::vector<int32_t> v;
-        for (int i = 0; i < N; ++i) v.push_back(raw(g.at(static_cast<size_t>(i))));
-        return v;
+    // Per-joint wire values (raw Q16.16).
+    void joints(const std::vector<double>& x, int32_t (&out)[proto::kMaxJoints]) const {
+        for (int i = 0; i < N; ++i) out[i] = raw(x.at(static_cast<size_t>(i)));
     }
-    std::vector<int32_t> per_joint(const std::vector<double>& x) const {
-        std::vector<int32_t> v;
-        for (int i = 0; i < N; ++i) v.push_back(raw(x.at(static_cast<size_t>(i))));
-        return v;
+    void joints(const scenario::Gain& g, int32_t (&out)[proto::kMaxJoints]) const {
+        for (int i = 0; i < N; ++i) out[i] = raw(g.at(static_cast<size_t>(i)));
+    }
+    template <class Item, class V>
+    Item joint_item(const V& values) const {
+        Item item{};
+        joints(values, item.v);
+        return item;
+    }
+    // One task gain for the three position axes.
+    template <class Item>
+    static Item position_gain(int32_t v) {
+        Item item{};
+        item.count = 3;
+        for (int i = 0; i < 3; ++i) item.v[i] = v;
+        return item;
+    }
+    template <class Item>
+    static Item with_ticks(int32_t t) {
+        Item item{};
+        item.ticks = t;
+        return item;
     }
     const scenario::Gain& gain(const char* name) const {
         const auto it = sc_.controller.gains.find(name);
@@ -142,64 +164,66 @@ private:
     void supervisor(const model::ChainParams<double, N>& pd) {
         const scenario::SupervisorOptions& o = sc_.supervisor;
         const auto ticks = [&](double s) { return ticks_of(s, sc_.rate_hz); };
-        if (o.velocity_limit) stage(ConfigItem::kLimitVelocity, per_joint(*o.velocity_limit), "supervisor.velocity_limit");
-        if (o.position_margin)
-            stage(ConfigItem::kLimitPositionMargin, {*o.position_margin < 0 ? -65536 : raw(*o.position_margin)},
+        if (o.velocity_limit)
+            stage(joint_item<cfg::LimitVelocity>(*o.velocity_limit), "supervisor.velocity_limit");
+        if (o.position_margin)  // < 0: off
+            stage(cfg::LimitPositionMargin{*o.position_margin < 0 ? raw(-1) : raw(*o.position_margin)},
                   "supervisor.position_margin");
         if (o.following_error)
-            stage(ConfigItem::kLimitFollowing, per_joint(*o.following_error), "supervisor.following_error");
+            stage(joint_item<cfg::LimitFollowing>(*o.following_error), "supervisor.following_error");
         if (o.task_following_error)
-            stage(ConfigItem::kLimitTaskFollowing, {raw(*o.task_following_error)}, "supervisor.task_following_error");
-        if (o.saturation_s) stage(ConfigItem::kLimitSaturation, {ticks(*o.saturation_s)}, "supervisor.saturation_s");
-        if (o.encoder_jump) stage(ConfigItem::kLimitEncoderJump, per_joint(*o.encoder_jump), "supervisor.encoder_jump");
+            stage(cfg::LimitTaskFollowing{raw(*o.task_following_error)}, "supervisor.task_following_error");
+        if (o.saturation_s) stage(with_ticks<cfg::LimitSaturation>(ticks(*o.saturation_s)), "supervisor.saturation_s");
+        if (o.encoder_jump) stage(joint_item<cfg::LimitEncoderJump>(*o.encoder_jump), "supervisor.encoder_jump");
         if (o.encoder_stuck_s) {
-            std::vector<int32_t> v{ticks(*o.encoder_stuck_s)};  // with the firmware's default speeds: v / 20
-            for (int i = 0; i < N; ++i) v.push_back(raw(pd.joints[i].qd_max / 20));
-            stage(ConfigItem::kLimitEncoderStuck, v, "supervisor.encoder_stuck_s");
+            cfg::LimitEncoderStuck x = with_ticks<cfg::LimitEncoderStuck>(ticks(*o.encoder_stuck_s));
+            for (int i = 0; i < N; ++i) x.speed[i] = raw(pd.joints[i].qd_max / 20);  // the firmware's default speeds
+            stage(x, "supervisor.encoder_stuck_s");
         }
-        if (o.stop_decel) stage(ConfigItem::kStopDecel, per_joint(*o.stop_decel), "supervisor.stop_decel");
-        if (o.stop_timeout_s) stage(ConfigItem::kStopTimeout, {ticks(*o.stop_timeout_s)}, "supervisor.stop_timeout_s");
-        if (o.arithmetic) stage(ConfigItem::kArithmeticMonitor, {*o.arithmetic ? 1 : 0}, "supervisor.arithmetic");
-        if (o.comm_timeout_s) stage(ConfigItem::kLimitCommTimeout, {ticks(*o.comm_timeout_s)}, "supervisor.comm_timeout_s");
+        if (o.stop_decel) stage(joint_item<cfg::StopDecel>(*o.stop_decel), "supervisor.stop_decel");
+        if (o.stop_timeout_s) stage(with_ticks<cfg::StopTimeout>(ticks(*o.stop_timeout_s)), "supervisor.stop_timeout_s");
+        if (o.arithmetic) stage(cfg::ArithmeticMonitor{*o.arithmetic ? 1 : 0}, "supervisor.arithmetic");
+        if (o.comm_timeout_s)
+            stage(with_ticks<cfg::LimitCommTimeout>(ticks(*o.comm_timeout_s)), "supervisor.comm_timeout_s");
     }
 
     void configure(const model::ChainParams<double, N>& pd) {
         // Sensing first: encoder resolution and the rate estimate.
-        std::vector<int32_t> counts;
+        cfg::Encoders counts{};
         for (int i = 0; i < N; ++i) {
             const bool prismatic = pd.joints[i].type == model::JointType::kPrismatic;
             const int64_t c = prismatic ? sc_.plant.counts_per_m : sc_.plant.counts_per_rev;
             if (c <= 0 || c > 2147483647) throw std::runtime_error("plant.encoder: counts out of the int32 range");
-            counts.push_back(static_cast<int32_t>(c));
+            counts.v[i] = static_cast<int32_t>(c);
         }
-        stage(ConfigItem::kEncoders, counts, "encoders");
-        stage(ConfigItem::kSensors, {sc_.sensors.kind == scenario::SensorKind::kIdeal ? 1 : 0, raw(sc_.sensors.cutoff_hz)},
+        stage(counts, "encoders");
+        stage(cfg::Sensors{sc_.sensors.kind == scenario::SensorKind::kIdeal ? 1 : 0, raw(sc_.sensors.cutoff_hz)},
               "sensors");
-        stage(ConfigItem::kTelemetry, {1}, "telemetry");
+        stage(cfg::Telemetry{1}, "telemetry");
         supervisor(pd);
 
         const scenario::Controller& c = sc_.controller;
         const std::string& kind = c.kind;
-        app::ControllerKind ck = app::ControllerKind::kNone;
-        int variant = 0, anti_windup = 1;
+        const app::ScenarioController* row = app::find_scenario_controller(kind.c_str());
+        if (row == nullptr) throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
+        const app::ControllerKind ck = row->kind;
+        int variant = row->variant, anti_windup = 1;
+        task_ = app::is_task_space(ck);
         if (kind == "pid") {
-            ck = app::ControllerKind::kPid;
             if (c.has("wn")) {
                 pid_design(pd);
             } else {
-                stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
-                stage(ConfigItem::kKi, per_joint(c.has("ki") ? gain("ki") : scenario::Gain{{0}}), "ki");
-                stage(ConfigItem::kKd, per_joint(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd");
+                stage(joint_item<cfg::Kp>(gain("kp")), "kp");
+                stage(joint_item<cfg::Ki>(c.has("ki") ? gain("ki") : scenario::Gain{{0}}), "ki");
+                stage(joint_item<cfg::Kd>(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd");
                 // kd on the error (kd (qd_d - qd), as the seeds write it): the PID differentiates the
                 // measurement, so kd qd_d is fed forward.
-                stage(ConfigItem::kFfVel, per_joint(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd qd_d");
+                stage(joint_item<cfg::FfVel>(c.has("kd") ? gain("kd") : scenario::Gain{{0}}), "kd qd_d");
             }
         } else if (kind == "p" || kind == "pd" || kind == "pd_gravity") {
-            ck = kind == "pd_gravity" ? app::ControllerKind::kPdGravity : app::ControllerKind::kPd;
-            stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
-            stage(ConfigItem::kKd, per_joint(kind == "p" || !c.has("kd") ? scenario::Gain{{0}} : gain("kd")), "kd");
+            stage(joint_item<cfg::Kp>(gain("kp")), "kp");
+            stage(joint_item<cfg::Kd>(kind == "p" || !c.has("kd") ? scenario::Gain{{0}} : gain("kd")), "kd");
         } else if (kind == "computed_torque") {
-            ck = app::ControllerKind::kComputedTorque;
             variant = c.variant == "gravity" ? 1 : (c.variant == "decentralized" ? 2 : 0);
             if (c.has("wn")) {
                 std::vector<double> kp, kd;
@@ -212,17 +236,15 @@ private:
                     kp.push_back(g.kp);
                     kd.push_back(g.kd);
                 }
-                stage(ConfigItem::kKp, per_joint(kp), "kp");
-                stage(ConfigItem::kKd, per_joint(kd), "kd");
+                stage(joint_item<cfg::Kp>(kp), "kp");
+                stage(joint_item<cfg::Kd>(kd), "kd");
             } else {
-                stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
-                stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
+                stage(joint_item<cfg::Kp>(gain("kp")), "kp");
+                stage(joint_item<cfg::Kd>(gain("kd")), "kd");
             }
         } else if (kind == "os_id" || kind == "impedance") {
             if (N != 3 && !(kind == "os_id" && N >= 6))
                 throw std::runtime_error(kind + " runs on 3-joint arms" + (kind == "os_id" ? " or arms of 6+ joints" : ""));
-            ck = kind == "os_id" ? app::ControllerKind::kOpSpace : app::ControllerKind::kImpedance;
-            task_ = true;
             const scenario::Gain md = c.has("md") ? gain("md") : scenario::Gain{{1}};
             std::vector<double> kp, kd;
             for (size_t i = 0; i < 6; ++i) {
@@ -240,46 +262,42 @@ private:
                     kd.push_back(gain("kd").at(i < gain("kd").values.size() ? i : 0));
                 }
             }
-            std::vector<int32_t> kpr, kdr;
-            for (size_t i = 0; i < 6; ++i) kpr.push_back(raw(kp[i])), kdr.push_back(raw(kd[i]));
-            stage(ConfigItem::kTaskKp, kpr, "task kp");
-            stage(ConfigItem::kTaskKd, kdr, "task kd");
+            cfg::TaskKp kpr{};
+            cfg::TaskKd kdr{};
+            kpr.count = kdr.count = 6;
+            for (size_t i = 0; i < 6; ++i) kpr.v[i] = raw(kp[i]), kdr.v[i] = raw(kd[i]);
+            stage(kpr, "task kp");
+            stage(kdr, "task kd");
             if (kind == "impedance") {
-                std::vector<int32_t> m;
-                for (size_t i = 0; i < 3; ++i) m.push_back(raw(md.at(i < md.values.size() ? i : 0)));
-                stage(ConfigItem::kTaskMd, m, "md");
+                cfg::TaskMd m{};
+                for (size_t i = 0; i < 3; ++i) m.md[i] = raw(md.at(i < md.values.size() ? i : 0));
+                stage(m, "md");
             } else {
-                stage(ConfigItem::kTaskVmax, {raw(c.has("vmax") ? gain("vmax").at(0) : 0)}, "vmax");
-                stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
+                stage(cfg::TaskVmax{raw(c.has("vmax") ? gain("vmax").at(0) : 0)}, "vmax");
+                stage(cfg::NullDamping{raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
             }
         } else if (kind == "clik" || kind == "js_id_ik") {
-            ck = app::ControllerKind::kIkComputedTorque;
-            task_ = true;
             variant = c.loop == "closed" || (c.loop.empty() && kind == "clik") ? 1 : 0;
-            stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
-            stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
+            stage(joint_item<cfg::Kp>(gain("kp")), "kp");
+            stage(joint_item<cfg::Kd>(gain("kd")), "kd");
             const double kpt = c.has("kp_task") ? gain("kp_task").at(0) : 0, kdt = c.has("kd_task") ? gain("kd_task").at(0) : 0;
-            stage(ConfigItem::kTaskKp, {raw(kpt), raw(kpt), raw(kpt)}, "kp_task");
-            stage(ConfigItem::kTaskKd, {raw(kdt), raw(kdt), raw(kdt)}, "kd_task");
-            stage(ConfigItem::kNullDamping, {raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
+            stage(position_gain<cfg::TaskKp>(raw(kpt)), "kp_task");
+            stage(position_gain<cfg::TaskKd>(raw(kdt)), "kd_task");
+            stage(cfg::NullDamping{raw(c.has("kn") ? gain("kn").at(0) : 0)}, "kn");
         } else if (kind.rfind("task_", 0) == 0) {
-            ck = app::ControllerKind::kTaskKinematic;
-            task_ = true;
-            variant = kind == "task_jt" ? 0 : kind == "task_pinv" ? 1 : kind == "task_dpinv" ? 2 : 3;
-            stage(ConfigItem::kKp, per_joint(gain("kp")), "kp");
-            stage(ConfigItem::kKd, per_joint(gain("kd")), "kd");
+            stage(joint_item<cfg::Kp>(gain("kp")), "kp");
+            stage(joint_item<cfg::Kd>(gain("kd")), "kd");
             const double k = gain("kp_task").at(0);
-            stage(ConfigItem::kTaskKp, {raw(k), raw(k), raw(k)}, "kp_task");
-            if (!c.rest.empty()) stage(ConfigItem::kRestPose, per_joint(c.rest), "rest");
-            stage(ConfigItem::kRestGain, {raw(c.has("k_rest") ? gain("k_rest").at(0) : 1)}, "k_rest");
-            stage(ConfigItem::kTaskAxes, {static_cast<int32_t>(c.task_axes)}, "task_axes");
+            stage(position_gain<cfg::TaskKp>(raw(k)), "kp_task");
+            if (!c.rest.empty()) stage(joint_item<cfg::RestPose>(c.rest), "rest");
+            stage(cfg::RestGain{raw(c.has("k_rest") ? gain("k_rest").at(0) : 1)}, "k_rest");
+            stage(cfg::TaskAxes{static_cast<int32_t>(c.task_axes)}, "task_axes");
             // `lambda`: a constant damping (J J^T + lambda^2 1), as seed 003's dFact = lambda^2.
-            if (c.has("lambda")) stage(ConfigItem::kTaskDamping, {0, 0, raw(gain("lambda").at(0))}, "lambda");
+            if (c.has("lambda")) stage(cfg::TaskDamping{0, 0, raw(gain("lambda").at(0))}, "lambda");
         } else {
             throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
         }
-        emit(block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kController), {int32_t(ck), variant, anti_windup}),
-             "CONFIGURE controller " + kind);
+        stage(cfg::Controller{static_cast<int32_t>(ck), variant, anti_windup}, "controller " + kind);
     }
 
     // Seed 002 eq. 3-7: Km = 1/F, Tm = B/F with B = diag M(0), F the joint's
@@ -312,11 +330,11 @@ private:
             ffv.push_back(g.kd + (ff ? 1 / jm.km : 0));
             ffa.push_back(ff ? jm.tm / jm.km : 0);
         }
-        stage(ConfigItem::kKp, per_joint(kp), "kp");
-        stage(ConfigItem::kKi, per_joint(ki), "ki");
-        stage(ConfigItem::kKd, per_joint(kd), "kd");
-        stage(ConfigItem::kFfVel, per_joint(ffv), "ff_vel");
-        stage(ConfigItem::kFfAcc, per_joint(ffa), "ff_acc");
+        stage(joint_item<cfg::Kp>(kp), "kp");
+        stage(joint_item<cfg::Ki>(ki), "ki");
+        stage(joint_item<cfg::Kd>(kd), "kd");
+        stage(joint_item<cfg::FfVel>(ffv), "ff_vel");
+        stage(joint_item<cfg::FfAcc>(ffa), "ff_acc");
     }
 
     static int profile_index(const std::string& p) {
@@ -326,32 +344,30 @@ private:
         if (p == "scurve") return 3;
         throw std::runtime_error("reference.profile '" + p + "' unknown");
     }
-    void append_limits(const scenario::MoveLimits& l, std::vector<int32_t>& v) const {
+    void move_limits(const scenario::MoveLimits& l, trj::MoveLimits& out) const {
         // Absent limits: generous defaults (the duration sets the pace).
         const scenario::Gain dv{{100}}, da{{1000}}, dj{{10000}};
-        for (const scenario::Gain* g : {l.vmax ? &*l.vmax : &dv, l.amax ? &*l.amax : &da, l.jmax ? &*l.jmax : &dj}) {
-            const std::vector<int32_t> x = per_joint(*g);
-            v.insert(v.end(), x.begin(), x.end());
-        }
-    }
-    void traj(TrajItem item, const std::vector<int32_t>& v, const char* name) {
-        emit(block(proto::MsgType::kTrajectory, static_cast<uint8_t>(item), v), std::string("TRAJECTORY ") + name);
+        joints(l.vmax ? *l.vmax : dv, out.vmax);
+        joints(l.amax ? *l.amax : da, out.amax);
+        joints(l.jmax ? *l.jmax : dj, out.jmax);
     }
 
     void reference(const model::ChainParams<double, N>& pd) {
         const scenario::Reference& r = sc_.reference;
         const uint32_t rate = sc_.rate_hz;
-        if (r.start_s > 0) traj(TrajItem::kStartDelay, {ticks_of(r.start_s, rate)}, "start delay");
+        if (r.start_s > 0) traj(trj::StartDelay{ticks_of(r.start_s, rate)}, "start delay");
         switch (r.kind) {
             case scenario::ReferenceKind::kStep: {
                 if (task_) {
                     if (!r.ee) throw std::runtime_error("reference.q: a task-space controller needs reference.ee");
                     ee_hold_ = *r.ee;
-                    traj(TrajItem::kEeHold, {raw((*r.ee)[0]), raw((*r.ee)[1]), raw((*r.ee)[2])}, "step ee");
+                    traj(trj::EeHold{{raw((*r.ee)[0]), raw((*r.ee)[1]), raw((*r.ee)[2])}}, "step ee");
                     break;
                 }
                 step_target_ = r.ee ? solve_ik(pd, *r.ee, q0_, "reference.ee") : r.q;
-                traj(TrajItem::kHold, per_joint(step_target_), "step");
+                trj::Hold h{};
+                joints(step_target_, h.q);
+                traj(h, "step");
                 break;
             }
             case scenario::ReferenceKind::kLine:
@@ -362,33 +378,38 @@ private:
                 break;
             }
             case scenario::ReferenceKind::kJointMove: {
-                std::vector<int32_t> v = {profile_index(r.profile), r.duration_s ? ticks_of(*r.duration_s, rate) : 0};
-                const std::vector<int32_t> q = per_joint(r.q);
-                v.insert(v.end(), q.begin(), q.end());
-                append_limits(r.limits, v);
-                traj(TrajItem::kJointMove, v, "joint_move");
+                trj::JointMove m{};
+                m.profile = profile_index(r.profile);
+                m.duration_ticks = r.duration_s ? ticks_of(*r.duration_s, rate) : 0;
+                joints(r.q, m.q1);
+                move_limits(r.limits, m);
+                traj(m, "joint_move");
                 break;
             }
             case scenario::ReferenceKind::kWaypoints: {
-                std::vector<int32_t> v = {profile_index(r.profile), ticks_of(r.initial_hold_s, rate)};
-                append_limits(r.limits, v);
-                traj(TrajItem::kWaypointsBegin, v, "waypoints");
+                trj::WaypointsBegin b{};
+                b.profile = profile_index(r.profile);
+                b.start_hold_ticks = ticks_of(r.initial_hold_s, rate);
+                move_limits(r.limits, b);
+                traj(b, "waypoints");
                 for (const scenario::WaypointSpec& p : r.points) {
-                    std::vector<int32_t> w = {ticks_of(p.hold_s, rate), p.duration_s ? ticks_of(*p.duration_s, rate) : 0};
-                    const std::vector<int32_t> q = per_joint(p.q);
-                    w.insert(w.end(), q.begin(), q.end());
-                    traj(TrajItem::kWaypoint, w, "waypoint");
+                    trj::Waypoint w{};
+                    w.hold_ticks = ticks_of(p.hold_s, rate);
+                    w.duration_ticks = p.duration_s ? ticks_of(*p.duration_s, rate) : 0;
+                    joints(p.q, w.q);
+                    traj(w, "waypoint");
                 }
-                traj(TrajItem::kWaypointsEnd, {}, "waypoints end");
+                traj(trj::WaypointsEnd{}, "waypoints end");
                 break;
             }
             case scenario::ReferenceKind::kSinusoid: {
-                std::vector<int32_t> v = per_joint(r.offset.empty() ? q0_ : r.offset);
-                for (const std::vector<double>* x : {&r.amplitude, &r.freq_hz, &r.phase}) {
-                    const std::vector<int32_t> y = per_joint(x->empty() ? std::vector<double>(N, 0.0) : *x);
-                    v.insert(v.end(), y.begin(), y.end());
-                }
-                traj(TrajItem::kSinusoid, v, "sinusoid");
+                trj::Sinusoid v{};
+                const std::vector<double> zero(N, 0.0);
+                joints(r.offset.empty() ? q0_ : r.offset, v.offset);
+                joints(r.amplitude.empty() ? zero : r.amplitude, v.amplitude);
+                joints(r.freq_hz.empty() ? zero : r.freq_hz, v.freq_hz);
+                joints(r.phase.empty() ? zero : r.phase, v.phase);
+                traj(v, "sinusoid");
                 break;
             }
             default:
@@ -416,18 +437,22 @@ private:
         const model::Vec3<double> p0(start[0], start[1], start[2]);
         traj::CartesianMove<double> m;
         m.rate_hz = rate;
-        std::vector<int32_t> v = {profile, duration, accel, raw(amax)};
+        const trj::PathProfile pp{profile, duration, accel, raw(amax)};
+        trj::Line line{};
+        trj::Circle arc{};
+        static_cast<trj::PathProfile&>(line) = pp;
+        static_cast<trj::PathProfile&>(arc) = pp;
         traj::TrajError e;
         if (!circle) {
             const model::Vec3<double> to((*r.to)[0], (*r.to)[1], (*r.to)[2]);
-            for (int i = 0; i < 3; ++i) v.push_back(raw(to(i)));
+            for (int i = 0; i < 3; ++i) line.to[i] = raw(to(i));
             e = m.path.configure_line(p0, to);
         } else {
             const scenario::Vec3 c = r.centre ? *r.centre : scenario::Vec3{0, 0, 0};
             const scenario::Vec3 n = r.normal ? *r.normal : scenario::Vec3{1, 0, 0};
-            v.push_back(raw(r.centre ? 0.0 : *r.radius));
-            for (double x : c) v.push_back(raw(x));
-            for (double x : n) v.push_back(raw(x));
+            arc.radius = raw(r.centre ? 0.0 : *r.radius);
+            for (int i = 0; i < 3; ++i) arc.centre[i] = raw(c[static_cast<size_t>(i)]);
+            for (int i = 0; i < 3; ++i) arc.normal[i] = raw(n[static_cast<size_t>(i)]);
             e = r.centre ? m.path.configure_circle(p0, model::Vec3<double>(c[0], c[1], c[2]),
                                                    model::Vec3<double>(n[0], n[1], n[2]))
                          : m.path.configure_circle(p0, *r.radius);
@@ -442,7 +467,11 @@ private:
                              : m.profile.set_quintic(static_cast<traj::Tick>(duration));
         }
         if (e != traj::TrajError::kOk) throw std::runtime_error(std::string("reference profile: ") + traj::error_name(e));
-        traj(circle ? TrajItem::kCircle : TrajItem::kLine, v, circle ? "circle" : "line");
+        if (circle) {
+            traj(arc, "circle");
+        } else {
+            traj(line, "line");
+        }
         mirror_ = std::make_unique<traj::CartesianMove<double>>(m);
     }
 
@@ -538,25 +567,6 @@ sil::RunInfo ScenarioProgram::info(scenario::Scalar scalar, double wall_time_s, 
     return info;
 }
 
-const char* error_text(uint8_t code) {
-    switch (static_cast<proto::Error>(code)) {
-        case proto::Error::kBadState: return "bad state";
-        case proto::Error::kBadValue: return "bad value";
-        case proto::Error::kUnknownKind: return "unknown kind";
-        case proto::Error::kBadPayload: return "bad payload";
-        case proto::Error::kBusy: return "busy";
-        case proto::Error::kStaleSample: return "stale sample";
-        case proto::Error::kOverrun: return "frame overrun";
-        case proto::Error::kCobsCode:
-        case proto::Error::kCobsZero:
-        case proto::Error::kNonCanonical: return "bad COBS";
-        case proto::Error::kTruncated: return "truncated frame";
-        case proto::Error::kBadCrc: return "bad CRC";
-        case proto::Error::kWrongVersion: return "wrong version";
-        case proto::Error::kWrongLength: return "wrong length";
-        case proto::Error::kUnknownType: return "unknown type";
-        default: return "protocol error";
-    }
-}
+const char* error_text(uint8_t code) { return proto::error_name(static_cast<proto::Error>(code)); }
 
 }  // namespace tauq::runner

@@ -1,8 +1,8 @@
-// What the SIL run loop keeps of one tick (host/runner/sil_runner.cpp).
+// What the session's tick loop keeps (host/runner/session.cpp).
 #pragma once
 
 #include <algorithm>
-#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -10,45 +10,54 @@
 
 namespace tauq::runner {
 
-// What the run loop keeps of tick k: the plant's state before the tick and
-// the telemetry fields of the log, in one fixed-size record (about 100 bytes
-// for 3 joints, against about 440 for a sil::TickRecord with its six
-// vectors). After the plant, the loop's largest cost was its memory growth:
-// the first touch of a page costs about 13 us on the build machine (a VM).
-// The log's records and their derived columns (forward kinematics, the
-// Cartesian reference) are built from these after the loop.
-template <int N>
-struct TickSample {
-    std::array<double, N> q{}, qd{};
-    std::array<int32_t, N> q_des{}, qd_des{}, tau{};
-    int32_t e_norm = 0;
-    uint16_t fault = 0;
-    uint8_t state = 0;
+// What the tick loop keeps per tick, in flat arrays sized by the joint count
+// (about 100 bytes a tick for 3 joints): the plant's state before the tick
+// and the telemetry fields of the log. The records and their derived
+// columns (forward kinematics, the Cartesian reference) are built after the
+// loop, which keeps its memory growth (first touches of pages) small.
+class TickSamples {
+public:
+    TickSamples(int n, int64_t ticks) : n_(static_cast<std::size_t>(n)) {
+        const auto k = static_cast<std::size_t>(std::max<int64_t>(ticks, 0));
+        state_.reserve(k * 2 * n_);
+        refs_.reserve(k * 3 * n_);
+        tail_.reserve(k);
+    }
+    void add(const std::vector<double>& q, const std::vector<double>& qd, const proto::Telemetry& t) {
+        state_.insert(state_.end(), q.begin(), q.begin() + static_cast<std::ptrdiff_t>(n_));
+        state_.insert(state_.end(), qd.begin(), qd.begin() + static_cast<std::ptrdiff_t>(n_));
+        refs_.insert(refs_.end(), t.q_des, t.q_des + n_);
+        refs_.insert(refs_.end(), t.qd_des, t.qd_des + n_);
+        refs_.insert(refs_.end(), t.tau, t.tau + n_);
+        tail_.push_back({t.e_norm, t.fault, t.state});
+    }
+    std::size_t size() const { return tail_.size(); }
+    // Tick k's plant state and telemetry.
+    void get(std::size_t k, std::vector<double>& q, std::vector<double>& qd, proto::Telemetry& t) const {
+        const double* s = state_.data() + k * 2 * n_;
+        q.assign(s, s + n_);
+        qd.assign(s + n_, s + 2 * n_);
+        const int32_t* r = refs_.data() + k * 3 * n_;
+        t = proto::Telemetry{};
+        t.n = static_cast<uint8_t>(n_);
+        std::copy_n(r, n_, t.q_des);
+        std::copy_n(r + n_, n_, t.qd_des);
+        std::copy_n(r + 2 * n_, n_, t.tau);
+        t.e_norm = tail_[k].e_norm;
+        t.fault = tail_[k].fault;
+        t.state = tail_[k].state;
+    }
 
-    // The plant's state of this tick (n = N entries each).
-    void keep_state(const std::vector<double>& q_now, const std::vector<double>& qd_now) {
-        std::copy_n(q_now.begin(), N, q.begin());
-        std::copy_n(qd_now.begin(), N, qd.begin());
-    }
-    void keep(const proto::Telemetry& t) {
-        std::copy_n(t.q_des, N, q_des.begin());
-        std::copy_n(t.qd_des, N, qd_des.begin());
-        std::copy_n(t.tau, N, tau.begin());
-        e_norm = t.e_norm;
-        fault = t.fault;
-        state = t.state;
-    }
-    proto::Telemetry telemetry() const {
-        proto::Telemetry t{};
-        t.n = static_cast<uint8_t>(N);
-        std::copy(q_des.begin(), q_des.end(), t.q_des);
-        std::copy(qd_des.begin(), qd_des.end(), t.qd_des);
-        std::copy(tau.begin(), tau.end(), t.tau);
-        t.e_norm = e_norm;
-        t.fault = fault;
-        t.state = state;
-        return t;
-    }
+private:
+    struct Tail {
+        int32_t e_norm;
+        uint16_t fault;
+        uint8_t state;
+    };
+    std::size_t n_;
+    std::vector<double> state_;
+    std::vector<int32_t> refs_;
+    std::vector<Tail> tail_;
 };
 
 }  // namespace tauq::runner

@@ -2,6 +2,7 @@
 // docs/scenario-format.md (the table of kinds and gains).
 #include "host/scenario/controller_schema.hpp"
 
+#include "app/controller_kinds.hpp"
 #include "host/scenario/joint_fields.hpp"
 
 namespace tauq::scenario {
@@ -66,10 +67,13 @@ unsigned task_axes(const Field& f) {
 
 }  // namespace
 
+// The scenario names of app/controller_kinds.hpp's table.
 const std::vector<std::string>& controller_kinds() {
-    static const std::vector<std::string> kinds{
-        "pid",   "p",         "pd",      "pd_gravity", "computed_torque", "clik",          "js_id_ik",
-        "os_id", "impedance", "task_jt", "task_pinv",  "task_dpinv",      "task_nullspace"};
+    static const std::vector<std::string> kinds = [] {
+        std::vector<std::string> v;
+        for (const app::ScenarioController& c : app::kScenarioControllers) v.push_back(c.name);
+        return v;
+    }();
     return kinds;
 }
 

@@ -5,6 +5,16 @@
 
 namespace tauq::scenario {
 
+const char* engine_name(PlantEngine e) { return e == PlantEngine::kReference ? "reference" : "ode"; }
+bool parse_engine(const std::string& name, PlantEngine* out) {
+    for (PlantEngine e : {PlantEngine::kOde, PlantEngine::kReference})
+        if (name == engine_name(e)) {
+            *out = e;
+            return true;
+        }
+    return false;
+}
+
 const char* scalar_name(Scalar s) {
     switch (s) {
         case Scalar::kFixed: return "fixed";

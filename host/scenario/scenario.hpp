@@ -96,8 +96,17 @@ struct Reference {
     std::optional<double> amax;          // ... or peak path acceleration, m/s²
 };
 
+// The plant's dynamics: the ODE rigid-body plant (contacts, Coulomb
+// friction, payloads) or the RK4 reference plant (the model's own forward
+// dynamics in double; faster, smooth effects only).
+enum class PlantEngine { kOde, kReference };
+const char* engine_name(PlantEngine e);  // "ode", "reference"
+// The engine named `name`; false if there is none.
+bool parse_engine(const std::string& name, PlantEngine* out);
+
 struct PlantOptions {
-    int substeps = 4;                           // ODE steps per control tick
+    PlantEngine engine = PlantEngine::kOde;
+    int substeps = 4;                           // plant steps per control tick
     std::vector<double> viscous;                // N·m·s/rad per joint, default zeros
     std::vector<double> coulomb;                // N·m per joint, default zeros
     double payload_kg = 0;                      // point mass at the end effector

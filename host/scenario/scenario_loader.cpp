@@ -87,6 +87,7 @@ PlantOptions read_plant(const Field& f, const plant::Chain& chain) {
     p.viscous.assign(n, 0.0);
     p.coulomb.assign(n, 0.0);
     if (const auto s = r.get("substeps")) p.substeps = static_cast<int>(s->integer(1, 1000));
+    if (const auto e = r.get("engine")) parse_engine(e->one_of({"ode", "reference"}), &p.engine);
     if (const auto fr = r.get("friction")) {
         MapReader fm(*fr);
         if (const auto v = fm.get("viscous")) p.viscous = joint_values_at_least(*v, chain, true, 0);

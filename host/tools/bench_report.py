@@ -5,7 +5,8 @@ Reads
   --gbench FILE   Google Benchmark JSON of build/bench/tauq_bench (run with
                   repetitions: the median aggregate of each case is taken,
                   CPU time, in ns);
-  --sil DIR       DIR/SCENARIO.SCALAR.RUN/metrics.json of `tauq sil` runs
+  --sil DIR       DIR/SCENARIO.SCALAR.RUN/metrics.json of `tauq sil` runs (the ODE plant), and
+                  DIR/SCENARIO.SCALAR.reference.RUN/ of runs with --plant reference
                   (the median real-time factor over the runs of each pair);
   --target FILE   build/bench/target.json of `make bench-target`, when it
                   exists: instructions per tick of every run, soft float /
@@ -101,14 +102,14 @@ def gbench_figures(path):
 
 
 def sil_figures(root):
-    """(scenario, scalar) -> list of real-time factors."""
+    """(scenario, scalar, engine) -> list of real-time factors; engine "" for ODE, "reference"."""
     runs = {}
     try:
         entries = sorted(os.listdir(root))
     except OSError as e:
         raise InputError(f"{root}: cannot list: {e.strerror}") from e
     for entry in entries:
-        m = re.fullmatch(r"(.+)\.(double|float|fixed)\.(\d+)", entry)
+        m = re.fullmatch(r"(.+)\.(double|float|fixed)(?:\.(reference))?\.(\d+)", entry)
         if not m:
             continue
         path = os.path.join(root, entry, "metrics.json")
@@ -116,7 +117,7 @@ def sil_figures(root):
         rtf = doc.get("real_time_factor") if isinstance(doc, dict) else None
         if not isinstance(rtf, (int, float)) or not math.isfinite(rtf) or rtf <= 0:
             raise InputError(f"{path}: real_time_factor missing or not a positive number")
-        runs.setdefault((m.group(1), m.group(2)), []).append(float(rtf))
+        runs.setdefault((m.group(1), m.group(2), m.group(3) or ""), []).append(float(rtf))
     return runs
 
 
@@ -211,9 +212,10 @@ def build_figures(ns, sil_runs, loads, target):
             add(name, ns[name], "ns")
     for name in sorted(n for n in ns if n.endswith(".kdl")):
         add(name, ns[name], "ns")
-    for (scenario, scalar), rtfs in sorted(sil_runs.items()):
-        add(f"sil.{scenario}.{scalar}", statistics.median(rtfs), "x", runs=len(rtfs),
-            note="real-time factor of the tauq sil run loop at the scenario's rate (median of the runs)")
+    for (scenario, scalar, engine), rtfs in sorted(sil_runs.items()):
+        plant = "the RK4 reference plant" if engine else "the ODE plant"
+        add(f"sil.{scenario}.{scalar}" + (f".{engine}" if engine else ""), statistics.median(rtfs), "x", runs=len(rtfs),
+            note=f"real-time factor of the tauq sil run loop at the scenario's rate, {plant} (median of the runs)")
     for i, text in enumerate(loads):
         m = re.search(r"load average:\s*([\d.]+)", text)
         if m:
@@ -338,15 +340,27 @@ def tables(figs, context, loads):
         rows.append(f"| {r} | {c} | " + " | ".join(fmt_ns(val(f"{r}.app_tick.{c}.{s}")) for s in SCALARS) + " |")
     t["app"] = rows
 
-    rows = ["| scenario | scalar | real-time factor (median) | runs | µs per tick | goal | met |",
-            "|---|---|---|---|---|---|---|"]
+    # The two plant engines side by side (docs/scenario-format.md, plant.engine).
+    rows = ["| scenario | scalar | real-time factor, ODE plant (median) | µs per tick | reference plant (median) | "
+            "µs per tick | runs | goal | met (ODE / reference) |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    sil = {}
     for f in figs:
         if f["name"].startswith("sil.") and f["unit"] == "x":
-            _, scenario, scalar = f["name"].split(".")
-            goal = goal_text(f) if "goal" in f else ""
-            met = ("yes" if f["met"] else "**no**") if "goal" in f else ""
-            rows.append(f"| {scenario} | {scalar} | {f['value']:.0f}× | {f.get('runs', '')} | {1000 / f['value']:.1f} | "
-                        f"{goal} | {met} |")
+            parts = f["name"].split(".")
+            sil.setdefault((parts[1], parts[2]), {})[parts[3] if len(parts) > 3 else "ode"] = f
+
+    def cells(f):
+        return [f"{f['value']:.0f}×", f"{1000 / f['value']:.1f}"] if f else ["", ""]
+
+    def met(f):
+        return ("yes" if f["met"] else "**no**") if f and "goal" in f else ""
+    for (scenario, scalar), by in sorted(sil.items()):
+        ode, ref = by.get("ode"), by.get("reference")
+        any_f = ode or ref
+        goal = goal_text(any_f) if "goal" in any_f else ""
+        rows.append(f"| {scenario} | {scalar} | " + " | ".join(cells(ode) + cells(ref)) +
+                    f" | {any_f.get('runs', '')} | {goal} | {met(ode)} / {met(ref)} |")
     t["sil"] = rows
 
     rows = ["| robot | ODE plant, 4 substeps | 2 substeps | 1 substep | firmware tick Q16.16 | firmware tick double "

@@ -29,8 +29,6 @@
 namespace {
 
 using namespace tauq;
-using app::ConfigItem;
-using app::TrajItem;
 
 constexpr int32_t kCountsPerRev = 1 << 18;
 constexpr int kRestart = 2000;  // ticks: longer than the moves' acceleration phase
@@ -82,11 +80,11 @@ void send(app::Application<S, N>& a, const proto::Message& m) {
     }
 }
 template <typename S, int N>
-void configure(app::Application<S, N>& a, ConfigItem item, std::initializer_list<int32_t> v) {
+void configure(app::Application<S, N>& a, uint8_t item, std::initializer_list<int32_t> v) {
     send(a, block(proto::MsgType::kConfigure, static_cast<uint8_t>(item), v));
 }
 template <typename S, int N>
-void per_joint(app::Application<S, N>& a, ConfigItem item, double value) {
+void per_joint(app::Application<S, N>& a, uint8_t item, double value) {
     proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(item), {});
     for (int i = 0; i < N; ++i) m.configure.params.values[m.configure.params.count++] = raw(value);
     send(a, m);
@@ -108,26 +106,26 @@ void bench_tick(benchmark::State& st, const model::ChainParams<double, N>& pd, c
     hal::sil::bind_link(nullptr);
     auto a = std::make_unique<app::Application<S, N>>(p, 1000, 0);
     a->tick();  // the first encoder reading
-    proto::Message enc = block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kEncoders), {});
+    proto::Message enc = block(proto::MsgType::kConfigure, static_cast<uint8_t>(proto::config::Encoders::kKind), {});
     for (int i = 0; i < N; ++i) enc.configure.params.values[enc.configure.params.count++] = kCountsPerRev;
     send(*a, enc);
-    configure(*a, ConfigItem::kSensors, {1, raw(200)});
+    configure(*a, proto::config::Sensors::kKind, {1, raw(200)});
     // The arm stays still, so the supervisor's following-error and
     // frozen-encoder monitors would latch a fault within a few ticks, and the
     // encoder-jump monitor sees the first reading (taken before the encoder
     // resolution is set) jump; the restart below would then be refused. Those
     // monitors, torque saturation and the arithmetic monitor are off (0) here,
     // the others on.
-    for (ConfigItem item : {ConfigItem::kLimitFollowing, ConfigItem::kLimitEncoderJump}) {
+    for (uint8_t item : {proto::config::LimitFollowing::kKind, proto::config::LimitEncoderJump::kKind}) {
         proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(item), {});
         for (int i = 0; i < N; ++i) m.configure.params.values[m.configure.params.count++] = 0;
         send(*a, m);
     }
     {
-        configure(*a, ConfigItem::kLimitTaskFollowing, {0});
-        configure(*a, ConfigItem::kLimitSaturation, {0});    // the still arm's error grows: torque clamps
-        configure(*a, ConfigItem::kArithmeticMonitor, {0});  // and Q16.16 terms of the op-space laws saturate
-        proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(ConfigItem::kLimitEncoderStuck), {0});
+        configure(*a, proto::config::LimitTaskFollowing::kKind, {0});
+        configure(*a, proto::config::LimitSaturation::kKind, {0});    // the still arm's error grows: torque clamps
+        configure(*a, proto::config::ArithmeticMonitor::kKind, {0});  // and Q16.16 terms of the op-space laws saturate
+        proto::Message m = block(proto::MsgType::kConfigure, static_cast<uint8_t>(proto::config::LimitEncoderStuck::kKind), {0});
         for (int i = 0; i < N; ++i) m.configure.params.values[m.configure.params.count++] = raw(1);
         send(*a, m);
     }
@@ -135,36 +133,36 @@ void bench_tick(benchmark::State& st, const model::ChainParams<double, N>& pd, c
     app::ControllerKind kind = app::ControllerKind::kPid;
     int32_t variant = 0;
     if (setup == Setup::kPid) {
-        per_joint(*a, ConfigItem::kKp, 100);
-        per_joint(*a, ConfigItem::kKi, 10);
-        per_joint(*a, ConfigItem::kKd, 10);
+        per_joint(*a, proto::config::Kp::kKind, 100);
+        per_joint(*a, proto::config::Ki::kKind, 10);
+        per_joint(*a, proto::config::Kd::kKind, 10);
     } else if (setup == Setup::kComputedTorque || setup == Setup::kClik) {
-        per_joint(*a, ConfigItem::kKp, wn * wn);
-        per_joint(*a, ConfigItem::kKd, 2 * wn);
+        per_joint(*a, proto::config::Kp::kKind, wn * wn);
+        per_joint(*a, proto::config::Kd::kKind, 2 * wn);
         kind = app::ControllerKind::kComputedTorque;
     }
     if (setup == Setup::kOpSpace || setup == Setup::kImpedance || setup == Setup::kClik) {
         const int32_t kp = raw(wn * wn), kd = raw(2 * wn);
-        configure(*a, ConfigItem::kTaskKp, {kp, kp, kp, kp, kp, kp});
-        configure(*a, ConfigItem::kTaskKd, {kd, kd, kd, kd, kd, kd});
-        configure(*a, ConfigItem::kNullDamping, {raw(5)});
+        configure(*a, proto::config::TaskKp::kKind, {kp, kp, kp, kp, kp, kp});
+        configure(*a, proto::config::TaskKd::kKind, {kd, kd, kd, kd, kd, kd});
+        configure(*a, proto::config::NullDamping::kKind, {raw(5)});
         kind = setup == Setup::kOpSpace   ? app::ControllerKind::kOpSpace
                : setup == Setup::kClik    ? app::ControllerKind::kIkComputedTorque
                                           : app::ControllerKind::kImpedance;
-        if (setup == Setup::kImpedance) configure(*a, ConfigItem::kTaskMd, {raw(1), raw(1), raw(1)});
+        if (setup == Setup::kImpedance) configure(*a, proto::config::TaskMd::kKind, {raw(1), raw(1), raw(1)});
         if (setup == Setup::kClik) variant = 1;
     }
-    configure(*a, ConfigItem::kController, {static_cast<int32_t>(kind), variant, 0});
-    if (kind == app::ControllerKind::kPid || kind == app::ControllerKind::kComputedTorque) {
+    configure(*a, proto::config::Controller::kKind, {static_cast<int32_t>(kind), variant, 0});
+    if (!app::is_task_space(kind)) {  // app/controller_kinds.hpp: a joint reference
         // A 2 s quintic joint move to the next state of the ring.
-        proto::Message m = block(proto::MsgType::kTrajectory, static_cast<uint8_t>(TrajItem::kJointMove), {2, 2000});
+        proto::Message m = block(proto::MsgType::kTrajectory, static_cast<uint8_t>(proto::trajectory::JointMove::kKind), {2, 2000});
         proto::ParamBlock& b = m.trajectory.params;
         for (int i = 0; i < N; ++i) b.values[b.count++] = raw(ring.q[1][i]);
         for (int i = 0; i < 3 * N; ++i) b.values[b.count++] = raw(10);  // v, a, j limits (the duration sets the pace)
         send(*a, m);
     } else {
         // A 5 s cubic circle of radius 5 cm from the end effector's pose at START.
-        send(*a, block(proto::MsgType::kTrajectory, static_cast<uint8_t>(TrajItem::kCircle),
+        send(*a, block(proto::MsgType::kTrajectory, static_cast<uint8_t>(proto::trajectory::Circle::kKind),
                        {1, 5000, 0, 0, raw(0.05), 0, 0, 0, raw(1), 0, 0}));
     }
     const proto::Message start = command(proto::MsgType::kStart), stop = command(proto::MsgType::kStop);

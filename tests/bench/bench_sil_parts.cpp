@@ -5,9 +5,9 @@
 //    its HAL backend, under constant torques;
 //  - ROBOT.telemetry_frame: one TELEMETRY message encoded by the
 //    firmware's endpoint and decoded byte by byte by the host's;
-//  - ROBOT.tick_sample: what the SIL run loop keeps of a tick, a
-//    runner::TickSample filled from the plant state and the telemetry and
-//    added to a reserved vector (host/runner/tick_sample.hpp);
+//  - ROBOT.tick_sample: what the session's run loop keeps of a tick, the
+//    plant state and the telemetry added to runner::TickSamples, reserved
+//    for the run (host/runner/tick_sample.hpp);
 //  - ROBOT.log_record: one tick's sil::TickRecord filled and added to the
 //    run log (host/sil/run_log.cpp), which the runner does after the loop.
 #include <benchmark/benchmark.h>
@@ -115,27 +115,23 @@ void log_record(benchmark::State& st, int dof) {
     }
 }
 
-// The same growth for what the run loop keeps (runner::TickSample).
+// The same growth for what the run loop keeps (runner::TickSamples).
 template <int N>
 void tick_sample(benchmark::State& st) {
     const std::vector<double> q(N, 0.5), qd(N, -0.1);
     proto::Telemetry tel{};
     tel.n = N;
     for (int i = 0; i < N; ++i) tel.q_des[i] = tel.qd_des[i] = tel.tau[i] = 98304 + i;
-    std::vector<runner::TickSample<N>> samples;
-    samples.reserve(kRestartTicks);
+    auto samples = std::make_unique<runner::TickSamples>(N, kRestartTicks);
     for (auto _ : st) {
-        runner::TickSample<N> s;
-        s.keep_state(q, qd);
-        s.keep(tel);
-        samples.push_back(s);
-        if (samples.size() == kRestartTicks) {
+        samples->add(q, qd, tel);
+        if (samples->size() == static_cast<std::size_t>(kRestartTicks)) {
             st.PauseTiming();
-            samples.clear();
+            samples = std::make_unique<runner::TickSamples>(N, kRestartTicks);
             st.ResumeTiming();
         }
     }
-    benchmark::DoNotOptimize(samples.data());
+    benchmark::DoNotOptimize(samples.get());
 }
 
 const bool registered = [] {

@@ -63,6 +63,9 @@ with tempfile.TemporaryDirectory() as tmp:
     for i, rtf in enumerate((150, 250, 210)):
         os.makedirs(os.path.join(sil, f"rrr3_js_full.fixed.{i + 1}"))
         write(os.path.join(sil, f"rrr3_js_full.fixed.{i + 1}", "metrics.json"), {"real_time_factor": rtf})
+    for i, rtf in enumerate((400, 300)):  # the reference plant's runs of the same scenario
+        os.makedirs(os.path.join(sil, f"rrr3_js_full.fixed.reference.{i + 1}"))
+        write(os.path.join(sil, f"rrr3_js_full.fixed.reference.{i + 1}", "metrics.json"), {"real_time_factor": rtf})
     os.makedirs(os.path.join(sil, "iiwa14_os_circle_trap.double.1"))
     write(os.path.join(sil, "iiwa14_os_circle_trap.double.1", "metrics.json"), {"real_time_factor": 19.5})
     target = os.path.join(tmp, "target.json")
@@ -89,9 +92,11 @@ with tempfile.TemporaryDirectory() as tmp:
     check("SIL median of 3 runs", s["value"] == 210 and s["runs"] == 3 and s["unit"] == "x", s)
     check("rrr3 SIL goal >= 200 met", s["met"] is True and s["goal"] == {"on": "value", "min": 200}, s)
     check("iiwa14 SIL goal >= 20 missed at 19.5", figs["sil.iiwa14_os_circle_trap.double"]["met"] is False)
+    ref = figs["sil.rrr3_js_full.fixed.reference"]
+    check("reference plant: its own figure, median of 2", ref["value"] == 350 and ref["runs"] == 2 and ref["met"] is True, ref)
     check("target figure merged", figs["rrr3.target_tick.computed_torque.fixed_m3"]["value"] == 2900)
     check("load recorded", figs["machine.load_1min.start"]["value"] == 0.5)
-    check("prints the goal count", "3 of 6 goals met" in r.stdout, r.stdout)
+    check("prints the goal count", "4 of 7 goals met" in r.stdout, r.stdout)
     r = run("--validate", out)
     check("its own output validates", r.returncode == 0, r.stderr)
     text = open(doc).read()

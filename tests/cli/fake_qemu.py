@@ -34,6 +34,6 @@ s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
 s.connect(path)
 if mode == "garbage":
     s.recv(256)  # the HELLO
-    # An ACK frame (version 1, type 0x20, seq 0, length 2, acked seq 0) with a wrong CRC.
+    # An ACK frame (version byte 1, type 0x20, seq 0, length 2, acked seq 0) with a wrong CRC.
     s.sendall(cobs(bytes([0x01, 0x20, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0xAB, 0xCD])) + b"\0")
 time.sleep(600)

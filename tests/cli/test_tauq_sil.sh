@@ -98,6 +98,26 @@ done
 
 # --- errors ------------------------------------------------------------------
 mkdir -p "$tmp/w"
+# Link faults run in SIL too (the session of tauq pil): 20 SENSOR frames dropped latch
+# comm_loss, and link.json holds what the host dropped and what the firmware counted.
+if expect_ok "frame_drop in SIL" sil "$scen/faults_link/rrr3_frame_drop.yaml" -o "$tmp/drop"; then
+    check_py "frame_drop: link.json counts" '
+import json, sys
+l = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))
+assert l["injected"]["dropped"] == 20, l
+assert l["firmware"]["seq_lost"] == 20 and l["firmware"]["seq_gaps"] == 1, l
+assert "comm_loss" in m["faults"], m["faults"]
+print("dropped 20, the firmware lost 20 in 1 gap, comm_loss latched")' "$tmp/drop/link.json" "$tmp/drop/metrics.json"
+fi
+# The reference plant (plant.engine / --plant): seed 001's step meets its expectations on it too.
+if expect_ok "--plant reference" sil "$scen/rrr3_js_full.yaml" -o "$tmp/ref" --plant reference; then
+    if grep -q "expect: [0-9]* passed, 0 failed" "$tmp/out" && grep -q "plant: reference" "$tmp/out"; then
+        pass "--plant reference: $(tail -n 1 "$tmp/out" | head -c 160)"
+    else
+        fail "--plant reference: summary" "$(cat "$tmp/out")"
+    fi
+fi
+expect_error "bad --plant" "--plant: 'bullet' is not one of ode, reference" sil "$scen/rrr3_js_full.yaml" -o "$tmp/w/plant" --plant bullet
 expect_error "missing file" "cannot open" sil "$tmp/none.yaml" -o "$tmp/w/none"
 printf 'robot: iiwa14\nduration_s: 1\ninitial: {q: [0, 0.6, 0, -1.2, 0, 0.9, 0]}\ncontroller: {kind: impedance, wn: 10, zeta: 1}\nreference: {kind: step, ee: [0.5, 0, 0.6]}\n' >"$tmp/imp7.yaml"
 expect_error "controller not for this arm" "impedance runs on 3-joint arms" sil "$tmp/imp7.yaml" -o "$tmp/w/imp7"

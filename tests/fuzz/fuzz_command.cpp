@@ -1,38 +1,42 @@
-// libFuzzer harness for the firmware's command path: wire bytes -> COBS
-// decoder -> frame check -> payload parse -> Application<q16, 3>::handle
-// (rrr3) -> reply, with control ticks in between (a unit-inertia plant
-// behind the SIL HAL), as the SIL runner and a board's main loop run it.
+// libFuzzer harness for the firmware's command path as the image runs it:
+// wire bytes -> the control loop (app/control_loop.hpp: COBS decoder, frame
+// check, payload parse, SENSOR handling, Application<q16, 3>::handle for
+// rrr3, STATUS) -> the replies, decoded by a host endpoint, with lockstep
+// ticks in between (SENSOR frames of a unit-inertia plant, whose torques the
+// ACTUATOR answers drive).
 //
 // The first input byte picks the mode:
 //   even: framed. The rest is records [type][len][len payload bytes], each
 //         framed by the harness with a correct header, sequence number and
-//         CRC, so mutations reach the command dispatcher instead of dying at
-//         the CRC check. A record's type byte goes on the wire as is.
-//   odd:  raw. The rest is fed to the firmware endpoint as link bytes.
-// Every 8th record (or 64 raw bytes) the application ticks 3 times.
+//         CRC, so mutations reach the command dispatcher and the SENSOR
+//         handling instead of dying at the CRC check. A record's type byte
+//         goes on the wire as is.
+//   odd:  raw. The rest is fed to the loop's link as bytes.
+// Every 8th record (or 64 raw bytes) the plant ticks 3 times.
 //
-// Aborts (a finding) if: a frame event gets no reply, or one that cannot be
-// encoded; a reply is neither ACK, NACK nor HELLO; a NACK carries an error
-// outside proto/error.hpp; the application reports a state outside the
-// State enum; a torque leaves the robot's effort limit; or ASan/UBSan fire.
-// A TAU_MAX above the robot's effort limit that is ACKed is itself a finding
-// (the application once took it and commanded up to it).
+// Aborts (a finding) if: a frame gets no reply, or a reply cannot be
+// decoded; a reply is not one the loop sends (ACK, NACK, HELLO, ACTUATOR,
+// TELEMETRY, STATUS_REPORT); a NACK carries an error outside
+// proto/error.hpp; a state is outside the State enum; an ACTUATOR torque
+// leaves the robot's effort limit (once, the application took a TAU_MAX
+// above it and commanded up to it); or ASan/UBSan fire.
 // tests/fuzz/README.md: building, running, replaying.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
-#include "app/application.hpp"
+#include "app/control_loop.hpp"
 #include "fx/eigen.hpp"
 #include "proto/cobs.hpp"
 #include "proto/crc16.hpp"
 #include "proto/endpoint.hpp"
 #include "proto/frame.hpp"
-#include "proto/rejection.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "sil/fake_plant.hpp"
 #include "sil/sil.hpp"
+#include "host/runner/sil_board.hpp"
 
 namespace {
 
@@ -60,7 +64,10 @@ bool known_error(uint8_t e) {
         case proto::Error::kBadValue:
         case proto::Error::kBusy:
         case proto::Error::kUnknownKind:
-        case proto::Error::kStaleSample: return true;
+        case proto::Error::kStaleSample:
+        case proto::Error::kInfeasibleMove:
+        case proto::Error::kBadGain:
+        case proto::Error::kLimitOutOfRange: return true;
     }
     return false;
 }
@@ -68,63 +75,109 @@ bool known_error(uint8_t e) {
 
 int32_t robot_limit(int i) { return robots::rrr3::kParamsQ16.joints[i].tau_max.raw(); }
 
+using runner::MailboxBackend;
+using runner::SilBoard;
+
+struct Link final : hal::sil::Link {
+    uint8_t buf[1 << 12];
+    std::size_t len = 0, pos = 0;
+    std::vector<uint8_t> out;
+    std::size_t read(uint8_t* b, std::size_t cap) override {
+        const std::size_t n = cap < len - pos ? cap : len - pos;
+        std::memcpy(b, buf + pos, n);
+        pos += n;
+        if (pos == len) pos = len = 0;
+        return n;
+    }
+    std::size_t write(const uint8_t* d, std::size_t n) override {
+        out.insert(out.end(), d, d + n);
+        return n;
+    }
+};
+
 struct Firmware {
     hal::sil::FakePlant plant{3, (1 << 20) / 6.283185307179586, 1e-3};
-    app::Application<fx::q16, 3> app{robots::rrr3::kParamsQ16, 1000, 3};
-    proto::Endpoint ep;
-    int32_t limit[3] = {robot_limit(0), robot_limit(1), robot_limit(2)};  // what the torques are held to
-    int32_t staged_limit[3] = {robot_limit(0), robot_limit(1), robot_limit(2)};
+    MailboxBackend mailbox{3};
+    SilBoard board{&mailbox};
+    Link link;
+    proto::Endpoint ep, host;
+    app::ControlLoop<fx::q16, 3, SilBoard> loop{robots::rrr3::kParamsQ16, 3, ep, board};
+    uint16_t seq = 0;        // the host's sequence numbers (records and the harness's SENSOR frames)
+    uint32_t sensor_tick = 0;
+    int32_t tau[3] = {};     // the last ACTUATOR torques, driving the plant
 
-    // A TAU_MAX above the robot's limit must be refused; one that is ACKed is a finding.
-    void note_effort_limit(const proto::Message& in, const proto::Message& reply) {
-        if (in.type == proto::MsgType::kConfigure && reply.type == proto::MsgType::kAck &&
-            in.configure.params.kind == static_cast<uint8_t>(app::ConfigItem::kTauMax)) {
-            for (int i = 0; i < 3; ++i) {
-                const int32_t v = in.configure.params.values[i];
-                if (v > robot_limit(i)) finding("TAU_MAX above the robot's effort limit ACKed", v);
-                staged_limit[i] = v > robot_limit(i) ? v : robot_limit(i);
-            }
+    Firmware() {
+        hal::sil::bind(&mailbox);
+        hal::sil::bind_link(&link);
+    }
+    ~Firmware() {
+        hal::sil::bind(nullptr);
+        hal::sil::bind_link(nullptr);
+    }
+
+    // Bytes to the loop; the loop runs dry and every reply is checked.
+    void feed(const uint8_t* bytes, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (link.len == sizeof link.buf) run();
+            link.buf[link.len++] = bytes[i];
         }
-        if (in.type == proto::MsgType::kConfigure && reply.type == proto::MsgType::kAck &&
-            in.configure.params.kind == static_cast<uint8_t>(app::ConfigItem::kController))
-            for (int i = 0; i < 3; ++i) limit[i] = staged_limit[i];  // applied with the controller
+        run();
     }
-
-    void feed(uint8_t byte) {
-        proto::Message in, reply;
-        std::memset(static_cast<void*>(&in), 0, sizeof in);
-        std::memset(static_cast<void*>(&reply), 0, sizeof reply);
-        const proto::RxEvent ev = ep.feed(byte, &in);
-        if (ev == proto::RxEvent::kMessage) {
-            app.handle(in, &reply);
-            note_effort_limit(in, reply);
-        } else if (ev == proto::RxEvent::kRejected)
-            proto::nack_rejected(ep, in, &reply);
-        else
-            return;
-        if (reply.type != proto::MsgType::kAck && reply.type != proto::MsgType::kNack &&
-            reply.type != proto::MsgType::kHello)
-            finding("reply of an unexpected type", static_cast<int>(reply.type));
-        if (reply.type == proto::MsgType::kNack && !known_error(reply.nack.error))
-            finding("NACK with an unknown error code", reply.nack.error);
-        if (ep.encode_next(&reply) == 0) finding("reply cannot be encoded", static_cast<int>(reply.type));
+    void run() {
+        while (loop.poll()) {
+        }
+        proto::Message m;
+        for (uint8_t b : link.out) {
+            std::memset(static_cast<void*>(&m), 0, sizeof m);
+            const proto::RxEvent ev = host.feed(b, &m);
+            if (ev == proto::RxEvent::kRejected) finding("a reply the host cannot decode", static_cast<int>(host.rx_error()));
+            if (ev == proto::RxEvent::kMessage) check(m);
+        }
+        link.out.clear();
     }
+    void check(const proto::Message& m) {
+        switch (m.type) {
+            case proto::MsgType::kAck:
+            case proto::MsgType::kHello:
+            case proto::MsgType::kTelemetry:
+            case proto::MsgType::kStatusReport: break;
+            case proto::MsgType::kNack:
+                if (!known_error(m.nack.error)) finding("NACK with an unknown error code", m.nack.error);
+                break;
+            case proto::MsgType::kActuator:
+                if (m.actuator.state > static_cast<uint8_t>(app::State::kFault)) finding("state outside the enum", m.actuator.state);
+                for (int i = 0; i < 3; ++i) {
+                    const int32_t t = m.actuator.tau[i];
+                    if (t > robot_limit(i) || t < -robot_limit(i)) finding("torque beyond the effort limit", t);
+                    tau[i] = t;
+                }
+                break;
+            default: finding("reply of an unexpected type", static_cast<int>(m.type));
+        }
+    }
+    // Three lockstep ticks: the plant's counts in SENSOR frames, its torques from ACTUATOR.
     void ticks() {
         for (int k = 0; k < 3; ++k) {
-            app.tick();
+            proto::Message s;
+            std::memset(static_cast<void*>(&s), 0, sizeof s);
+            s.type = proto::MsgType::kSensor;
+            s.sensor.tick = sensor_tick++;
+            s.sensor.n = 3;
+            plant.read_encoders(s.sensor.counts, 3);
+            s.seq = seq++;
+            uint8_t wire[proto::kMaxWireFrame];
+            const std::size_t n = proto::encode_message(s, wire, sizeof wire);
+            if (n == 0) finding("harness: SENSOR cannot be encoded", 0);
+            feed(wire, n);
+            plant.apply_torques(tau, 3);
             plant.step();
-            const auto s = static_cast<uint8_t>(app.state());
-            if (s > static_cast<uint8_t>(app::State::kFault)) finding("state outside the enum", s);
-            for (int i = 0; i < 3; ++i) {
-                const int32_t t = app.tau_raw()[i];
-                if (t > limit[i] || t < -limit[i]) finding("torque beyond the effort limit", t);
-            }
         }
     }
 };
 
 // One record as a wire frame with a correct header and CRC.
-void send_framed(Firmware& fw, uint8_t type, uint16_t seq, const uint8_t* payload, std::size_t len) {
+void send_framed(Firmware& fw, uint8_t type, const uint8_t* payload, std::size_t len) {
+    const uint16_t seq = fw.seq++;
     uint8_t raw[proto::kMaxRawFrame];
     raw[0] = proto::kProtocolVersion;
     raw[1] = type;
@@ -139,8 +192,8 @@ void send_framed(Firmware& fw, uint8_t type, uint16_t seq, const uint8_t* payloa
     uint8_t wire[proto::kMaxWireFrame];
     const std::size_t n = proto::cobs_encode(raw, proto::kHeaderSize + len + proto::kCrcSize, wire, sizeof wire);
     if (n == 0) finding("harness: cobs_encode failed", static_cast<int>(len));
-    for (std::size_t i = 0; i < n; ++i) fw.feed(wire[i]);
-    fw.feed(0);
+    wire[n] = 0;
+    fw.feed(wire, n + 1);
 }
 
 }  // namespace
@@ -152,11 +205,17 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     if (size == 0) return 0;
     Firmware fw;
-    hal::sil::bind(&fw.plant);
+    fw.ticks();  // before HELLO: NACKed bad state
+    proto::Message hello;
+    std::memset(static_cast<void*>(&hello), 0, sizeof hello);
+    hello.type = proto::MsgType::kHello;
+    hello.hello = {proto::kProtocolVersion, 3, 1000, 0};
+    hello.seq = fw.seq++;
+    uint8_t wire[proto::kMaxWireFrame];
+    fw.feed(wire, proto::encode_message(hello, wire, sizeof wire));
     fw.ticks();
     if ((data[0] & 1) == 0) {
         std::size_t at = 1;
-        uint16_t seq = 0;
         int records = 0;
         while (at + 2 <= size) {
             const uint8_t type = data[at];
@@ -164,19 +223,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
             at += 2;
             if (len > proto::kMaxPayload) len = proto::kMaxPayload;
             if (len > size - at) len = size - at;
-            send_framed(fw, type, seq++, data + at, len);
+            send_framed(fw, type, data + at, len);
             at += len;
             if (++records % 8 == 0) fw.ticks();
         }
     } else {
         for (std::size_t i = 1; i < size; ++i) {
-            fw.feed(data[i]);
+            fw.feed(data + i, 1);
             if (i % 64 == 0) fw.ticks();
         }
-        fw.feed(0);
+        const uint8_t end = 0;
+        fw.feed(&end, 1);
     }
     fw.ticks();
-    hal::sil::bind(nullptr);
     return 0;
 }
 

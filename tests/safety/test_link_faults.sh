@@ -3,8 +3,9 @@
 # through the Cortex-M3 image in QEMU must meet its expect: bounds (20 SENSOR
 # frames dropped, corrupted or late: comm_loss and a category-1 stop;
 # duplicated: no fault) and the image's counters must account for every frame
-# the host dropped, corrupted or duplicated; a duplicated-frame run must be bit-identical to SIL
-# without the fault; a 4-frame drop (inside the 5 ms comm timeout) is ridden
+# the host dropped, corrupted or duplicated; SIL, given the same link faults,
+# must give the same tau_raw on every tick and the same link counters; a
+# duplicated-frame run must be bit-identical to SIL without the fault; a 4-frame drop (inside the 5 ms comm timeout) is ridden
 # through; and a core too slow for the rate (QEMU -icount shift=9, 2 M
 # instructions/s of virtual time: rrr3's 4.2k-instruction tick takes
 # 2.1 ms) latches the deadline fault.
@@ -38,6 +39,11 @@ done
 check table python3 "$root/tests/safety/fault_matrix.py" --pil "$out"
 # Nothing lost silently: the image's own counters (STATUS) against what the host did.
 check counters python3 "$root/tests/safety/check_link_counts.py" "$out"
+
+# 1b. SIL runs the same link faults through the same session: tau_raw on every
+# tick (so each fault latches on the same tick) and the link counters as PIL's.
+check sil.same_as_pil env TAUQ="$tauq" "$root/tests/target/pil_vs_sil.sh" --pil-from "$out" --out "$out/sil" \
+    "$root"/host/scenarios/faults_link/*.yaml
 
 # 2. Duplicates leave no trace: tau_raw as in SIL without the fault, every tick.
 check duplicate.bitexact env TAUQ="$tauq" "$root/tests/target/pil_vs_sil.sh" --without-faults --out "$out/bitexact" \

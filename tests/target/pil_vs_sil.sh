@@ -2,14 +2,20 @@
 # Bit-exactness of the control image: runs each scenario with `tauq sil`
 # (fixed point, on the host) and `tauq pil` (the Cortex-M3 image in QEMU) and
 # requires the tau_raw columns of the two log.csv files to be identical on
-# every tick PIL ran. Exit 0 if all match, 1 if one differs or a run failed.
+# every tick PIL ran, and, for whole runs of the same scenario, the two
+# link.json files (what the link faults did, what the firmware counted in
+# its STATUS report) identical: a link fault latches on the same tick and
+# leaves the same counts in SIL and PIL. Exit 0 if all match, 1 if one
+# differs or a run failed.
 #
-#   pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] SCENARIO.yaml...
+#   pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml...
 #
 # --duration S: PIL runs only the first S seconds (SIL runs the whole scenario
-# and the comparison covers PIL's ticks). --without-faults: SIL runs the
-# scenario with its faults: section removed (for link faults a firmware must
-# ride through without a trace, e.g. duplicated frames: SIL has no link).
+# and the comparison covers PIL's ticks; link.json is not compared).
+# --without-faults: SIL runs the scenario with its faults: section removed
+# (for link faults a firmware must ride through without a trace, e.g.
+# duplicated frames; link.json is not compared). --pil-from DIR: the PIL run
+# of each scenario is DIR/<name>/ (already made), not run again.
 # Environment: TAUQ (the tauq binary).
 set -uo pipefail
 
@@ -17,16 +23,18 @@ tauq=${TAUQ:-build/host/bin/tauq}
 duration=()
 out=""
 without_faults=0
+pil_from=""
 while [[ $# -gt 0 ]]; do
     case $1 in
         --duration) duration=(--duration "$2"); shift 2 ;;
         --out) out=$2; shift 2 ;;
         --without-faults) without_faults=1; shift ;;
+        --pil-from) pil_from=$2; shift 2 ;;
         -*) echo "pil_vs_sil.sh: unknown option $1" >&2; exit 2 ;;
         *) break ;;
     esac
 done
-[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] SCENARIO.yaml..." >&2; exit 2; }
+[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml..." >&2; exit 2; }
 [[ -x $tauq ]] || { echo "pil_vs_sil.sh: no tauq at $tauq" >&2; exit 2; }
 mkdir -p "${out:-.}" || exit 2
 if [[ -z $out ]]; then
@@ -66,15 +74,27 @@ for scenario in "$@"; do
     if [[ $rc -ge 2 ]]; then
         echo "FAIL $name: tauq sil exited $rc"; sed 's/^/    /' "$out/$name.sil.txt"; failed=1; continue
     fi
-    "$tauq" pil "$scenario" "${duration[@]}" -o "$out/$name/pil" >"$out/$name.pil.txt" 2>&1
-    rc=$?
-    if [[ $rc -ge 2 ]]; then
-        echo "FAIL $name: tauq pil exited $rc"; sed 's/^/    /' "$out/$name.pil.txt"; failed=1; continue
-    fi
-    if result=$(compare "$out/$name/sil/log.csv" "$out/$name/pil/log.csv"); then
-        echo "ok   $name: $result"
+    pil=$out/$name/pil
+    if [[ -n $pil_from ]]; then
+        pil=$pil_from/$name
+        [[ -f $pil/log.csv ]] || { echo "FAIL $name: no PIL run in $pil"; failed=1; continue; }
     else
-        echo "FAIL $name: $result"; failed=1
+        "$tauq" pil "$scenario" "${duration[@]}" -o "$pil" >"$out/$name.pil.txt" 2>&1
+        rc=$?
+        if [[ $rc -ge 2 ]]; then
+            echo "FAIL $name: tauq pil exited $rc"; sed 's/^/    /' "$out/$name.pil.txt"; failed=1; continue
+        fi
     fi
+    if ! result=$(compare "$out/$name/sil/log.csv" "$pil/log.csv"); then
+        echo "FAIL $name: $result"; failed=1; continue
+    fi
+    if [[ ${#duration[@]} -eq 0 && $without_faults == 0 ]]; then
+        if ! cmp -s "$out/$name/sil/link.json" "$pil/link.json"; then
+            echo "FAIL $name: $result, but link.json differs:"; diff "$out/$name/sil/link.json" "$pil/link.json" | sed 's/^/    /'
+            failed=1; continue
+        fi
+        result="$result, link counters identical"
+    fi
+    echo "ok   $name: $result"
 done
 exit $failed

@@ -25,8 +25,6 @@ namespace {
 
 using namespace tauq;
 using app::Application;
-using app::ConfigItem;
-using app::TrajItem;
 using fx::q16;
 
 proto::Message block(proto::MsgType type, uint8_t kind, const std::vector<int32_t>& values, uint16_t seq = 1) {
@@ -83,14 +81,14 @@ void run_computed_torque(double& worst, double& final_err) {
     Application<S, 3> a(p, 1000, 3);
     a.tick();  // first estimate of the start position
     const double wn = 4 * M_PI;
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({wn * wn, wn * wn, wn * wn}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKd), raws({2 * wn, 2 * wn, 2 * wn}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kSensors), {0, raw(200)})));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {4, 0, 0})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({wn * wn, wn * wn, wn * wn}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kd::kKind), raws({2 * wn, 2 * wn, 2 * wn}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Sensors::kKind), {0, raw(200)})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {4, 0, 0})));
     std::vector<int32_t> move = {2, 2000};  // quintic, 2 s
     for (double v : kQf) move.push_back(raw(v));
     for (int k = 0; k < 9; ++k) move.push_back(raw(10));  // limits (unused with a duration... but checked > 0)
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
     assert_true(acked(a, command(proto::MsgType::kStart)));
     assert_int_equal(static_cast<int>(a.state()), static_cast<int>(app::State::kRun));
     worst = 0;
@@ -134,28 +132,29 @@ void test_commands_validated(void**) {
               bad_payload = static_cast<int>(proto::Error::kBadPayload), unknown = static_cast<int>(proto::Error::kUnknownKind);
     // START without a controller, a gain vector of the wrong length, an unknown item, negative gains.
     assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), bad_state);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), {1, 2})), bad_payload);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), {1, 2})), bad_payload);
     assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, 99, {1, 2, 3})), unknown);
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({-1, 1, 1}))));
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {2, 0, 0})), bad_value);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {9, 0, 0})), unknown);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kSensors), {0, raw(600)})), bad_value);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kEncoders), {0, 100, 100})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({-1, 1, 1}))));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {2, 0, 0})),
+                     static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {9, 0, 0})), unknown);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Sensors::kKind), {0, raw(600)})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Encoders::kKind), {0, 100, 100})), bad_value);
     // A joint move too short for its limits is refused at START, and nothing runs.
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({100, 100, 100}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {2, 0, 0})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({100, 100, 100}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {2, 0, 0})));
     std::vector<int32_t> move = {0, 10};
     for (double v : kQf) move.push_back(raw(v));
     for (int k = 0; k < 9; ++k) move.push_back(raw(1));
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
-    assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
+    assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), static_cast<int>(proto::Error::kInfeasibleMove));
     assert_int_equal(static_cast<int>(a.state()), static_cast<int>(app::State::kIdle));
     move[1] = 0;  // minimum time: fine
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
     assert_true(acked(a, command(proto::MsgType::kStart)));
     // While running: no reconfiguration, no new trajectory, no RESET.
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {3, 0, 0})), bad_state);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kHold), raws({0, 0, 0}))), bad_state);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {3, 0, 0})), bad_state);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::Hold::kKind), raws({0, 0, 0}))), bad_state);
     assert_int_equal(nack_code(a, command(proto::MsgType::kReset)), bad_state);
     for (int k = 0; k < 10; ++k) {
         a.tick();

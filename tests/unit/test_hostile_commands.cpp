@@ -35,9 +35,7 @@
 namespace {
 
 using namespace tauq;
-using app::ConfigItem;
 using app::State;
-using app::TrajItem;
 using proto::Error;
 using proto::Message;
 using proto::MsgType;
@@ -61,8 +59,8 @@ Message block(MsgType type, uint8_t kind, const std::vector<int32_t>& values) {
     for (std::size_t i = 0; i < values.size(); ++i) b.values[i] = values[i];
     return m;
 }
-Message configure(ConfigItem item, const std::vector<int32_t>& v) { return block(MsgType::kConfigure, uint8_t(item), v); }
-Message trajectory(TrajItem item, const std::vector<int32_t>& v) { return block(MsgType::kTrajectory, uint8_t(item), v); }
+Message configure(uint8_t item, const std::vector<int32_t>& v) { return block(MsgType::kConfigure, uint8_t(item), v); }
+Message trajectory(uint8_t item, const std::vector<int32_t>& v) { return block(MsgType::kTrajectory, uint8_t(item), v); }
 Message stop(uint8_t category) {
     Message m = command(MsgType::kStop);
     m.stop.category = category;
@@ -73,7 +71,7 @@ std::vector<int32_t> joints(double a, double b, double c) { return {raw(a), raw(
 Message joint_move(double a, double b, double c, int32_t ticks = 500) {
     std::vector<int32_t> v = {2, ticks, raw(a), raw(b), raw(c)};
     for (int k = 0; k < 9; ++k) v.push_back(raw(10));
-    return trajectory(TrajItem::kJointMove, v);
+    return trajectory(proto::trajectory::JointMove::kKind, v);
 }
 
 // Wire frame from header fields and payload as given, CRC computed over them
@@ -177,9 +175,9 @@ bool same(const Message& a, const Message& b) {
 
 // The configuration both twins get: PD on every joint, a quintic move.
 void configure_pd(Rig& r) {
-    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
-    r.ack(configure(ConfigItem::kKd, joints(20, 20, 20)));
-    r.ack(configure(ConfigItem::kController, {2, 0, 0}));
+    r.ack(configure(proto::config::Kp::kKind, joints(100, 100, 100)));
+    r.ack(configure(proto::config::Kd::kKind, joints(20, 20, 20)));
+    r.ack(configure(proto::config::Controller::kKind, {2, 0, 0}));
     r.ack(joint_move(0.3, -0.2, 0.4));
 }
 
@@ -195,6 +193,10 @@ uint32_t counted(const app::CommandCounters& c, Error e) {
         default: return 0xFFFFFFFFu;
     }
 }
+// The counter an answer is counted under: the refinements of bad value count as bad value.
+Error counted_as(Error e) {
+    return e == Error::kInfeasibleMove || e == Error::kBadGain || e == Error::kLimitOutOfRange ? Error::kBadValue : e;
+}
 
 // A command refused with `want`, the application's observable state unchanged,
 // its count of `want` one up and no other count moved.
@@ -205,7 +207,7 @@ void refused(Rig& r, const Message& m, Error want) {
     const int got = r.send(m);
     const app::CommandCounters c1 = r.app.command_counters();
     for (Error e : {Error::kNone, Error::kBadPayload, Error::kBadState, Error::kBadValue, Error::kBusy, Error::kUnknownKind})
-        assert_int_equal(counted(c1, e) - counted(c0, e), e == want ? 1 : 0);
+        assert_int_equal(counted(c1, e) - counted(c0, e), e == counted_as(want) ? 1 : 0);
     if (got != code(want))  // which one, for the log
         std::printf("# type %#x kind %d (state %s): want %#x, got %d\n", static_cast<int>(m.type),
                     m.configure.params.kind, app::state_name(s), code(want), got);
@@ -236,13 +238,13 @@ void refused_frame(Rig& r, const Bytes& wire, Error want, const uint32_t proto::
 void frame_attacks(Rig& r) {
     using C = proto::EndpointCounters;
     const uint8_t v = proto::kProtocolVersion, start = uint8_t(MsgType::kStart), cfg = uint8_t(MsgType::kConfigure);
-    const Bytes kp = {uint8_t(ConfigItem::kKp), 3, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};  // kp = 1, 1, 1
+    const Bytes kp = {uint8_t(proto::config::Kp::kKind), 3, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};  // kp = 1, 1, 1
     const uint16_t next = static_cast<uint16_t>(r.fw.rx_seq().last() + 1);
     // CRC wrong: the header cannot be trusted, the NACK answers the outstanding command.
     refused_frame(r, frame_bytes(v, cfg, 500, uint16_t(kp.size()), kp, 0x0100), Error::kBadCrc, &C::rx_bad_crc, next);
     refused_frame(r, frame_bytes(v, start, 501, 0, {}, 0x0001), Error::kBadCrc, &C::rx_bad_crc, next);
     // CRC right, one header field wrong: the NACK names the frame's own number.
-    refused_frame(r, frame_bytes(2, cfg, 502, uint16_t(kp.size()), kp), Error::kWrongVersion, &C::rx_wrong_version, 502);
+    refused_frame(r, frame_bytes(uint8_t(v + 1), cfg, 502, uint16_t(kp.size()), kp), Error::kWrongVersion, &C::rx_wrong_version, 502);
     refused_frame(r, frame_bytes(0, start, 503, 0, {}), Error::kWrongVersion, &C::rx_wrong_version, 503);
     refused_frame(r, frame_bytes(v, cfg, 504, uint16_t(kp.size() + 1), kp), Error::kWrongLength, &C::rx_wrong_length, 504);
     refused_frame(r, frame_bytes(v, cfg, 505, 0, kp), Error::kWrongLength, &C::rx_wrong_length, 505);
@@ -263,12 +265,12 @@ void frame_attacks(Rig& r) {
 
 // Command-level attacks that hold in any state (each NACKed with its code, nothing changed).
 void command_attacks(Rig& r) {
-    refused(r, configure(ConfigItem::kKp, {raw(1), raw(1)}), Error::kBadPayload);  // N = 3 values
-    refused(r, configure(ConfigItem::kTaskVmax, {1, 2}), Error::kBadPayload);
-    refused(r, configure(ConfigItem::kTaskMd, {1}), Error::kBadPayload);
-    refused(r, configure(static_cast<ConfigItem>(99), joints(1, 1, 1)), Error::kUnknownKind);
-    refused(r, configure(ConfigItem::kTelemetry, {-1}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kTelemetry, {INT32_MIN}), Error::kBadValue);
+    refused(r, configure(proto::config::Kp::kKind, {raw(1), raw(1)}), Error::kBadPayload);  // N = 3 values
+    refused(r, configure(proto::config::TaskVmax::kKind, {1, 2}), Error::kBadPayload);
+    refused(r, configure(proto::config::TaskMd::kKind, {1}), Error::kBadPayload);
+    refused(r, configure(uint8_t{99}, joints(1, 1, 1)), Error::kUnknownKind);
+    refused(r, configure(proto::config::Telemetry::kKind, {-1}), Error::kBadValue);
+    refused(r, configure(proto::config::Telemetry::kKind, {INT32_MIN}), Error::kBadValue);
     refused(r, stop(2), Error::kBadValue);
     refused(r, stop(255), Error::kBadValue);
     // Messages that are not commands.
@@ -285,56 +287,56 @@ void idle_attacks(Rig& r) {
     // negative raw) gains are staged, then refused when applied. A gain of 0
     // is valid by design (control/status.hpp: kd = 0 is P, kp = 0 pure damping).
     for (const std::vector<int32_t>& bad : {joints(-1, 100, 100), {raw(100), -1, raw(100)}, {raw(100), raw(100), INT32_MIN}}) {
-        r.ack(configure(ConfigItem::kKp, bad));
-        refused(r, configure(ConfigItem::kController, {2, 0, 0}), Error::kBadValue);
+        r.ack(configure(proto::config::Kp::kKind, bad));
+        refused(r, configure(proto::config::Controller::kKind, {2, 0, 0}), Error::kBadGain);
     }
-    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));  // restaged: the twin's value again
-    refused(r, configure(ConfigItem::kController, {9, 0, 0}), Error::kUnknownKind);
-    refused(r, configure(ConfigItem::kController, {256, 0, 0}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kController, {-1, 0, 0}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kController, {2, 0}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kEncoders, {0, 1 << 20, 1 << 20}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kEncoders, {INT32_MIN, 1 << 20, 1 << 20}), Error::kBadValue);
-    refused(r, configure(ConfigItem::kEncoders, {1 << 20}), Error::kBadPayload);
-    refused(r, configure(ConfigItem::kSensors, {2, raw(100)}), Error::kBadValue);        // mode 0 or 1
-    refused(r, configure(ConfigItem::kSensors, {0, 0}), Error::kBadValue);               // cutoff 0
-    refused(r, configure(ConfigItem::kSensors, {0, INT32_MIN}), Error::kBadValue);       // cutoff < 0
-    refused(r, configure(ConfigItem::kSensors, {0, raw(500)}), Error::kBadValue);        // at Nyquist
+    r.ack(configure(proto::config::Kp::kKind, joints(100, 100, 100)));  // restaged: the twin's value again
+    refused(r, configure(proto::config::Controller::kKind, {9, 0, 0}), Error::kUnknownKind);
+    refused(r, configure(proto::config::Controller::kKind, {256, 0, 0}), Error::kBadValue);
+    refused(r, configure(proto::config::Controller::kKind, {-1, 0, 0}), Error::kBadValue);
+    refused(r, configure(proto::config::Controller::kKind, {2, 0}), Error::kBadPayload);
+    refused(r, configure(proto::config::Encoders::kKind, {0, 1 << 20, 1 << 20}), Error::kBadValue);
+    refused(r, configure(proto::config::Encoders::kKind, {INT32_MIN, 1 << 20, 1 << 20}), Error::kBadValue);
+    refused(r, configure(proto::config::Encoders::kKind, {1 << 20}), Error::kBadPayload);
+    refused(r, configure(proto::config::Sensors::kKind, {2, raw(100)}), Error::kBadValue);        // mode 0 or 1
+    refused(r, configure(proto::config::Sensors::kKind, {0, 0}), Error::kBadValue);               // cutoff 0
+    refused(r, configure(proto::config::Sensors::kKind, {0, INT32_MIN}), Error::kBadValue);       // cutoff < 0
+    refused(r, configure(proto::config::Sensors::kKind, {0, raw(500)}), Error::kBadValue);        // at Nyquist
     // Trajectories: unknown kind and profile, a duration of 0 where one is required, negative ticks.
-    refused(r, trajectory(static_cast<TrajItem>(99), {}), Error::kUnknownKind);
+    refused(r, trajectory(uint8_t{99}, {}), Error::kUnknownKind);
     refused(r, joint_move(0.1, 0.1, 0.1, -1), Error::kBadValue);
     refused(r, joint_move(0.1, 0.1, 0.1, INT32_MIN), Error::kBadValue);
     Message bad_profile = joint_move(0.1, 0.1, 0.1);
     bad_profile.trajectory.params.values[0] = 4;
     refused(r, bad_profile, Error::kBadValue);
-    refused(r, trajectory(TrajItem::kHold, {raw(0.1), raw(0.1)}), Error::kBadPayload);  // wrong count
-    refused(r, trajectory(TrajItem::kLine, {0, 100, 0, raw(1), 0, 0}), Error::kBadPayload);
-    refused(r, trajectory(TrajItem::kWaypointsEnd, {1}), Error::kBadPayload);
+    refused(r, trajectory(proto::trajectory::Hold::kKind, {raw(0.1), raw(0.1)}), Error::kBadPayload);  // wrong count
+    refused(r, trajectory(proto::trajectory::Line::kKind, {0, 100, 0, raw(1), 0, 0}), Error::kBadPayload);
+    refused(r, trajectory(proto::trajectory::WaypointsEnd::kKind, {1}), Error::kBadPayload);
     const std::vector<int32_t> line0 = {2, 0, 0, raw(1), raw(0.5), raw(0), raw(0.5)};  // duration 0
-    refused(r, trajectory(TrajItem::kLine, line0), Error::kBadValue);
+    refused(r, trajectory(proto::trajectory::Line::kKind, line0), Error::kBadValue);
     std::vector<int32_t> circle0 = {2, 0, 0, raw(1), raw(0.1), 0, 0, 0, 0, 0, raw(1)};
-    refused(r, trajectory(TrajItem::kCircle, circle0), Error::kBadValue);
-    refused(r, trajectory(TrajItem::kLine, {3, 100, 0, raw(1), 0, 0, 0}), Error::kBadValue);  // no s-curve path
-    refused(r, trajectory(TrajItem::kSinusoid, {0, 0, 0, raw(0.1), raw(0.1), raw(0.1), raw(-1), raw(1), raw(1), 0, 0, 0}),
+    refused(r, trajectory(proto::trajectory::Circle::kKind, circle0), Error::kBadValue);
+    refused(r, trajectory(proto::trajectory::Line::kKind, {3, 100, 0, raw(1), 0, 0, 0}), Error::kBadValue);  // no s-curve path
+    refused(r, trajectory(proto::trajectory::Sinusoid::kKind, {0, 0, 0, raw(0.1), raw(0.1), raw(0.1), raw(-1), raw(1), raw(1), 0, 0, 0}),
             Error::kBadValue);  // negative frequency
-    refused(r, trajectory(TrajItem::kStartDelay, {-5}), Error::kBadValue);
-    refused(r, trajectory(TrajItem::kWaypoint, {0, 100, 0, 0, 0}), Error::kBadValue);  // no WAYPOINTS_BEGIN
-    refused(r, trajectory(TrajItem::kWaypointsEnd, {}), Error::kBadValue);             // nothing staged
+    refused(r, trajectory(proto::trajectory::StartDelay::kKind, {-5}), Error::kBadValue);
+    refused(r, trajectory(proto::trajectory::Waypoint::kKind, {0, 100, 0, 0, 0}), Error::kBadValue);  // no WAYPOINTS_BEGIN
+    refused(r, trajectory(proto::trajectory::WaypointsEnd::kKind, {}), Error::kBadValue);             // nothing staged
     refused(r, stop(0), Error::kBadState);                                             // not running
 }
 
 // Attacks that only RUN sees: no reconfiguration, no new trajectory, no START or RESET.
 void run_attacks(Rig& r) {
-    refused(r, configure(ConfigItem::kController, {3, 0, 0}), Error::kBadState);
-    refused(r, configure(ConfigItem::kEncoders, {1 << 20, 1 << 20, 1 << 20}), Error::kBadState);
-    refused(r, configure(ConfigItem::kSensors, {1, raw(100)}), Error::kBadState);
-    refused(r, trajectory(TrajItem::kHold, joints(0, 0, 0)), Error::kBadState);
+    refused(r, configure(proto::config::Controller::kKind, {3, 0, 0}), Error::kBadState);
+    refused(r, configure(proto::config::Encoders::kKind, {1 << 20, 1 << 20, 1 << 20}), Error::kBadState);
+    refused(r, configure(proto::config::Sensors::kKind, {1, raw(100)}), Error::kBadState);
+    refused(r, trajectory(proto::trajectory::Hold::kKind, joints(0, 0, 0)), Error::kBadState);
     refused(r, joint_move(1, 1, 1), Error::kBadState);
-    refused(r, trajectory(TrajItem::kStartDelay, {10}), Error::kBadState);
+    refused(r, trajectory(proto::trajectory::StartDelay::kKind, {10}), Error::kBadState);
     refused(r, command(MsgType::kStart), Error::kBadState);
     refused(r, command(MsgType::kReset), Error::kBadState);
     // Staging a gain while running is accepted, and only staged: the running controller keeps its gains.
-    r.ack(configure(ConfigItem::kKp, joints(900, 900, 900)));
+    r.ack(configure(proto::config::Kp::kKind, joints(900, 900, 900)));
 }
 
 void test_refused_commands_change_nothing(void**) {
@@ -384,8 +386,8 @@ void test_burst_answered_in_order(void**) {
     Rig r;
     Bytes burst;
     std::vector<uint16_t> seqs;
-    const Message cmds[] = {configure(ConfigItem::kKp, joints(50, 50, 50)), configure(ConfigItem::kKd, joints(5, 5, 5)),
-                            configure(ConfigItem::kController, {2, 0, 0}), joint_move(0.1, 0.2, 0.3),
+    const Message cmds[] = {configure(proto::config::Kp::kKind, joints(50, 50, 50)), configure(proto::config::Kd::kKind, joints(5, 5, 5)),
+                            configure(proto::config::Controller::kKind, {2, 0, 0}), joint_move(0.1, 0.2, 0.3),
                             command(MsgType::kReset), command(MsgType::kStart)};
     for (int i = 0; i < 6; ++i) {
         seqs.push_back(r.host.next_tx_seq());
@@ -418,15 +420,15 @@ void test_burst_answered_in_order(void**) {
 // BUSY), the points already staged are kept and still plan.
 void test_full_waypoint_list_refused_and_kept(void**) {
     Rig r;
-    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
-    r.ack(configure(ConfigItem::kKd, joints(20, 20, 20)));
-    r.ack(configure(ConfigItem::kController, {2, 0, 0}));
+    r.ack(configure(proto::config::Kp::kKind, joints(100, 100, 100)));
+    r.ack(configure(proto::config::Kd::kKind, joints(20, 20, 20)));
+    r.ack(configure(proto::config::Controller::kKind, {2, 0, 0}));
     std::vector<int32_t> begin = {2, 0};
     for (int k = 0; k < 9; ++k) begin.push_back(raw(10));
-    r.ack(trajectory(TrajItem::kWaypointsBegin, begin));
-    for (int i = 1; i < 16; ++i) r.ack(trajectory(TrajItem::kWaypoint, {0, 0, raw(0.01 * i), 0, 0}));  // points 1..15
-    refused(r, trajectory(TrajItem::kWaypoint, {0, 0, raw(0.5), 0, 0}), Error::kBadValue);
-    r.ack(trajectory(TrajItem::kWaypointsEnd, {}));
+    r.ack(trajectory(proto::trajectory::WaypointsBegin::kKind, begin));
+    for (int i = 1; i < 16; ++i) r.ack(trajectory(proto::trajectory::Waypoint::kKind, {0, 0, raw(0.01 * i), 0, 0}));  // points 1..15
+    refused(r, trajectory(proto::trajectory::Waypoint::kKind, {0, 0, raw(0.5), 0, 0}), Error::kBadValue);
+    r.ack(trajectory(proto::trajectory::WaypointsEnd::kKind, {}));
     r.ack(command(MsgType::kStart));
     for (int k = 0; k < 3000; ++k) r.step();
     // Ends at point 15 (0.15 rad), not at the refused 0.5 rad.
@@ -437,12 +439,12 @@ void test_full_waypoint_list_refused_and_kept(void**) {
 // leaves the arm idle; the host then stages a valid move and starts.
 void test_start_refused_at_planning_stays_idle(void**) {
     Rig r;
-    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
-    r.ack(configure(ConfigItem::kController, {2, 0, 0}));
+    r.ack(configure(proto::config::Kp::kKind, joints(100, 100, 100)));
+    r.ack(configure(proto::config::Controller::kKind, {2, 0, 0}));
     std::vector<int32_t> v = {0, 10, raw(1), raw(1), raw(1)};  // 10 ticks for 1 rad at 1 rad/s
     for (int k = 0; k < 9; ++k) v.push_back(raw(1));
-    r.ack(trajectory(TrajItem::kJointMove, v));
-    refused(r, command(MsgType::kStart), Error::kBadValue);
+    r.ack(trajectory(proto::trajectory::JointMove::kKind, v));
+    refused(r, command(MsgType::kStart), Error::kInfeasibleMove);
     assert_true(r.plant.position(0) == 0.0);
     r.step();
     assert_true(r.app.tau_raw()[0] == 0 && r.app.tau_raw()[1] == 0 && r.app.tau_raw()[2] == 0);
@@ -454,7 +456,7 @@ void test_start_refused_at_planning_stays_idle(void**) {
 // (counted with the number lost), a frame seen twice is a dropped repeat.
 void test_telemetry_gap_reported_by_host(void**) {
     Rig r;
-    r.ack(configure(ConfigItem::kTelemetry, {1}));
+    r.ack(configure(proto::config::Telemetry::kKind, {1}));
     int delivered = 0;
     for (int k = 0; k < 20; ++k) {
         r.step();
@@ -489,7 +491,7 @@ void test_telemetry_gap_reported_by_host(void**) {
 // with BAD_VALUE when staged (HOLD, JOINT_MOVE).
 void test_trajectory_outside_joint_limits(void**) {
     Rig r;
-    refused(r, trajectory(TrajItem::kHold, joints(10, 0, 0)), Error::kBadValue);
+    refused(r, trajectory(proto::trajectory::Hold::kKind, joints(10, 0, 0)), Error::kBadValue);
     refused(r, joint_move(0, -7, 0), Error::kBadValue);
 }
 
@@ -500,7 +502,7 @@ void test_nonpositive_move_limits(void**) {
     Rig r;
     std::vector<int32_t> v = {2, 0, raw(0.1), raw(0.1), raw(0.1)};
     for (int k = 0; k < 9; ++k) v.push_back(k < 3 ? 0 : raw(1));  // vmax = 0
-    refused(r, trajectory(TrajItem::kJointMove, v), Error::kBadValue);
+    refused(r, trajectory(proto::trajectory::JointMove::kKind, v), Error::kLimitOutOfRange);
 }
 
 // An effort limit above the robot's (rrr3 joint 1: 9000 N m, from its URDF)
@@ -509,10 +511,10 @@ void test_nonpositive_move_limits(void**) {
 void test_effort_limit_above_robot(void**) {
     Rig r;
     const int32_t above = robots::rrr3::kParamsQ16.joints[0].tau_max.raw() + raw(1);
-    r.ack(configure(ConfigItem::kKp, joints(100, 100, 100)));
-    const int staged = r.send(configure(ConfigItem::kTauMax, {above, raw(1), raw(1)}));
-    const int applied = staged == -1 ? r.send(configure(ConfigItem::kController, {2, 0, 0})) : staged;
-    assert_int_equal(applied, code(Error::kBadValue));
+    r.ack(configure(proto::config::Kp::kKind, joints(100, 100, 100)));
+    const int staged = r.send(configure(proto::config::TauMax::kKind, {above, raw(1), raw(1)}));
+    const int applied = staged == -1 ? r.send(configure(proto::config::Controller::kKind, {2, 0, 0})) : staged;
+    assert_int_equal(applied, code(Error::kLimitOutOfRange));
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ int sample_messages(Message* out, uint8_t n) {
     for (unsigned j = 0; j < n; ++j) m.sensor.counts[j] = pattern(static_cast<int>(j)) | (j == 0 ? INT32_MIN : 0);
     out[k++] = m;
     m = make(MsgType::kActuator, 0);
-    m.actuator = Actuator{0xFFFF, 0x0102, 3, n, {}};
+    m.actuator = Actuator{0xFFFF, 0x0102, 3, kActuatorSaturated, 0xABCD, n, {}};
     for (unsigned j = 0; j < n; ++j) m.actuator.tau[j] = j == 0 ? INT32_MIN : -pattern(static_cast<int>(j));
     out[k++] = m;
     m = make(MsgType::kTelemetry, 9);
@@ -94,8 +94,8 @@ int sample_messages(Message* out, uint8_t n) {
     out[k++] = m;
     out[k++] = make(MsgType::kStatus, 12);
     m = make(MsgType::kStatusReport, 13);
-    uint32_t* counters = &m.status.acked;  // 23 consecutive u32 fields
-    for (int i = 0; i < 23; ++i) counters[i] = static_cast<uint32_t>(pattern(i + 40));
+    uint32_t* counters = &m.status.acked;  // 24 consecutive u32 fields
+    for (int i = 0; i < 24; ++i) counters[i] = static_cast<uint32_t>(pattern(i + 40));
     out[k++] = m;
     return k;
 }
@@ -125,14 +125,14 @@ void test_every_message_round_trips(void**) {
 // Payload offsets as documented (docs/protocol.md), for two messages.
 void test_documented_offsets(void**) {
     Message m = make(MsgType::kActuator, 0x0A0B);
-    m.actuator = Actuator{0x1122, 0x3344, 0x55, 2, {0x01020304, -2}};
+    m.actuator = Actuator{0x1122, 0x3344, 0x55, 0x01, 0x6677, 2, {0x01020304, -2}};
     uint8_t p[kMaxPayload];
     std::size_t len = 0;
     Message status = make(MsgType::kStatusReport, 0);
     assert_true(serialize_payload(status, p, sizeof p, &len));
     assert_int_equal(len, kStatusReportBytes);
     assert_true(serialize_payload(m, p, sizeof p, &len));
-    const uint8_t want[] = {0x22, 0x11, 0x44, 0x33, 0x55, 0x02, 0x04, 0x03, 0x02, 0x01, 0xFE, 0xFF, 0xFF, 0xFF};
+    const uint8_t want[] = {0x22, 0x11, 0x44, 0x33, 0x55, 0x01, 0x77, 0x66, 0x02, 0x04, 0x03, 0x02, 0x01, 0xFE, 0xFF, 0xFF, 0xFF};
     assert_int_equal(len, sizeof want);
     assert_memory_equal(p, want, sizeof want);
     // Whole frame before COBS: header, payload, CRC little-endian.
@@ -186,7 +186,7 @@ void test_each_error_code_from_a_crafted_frame(void**) {
 
     // kWrongVersion, kWrongLength, kUnknownType: CRC valid, header wrong; the
     // sequence number is still reported for the NACK.
-    n = craft(2, 0x20, 2, ack, 2, wire);
+    n = craft(kProtocolVersion + 1, 0x20, 2, ack, 2, wire);
     expect_error(wire, n, Error::kWrongVersion);
     wire_decode(wire, n, &m);
     assert_int_equal(m.seq, 77);

@@ -26,7 +26,6 @@
 namespace {
 
 using namespace tauq;
-using app::ConfigItem;
 using proto::MsgType;
 using test::block;
 using test::command;
@@ -60,13 +59,13 @@ void test_one_hour(void**) {
     app::Application<fx::q16, 3> a(p, 1000, 0);
     a.tick();
     const double wn = 20;
-    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({wn * wn, wn * wn, wn * wn}))), 0);
-    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(ConfigItem::kKd), raws({2 * wn, 2 * wn, 2 * wn}))), 0);
-    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(ConfigItem::kController), {4, 0, 0})), 0);
+    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({wn * wn, wn * wn, wn * wn}))), 0);
+    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(proto::config::Kd::kKind), raws({2 * wn, 2 * wn, 2 * wn}))), 0);
+    assert_int_equal(send(a, block(MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {4, 0, 0})), 0);
     std::vector<double> sine;
     for (const double* v : {kOffset, kAmp, kFreq}) sine.insert(sine.end(), v, v + 3);
     sine.insert(sine.end(), {0, 0, 0});
-    assert_int_equal(send(a, block(MsgType::kTrajectory, uint8_t(app::TrajItem::kSinusoid), raws(sine))), 0);
+    assert_int_equal(send(a, block(MsgType::kTrajectory, uint8_t(proto::trajectory::Sinusoid::kKind), raws(sine))), 0);
     assert_int_equal(send(a, command(MsgType::kStart)), 0);
 
     double first = 0, last = 0, ref_error = 0;

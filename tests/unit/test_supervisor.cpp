@@ -27,7 +27,6 @@
 namespace {
 
 using namespace tauq;
-using app::ConfigItem;
 using proto::MsgType;
 using test::block;
 using test::command;
@@ -236,12 +235,12 @@ struct Rig {
     }
     // PD (kp 400, kd 40: wn 20 on unit inertia) toward a 1 rad joint-1 move at 2 rad/s.
     void start_move() {
-        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({400, 400, 400}))), 0);
-        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(ConfigItem::kKd), raws({40, 40, 40}))), 0);
-        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(ConfigItem::kController), {2, 0, 0})), 0);
+        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({400, 400, 400}))), 0);
+        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(proto::config::Kd::kKind), raws({40, 40, 40}))), 0);
+        assert_int_equal(send(block(MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {2, 0, 0})), 0);
         std::vector<int32_t> move = {0, 0};
         for (int32_t v : raws({1, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) move.push_back(v);
-        assert_int_equal(send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointMove), move)), 0);
+        assert_int_equal(send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)), 0);
         assert_int_equal(send(command(MsgType::kStart)), 0);
     }
     int state() const { return static_cast<int>(a.state()); }
@@ -252,7 +251,7 @@ struct Rig {
 
 constexpr int kRun = int(app::State::kRun), kStopping = int(app::State::kStopping), kStopped = int(app::State::kStopped),
               kFault = int(app::State::kFault), kIdle = int(app::State::kIdle);
-constexpr int kBadState = int(proto::Error::kBadState), kBadValue = int(proto::Error::kBadValue),
+constexpr int kBadState = int(proto::Error::kBadState), kLimitOutOfRange = int(proto::Error::kLimitOutOfRange),
               kBadPayload = int(proto::Error::kBadPayload);
 
 template <typename S>
@@ -303,7 +302,7 @@ void category0_fault_and_reset() {
     r.tick(10);
     assert_int_equal(r.a.faults(), app::kFaultEncoderStatus);
     assert_int_equal(r.send(command(MsgType::kStart)), kBadState);
-    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(ConfigItem::kStopTimeout), {100})), kBadState);
+    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(proto::config::StopTimeout::kKind), {100})), kBadState);
     assert_int_equal(r.send(command(MsgType::kReset)), 0);
     assert_int_equal(r.state(), kIdle);
     assert_int_equal(r.a.faults(), 0);
@@ -315,7 +314,7 @@ template <typename S>
 void category1_fault_stops_to_fault() {
     Rig<S> r;
     // Following error 0.05 rad: a weak joint-1 drive (the arm lags) trips it; the stop then brakes.
-    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(ConfigItem::kLimitFollowing), raws({0.05, 0.05, 0.05}))), 0);
+    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(proto::config::LimitFollowing::kKind), raws({0.05, 0.05, 0.05}))), 0);
     r.start_move();
     int k = 0;
     while (r.a.faults() == 0 && k < 2000) {
@@ -388,27 +387,27 @@ void lost_samples() {
 template <typename S>
 void limits_validated() {
     Rig<S> r;
-    const auto cfg = [&](ConfigItem item, const std::vector<int32_t>& v) { return r.send(block(MsgType::kConfigure, uint8_t(item), v)); };
-    assert_int_equal(cfg(ConfigItem::kLimitVelocity, raws({1, 1})), kBadPayload);
-    assert_int_equal(cfg(ConfigItem::kLimitVelocity, raws({1, -1, 1})), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kStopDecel, raws({1, 0, 1})), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kStopTimeout, {0}), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kLimitSaturation, {-5}), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kLimitEncoderStuck, {10, raw(1)}), kBadPayload);
-    assert_int_equal(cfg(ConfigItem::kLimitTaskFollowing, {raw(-0.1)}), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kRestSpeed, raws({0.1, 0.1, 0})), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {-1}), kBadValue);
-    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {5, 5}), kBadPayload);
+    const auto cfg = [&](uint8_t item, const std::vector<int32_t>& v) { return r.send(block(MsgType::kConfigure, uint8_t(item), v)); };
+    assert_int_equal(cfg(proto::config::LimitVelocity::kKind, raws({1, 1})), kBadPayload);
+    assert_int_equal(cfg(proto::config::LimitVelocity::kKind, raws({1, -1, 1})), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::StopDecel::kKind, raws({1, 0, 1})), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::StopTimeout::kKind, {0}), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::LimitSaturation::kKind, {-5}), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::LimitEncoderStuck::kKind, {10, raw(1)}), kBadPayload);
+    assert_int_equal(cfg(proto::config::LimitTaskFollowing::kKind, {raw(-0.1)}), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::RestSpeed::kKind, raws({0.1, 0.1, 0})), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::LimitCommTimeout::kKind, {-1}), kLimitOutOfRange);
+    assert_int_equal(cfg(proto::config::LimitCommTimeout::kKind, {5, 5}), kBadPayload);
     // Refused values left the defaults alone.
     assert_true(std::fabs(test::to_d(r.a.supervisor_limits().qd_max(1)) - 18.75) < 1e-3);
     assert_int_equal(r.a.supervisor_limits().stop_timeout_ticks, 500);
     assert_int_equal(r.a.supervisor_limits().comm_timeout_ticks, 5);
-    assert_int_equal(cfg(ConfigItem::kLimitCommTimeout, {20}), 0);
+    assert_int_equal(cfg(proto::config::LimitCommTimeout::kKind, {20}), 0);
     assert_int_equal(r.a.supervisor_limits().comm_timeout_ticks, 20);
-    assert_int_equal(cfg(ConfigItem::kLimitVelocity, raws({1, 2, 0})), 0);
+    assert_int_equal(cfg(proto::config::LimitVelocity::kKind, raws({1, 2, 0})), 0);
     assert_true(std::fabs(test::to_d(r.a.supervisor_limits().qd_max(1)) - 2) < 1e-4);
     r.start_move();
-    assert_int_equal(cfg(ConfigItem::kLimitVelocity, raws({1, 2, 3})), kBadState);  // not while powered
+    assert_int_equal(cfg(proto::config::LimitVelocity::kKind, raws({1, 2, 3})), kBadState);  // not while powered
 }
 
 void test_category1_stop(void**) {

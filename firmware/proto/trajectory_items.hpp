@@ -1,0 +1,156 @@
+// The TRAJECTORY kinds (proto/param_codec.hpp): one struct per kind byte,
+// its values in wire order, and the table TrajectoryItems. The reference
+// starts at the START command (tick 0); moves are planned at START from the
+// measured joint positions. Values are checked by the application;
+// docs/protocol.md is generated from this file (make protocol-doc).
+#pragma once
+
+#include <cstdint>
+
+#include "proto/param_codec.hpp"
+
+namespace tauq::proto::trajectory {
+
+constexpr const char* kProfileValues = "0 trapezoid, 1 cubic, 2 quintic, 3 S-curve (joint moves only)";
+
+// Move limits of the joint generators, each > 0.
+struct MoveLimits {
+    int32_t vmax[kMaxJoints], amax[kMaxJoints], jmax[kMaxJoints];
+    template <class W>
+    void limit_fields(W& w) {
+        w.joints({"vmax", Rep::kQ16, "rad/s (m/s), > 0"}, vmax);
+        w.joints({"amax", Rep::kQ16, "rad/s² (m/s²), > 0"}, amax);
+        w.joints({"jmax", Rep::kQ16, "rad/s³ (m/s³), > 0"}, jmax);
+    }
+};
+
+struct Hold {
+    static constexpr uint8_t kKind = 1;
+    static constexpr const char* kName = "hold";
+    static constexpr const char* kDoc = "step to q (inside the joint limits) and hold it";
+    int32_t q[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.joints({"q", Rep::kQ16, "rad (m)"}, q);
+    }
+};
+struct JointMove : MoveLimits {
+    static constexpr uint8_t kKind = 2;
+    static constexpr const char* kName = "joint_move";
+    static constexpr const char* kDoc = "a synchronised point-to-point move to q1 (0x45 if it cannot be planned)";
+    int32_t profile, duration_ticks, q1[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.one({"profile", Rep::kInt, kProfileValues}, profile);
+        w.one({"duration", Rep::kInt, "ticks (0: minimum time)"}, duration_ticks);
+        w.joints({"q1", Rep::kQ16, "rad (m)"}, q1);
+        limit_fields(w);
+    }
+};
+struct Sinusoid {
+    static constexpr uint8_t kKind = 3;
+    static constexpr const char* kName = "sinusoid";
+    static constexpr const char* kDoc = "q = offset + amplitude sin(2π f t + phase), inside the joint limits";
+    int32_t offset[kMaxJoints], amplitude[kMaxJoints], freq_hz[kMaxJoints], phase[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.joints({"offset", Rep::kQ16, "rad (m)"}, offset);
+        w.joints({"amplitude", Rep::kQ16, "rad (m)"}, amplitude);
+        w.joints({"freq_hz", Rep::kQ16, "Hz"}, freq_hz);
+        w.joints({"phase", Rep::kQ16, "rad"}, phase);
+    }
+};
+struct WaypointsBegin : MoveLimits {
+    static constexpr uint8_t kKind = 4;
+    static constexpr const char* kName = "waypoints";
+    static constexpr const char* kDoc = "begins a waypoint list; point 0 is the arm's position at START";
+    int32_t profile, start_hold_ticks;
+    template <class W>
+    void fields(W& w) {
+        w.one({"profile", Rep::kInt, kProfileValues}, profile);
+        w.one({"start_hold", Rep::kInt, "ticks"}, start_hold_ticks);
+        limit_fields(w);
+    }
+};
+struct Waypoint {
+    static constexpr uint8_t kKind = 5;
+    static constexpr const char* kName = "waypoint";
+    static constexpr const char* kDoc = "one more point (at most 15)";
+    int32_t hold_ticks, duration_ticks, q[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.one({"hold", Rep::kInt, "ticks"}, hold_ticks);
+        w.one({"duration", Rep::kInt, "ticks (0: minimum time)"}, duration_ticks);
+        w.joints({"q", Rep::kQ16, "rad (m)"}, q);
+    }
+};
+struct WaypointsEnd {
+    static constexpr uint8_t kKind = 6;
+    static constexpr const char* kName = "waypoints_end";
+    static constexpr const char* kDoc = "plans the staged points from the current position (0x45 if a segment cannot be planned)";
+    template <class W>
+    void fields(W&) {}
+};
+struct StartDelay {
+    static constexpr uint8_t kKind = 7;
+    static constexpr const char* kName = "start_delay";
+    static constexpr const char* kDoc = "hold the start position this long before the reference begins";
+    int32_t ticks;
+    template <class W>
+    void fields(W& w) {
+        w.one({"ticks", Rep::kInt, "ticks, >= 0"}, ticks);
+    }
+};
+// End-effector references (task-space controllers), from the EE pose at START, orientation held.
+struct EeHold {
+    static constexpr uint8_t kKind = 8;
+    static constexpr const char* kName = "ee_hold";
+    static constexpr const char* kDoc = "step to an end-effector position and hold it";
+    int32_t x[3];
+    template <class W>
+    void fields(W& w) {
+        w.three({"x", Rep::kQ16, "m"}, x);
+    }
+};
+// The profile of a Cartesian path.
+struct PathProfile {
+    int32_t profile, duration_ticks, accel_ticks, amax;
+    template <class W>
+    void profile_fields(W& w) {
+        w.one({"profile", Rep::kInt, "0 trapezoid, 1 cubic, 2 quintic"}, profile);
+        w.one({"duration", Rep::kInt, "ticks, > 0"}, duration_ticks);
+        w.one({"accel", Rep::kInt, "ticks (trapezoid; 0: from amax)"}, accel_ticks);
+        w.one({"amax", Rep::kQ16, "m/s²"}, amax);
+    }
+};
+struct Line : PathProfile {
+    static constexpr uint8_t kKind = 9;
+    static constexpr const char* kName = "line";
+    static constexpr const char* kDoc = "a straight line from the start position";
+    int32_t to[3];
+    template <class W>
+    void fields(W& w) {
+        profile_fields(w);
+        w.three({"to", Rep::kQ16, "m"}, to);
+    }
+};
+struct Circle : PathProfile {
+    static constexpr uint8_t kKind = 10;
+    static constexpr const char* kName = "circle";
+    static constexpr const char* kDoc = "a circle through the start position";
+    int32_t radius, centre[3], normal[3];
+    template <class W>
+    void fields(W& w) {
+        profile_fields(w);
+        w.one({"radius", Rep::kQ16, "m (0: centre and normal given)"}, radius);
+        w.three({"centre", Rep::kQ16, "m"}, centre);
+        w.three({"normal", Rep::kQ16, "unit vector"}, normal);
+    }
+};
+
+// Every TRAJECTORY kind. Adding one: its struct above and an entry here (and
+// what it does in the application).
+using TrajectoryItems =
+    ItemList<Hold, JointMove, Sinusoid, WaypointsBegin, Waypoint, WaypointsEnd, StartDelay, EeHold, Line, Circle>;
+
+}  // namespace tauq::proto::trajectory
