@@ -28,6 +28,34 @@ struct JointVector {
         }                                                                           \
     }
 
+// Items of one value: an int32 field `field`.
+#define TAUQ_ONE_VALUE_ITEM(Type, kind, name, field, rep, unit, doc)             \
+    struct Type {                                                                \
+        static constexpr uint8_t kKind = kind;                                   \
+        static constexpr const char* kName = name;                               \
+        static constexpr const char* kDoc = doc;                                 \
+        int32_t field;                                                           \
+        template <class W>                                                       \
+        void fields(W& w) {                                                      \
+            w.one({#field, rep, unit}, field);                                   \
+        }                                                                        \
+    }
+
+// A tick count (the supervisor's set_limit takes any Ticks).
+struct Ticks {
+    int32_t ticks;
+};
+#define TAUQ_TICKS_ITEM(Type, kind, name, unit, doc)                             \
+    struct Type : Ticks {                                                        \
+        static constexpr uint8_t kKind = kind;                                   \
+        static constexpr const char* kName = name;                               \
+        static constexpr const char* kDoc = doc;                                 \
+        template <class W>                                                       \
+        void fields(W& w) {                                                      \
+            w.one({"ticks", Rep::kInt, unit}, ticks);                            \
+        }                                                                        \
+    }
+
 // --- staged per-joint controller gains -------------------------------------------
 TAUQ_JOINT_VECTOR_ITEM(Kp, 1, "kp", Rep::kQ16, "N·m/rad (pid, pd) or 1/s² (computed torque)", "proportional gains");
 TAUQ_JOINT_VECTOR_ITEM(Ki, 2, "ki", Rep::kQ16, "N·m/(rad·s)", "integral gains (pid)");
@@ -56,16 +84,8 @@ struct Sensors {
         w.one({"cutoff_hz", Rep::kQ16, "Hz"}, cutoff_hz);
     }
 };
-struct Telemetry {
-    static constexpr uint8_t kKind = 22;
-    static constexpr const char* kName = "telemetry";
-    static constexpr const char* kDoc = "send TELEMETRY every k ticks (0: never; default 1)";
-    int32_t every;
-    template <class W>
-    void fields(W& w) {
-        w.one({"every", Rep::kInt, "ticks, >= 0"}, every);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(Telemetry, 22, "telemetry", every, Rep::kInt, "ticks, >= 0",
+                    "send TELEMETRY every k ticks (0: never; default 1)");
 
 // --- task-space controllers -----------------------------------------------------------
 template <uint8_t Kind>
@@ -92,16 +112,8 @@ struct TaskKd : TaskGains<31> {
         w.three_or_six({"kd", Rep::kQ16, "1/s (impedance: N·s/m)"}, v, count);
     }
 };
-struct TaskVmax {
-    static constexpr uint8_t kKind = 32;
-    static constexpr const char* kName = "task_vmax";
-    static constexpr const char* kDoc = "operational-space end-effector speed limit (0: none)";
-    int32_t v;
-    template <class W>
-    void fields(W& w) {
-        w.one({"v", Rep::kQ16, "m/s"}, v);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(TaskVmax, 32, "task_vmax", v, Rep::kQ16, "m/s",
+                    "operational-space end-effector speed limit (0: none)");
 struct TaskMd {
     static constexpr uint8_t kKind = 33;
     static constexpr const char* kName = "task_md";
@@ -112,27 +124,10 @@ struct TaskMd {
         w.three({"md", Rep::kQ16, "kg"}, md);
     }
 };
-struct NullDamping {
-    static constexpr uint8_t kKind = 34;
-    static constexpr const char* kName = "null_damping";
-    static constexpr const char* kDoc = "null-space joint damping of the pose controllers";
-    int32_t kn;
-    template <class W>
-    void fields(W& w) {
-        w.one({"kn", Rep::kQ16, "1/s"}, kn);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(NullDamping, 34, "null_damping", kn, Rep::kQ16, "1/s",
+                    "null-space joint damping of the pose controllers");
 TAUQ_JOINT_VECTOR_ITEM(RestPose, 35, "rest_pose", Rep::kQ16, "rad (m)", "task-space null-space resting posture");
-struct RestGain {
-    static constexpr uint8_t kKind = 36;
-    static constexpr const char* kName = "rest_gain";
-    static constexpr const char* kDoc = "gain toward the resting posture";
-    int32_t k;
-    template <class W>
-    void fields(W& w) {
-        w.one({"k", Rep::kQ16, "1/s"}, k);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(RestGain, 36, "rest_gain", k, Rep::kQ16, "1/s", "gain toward the resting posture");
 struct TaskDamping {
     static constexpr uint8_t kKind = 37;
     static constexpr const char* kName = "task_damping";
@@ -146,18 +141,9 @@ struct TaskDamping {
         w.one({"lambda_min", Rep::kQ16, "damping"}, lambda_min);
     }
 };
-struct TaskAxes {
-    static constexpr uint8_t kKind = 38;
-    static constexpr const char* kName = "task_axes";
-    static constexpr const char* kDoc =
-        "position axes the task-space kinematic controllers control (default 7); a planar arm controls its two "
-        "in-plane axes";
-    int32_t mask;
-    template <class W>
-    void fields(W& w) {
-        w.one({"mask", Rep::kInt, "bit 0 x, 1 y, 2 z; 1..7"}, mask);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(TaskAxes, 38, "task_axes", mask, Rep::kInt, "bit 0 x, 1 y, 2 z; 1..7",
+                    "position axes the task-space kinematic controllers control (default 7); a planar arm "
+                    "controls its two in-plane axes");
 
 // --- apply the staged gains to a controller ----------------------------------------------
 struct Controller {
@@ -178,41 +164,15 @@ struct Controller {
 };
 
 // --- supervisor limits (app/supervisor.hpp; only in BOOT/IDLE/STOPPED; 0x47 out of range) ----------
-struct Ticks {
-    int32_t ticks;
-};
 TAUQ_JOINT_VECTOR_ITEM(LimitVelocity, 50, "qd_max", Rep::kQ16, "rad/s (m/s), >= 0 (0: off)",
                        "velocity limit; default 1.25 × the URDF velocity");
-struct LimitPositionMargin {
-    static constexpr uint8_t kKind = 51;
-    static constexpr const char* kName = "position_margin";
-    static constexpr const char* kDoc = "allowed beyond the joint limits; < 0: off; default 0.05";
-    int32_t margin;
-    template <class W>
-    void fields(W& w) {
-        w.one({"margin", Rep::kQ16, "rad (m)"}, margin);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(LimitPositionMargin, 51, "position_margin", margin, Rep::kQ16, "rad (m)",
+                    "allowed beyond the joint limits; < 0: off; default 0.05");
 TAUQ_JOINT_VECTOR_ITEM(LimitFollowing, 52, "follow_max", Rep::kQ16, "rad (m), >= 0", "|q_des − q| allowed; default 0 (off)");
-struct LimitTaskFollowing {
-    static constexpr uint8_t kKind = 53;
-    static constexpr const char* kName = "task_following";
-    static constexpr const char* kDoc = "end-effector error allowed; default 0 (off)";
-    int32_t e;
-    template <class W>
-    void fields(W& w) {
-        w.one({"e", Rep::kQ16, "m, >= 0"}, e);
-    }
-};
-struct LimitSaturation : Ticks {
-    static constexpr uint8_t kKind = 54;
-    static constexpr const char* kName = "saturation";
-    static constexpr const char* kDoc = "consecutive ticks with a clamped torque allowed; default rate / 10";
-    template <class W>
-    void fields(W& w) {
-        w.one({"ticks", Rep::kInt, "ticks, >= 0"}, ticks);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(LimitTaskFollowing, 53, "task_following", e, Rep::kQ16, "m, >= 0",
+                    "end-effector error allowed; default 0 (off)");
+TAUQ_TICKS_ITEM(LimitSaturation, 54, "saturation", "ticks, >= 0",
+                "consecutive ticks with a clamped torque allowed; default rate / 10");
 TAUQ_JOINT_VECTOR_ITEM(LimitEncoderJump, 55, "jump_max", Rep::kQ16, "rad (m), >= 0",
                        "largest plausible step per tick; default 10 × velocity / rate");
 struct LimitEncoderStuck : Ticks {
@@ -228,39 +188,17 @@ struct LimitEncoderStuck : Ticks {
 };
 TAUQ_JOINT_VECTOR_ITEM(StopDecel, 57, "stop_decel", Rep::kQ16, "rad/s² (m/s²), > 0",
                        "category-1 deceleration; default 5 × velocity");
-struct StopTimeout : Ticks {
-    static constexpr uint8_t kKind = 58;
-    static constexpr const char* kName = "stop_timeout";
-    static constexpr const char* kDoc = "a category-1 stop reaches rest within; default rate / 2";
-    template <class W>
-    void fields(W& w) {
-        w.one({"ticks", Rep::kInt, "ticks, > 0"}, ticks);
-    }
-};
+TAUQ_TICKS_ITEM(StopTimeout, 58, "stop_timeout", "ticks, > 0", "a category-1 stop reaches rest within; default rate / 2");
 TAUQ_JOINT_VECTOR_ITEM(RestSpeed, 59, "rest_speed", Rep::kQ16, "rad/s (m/s), > 0", "at rest below; default velocity / 50");
-struct ArithmeticMonitor {
-    static constexpr uint8_t kKind = 60;
-    static constexpr const char* kName = "arithmetic_monitor";
-    static constexpr const char* kDoc = "Q16.16 saturation in the control path is a fault (default 1)";
-    int32_t on;
-    template <class W>
-    void fields(W& w) {
-        w.one({"on", Rep::kInt, "0 or 1"}, on);
-    }
-};
-struct LimitCommTimeout : Ticks {
-    static constexpr uint8_t kKind = 61;
-    static constexpr const char* kName = "comm_timeout";
-    static constexpr const char* kDoc =
-        "a SENSOR sample more than this many ticks after the last latches comm_loss (0: off); default rate/200, "
-        "at least 2";
-    template <class W>
-    void fields(W& w) {
-        w.one({"ticks", Rep::kInt, "ticks, >= 0"}, ticks);
-    }
-};
+TAUQ_ONE_VALUE_ITEM(ArithmeticMonitor, 60, "arithmetic_monitor", on, Rep::kInt, "0 or 1",
+                    "Q16.16 saturation in the control path is a fault (default 1)");
+TAUQ_TICKS_ITEM(LimitCommTimeout, 61, "comm_timeout", "ticks, >= 0",
+                "a SENSOR sample more than this many ticks after the last latches comm_loss (0: off); default "
+                "rate/200, at least 2");
 
 #undef TAUQ_JOINT_VECTOR_ITEM
+#undef TAUQ_ONE_VALUE_ITEM
+#undef TAUQ_TICKS_ITEM
 
 // Every CONFIGURE item. Adding one: its struct above and an entry here (and
 // what it does in the application).

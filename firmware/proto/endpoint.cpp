@@ -36,20 +36,6 @@ RxEvent Endpoint::on_frame(Message* out) {
     return RxEvent::kMessage;
 }
 
-RxEvent Endpoint::feed(uint8_t byte, Message* out) {
-    switch (decoder_.push(byte)) {
-        case CobsDecoder::Event::kNone: return RxEvent::kNone;
-        case CobsDecoder::Event::kEmpty: ++counters_.rx_empty; return RxEvent::kNone;
-        case CobsDecoder::Event::kError:
-            rx_error_ = decoder_.error();
-            rx_seq_valid_ = false;
-            count_error(rx_error_);
-            return RxEvent::kRejected;
-        case CobsDecoder::Event::kFrame: return on_frame(out);
-    }
-    return RxEvent::kNone;
-}
-
 std::size_t Endpoint::encode_next(Message* m) {
     m->seq = tx_seq_;
     const std::size_t n = encode_message(*m, tx_buf_, sizeof tx_buf_);

@@ -88,4 +88,19 @@ private:
     EndpointCounters counters_;
 };
 
+// Inline: every byte of every frame comes through here.
+inline RxEvent Endpoint::feed(uint8_t byte, Message* out) {
+    switch (decoder_.push(byte)) {
+        case CobsDecoder::Event::kNone: return RxEvent::kNone;
+        case CobsDecoder::Event::kEmpty: ++counters_.rx_empty; return RxEvent::kNone;
+        case CobsDecoder::Event::kError:
+            rx_error_ = decoder_.error();
+            rx_seq_valid_ = false;
+            count_error(rx_error_);
+            return RxEvent::kRejected;
+        case CobsDecoder::Event::kFrame: return on_frame(out);
+    }
+    return RxEvent::kNone;
+}
+
 }  // namespace tauq::proto

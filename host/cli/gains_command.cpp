@@ -1,5 +1,6 @@
 // `tauq gains`: see gains_command.hpp.
 #include "host/cli/gains_command.hpp"
+#include "host/dof_dispatch.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
@@ -82,16 +83,8 @@ GainsReport compute_gains(const GainsOptions& o) {
     if (!o.robot.empty()) {
         if (!o.km.empty() || !o.tm.empty()) throw InputError("--robot excludes --km and --tm");
         const plant::Chain chain = plant::load_chain(resolve_robot(o.robot));
-        switch (chain.dof()) {
-            case 1: robot_model<1>(chain, r.km, r.tm); break;
-            case 2: robot_model<2>(chain, r.km, r.tm); break;
-            case 3: robot_model<3>(chain, r.km, r.tm); break;
-            case 4: robot_model<4>(chain, r.km, r.tm); break;
-            case 5: robot_model<5>(chain, r.km, r.tm); break;
-            case 6: robot_model<6>(chain, r.km, r.tm); break;
-            case 7: robot_model<7>(chain, r.km, r.tm); break;
-            default: throw InputError("--robot " + o.robot + ": unsupported number of joints");
-        }
+        if (!with_dof(AnyDof{}, chain.dof(), [&](auto dof) { robot_model<decltype(dof)::value>(chain, r.km, r.tm); }))
+            throw InputError("--robot " + o.robot + ": unsupported number of joints");
     } else {
         if (o.km.empty() || o.tm.empty()) throw InputError("give --km and --tm (one value per joint), or --robot");
         r.km = parse_list("--km", o.km);

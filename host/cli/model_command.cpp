@@ -2,6 +2,7 @@
 #include "host/cli/model_command.hpp"
 
 #include "host/cli/number_list.hpp"
+#include "host/dof_dispatch.hpp"
 #include "host/scenario/scenario_loader.hpp"
 #include "host/sil/json.hpp"
 
@@ -326,18 +327,9 @@ ModelReport compute_model(const plant::Chain& chain, const std::vector<double>& 
     r.qd = qd;
     r.qdd = qdd;
     for (int a = 0; a < 3; ++a) r.gravity_vector[a] = chain.gravity[a];
-    switch (chain.dof()) {
-        case 1: compute_n<1>(chain, q, qd, qdd, scalar, r); break;
-        case 2: compute_n<2>(chain, q, qd, qdd, scalar, r); break;
-        case 3: compute_n<3>(chain, q, qd, qdd, scalar, r); break;
-        case 4: compute_n<4>(chain, q, qd, qdd, scalar, r); break;
-        case 5: compute_n<5>(chain, q, qd, qdd, scalar, r); break;
-        case 6: compute_n<6>(chain, q, qd, qdd, scalar, r); break;
-        case 7: compute_n<7>(chain, q, qd, qdd, scalar, r); break;
-        default:
-            throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
-                                    " movable joints; the model supports 1.." + std::to_string(plant::kMaxJoints));
-    }
+    if (!with_dof(AnyDof{}, chain.dof(), [&](auto dof) { compute_n<decltype(dof)::value>(chain, q, qd, qdd, scalar, r); }))
+        throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
+                                " movable joints; the model supports " + dof_list(AnyDof{}));
     return r;
 }
 

@@ -1,5 +1,6 @@
 // Forward kinematics of every link for the plots and the replay: see link_points.hpp.
 #include "host/report/link_points.hpp"
+#include "host/dof_dispatch.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
@@ -37,18 +38,11 @@ std::vector<std::vector<Point>> points_n(const plant::Chain& chain, const std::v
 }  // namespace
 
 std::vector<std::vector<Point>> link_points(const plant::Chain& chain, const std::vector<std::vector<double>>& qs) {
-    switch (chain.dof()) {
-        case 1: return points_n<1>(chain, qs);
-        case 2: return points_n<2>(chain, qs);
-        case 3: return points_n<3>(chain, qs);
-        case 4: return points_n<4>(chain, qs);
-        case 5: return points_n<5>(chain, qs);
-        case 6: return points_n<6>(chain, qs);
-        case 7: return points_n<7>(chain, qs);
-        default:
-            throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
-                                    " movable joints; the model supports 1.." + std::to_string(plant::kMaxJoints));
-    }
+    std::vector<std::vector<Point>> points;
+    if (!with_dof(AnyDof{}, chain.dof(), [&](auto dof) { points = points_n<decltype(dof)::value>(chain, qs); }))
+        throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
+                                " movable joints; the model supports " + dof_list(AnyDof{}));
+    return points;
 }
 
 }  // namespace tauq::report

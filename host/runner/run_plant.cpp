@@ -47,7 +47,7 @@ private:
 plant::PlantOptions plant_options(const scenario::Scenario& sc) {
     plant::PlantOptions o;
     o.control_period = 1.0 / sc.rate_hz;
-    o.substeps = sc.plant.substeps;
+    o.substeps = scenario::plant_substeps(sc.plant);
     o.counts_per_rev = static_cast<double>(sc.plant.counts_per_rev);
     o.counts_per_metre = static_cast<double>(sc.plant.counts_per_m);
     o.noise_counts = sc.plant.noise_counts;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "host/dof_dispatch.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace tauq::runner {
@@ -510,14 +511,11 @@ private:
 };
 
 std::unique_ptr<Program> make_program(const Scenario& sc) {
-    switch (sc.dof) {
-        case 2: return std::make_unique<ProgramN<2>>(sc);
-        case 3: return std::make_unique<ProgramN<3>>(sc);
-        case 4: return std::make_unique<ProgramN<4>>(sc);
-        case 7: return std::make_unique<ProgramN<7>>(sc);
-        default: throw std::runtime_error("tauq runs robots of 2, 3, 4 or 7 joints; " + sc.robot + " has " +
-                                          std::to_string(sc.dof));
-    }
+    std::unique_ptr<Program> p;
+    if (!with_dof(RobotDofs{}, sc.dof, [&](auto dof) { p = std::make_unique<ProgramN<decltype(dof)::value>>(sc); }))
+        throw std::runtime_error("tauq runs robots of " + dof_list(RobotDofs{}) + " joints; " + sc.robot + " has " +
+                                 std::to_string(sc.dof));
+    return p;
 }
 
 }  // namespace
@@ -551,7 +549,7 @@ sil::RunInfo ScenarioProgram::info(scenario::Scalar scalar, double wall_time_s, 
     info.scalar = scenario::scalar_name(scalar);
     info.duration_s = sc.duration_s;
     info.ticks = static_cast<uint64_t>(sc.ticks);
-    info.plant_substeps = sc.plant.substeps;
+    info.plant_substeps = scenario::plant_substeps(sc.plant);
     info.wall_time_s = wall_time_s;
     info.step_reference = sc.reference.kind == scenario::ReferenceKind::kStep && !p.step_target_.empty();
     if (info.step_reference) {

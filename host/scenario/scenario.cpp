@@ -15,6 +15,11 @@ bool parse_engine(const std::string& name, PlantEngine* out) {
     return false;
 }
 
+int plant_substeps(const PlantOptions& p) {
+    if (p.substeps > 0) return p.substeps;
+    return p.engine == PlantEngine::kReference ? 1 : 4;
+}
+
 const char* scalar_name(Scalar s) {
     switch (s) {
         case Scalar::kFixed: return "fixed";

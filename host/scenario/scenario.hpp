@@ -103,10 +103,14 @@ enum class PlantEngine { kOde, kReference };
 const char* engine_name(PlantEngine e);  // "ode", "reference"
 // The engine named `name`; false if there is none.
 bool parse_engine(const std::string& name, PlantEngine* out);
+struct PlantOptions;
+// Plant steps per control tick: plant.substeps, else the engine's default
+// (ODE 4 dWorldSteps, docs/plant.md; the reference plant 1 RK4 step).
+int plant_substeps(const PlantOptions& p);
 
 struct PlantOptions {
     PlantEngine engine = PlantEngine::kOde;
-    int substeps = 4;                           // plant steps per control tick
+    int substeps = 0;                           // plant steps per control tick; 0: the engine's (plant_substeps)
     std::vector<double> viscous;                // N·m·s/rad per joint, default zeros
     std::vector<double> coulomb;                // N·m per joint, default zeros
     double payload_kg = 0;                      // point mass at the end effector

@@ -64,7 +64,7 @@ print("%d rows, %d columns; tau = tau_raw / 65536" % (len(rows), len(cols)))' "$
 # 1 and 4 substeps must both stay near 16, 4 nearer than 1.
 for n in 1 16; do
     if expect_ok "--substeps $n" sil "$scen/rrr3_js_full.yaml" -o "$tmp/sub_$n" --substeps $n; then
-        if grep -q "plant: $n ODE substep(s) per tick (--substeps; the scenario's: 4)" "$tmp/out"; then
+        if grep -q "plant: $n substep(s) per tick (--substeps; the scenario's: 4)" "$tmp/out"; then
             pass "--substeps $n: the run says so: $(grep -m1 'plant:' "$tmp/out")"
         else
             fail "--substeps $n: no note of it in the summary" "$(cat "$tmp/out")"

@@ -3,7 +3,9 @@
 // clang-tidy and cppcheck see the header-only firmware code, not only its .cpp files.
 #include "app/application.hpp"
 #include "app/commands.hpp"
+#include "app/control_loop.hpp"
 #include "app/controller_bank.hpp"
+#include "app/controller_kinds.hpp"
 #include "app/joint_estimator.hpp"
 #include "app/reference_source.hpp"
 #include "app/text_out.hpp"
@@ -40,9 +42,13 @@
 #include "proto/endpoint.hpp"
 #include "proto/error.hpp"
 #include "proto/frame.hpp"
+#include "proto/configure_items.hpp"
 #include "proto/messages.hpp"
 #include "proto/msg_type.hpp"
+#include "proto/param_codec.hpp"
+#include "proto/trajectory_items.hpp"
 #include "proto/seq.hpp"
+#include "tauq/hal/lockstep_mailbox.hpp"
 #include "traj/abscissa.hpp"
 #include "traj/cartesian_path.hpp"
 #include "traj/joint_move.hpp"
@@ -57,4 +63,21 @@
 
 namespace tauq::app {
 template class Application<fx::q16, 3>;
+
+// The control loop with a board that offers what the loop asks (app/control_loop.hpp).
+struct LintBoard {
+    hal::LockstepMailbox box;
+    void start(uint32_t) {}
+    void deliver(const proto::Sensor& s) { box.deliver(s.counts, s.rates, s.n, true); }
+    template <typename F>
+    uint32_t timed(F&& f) {
+        f();
+        return 0;
+    }
+    bool over_deadline(uint32_t) const { return false; }
+    uint16_t tick_cost(uint32_t) const { return 0; }
+    uint32_t stack_bytes() const { return 0; }
+    hal::LockstepMailbox::Actuation actuation() const { return box.actuation(); }
+};
+template class ControlLoop<fx::q16, 3, LintBoard>;
 }  // namespace tauq::app

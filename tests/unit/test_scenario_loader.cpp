@@ -161,7 +161,8 @@ void defaults_applied(void** /*state*/) {
     assert_false(s.initial.ee.has_value());
     assert_true(s.reference.start_s == 0);
     assert_string_equal(s.reference.profile.c_str(), "trapezoid");
-    assert_int_equal(s.plant.substeps, 4);
+    assert_int_equal(s.plant.substeps, 0);  // not given: the engine's default
+    assert_int_equal(sc::plant_substeps(s.plant), 4);
     assert_int_equal(s.plant.counts_per_rev, 1 << 20);
     assert_int_equal(s.plant.counts_per_m, 1 << 20);
     assert_true(s.plant.viscous == std::vector<double>(3, 0.0) && s.plant.coulomb == std::vector<double>(3, 0.0));
