@@ -295,7 +295,7 @@ private:
     // --- CONFIGURE: one handler per item of proto::config::ConfigureItems --------
     proto::Error configure(const proto::ParamBlock& b) {
         return proto::dispatch_item<proto::config::ConfigureItems>(b, N,
-                                                                   [this](const auto& item) { return apply(item); });
+                                                                   [&](const auto& item) { return apply(item); });
     }
     template <uint8_t K>
     proto::Error stage(const proto::config::JointVector<K>& x, Vec& dst) {
@@ -464,7 +464,7 @@ private:
     proto::Error trajectory(const proto::ParamBlock& b) {
         if (!staging_allowed()) return proto::Error::kBadState;
         return proto::dispatch_item<proto::trajectory::TrajectoryItems>(
-            b, N, [this](const auto& item) { return stage_reference(item); });
+            b, N, [&](const auto& item) { return stage_reference(item); });
     }
     static bool joint_profile(int32_t p) { return p >= 0 && p <= 3; }
     proto::Error stage_reference(const proto::trajectory::Hold& x) {

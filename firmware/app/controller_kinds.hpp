@@ -25,23 +25,23 @@ enum class ControllerKind : uint8_t {
 };
 
 struct ControllerKindInfo {
-    ControllerKind kind;
     const char* name;
+    ControllerKind kind;
     bool task_space;    // follows an end-effector reference (else a joint reference)
     bool ik_reference;  // publishes the joint reference its IK integrates (logged as q_des)
 };
 
 // Indexed by the kind's number.
 constexpr ControllerKindInfo kControllerKinds[] = {
-    {ControllerKind::kNone, "none", false, false},
-    {ControllerKind::kPid, "pid", false, false},
-    {ControllerKind::kPd, "pd", false, false},
-    {ControllerKind::kPdGravity, "pd_gravity", false, false},
-    {ControllerKind::kComputedTorque, "computed_torque", false, false},
-    {ControllerKind::kOpSpace, "os_id", true, false},
-    {ControllerKind::kImpedance, "impedance", true, false},
-    {ControllerKind::kIkComputedTorque, "ik_computed_torque", true, true},
-    {ControllerKind::kTaskKinematic, "task_kinematic", true, true},
+    {"none", ControllerKind::kNone, false, false},
+    {"pid", ControllerKind::kPid, false, false},
+    {"pd", ControllerKind::kPd, false, false},
+    {"pd_gravity", ControllerKind::kPdGravity, false, false},
+    {"computed_torque", ControllerKind::kComputedTorque, false, false},
+    {"os_id", ControllerKind::kOpSpace, true, false},
+    {"impedance", ControllerKind::kImpedance, true, false},
+    {"ik_computed_torque", ControllerKind::kIkComputedTorque, true, true},
+    {"task_kinematic", ControllerKind::kTaskKinematic, true, true},
 };
 constexpr unsigned kControllerKindCount = sizeof(kControllerKinds) / sizeof(kControllerKinds[0]);
 
