@@ -35,7 +35,7 @@ struct StagedGains {
     S null_damping{0};
     Vec rest_pose = Vec::Zero();
     S rest_gain{0};
-    // Friction compensation (CONFIGURE kFriction): validated when staged.
+    // Friction compensation (CONFIGURE proto::config::Friction): validated when staged.
     bool friction = false;
     control::JointFriction<S, N> friction_params{Vec::Zero(), Vec::Zero(), Vec::Zero(), Vec::Ones()};
     uint8_t task_free_axes = 0;  // task-space kinematic controllers: axes left out (bit 0 x, 1 y, 2 z)
@@ -217,16 +217,14 @@ public:
 
     // The active controller tracks a joint reference (itself or through its inner computed torque).
     bool tracks_joints() const {
-        return kind_ == ControllerKind::kPid || kind_ == ControllerKind::kPd || kind_ == ControllerKind::kPdGravity ||
-               kind_ == ControllerKind::kComputedTorque || kind_ == ControllerKind::kIkComputedTorque ||
-               kind_ == ControllerKind::kTaskKinematic;
+        return kind_ != ControllerKind::kNone && (!is_task_space(kind_) || has_ik_reference(kind_));
     }
 
     // A category-1 stop (tracks_joints()): the joint controller, or the inner
     // computed torque of the IK-based kinds, follows the stop ramp.
     control::TorqueCommand<S, N> update_stopping(const control::JointState<S, N>& s,
                                                  const control::JointReference<S, N>& r) {
-        if (kind_ == ControllerKind::kIkComputedTorque || kind_ == ControllerKind::kTaskKinematic) return ct_.update(s, r);
+        if (has_ik_reference(kind_)) return ct_.update(s, r);
         return update(s, r);
     }
 

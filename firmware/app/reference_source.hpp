@@ -81,6 +81,8 @@ public:
         ++count_;
         return true;
     }
+    // A WAYPOINTS_BEGIN and at least one point staged.
+    bool waypoints_staged() const { return staging_points_ && count_ >= 2; }
     // Checks the staged points from `q_now` (the arm's current position).
     bool stage_waypoints_end(const Vec& q_now) {
         if (!staging_points_ || count_ < 2) return false;
@@ -93,33 +95,35 @@ public:
     }
     void set_start_delay(traj::Tick ticks) { delay_ = ticks; }
 
-    // Fourier series: begin, then every joint once; the series is planned
-    // (and its reach checked against the joint limits) when the last arrives.
-    bool stage_fourier_begin(uint32_t period_ticks, int harmonics) {
+    // Fourier series: begin (period, L, q0), then every harmonic once; the
+    // series is planned (and its reach checked against the joint limits)
+    // when the last arrives.
+    bool stage_fourier_begin(uint32_t period_ticks, int harmonics, const Vec& q0) {
         if (period_ticks < 2 || harmonics < 1 || harmonics > traj::kMaxHarmonics) return false;
         fourier_params_ = traj::FourierParams<S, N>{};
         fourier_params_.period_ticks = period_ticks;
         fourier_params_.harmonics = harmonics;
-        fourier_joints_ = 0;
+        for (int i = 0; i < N; ++i) fourier_params_.offset[i] = q0(i);
+        fourier_staged_ = 0;
         return true;
     }
+    // The harmonics of the series begun (0: none begun).
     int fourier_harmonics() const { return fourier_params_.harmonics; }
-    bool stage_fourier_joint(int joint, S offset, const S* a, const S* b) {
-        if (fourier_params_.harmonics == 0 || joint < 0 || joint >= N) return false;
-        fourier_params_.offset[joint] = offset;
-        for (int l = 0; l < fourier_params_.harmonics; ++l) {
-            fourier_params_.a[joint][l] = a[l];
-            fourier_params_.b[joint][l] = b[l];
-        }
-        fourier_joints_ |= 1u << joint;
-        if (fourier_joints_ != (1u << N) - 1u) return true;
-        traj::FourierSeries<S, N> probe;
-        if (probe.configure(fourier_params_, rate_) != traj::TrajError::kOk) return false;
+    // Harmonic l (0..fourier_harmonics() - 1, the caller checks) of every
+    // joint; false if it completes a series that leaves the joint limits.
+    bool stage_fourier_harmonic(int l, const Vec& a, const Vec& b) {
         for (int i = 0; i < N; ++i) {
-            if (!probe.inside(i, robot_.joints[i].q_min, robot_.joints[i].q_max, rate_)) {
-                fourier_joints_ &= ~(1u << joint);  // refused: the joint must be sent again
-                return false;
-            }
+            fourier_params_.a[i][l] = a(i);
+            fourier_params_.b[i][l] = b(i);
+        }
+        fourier_staged_ |= 1u << l;
+        if (fourier_staged_ != (1u << fourier_params_.harmonics) - 1u) return true;
+        traj::FourierSeries<S, N> probe;
+        bool ok = probe.configure(fourier_params_, rate_) == traj::TrajError::kOk;
+        for (int i = 0; ok && i < N; ++i) ok = probe.inside(i, robot_.joints[i].q_min, robot_.joints[i].q_max, rate_);
+        if (!ok) {
+            fourier_staged_ &= ~(1u << l);  // refused: the harmonic must be sent again
+            return false;
         }
         fourier_ = probe;
         request_ = Kind::kFourier;
@@ -243,7 +247,7 @@ private:
     traj::JointMove<S, N> move_;
     traj::Sinusoid<S, N> sine_;
     traj::FourierParams<S, N> fourier_params_;  // being staged
-    uint32_t fourier_joints_ = 0;               // joints staged (bit i)
+    uint32_t fourier_staged_ = 0;               // harmonics staged (bit l)
     traj::FourierSeries<S, N> fourier_;
     traj::Waypoint<S, N> points_[kMaxPoints];
     int count_ = 0;

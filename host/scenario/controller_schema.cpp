@@ -2,6 +2,7 @@
 // docs/scenario-format.md (the table of kinds and gains).
 #include "host/scenario/controller_schema.hpp"
 
+#include "app/controller_kinds.hpp"
 #include "host/scenario/joint_fields.hpp"
 
 namespace tauq::scenario {
@@ -93,10 +94,13 @@ FrictionSpec read_friction(const Field& f, const plant::Chain& chain) {
 
 }  // namespace
 
+// The scenario names of app/controller_kinds.hpp's table.
 const std::vector<std::string>& controller_kinds() {
-    static const std::vector<std::string> kinds{
-        "pid",   "p",         "pd",      "pd_gravity", "computed_torque", "clik",          "js_id_ik",
-        "os_id", "impedance", "task_jt", "task_pinv",  "task_dpinv",      "task_nullspace"};
+    static const std::vector<std::string> kinds = [] {
+        std::vector<std::string> v;
+        for (const app::ScenarioController& c : app::kScenarioControllers) v.push_back(c.name);
+        return v;
+    }();
     return kinds;
 }
 

@@ -25,8 +25,6 @@ namespace {
 
 using namespace tauq;
 using app::Application;
-using app::ConfigItem;
-using app::TrajItem;
 using fx::q16;
 
 proto::Message block(proto::MsgType type, uint8_t kind, const std::vector<int32_t>& values, uint16_t seq = 1) {
@@ -83,14 +81,14 @@ void run_computed_torque(double& worst, double& final_err) {
     Application<S, 3> a(p, 1000, 3);
     a.tick();  // first estimate of the start position
     const double wn = 4 * M_PI;
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({wn * wn, wn * wn, wn * wn}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKd), raws({2 * wn, 2 * wn, 2 * wn}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kSensors), {0, raw(200)})));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {4, 0, 0})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({wn * wn, wn * wn, wn * wn}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kd::kKind), raws({2 * wn, 2 * wn, 2 * wn}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Sensors::kKind), {0, raw(200)})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {4, 0, 0})));
     std::vector<int32_t> move = {2, 2000};  // quintic, 2 s
     for (double v : kQf) move.push_back(raw(v));
     for (int k = 0; k < 9; ++k) move.push_back(raw(10));  // limits (unused with a duration... but checked > 0)
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
     assert_true(acked(a, command(proto::MsgType::kStart)));
     assert_int_equal(static_cast<int>(a.state()), static_cast<int>(app::State::kRun));
     worst = 0;
@@ -134,28 +132,29 @@ void test_commands_validated(void**) {
               bad_payload = static_cast<int>(proto::Error::kBadPayload), unknown = static_cast<int>(proto::Error::kUnknownKind);
     // START without a controller, a gain vector of the wrong length, an unknown item, negative gains.
     assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), bad_state);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), {1, 2})), bad_payload);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), {1, 2})), bad_payload);
     assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, 99, {1, 2, 3})), unknown);
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({-1, 1, 1}))));
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {2, 0, 0})), bad_value);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {9, 0, 0})), unknown);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kSensors), {0, raw(600)})), bad_value);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kEncoders), {0, 100, 100})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({-1, 1, 1}))));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {2, 0, 0})),
+                     static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {9, 0, 0})), unknown);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Sensors::kKind), {0, raw(600)})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Encoders::kKind), {0, 100, 100})), bad_value);
     // A joint move too short for its limits is refused at START, and nothing runs.
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kKp), raws({100, 100, 100}))));
-    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {2, 0, 0})));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Kp::kKind), raws({100, 100, 100}))));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {2, 0, 0})));
     std::vector<int32_t> move = {0, 10};
     for (double v : kQf) move.push_back(raw(v));
     for (int k = 0; k < 9; ++k) move.push_back(raw(1));
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
-    assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
+    assert_int_equal(nack_code(a, command(proto::MsgType::kStart)), static_cast<int>(proto::Error::kInfeasibleMove));
     assert_int_equal(static_cast<int>(a.state()), static_cast<int>(app::State::kIdle));
     move[1] = 0;  // minimum time: fine
-    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kJointMove), move)));
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move)));
     assert_true(acked(a, command(proto::MsgType::kStart)));
     // While running: no reconfiguration, no new trajectory, no RESET.
-    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(ConfigItem::kController), {3, 0, 0})), bad_state);
-    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, uint8_t(TrajItem::kHold), raws({0, 0, 0}))), bad_state);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Controller::kKind), {3, 0, 0})), bad_state);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, uint8_t(proto::trajectory::Hold::kKind), raws({0, 0, 0}))), bad_state);
     assert_int_equal(nack_code(a, command(proto::MsgType::kReset)), bad_state);
     for (int k = 0; k < 10; ++k) {
         a.tick();
@@ -180,10 +179,46 @@ void test_commands_validated(void**) {
 
 }  // namespace
 
+// Issue 24's items through the application: CONFIGURE friction refuses a
+// Coulomb/band ratio that does not fit Q16.16 (0x46 bad gain) and a bad on
+// flag (0x41); a Fourier series is staged harmonic by harmonic, the last one
+// checks the joint limits (0x41, that harmonic sent again is taken).
+void test_friction_and_fourier_items(void**) {
+    using S = q16;
+    const model::ChainParams<S, 3> p =
+        model::convert_params<S>(test::robot<3>("rrr3"), [](double v) { return test::from_d<S>(v); });
+    Application<S, 3> a(p, 1000, 3);
+    const uint8_t friction = proto::config::Friction::kKind, begin = proto::trajectory::FourierBegin::kKind,
+                  harmonic = proto::trajectory::FourierHarmonic::kKind;
+    const auto friction_block = [&](int32_t on, double coulomb, double band) {
+        std::vector<int32_t> v = {on};
+        for (double x : {0.5, coulomb, 0.0, band})
+            for (int j = 0; j < 3; ++j) v.push_back(raw(x));
+        return block(proto::MsgType::kConfigure, friction, v);
+    };
+    assert_true(acked(a, friction_block(1, 300, 0.01)));
+    assert_int_equal(nack_code(a, friction_block(1, 400, 0.01)), static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, friction_block(1, 1, 0)), static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, friction_block(2, 1, 0.01)), static_cast<int>(proto::Error::kBadValue));
+    assert_true(acked(a, friction_block(0, 0, 0)));
+    const int bad_value = static_cast<int>(proto::Error::kBadValue);
+    // A harmonic before any begin, a period of one tick, seven harmonics.
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {0, 0, 0, 0, 0, 0, 0})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, begin, {1, 2, 0, 0, 0})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, begin, {1000, 7, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, begin, {1000, 2, 0, 0, 0})));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {2, 0, 0, 0, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, harmonic, {0, raw(1), raw(1), raw(1), 0, 0, 0})));
+    // 100 rad/s at 2 Hz (harmonic index 1): an amplitude of 8 rad, beyond rrr3's 2 pi.
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {1, raw(100), 0, 0, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, harmonic, {1, raw(1), 0, 0, 0, 0, 0})));
+}
+
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_computed_torque_tracks),
         cmocka_unit_test(test_commands_validated),
+        cmocka_unit_test(test_friction_and_fourier_items),
     };
     return cmocka_run_group_tests_name("app: application loop on the reference plant", tests, nullptr, nullptr);
 }
