@@ -22,7 +22,8 @@ DEB_PACKAGES := g++ make python3 \
 	python3-matplotlib python3-numpy chromium \
 	gdb-multiarch \
 	clang libclang-rt-14-dev cppcheck clang-tidy valgrind \
-	libbenchmark-dev
+	libbenchmark-dev \
+	parallel slurm-wlm munge
 
 DEPS_STAMP := $(BUILD)/.deps-ok
 
@@ -160,7 +161,9 @@ $(REPLAY_TEMPLATE): host/report/replay_template.html
 $(BUILD)/host/host/report/replay_page.o: $(REPLAY_TEMPLATE)
 
 # tauq command-line tool: host/tauq_main.cpp + one host/cli/<name>_command.cpp per subcommand (+ shared CLI helpers)
-TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp) $(REPORT_SRC)
+# Sweeps (host/sweep/, docs/sweeps.md): sweep files, deterministic planning, the planned directory.
+SWEEP_SRC := $(wildcard host/sweep/*.cpp)
+TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp) $(REPORT_SRC) $(SWEEP_SRC)
 TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
@@ -519,6 +522,9 @@ TEST_ENTRIES := \
 	check:cli.tauq_suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_suite.sh" \
 	check:cli.tauq_sil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sil.sh" \
 	check:cli.tauq_mismatch:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_mismatch.sh" \
+	check:cli.tauq_sweep:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep.sh" \
+	check:cli.tauq_sweep_resume:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_resume.sh" \
+	check:cli.tauq_sweep_slurm:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_slurm.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
 	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
 	check:safety.link_faults:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_link_faults.sh" \

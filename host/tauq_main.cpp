@@ -27,6 +27,7 @@
 #include "host/cli/scenario_command.hpp"
 #include "host/cli/sil_command.hpp"
 #include "host/cli/suite_command.hpp"
+#include "host/cli/sweep_command.hpp"
 #include "host/cli/traj_command.hpp"
 
 namespace {
@@ -42,6 +43,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_sil_command(app);
     tauq::cli::add_pil_command(app);
     tauq::cli::add_suite_command(app);
+    tauq::cli::add_sweep_command(app);
     tauq::cli::add_plot_command(app);
     tauq::cli::add_replay_command(app);
     tauq::cli::add_report_command(app);

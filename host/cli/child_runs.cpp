@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 #include <thread>
 
 extern char** environ;
@@ -53,10 +55,16 @@ pid_t spawn(const ChildJob& job, ChildResult& r) {
 }  // namespace
 
 void run_children(const std::vector<ChildJob>& jobs, int parallel, double timeout_s,
-                  const std::function<void(size_t, const ChildResult&)>& on_done) {
+                  const std::function<void(size_t, const ChildResult&)>& on_done,
+                  const volatile std::sig_atomic_t* cancel) {
     std::vector<Running> running;
     size_t next = 0;
     while (next < jobs.size() || !running.empty()) {
+        if (cancel != nullptr && *cancel != 0) {
+            for (const Running& c : running) kill(c.pid, SIGKILL);
+            for (const Running& c : running) waitpid(c.pid, nullptr, 0);
+            return;
+        }
         while (next < jobs.size() && running.size() < static_cast<size_t>(parallel)) {
             ChildResult r;
             const Clock::time_point start = Clock::now();
@@ -95,6 +103,13 @@ void run_children(const std::vector<ChildJob>& jobs, int parallel, double timeou
         // Polling keeps this simple (no SIGCHLD handler); 5 ms is nothing next to a run.
         if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+}
+
+std::string self_executable() {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot find the tauq executable (/proc/self/exe): " + ec.message());
+    return self.string();
 }
 
 }  // namespace tauq::cli

@@ -1,8 +1,10 @@
 // Runs commands as child processes (posix_spawn), at most N at a time, each
 // with its stdout and stderr in a file and a wall-clock timeout after which
-// it is killed (SIGKILL, by its pid). Used by `tauq suite`.
+// it is killed (SIGKILL, by its pid). Used by `tauq suite` and
+// `tauq sweep run --local`.
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,7 +27,14 @@ struct ChildResult {
 
 // Runs every job, `parallel` (>= 1) at a time, in order; calls on_done(i, r)
 // in this thread as job i finishes. Returns when all have been reaped.
+// When *cancel becomes non-zero (a signal handler's flag), starts no more
+// jobs, kills the running ones (SIGKILL, by pid), reaps them (on_done not
+// called for them) and returns.
 void run_children(const std::vector<ChildJob>& jobs, int parallel, double timeout_s,
-                  const std::function<void(size_t, const ChildResult&)>& on_done);
+                  const std::function<void(size_t, const ChildResult&)>& on_done,
+                  const volatile std::sig_atomic_t* cancel = nullptr);
+
+// This executable (/proc/self/exe), to run its own subcommands as children.
+std::string self_executable();
 
 }  // namespace tauq::cli

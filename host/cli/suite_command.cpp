@@ -74,10 +74,7 @@ std::vector<scenario::Scenario> load_all(const std::vector<std::string>& files) 
 // The program that runs one scenario: $TAUQ_SIL_COMMAND (test hook), else this binary's `sil`.
 std::vector<std::string> sil_command() {
     if (const char* env = std::getenv("TAUQ_SIL_COMMAND"); env != nullptr && *env != '\0') return {env};
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw std::runtime_error("cannot find the tauq executable (/proc/self/exe): " + ec.message());
-    return {self.string(), "sil"};
+    return {self_executable(), "sil"};
 }
 
 std::string controller_label(const scenario::Controller& c) {

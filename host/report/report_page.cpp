@@ -5,9 +5,8 @@
 #include <cstdio>
 
 namespace tauq::report {
-namespace {
 
-std::string esc(const std::string& s) {
+std::string html_escape(const std::string& s) {
     std::string out;
     for (const char c : s) {
         switch (c) {
@@ -20,6 +19,10 @@ std::string esc(const std::string& s) {
     }
     return out;
 }
+
+namespace {
+
+std::string esc(const std::string& s) { return html_escape(s); }
 
 std::string num(double v) {
     if (!std::isfinite(v)) return "–";

@@ -32,4 +32,7 @@ struct Report {
 
 std::string report_html(const Report& r);
 
+// Text for HTML element content and attribute values (& < > " escaped).
+std::string html_escape(const std::string& s);
+
 }  // namespace tauq::report

@@ -63,6 +63,17 @@ expect_ok() {
     return 1
 }
 
+# expect_done NAME ARGS...: exit 0, whatever is on stderr (progress of the
+# long-running commands); stdout in $tmp/out.
+expect_done() {
+    local name=$1
+    shift
+    run "$@"
+    [ "$rc" -eq 0 ] && return 0
+    fail "$name: exit status $rc" "$(printf 'args: %s\nstderr:\n%s' "$*" "$(cat "$tmp/err")")"
+    return 1
+}
+
 # check_py NAME SCRIPT ARGS...: runs a Python check; its last output line
 # goes into the report, a non-zero exit fails the check.
 check_py() {
