@@ -164,6 +164,9 @@ $(BUILD)/host/host/report/replay_page.o: $(REPLAY_TEMPLATE)
 # Sweeps (host/sweep/, docs/sweeps.md): sweep files, deterministic planning, the planned directory.
 SWEEP_SRC := $(wildcard host/sweep/*.cpp)
 TAUQ_SRC := host/tauq_main.cpp $(wildcard host/cli/*.cpp) $(REPORT_SRC) $(SWEEP_SRC)
+HOST_CODE_TESTS += test_sweep_plan
+TEST_LINK_test_sweep_plan := $(SWEEP_SRC) $(SIL_HOST_SRC) $(SCENARIO_SRC) $(PLANT_SRC)
+TEST_LIBS_test_sweep_plan := $(URDF_LIBS) $(SCENARIO_LIBS)
 TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
@@ -509,6 +512,14 @@ bench: $(BENCH) $(TAUQ)
 		rc=$$?; [ $$rc -le 1 ] || { echo "tauq sil $$s --scalar $$sc failed ($$rc)"; exit 1; }; done; done; done
 	@python3 $(BENCH_REPORT) --gbench $(BENCH_DIR)/gbench.json --sil $(BENCH_DIR)/sil --target $(BENCH_DIR)/target.json \
 		--load "$$(cat $(BENCH_DIR)/load-start.txt)" --load "$$(uptime)" --out $(BENCH_DIR)/bench.json --doc docs/performance.md
+
+# The sweep engine's overhead and memory per run (issue 23; docs/sweeps.md "Engine overhead"):
+# SWEEP_OVERHEAD_RUNS iiwa14 runs through `tauq sweep run --local -j SWEEP_OVERHEAD_JOBS`. Not in make test.
+SWEEP_OVERHEAD_RUNS ?= 1000
+SWEEP_OVERHEAD_JOBS ?= 2
+.PHONY: sweep-overhead
+sweep-overhead: $(TAUQ)
+	tests/bench/sweep_overhead.sh $(TAUQ) $(BUILD)/sweep-overhead $(SWEEP_OVERHEAD_RUNS) $(SWEEP_OVERHEAD_JOBS)
 
 # ---------------------------------------------------------------------------
 TEST_ENTRIES := \

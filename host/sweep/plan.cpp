@@ -59,6 +59,12 @@ std::string json_of(const YAML::Node& n) {
     return sil::json_quote(e.c_str());
 }
 
+std::string short_text(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.12g", v);
+    return buf;
+}
+
 // FNV-1a, 64 bits, as hex: tells whether a plan came from this very file.
 std::string fnv1a64(const std::string& text) {
     uint64_t h = 0xcbf29ce484222325ULL;
@@ -133,8 +139,9 @@ Plan make_plan(const Sweep& sweep, const scenario::LoadOptions& options, const s
                 if (p.kind == ParameterKind::kValues) {
                     value = YAML::Clone(p.values[static_cast<size_t>(coord[k])]);
                 } else {
+                    // A grid point as a person writes it (0.85, not 0.85000000000000009); draws in full.
                     const double v = p.kind == ParameterKind::kLinspace
-                                         ? p.a + (p.b - p.a) * coord[k] / (p.count - 1)
+                                         ? std::strtod(short_text(p.a + (p.b - p.a) * coord[k] / (p.count - 1)).c_str(), nullptr)
                                          : draw(p, sweep.seed, sample, k, e);
                     value = YAML::Node(number_text(v));
                 }

@@ -87,6 +87,8 @@ std::vector<PathStep> parse_path(const std::string& text) {
             if (i < text.size() && text[i] == '.') {
                 ++i;
                 if (i == text.size()) throw std::invalid_argument("ends with '.'");
+            } else if (i < text.size() && text[i] != '[') {
+                throw std::invalid_argument(std::string("'") + text[i] + "' after ']' (expected '.', '[' or the end)");
             }
             continue;
         }

@@ -7,7 +7,7 @@ name: iiwa14_os_circle_masses
 description: seed 000's operational-space circle over +-10 % link masses and 0-2 kg payload
 base: ../scenarios/iiwa14_os_circle_cubic.yaml
 seed: 0
-samples: 40
+samples: 200
 set:
   plant.perturb.mass_scale: [1, 1, 1, 1, 1, 1, 1]
 parameters:

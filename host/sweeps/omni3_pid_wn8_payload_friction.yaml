@@ -7,7 +7,7 @@ name: omni3_pid_wn8_payload_friction
 description: seed 002's wn = 8 PID over 0-0.1 kg payload and +-50 % friction
 base: ../scenarios/omni3_traj_pid_ff_wn8.yaml
 seed: 2
-samples: 40
+samples: 200
 set:
   plant.friction.viscous: [0.0089, 0.017, 0.0058]
   plant.perturb.viscous: [0, 0, 0]
