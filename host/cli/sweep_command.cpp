@@ -279,6 +279,7 @@ void run_local(const RunOptions& o, const sweep::SweepDir& d) {
         },
         &g_stop);
     times.close();
+    std::cerr << d.name << ": engine peak RSS " << max_rss_kb() << " KiB\n";  // its own, not its runs'
     const Counts c = count(d);
     if (g_stop) std::cerr << (terminal ? "\n" : "") << d.name << ": interrupted; the finished runs are kept, run again to resume\n";
     std::cout << counts_line(d, c) << '\n';

@@ -317,14 +317,7 @@ void report(const ReportOptions& o) {
     sil::write_file_atomic((tmp / "summary.json").string(), j);
 
     // index.html
-    std::string h =
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>tauq sweep " + html_escape(d.name) +
-        "</title>\n<style>\nbody { font-family: sans-serif; margin: 16px; color: #222; }\n"
-        "table { border-collapse: collapse; font-size: 13px; }\n"
-        "th, td { border: 1px solid #ccc; padding: 3px 6px; } td.n { text-align: right; }\n"
-        ".pass { color: #1a7f37; } .fail { color: #c62828; font-weight: bold; } .error { color: #b26a00; font-weight: bold; }\n"
-        ".grid { display: flex; flex-wrap: wrap; gap: 6px; } .grid img { width: 640px; border: 1px solid #ddd; }\n"
-        "h2 { margin-top: 28px; }\n</style>\n</head>\n<body>\n";
+    std::string h = report::html_head("tauq sweep " + d.name, 640);
     h += "<h1>tauq sweep " + html_escape(d.name) + "</h1>\n<p><code>" + html_escape(fs::absolute(d.dir).lexically_normal().string()) +
          "</code>: " + std::to_string(n) + " of " + std::to_string(d.runs) + " runs finished; " + std::to_string(pass) +
          " pass, " + std::to_string(fail) + " fail, " + std::to_string(error) + " error. Pass rate " +
@@ -361,10 +354,7 @@ void report(const ReportOptions& o) {
              html_escape(why) + "</td><td><a href=\"" + html_escape(r.run_file) + "\">" + html_escape(fs::path(r.run_file).filename().string()) +
              "</a></td></tr>\n";
     }
-    h += "</table>\n<h2>Each metric against each parameter</h2>\n<div class=\"grid\">\n";
-    for (const std::string& f : figures)
-        h += "<a href=\"" + html_escape(f) + "\"><img src=\"" + html_escape(f) + "\" alt=\"" + html_escape(f) + "\" loading=\"lazy\"></a>\n";
-    h += "</div>\n</body>\n</html>\n";
+    h += "</table>\n<h2>Each metric against each parameter</h2>\n" + report::figure_grid(figures) + "</body>\n</html>\n";
     sil::write_file_atomic((tmp / "index.html").string(), h);
 
     // Into place: the old report goes, the new one comes in whole.

@@ -31,6 +31,8 @@ std::string num(double v) {
     return buf;
 }
 
+}  // namespace
+
 std::string figure_grid(const std::vector<std::string>& figures) {
     std::string out = "<div class=\"grid\">\n";
     for (const std::string& f : figures)
@@ -38,17 +40,21 @@ std::string figure_grid(const std::vector<std::string>& figures) {
     return out + "</div>\n";
 }
 
-}  // namespace
+std::string html_head(const std::string& title, int figure_width_px) {
+    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + esc(title) +
+           "</title>\n<style>\n"
+           "body { font-family: sans-serif; margin: 16px; color: #222; }\n"
+           "table { border-collapse: collapse; font-size: 13px; }\n"
+           "th, td { border: 1px solid #ccc; padding: 3px 6px; } td.n { text-align: right; }\n"
+           ".pass { color: #1a7f37; } .fail { color: #c62828; font-weight: bold; } .error { color: #b26a00; font-weight: bold; }\n"
+           ".grid { display: flex; flex-wrap: wrap; gap: 6px; } .grid img { width: " +
+           std::to_string(figure_width_px) +
+           "px; border: 1px solid #ddd; }\n"
+           "h2 { margin-top: 28px; } h3 { margin-bottom: 4px; }\n</style>\n</head>\n<body>\n";
+}
 
 std::string report_html(const Report& r) {
-    std::string h =
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>tauq run report</title>\n<style>\n"
-        "body { font-family: sans-serif; margin: 16px; color: #222; }\n"
-        "table { border-collapse: collapse; font-size: 13px; }\n"
-        "th, td { border: 1px solid #ccc; padding: 3px 6px; } td.n { text-align: right; }\n"
-        ".pass { color: #1a7f37; } .fail { color: #c62828; font-weight: bold; } .error { color: #b26a00; font-weight: bold; }\n"
-        ".grid { display: flex; flex-wrap: wrap; gap: 6px; } .grid img { width: 440px; border: 1px solid #ddd; }\n"
-        "h2 { margin-top: 28px; } h3 { margin-bottom: 4px; }\n</style>\n</head>\n<body>\n";
+    std::string h = html_head("tauq run report", 440);
     h += "<h1>tauq run report</h1>\n<p>SIL suite of <code>" + esc(r.suite_dir) + "</code>: " +
          std::to_string(r.scenarios.size()) + " scenarios, " + std::to_string(r.passed) + " passed, " +
          std::to_string(r.failed) + " failed, " + std::to_string(r.errors) +

@@ -35,4 +35,11 @@ std::string report_html(const Report& r);
 // Text for HTML element content and attribute values (& < > " escaped).
 std::string html_escape(const std::string& s);
 
+// The pages' shared head (doctype to <body>, the report style: tables,
+// pass / fail / error colours, figure grids of figure_width_px images).
+std::string html_head(const std::string& title, int figure_width_px);
+
+// A grid of linked figures (paths relative to the page).
+std::string figure_grid(const std::vector<std::string>& figures);
+
 }  // namespace tauq::report

@@ -6,8 +6,8 @@
 #   overhead = wall time of the whole sweep / (sum of single-run times / J)
 # where a single-run time is one `tauq sweep run DIR --index I` process, spawn to reap
 # (DIR/logs/engine-*.tsv), so the ratio is what the engine adds: scheduling gaps,
-# polling, its own start. Goal <= 1.1. Memory: the largest peak RSS of any run
-# (getrusage in the run, result.json) and of the engine itself (/usr/bin/time).
+# polling, its own start. Goal <= 1.1. Memory: the peak RSS of every run (getrusage
+# in the run, result.json) and of the engine itself (it prints its own at the end).
 #   tests/bench/sweep_overhead.sh TAUQ OUT_DIR RUNS J
 set -euo pipefail
 tauq=$1 out=$2 runs=$3 jobs=$4
@@ -18,7 +18,7 @@ sed -e "s|^base: ../scenarios/|base: $root/host/scenarios/|" -e "s|^samples: .*|
 "$tauq" sweep plan "$out/sweep.yaml" -o "$out/dir"
 uptime | tee "$out/load-start.txt"
 start=$(date +%s.%N)
-/usr/bin/time -f "%M" -o "$out/engine_rss_kb" "$tauq" sweep run "$out/dir" --local -j "$jobs" 2>"$out/progress.txt" || true
+"$tauq" sweep run "$out/dir" --local -j "$jobs" 2>"$out/progress.txt" || true
 end=$(date +%s.%N)
 uptime | tee "$out/load-end.txt"
 /usr/bin/python3 - "$out" "$start" "$end" "$jobs" <<'PY'
@@ -32,7 +32,7 @@ for f in glob.glob(os.path.join(out, "dir", "logs", "engine-*.tsv")):
 results = [json.load(open(p)) for p in glob.glob(os.path.join(out, "dir", "results", "*", "result.json"))]
 rss = [r["max_rss_kb"] for r in results]
 sil = sum(r["sil_wall_s"] for r in results)
-engine_rss = int(open(os.path.join(out, "engine_rss_kb")).read().split()[-1])
+engine_rss = int([l for l in open(os.path.join(out, "progress.txt")) if "engine peak RSS" in l][-1].split()[-2])
 s = {"runs": len(results), "jobs": jobs, "wall_s": wall, "sum_single_run_s": sum(child),
      "sum_sil_loop_s": sil, "overhead": wall / (sum(child) / jobs),
      "max_run_rss_kb": max(rss), "min_run_rss_kb": min(rss), "engine_rss_kb": engine_rss,

@@ -13,17 +13,7 @@ set -euo pipefail
 NAME=test_tauq_sweep
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
 
-cat >"$tmp/base.yaml" <<'YAML'
-robot: rrr3
-duration_s: 0.3
-scalar: double
-initial: {q: [0, 0.3, -0.3]}
-controller: {kind: pd_gravity, kp: 4000, kd: 400}
-reference: {kind: step, q: [0.05, 0.35, -0.25]}
-sensors: {kind: ideal}
-expect:
-  max_joint_error_rad: {max: 0.06}
-YAML
+cp "$root/tests/cli/sweep_short_rrr3.yaml" "$tmp/base.yaml"
 cat >"$tmp/tiny.yaml" <<'YAML'
 name: tiny
 base: base.yaml
@@ -40,6 +30,7 @@ parameters:
     log_uniform: [0.01, 1]
 expect:
   rms_joint_error_rad: {max: 0.028}
+  peak_torque_nm: {max: 1000}
 YAML
 
 # --- plan: deterministic, 2 grid points x 3 samples
@@ -66,8 +57,8 @@ for r in v:
 assert len({tuple(r[1:]) for r in v}) == 3
 assert [r[1:] for r in c["values"]] != [r[1:] for r in v]
 print("kd grid %s; masses %s" % ([r[0] for r in v], [round(x, 4) for x in v[0][1:4]]))' "$tmp"
-grep -q "kd: 400" "$tmp/a/runs/4.yaml" && grep -q "rms_joint_error_rad" "$tmp/a/runs/4.yaml" &&
-    ! grep -q "max_joint_error_rad" "$tmp/a/runs/4.yaml" &&
+grep -q "kd: 400" "$tmp/a/runs/4.yaml" && grep -q "peak_torque_nm" "$tmp/a/runs/4.yaml" &&
+    ! grep -q "peak_torque_nm" "$tmp/base.yaml" &&
     pass "run file: the grid value, the sweep's expect: replaces the scenario's" || fail "runs/4.yaml" "$(cat "$tmp/a/runs/4.yaml")"
 expect_ok "a run file is a scenario" scenario check "$tmp/a/runs/5.yaml" && pass "tauq scenario check runs/5.yaml"
 

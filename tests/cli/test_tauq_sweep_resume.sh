@@ -12,17 +12,7 @@ set -euo pipefail
 NAME=test_tauq_sweep_resume
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
 
-cat >"$tmp/base.yaml" <<'YAML'
-robot: rrr3
-duration_s: 0.3
-scalar: double
-initial: {q: [0, 0.3, -0.3]}
-controller: {kind: pd_gravity, kp: 4000, kd: 400}
-reference: {kind: step, q: [0.05, 0.35, -0.25]}
-sensors: {kind: ideal}
-expect:
-  rms_joint_error_rad: {max: 0.028}
-YAML
+cp "$root/tests/cli/sweep_short_rrr3.yaml" "$tmp/base.yaml"
 cat >"$tmp/resume.yaml" <<'YAML'
 name: resume
 base: base.yaml

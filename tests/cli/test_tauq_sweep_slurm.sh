@@ -87,17 +87,7 @@ done
 [ "$idle" = idle ] || skip "the node did not come up (sinfo: '$idle'): $(tail -3 "$s/log/slurmctld.log" "$s/log/slurmd.log" | tr '\n' ' ')"
 pass "munged, slurmctld and slurmd up on $host (ports $base_port, $((base_port + 1)))"
 
-cat >"$tmp/base.yaml" <<'YAML'
-robot: rrr3
-duration_s: 0.2
-scalar: double
-initial: {q: [0, 0.3, -0.3]}
-controller: {kind: pd_gravity, kp: 400, kd: 40}
-reference: {kind: step, q: [0.05, 0.35, -0.25]}
-sensors: {kind: ideal}
-expect:
-  rms_joint_error_rad: {max: 0.02}
-YAML
+cp "$root/tests/cli/sweep_short_rrr3.yaml" "$tmp/base.yaml"
 cat >"$tmp/s.yaml" <<'YAML'
 name: slurmed
 base: base.yaml
