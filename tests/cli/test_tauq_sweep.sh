@@ -117,6 +117,13 @@ if expect_done "parallel" sweep parallel "$tmp/b" -j 2 -- --line-buffer; then
 fi
 expect_done "parallel again" sweep parallel "$tmp/b" -j 2 && [ "$(tail -n +2 "$tmp/b/parallel.joblog" | wc -l)" = 6 ] &&
     pass "parallel again: --resume-failed reran nothing"
+# GNU Parallel's own {#} (1-based, as $PARALLEL_SEQ) picks the index when none is given.
+set +e
+(cd "$tmp" && parallel -j 2 -N0 "$tauq" sweep run "$tmp/c" ::: $(seq 6)) >"$tmp/out" 2>"$tmp/err"
+prc=$?
+set -e
+[ "$prc" = 0 ] && [ "$(ls "$tmp/c/results" | grep -c '^[0-9]')" = 6 ] && [ "$(grep -c '^run [0-5]: ' "$tmp/out")" = 6 ] &&
+    pass "parallel -N0 ... sweep run DIR ::: 1..6: {#} ran indices 0..5" || fail "parallel with {#}" "$(cat "$tmp/out" "$tmp/err")"
 check_py "parallel and local give the same metrics" '
 import json, sys
 for i in range(6):
