@@ -1,6 +1,9 @@
 // `tauq model`: see model_command.hpp.
 #include "host/cli/model_command.hpp"
+
 #include "host/cli/number_list.hpp"
+#include "host/dof_dispatch.hpp"
+#include "host/scenario/scenario_loader.hpp"
 #include "host/sil/json.hpp"
 
 // Before any Eigen header: the firmware's Eigen configuration (EIGEN_NO_MALLOC,
@@ -242,15 +245,6 @@ std::string help_footer() {
 
 // ---------------------------------------------------------------------------
 
-const char* scalar_name(Scalar s) {
-    switch (s) {
-        case Scalar::kDouble: return "double";
-        case Scalar::kFloat: return "float";
-        case Scalar::kFixed: return "fixed";
-    }
-    return "?";
-}
-
 Scalar parse_scalar(const std::string& name) {
     for (Scalar s : {Scalar::kDouble, Scalar::kFloat, Scalar::kFixed}) {
         if (name == scalar_name(s)) return s;
@@ -258,10 +252,7 @@ Scalar parse_scalar(const std::string& name) {
     throw InputError("--scalar: '" + name + "' is not one of double, float, fixed");
 }
 
-const std::vector<std::string>& builtin_robots() {
-    static const std::vector<std::string> names{"rrr3", "planar2", "rprp4", "omni3", "iiwa14"};
-    return names;
-}
+const std::vector<std::string>& builtin_robots() { return scenario::builtin_robot_names(); }
 
 std::string robots_dir() {
     if (const char* env = std::getenv("TAUQ_ROBOTS_DIR"); env != nullptr && *env != '\0') return env;
@@ -336,18 +327,9 @@ ModelReport compute_model(const plant::Chain& chain, const std::vector<double>& 
     r.qd = qd;
     r.qdd = qdd;
     for (int a = 0; a < 3; ++a) r.gravity_vector[a] = chain.gravity[a];
-    switch (chain.dof()) {
-        case 1: compute_n<1>(chain, q, qd, qdd, scalar, r); break;
-        case 2: compute_n<2>(chain, q, qd, qdd, scalar, r); break;
-        case 3: compute_n<3>(chain, q, qd, qdd, scalar, r); break;
-        case 4: compute_n<4>(chain, q, qd, qdd, scalar, r); break;
-        case 5: compute_n<5>(chain, q, qd, qdd, scalar, r); break;
-        case 6: compute_n<6>(chain, q, qd, qdd, scalar, r); break;
-        case 7: compute_n<7>(chain, q, qd, qdd, scalar, r); break;
-        default:
-            throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
-                                    " movable joints; the model supports 1.." + std::to_string(plant::kMaxJoints));
-    }
+    if (!with_dof(AnyDof{}, chain.dof(), [&](auto dof) { compute_n<decltype(dof)::value>(chain, q, qd, qdd, scalar, r); }))
+        throw plant::ModelError("robot '" + chain.name + "' has " + std::to_string(chain.dof()) +
+                                " movable joints; the model supports " + dof_list(AnyDof{}));
     return r;
 }
 
