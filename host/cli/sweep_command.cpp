@@ -166,7 +166,7 @@ void run_one(const sweep::SweepDir& d, long i) {
     std::vector<std::string> failures;
     double sil_wall = 0;
     try {
-        const runner::SilResult r = runner::run_sil(sc, sc.scalar);
+        const runner::RunResult r = runner::run_sil(sc, sc.scalar);
         sil_wall = r.info.wall_time_s;
         const sil::RunMetrics m = sil::compute_metrics(r.log, r.info);
         m.write_metrics_json((tmp / "metrics.json").string());
