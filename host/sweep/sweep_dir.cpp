@@ -28,6 +28,17 @@ std::string read_text(const std::string& path) {
     return s.str();
 }
 
+// A run that died by SIGKILL stays a zombie until someone reaps it (in a
+// container, PID 1 may never do so): kill(pid, 0) still succeeds on it.
+bool process_alive(pid_t pid) {
+    if (kill(pid, 0) != 0 && errno != EPERM) return false;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) return true;  // no /proc: trust kill()
+    const size_t close = line.rfind(')');       // "pid (comm) state ..."
+    return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';
+}
+
 // The value as the manifest wrote it (number or quoted string).
 std::string json_text(const sil::JsonValue& v) {
     if (v.kind == sil::JsonValue::Kind::kNumber) return number_text(v.number);
@@ -137,7 +148,7 @@ int remove_stale_temporaries(const SweepDir& d) {
         const size_t at = name.rfind(mine);
         if (name.rfind(".tmp-", 0) != 0 || at == std::string::npos) continue;  // another host's: not ours to judge
         const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + mine.size()));
-        if (pid > 0 && (kill(pid, 0) == 0 || errno == EPERM)) continue;  // still running
+        if (pid > 0 && process_alive(pid)) continue;  // still running
         fs::remove_all(e.path(), ec);
         ++n;
     }
