@@ -27,16 +27,11 @@ using proto::Message;
 using proto::MsgType;
 
 // SilBoard (host/runner/sil_board.hpp) with a tick cost, a deadline and a stack depth.
-struct TestBoard {
-    runner::MailboxBackend* mailbox;
+struct TestBoard : runner::SilBoard {
     bool late = false;  // every tick overruns its period
     int starts = 0;
     uint32_t started_rate = 0;
     void start(uint32_t rate) { ++starts, started_rate = rate; }
-    void deliver(const proto::Sensor& s) {
-        mailbox->box.deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, s.n,
-                             (s.status & proto::kSensorEncoderFault) == 0);
-    }
     template <typename F>
     uint32_t timed(F&& f) {
         f();
@@ -45,7 +40,6 @@ struct TestBoard {
     bool over_deadline(uint32_t counts) const { return counts > 1000; }
     uint16_t tick_cost(uint32_t counts) const { return static_cast<uint16_t>(counts); }
     uint32_t stack_bytes() const { return 1234; }
-    hal::LockstepMailbox::Actuation actuation() const { return mailbox->box.actuation(); }
 };
 
 struct Pipe final : hal::sil::Link {
@@ -64,7 +58,7 @@ struct Pipe final : hal::sil::Link {
 
 struct Rig {
     runner::MailboxBackend mailbox{3};
-    TestBoard board{&mailbox};
+    TestBoard board{{&mailbox}};
     Pipe pipe;
     proto::Endpoint fw, host;
     app::ControlLoop<fx::q16, 3, TestBoard> loop{robots::rrr3::kParamsQ16, 0xABCD, fw, board};
