@@ -120,10 +120,8 @@ struct Body {
 
 class Loader {
 public:
-    Loader(std::string path, const urdf::ModelInterface& model) : path_(std::move(path)), model_(model) {
-        std::ifstream in(path_, std::ios::binary);
-        text_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+    Loader(std::string path, std::string text, const urdf::ModelInterface& model)
+        : path_(std::move(path)), model_(model), text_(std::move(text)) {}
 
     Chain run(const std::string& base_name, const std::string& ee_name) {
         check_connected();
@@ -382,22 +380,80 @@ private:
     std::string text_;  // the file, for line numbers
 };
 
+// Offset of the first byte that is not well-formed UTF-8 text (RFC 3629; a NUL
+// counts as not text), or npos. urdfdom's tinyxml 2.6.2 steps over a character
+// by its lead byte's length without looking for the end: a truncated character
+// at the end of the file makes it read past its buffer (found by fuzz_urdf).
+size_t first_non_utf8(const std::string& s) {
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == 0) return i;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        // Continuation bytes after the lead byte, and the first one's range
+        // (which excludes overlong forms, surrogates and code points > U+10FFFF).
+        size_t more = 0;
+        unsigned lo = 0x80, hi = 0xBF;
+        if (c >= 0xC2 && c <= 0xDF) {
+            more = 1;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            more = 2;
+            if (c == 0xE0) lo = 0xA0;
+            if (c == 0xED) hi = 0x9F;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            more = 3;
+            if (c == 0xF0) lo = 0x90;
+            if (c == 0xF4) hi = 0x8F;
+        } else {
+            return i;
+        }
+        if (i + more >= s.size()) return i;
+        for (size_t k = 1; k <= more; ++k) {
+            const unsigned b = static_cast<unsigned char>(s[i + k]);
+            if (b < lo || b > hi) return i;
+            lo = 0x80, hi = 0xBF;
+        }
+        i += more + 1;
+    }
+    return std::string::npos;
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ModelError(path + ": cannot open the file");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t bad = first_non_utf8(text);
+    if (bad != std::string::npos) {
+        const size_t newline = bad == 0 ? std::string::npos : text.rfind('\n', bad - 1);
+        const size_t column = bad - (newline == std::string::npos ? 0 : newline + 1) + 1;
+        const size_t line = static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n')) + 1;
+        std::ostringstream byte;
+        byte << "0x" << std::hex << std::uppercase << std::setw(2) << std::setfill('0')
+             << static_cast<unsigned>(static_cast<unsigned char>(text[bad]));
+        throw ModelError(path + ":" + std::to_string(line) + ": column " + std::to_string(column) + ": byte " +
+                         byte.str() + (text[bad] == 0 ? " (NUL)" : "") + " is not UTF-8 text (a URDF is UTF-8 XML)");
+    }
+    return text;
+}
+
 }  // namespace
 
 Chain load_chain(const std::string& urdf_path, const std::string& base_link, const std::string& ee_link) {
     std::error_code ec;
     if (!std::filesystem::exists(urdf_path, ec)) throw ModelError(urdf_path + ": no such file");
     if (!std::filesystem::is_regular_file(urdf_path, ec)) throw ModelError(urdf_path + ": not a regular file");
-    if (!std::ifstream(urdf_path)) throw ModelError(urdf_path + ": cannot open the file");
+    std::string text = read_text(urdf_path);
     urdf::ModelInterfaceSharedPtr model;
     try {
-        model = urdf::parseURDFFile(urdf_path);
+        model = urdf::parseURDF(text);
     } catch (const std::exception& e) {
         throw ModelError(urdf_path + ": not a valid URDF (" + e.what() + ")");
     }
     // urdfdom has already said why on stderr (console_bridge).
     if (!model) throw ModelError(urdf_path + ": not a valid URDF (see urdfdom's message above)");
-    return Loader(urdf_path, *model).run(base_link, ee_link);
+    return Loader(urdf_path, std::move(text), *model).run(base_link, ee_link);
 }
 
 }  // namespace tauq::plant

@@ -57,7 +57,7 @@ public:
         path_ = name;
         FILE* f = fdopen(fd, "w");
         assert_non_null(f);
-        assert_int_equal(std::fputs(xml.c_str(), f) >= 0, 1);
+        assert_int_equal(std::fwrite(xml.data(), 1, xml.size(), f), xml.size());
         assert_int_equal(std::fclose(f), 0);
     }
     ~TempUrdf() { std::remove(path_.c_str()); }
@@ -319,6 +319,23 @@ void test_error_file(void**) {
     expect_error("<robot name=\"x\"><link name=\"a\"/><link name=\"b\"/></robot>", {"not a valid URDF"});  // 2 roots
 }
 
+// Only UTF-8 text reaches urdfdom (its tinyxml reads past a truncated
+// character at the end of its buffer): the first bad byte, by line and column.
+void test_error_not_utf8(void**) {
+    const std::string ok = two_revolute();
+    const std::string last_line = ":" + std::to_string(std::count(ok.begin(), ok.end(), '\n') + 2) + ": column 6: ";
+    expect_error(ok + "\n<!-- \xF0", {(last_line + "byte 0xF0 is not UTF-8 text").c_str()});  // cut off at the end
+    expect_error("<robot name=\"a\xC3\">", {":1: column 15: byte 0xC3 is not UTF-8 text"});  // lead byte, no continuation
+    expect_error("<robot name=\"\x80\"/>", {":1: column 14: byte 0x80"});                    // stray continuation
+    expect_error("<robot name=\"\xC0\xAF\"/>", {":1: column 14: byte 0xC0"});               // overlong '/'
+    expect_error("<robot name=\"\xED\xA0\x80\"/>", {":1: column 14: byte 0xED"});          // a surrogate
+    expect_error("<robot name=\"\xF4\x90\x80\x80\"/>", {":1: column 14: byte 0xF4"});     // above U+10FFFF
+    expect_error(std::string("<robot name=\"a\"/>\n\n\0", 21), {":3: column 1: byte 0x00 (NUL)"});
+    // Well-formed multi-byte text (2, 3 and 4 bytes) is accepted.
+    const plant::Chain c = load(ok + "<!-- \xC3\xA9 \xE2\x80\x94 \xF0\x9F\xA4\x96 -->\n");
+    assert_int_equal(c.dof(), 2);
+}
+
 void test_error_structure(void**) {
     const std::string fork =
         robot(link("base", "") + link("l1") + link("a") + link("b") + joint("j1", "revolute", "base", "l1") +
@@ -548,6 +565,7 @@ int main() {
         cmocka_unit_test(test_two_link_every_field), cmocka_unit_test(test_continuous_is_revolute_with_wide_limits),
         cmocka_unit_test(test_fixed_joints_fold),    cmocka_unit_test(test_fixed_between_movable),
         cmocka_unit_test(test_rpy_rotated_inertia),  cmocka_unit_test(test_error_file),
+        cmocka_unit_test(test_error_not_utf8),
         cmocka_unit_test(test_error_structure),      cmocka_unit_test(test_error_joint),
         cmocka_unit_test(test_error_inertia),        cmocka_unit_test(test_to_params),
         cmocka_unit_test(test_kdl_planar_fk),        cmocka_unit_test(test_kdl_matches_convention),
