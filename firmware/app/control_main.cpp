@@ -72,8 +72,7 @@ struct Mps2Board {
         hal::mps2::watchdog::start(hal::mps2::watchdog::kClockHz / rate_hz * 50u);
     }
     void deliver(const proto::Sensor& s) {
-        hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N,
-                                     (s.status & proto::kSensorEncoderFault) == 0);
+        hal::mps2::lockstep::deliver(s.counts, s.rates_or_null(), N, s.encoders_ok());
     }
     template <typename F>
     uint32_t timed(F&& f) {

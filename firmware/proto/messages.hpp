@@ -58,6 +58,11 @@ struct Sensor {
     uint8_t n;
     int32_t counts[kMaxJoints];  // encoder counts, multi-turn
     int32_t rates[kMaxJoints];   // raw Q16.16 rad/s (m/s); on the wire only with kSensorHasRates
+
+    // The sample's joint rates, or nullptr if it carries none (the HAL then has no velocity sensor).
+    const int32_t* rates_or_null() const { return (status & kSensorHasRates) != 0 ? rates : nullptr; }
+    // False if the encoders flag the sample invalid.
+    bool encoders_ok() const { return (status & kSensorEncoderFault) == 0; }
 };
 
 // ACTUATOR flags bits: the controller clamped a torque to its limit this

@@ -37,8 +37,7 @@ struct SilBoard {
     MailboxBackend* mailbox;
     void start(uint32_t) {}
     void deliver(const proto::Sensor& s) {
-        mailbox->box.deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, s.n,
-                             (s.status & proto::kSensorEncoderFault) == 0);
+        mailbox->box.deliver(s.counts, s.rates_or_null(), s.n, s.encoders_ok());
     }
     template <typename F>
     uint32_t timed(F&& f) {

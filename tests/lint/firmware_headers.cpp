@@ -68,7 +68,7 @@ template class Application<fx::q16, 3>;
 struct LintBoard {
     hal::LockstepMailbox box;
     void start(uint32_t) {}
-    void deliver(const proto::Sensor& s) { box.deliver(s.counts, s.rates, s.n, true); }
+    void deliver(const proto::Sensor& s) { box.deliver(s.counts, s.rates_or_null(), s.n, s.encoders_ok()); }
     template <typename F>
     uint32_t timed(F&& f) {
         f();
