@@ -490,7 +490,7 @@ private:
         const Vec q = vec(x.q1);
         traj::JointLimits<S, N> lim;
         if (!joint_profile(x.profile) || x.duration_ticks < 0 || !inside_limits(q)) return proto::Error::kBadValue;
-        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        if (!read_limits(x.limits, lim)) return proto::Error::kLimitOutOfRange;
         return reference_.stage_joint_move(static_cast<traj::ProfileKind>(x.profile),
                                            static_cast<traj::Tick>(x.duration_ticks), q, lim)
                    ? proto::Error::kNone
@@ -515,7 +515,7 @@ private:
     proto::Error stage_reference(const proto::trajectory::WaypointsBegin& x) {
         traj::JointLimits<S, N> lim;
         if (!joint_profile(x.profile) || x.start_hold_ticks < 0) return proto::Error::kBadValue;
-        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        if (!read_limits(x.limits, lim)) return proto::Error::kLimitOutOfRange;
         return reference_.stage_waypoints_begin(static_cast<traj::ProfileKind>(x.profile),
                                                 static_cast<traj::Tick>(x.start_hold_ticks), lim)
                    ? proto::Error::kNone

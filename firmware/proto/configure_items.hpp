@@ -23,7 +23,7 @@ struct JointVector {
         static constexpr const char* kName = name;                                  \
         static constexpr const char* kDoc = doc;                                    \
         template <class W>                                                          \
-        void fields(W& w) {                                                         \
+        constexpr void fields(W& w) {                                                         \
             w.joints({name, rep, unit}, v);                                         \
         }                                                                           \
     }
@@ -36,7 +36,7 @@ struct JointVector {
         static constexpr const char* kDoc = doc;                                 \
         int32_t field;                                                           \
         template <class W>                                                       \
-        void fields(W& w) {                                                      \
+        constexpr void fields(W& w) {                                                      \
             w.one({#field, rep, unit}, field);                                   \
         }                                                                        \
     }
@@ -51,7 +51,7 @@ struct Ticks {
         static constexpr const char* kName = name;                               \
         static constexpr const char* kDoc = doc;                                 \
         template <class W>                                                       \
-        void fields(W& w) {                                                      \
+        constexpr void fields(W& w) {                                                      \
             w.one({"ticks", Rep::kInt, unit}, ticks);                            \
         }                                                                        \
     }
@@ -78,7 +78,7 @@ struct Friction {
         "range or coulomb / band does not fit Q16.16";
     int32_t on, viscous[kMaxJoints], coulomb[kMaxJoints], offset[kMaxJoints], band[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"on", Rep::kInt, "0 off (the other values ignored), 1 on"}, on);
         w.joints({"viscous", Rep::kQ16, "N·m·s/rad (N·s/m), >= 0"}, viscous);
         w.joints({"coulomb", Rep::kQ16, "N·m (N), >= 0"}, coulomb);
@@ -96,7 +96,7 @@ struct Sensors {
     static constexpr const char* kDoc = "joint-rate source and the rate filter's cutoff (below rate/2); only in BOOT/IDLE/STOPPED";
     int32_t mode, cutoff_hz;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"mode", Rep::kInt, "0 encoders (filtered difference), 1 ideal (the plant's rates)"}, mode);
         w.one({"cutoff_hz", Rep::kQ16, "Hz"}, cutoff_hz);
     }
@@ -117,7 +117,7 @@ struct TaskKp : TaskGains<30> {
         "3 (position) or 6 (position, orientation) values; the task-space kinematic controllers and CLIK use the "
         "first as their task gain (1/s)";
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.three_or_six({"kp", Rep::kQ16, "1/s² (impedance: N/m)"}, v, count);
     }
 };
@@ -125,7 +125,7 @@ struct TaskKd : TaskGains<31> {
     static constexpr const char* kName = "task_kd";
     static constexpr const char* kDoc = "3 or 6 values, as task_kp";
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.three_or_six({"kd", Rep::kQ16, "1/s (impedance: N·s/m)"}, v, count);
     }
 };
@@ -137,7 +137,7 @@ struct TaskMd {
     static constexpr const char* kDoc = "impedance: desired apparent mass per axis";
     int32_t md[3];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.three({"md", Rep::kQ16, "kg"}, md);
     }
 };
@@ -152,7 +152,7 @@ struct TaskDamping {
         "the damped-pseudoinverse schedule of control/damped_pinv.hpp (default 0.02, 0.05, 0.001; 0x46 if invalid)";
     int32_t w0, lambda_max, lambda_min;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"w0", Rep::kQ16, "manipulability threshold"}, w0);
         w.one({"lambda_max", Rep::kQ16, "damping"}, lambda_max);
         w.one({"lambda_min", Rep::kQ16, "damping"}, lambda_min);
@@ -171,7 +171,7 @@ struct Controller {
         "0x46 if the controller refuses the gains";
     int32_t kind, variant, anti_windup;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"kind", Rep::kInt, "a controller kind"}, kind);
         w.one({"variant", Rep::kInt, "computed torque: 0 full, 1 gravity only, 2 decentralized; IK: 0 open loop, 1 CLIK; "
                                      "task-space: 0 Jᵀ, 1 J⁺, 2 damped J⁺, 3 null space"},
@@ -198,7 +198,7 @@ struct LimitEncoderStuck : Ticks {
     static constexpr const char* kDoc = "frozen counts allowed while |q̇_des| > speed; default rate / 50, velocity / 20";
     int32_t speed[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"ticks", Rep::kInt, "ticks, >= 0"}, ticks);
         w.joints({"speed", Rep::kQ16, "rad/s (m/s), >= 0"}, speed);
     }

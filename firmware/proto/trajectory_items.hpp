@@ -13,11 +13,11 @@ namespace tauq::proto::trajectory {
 
 constexpr const char* kProfileValues = "0 trapezoid, 1 cubic, 2 quintic, 3 S-curve (joint moves only)";
 
-// Move limits of the joint generators, each > 0.
+// Move limits of the joint generators, each > 0 (the last fields of a joint move and a waypoint list).
 struct MoveLimits {
     int32_t vmax[kMaxJoints], amax[kMaxJoints], jmax[kMaxJoints];
     template <class W>
-    void limit_fields(W& w) {
+    constexpr void fields(W& w) {
         w.joints({"vmax", Rep::kQ16, "rad/s (m/s), > 0"}, vmax);
         w.joints({"amax", Rep::kQ16, "rad/s² (m/s²), > 0"}, amax);
         w.joints({"jmax", Rep::kQ16, "rad/s³ (m/s³), > 0"}, jmax);
@@ -30,21 +30,22 @@ struct Hold {
     static constexpr const char* kDoc = "step to q (inside the joint limits) and hold it";
     int32_t q[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.joints({"q", Rep::kQ16, "rad (m)"}, q);
     }
 };
-struct JointMove : MoveLimits {
+struct JointMove {
     static constexpr uint8_t kKind = 2;
     static constexpr const char* kName = "joint_move";
     static constexpr const char* kDoc = "a synchronised point-to-point move to q1 (0x45 if it cannot be planned)";
     int32_t profile, duration_ticks, q1[kMaxJoints];
+    MoveLimits limits;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"profile", Rep::kInt, kProfileValues}, profile);
         w.one({"duration", Rep::kInt, "ticks (0: minimum time)"}, duration_ticks);
         w.joints({"q1", Rep::kQ16, "rad (m)"}, q1);
-        limit_fields(w);
+        limits.fields(w);
     }
 };
 struct Sinusoid {
@@ -53,23 +54,24 @@ struct Sinusoid {
     static constexpr const char* kDoc = "q = offset + amplitude sin(2π f t + phase), inside the joint limits";
     int32_t offset[kMaxJoints], amplitude[kMaxJoints], freq_hz[kMaxJoints], phase[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.joints({"offset", Rep::kQ16, "rad (m)"}, offset);
         w.joints({"amplitude", Rep::kQ16, "rad (m)"}, amplitude);
         w.joints({"freq_hz", Rep::kQ16, "Hz"}, freq_hz);
         w.joints({"phase", Rep::kQ16, "rad"}, phase);
     }
 };
-struct WaypointsBegin : MoveLimits {
+struct WaypointsBegin {
     static constexpr uint8_t kKind = 4;
     static constexpr const char* kName = "waypoints";
     static constexpr const char* kDoc = "begins a waypoint list; point 0 is the arm's position at START";
     int32_t profile, start_hold_ticks;
+    MoveLimits limits;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"profile", Rep::kInt, kProfileValues}, profile);
         w.one({"start_hold", Rep::kInt, "ticks"}, start_hold_ticks);
-        limit_fields(w);
+        limits.fields(w);
     }
 };
 struct Waypoint {
@@ -78,7 +80,7 @@ struct Waypoint {
     static constexpr const char* kDoc = "one more point (at most 15)";
     int32_t hold_ticks, duration_ticks, q[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"hold", Rep::kInt, "ticks"}, hold_ticks);
         w.one({"duration", Rep::kInt, "ticks (0: minimum time)"}, duration_ticks);
         w.joints({"q", Rep::kQ16, "rad (m)"}, q);
@@ -89,7 +91,7 @@ struct WaypointsEnd {
     static constexpr const char* kName = "waypoints_end";
     static constexpr const char* kDoc = "plans the staged points from the current position (0x45 if a segment cannot be planned)";
     template <class W>
-    void fields(W&) {}
+    constexpr void fields(W&) {}
 };
 struct StartDelay {
     static constexpr uint8_t kKind = 7;
@@ -97,7 +99,7 @@ struct StartDelay {
     static constexpr const char* kDoc = "hold the start position this long before the reference begins";
     int32_t ticks;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"ticks", Rep::kInt, "ticks, >= 0"}, ticks);
     }
 };
@@ -108,7 +110,7 @@ struct EeHold {
     static constexpr const char* kDoc = "step to an end-effector position and hold it";
     int32_t x[3];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.three({"x", Rep::kQ16, "m"}, x);
     }
 };
@@ -116,7 +118,7 @@ struct EeHold {
 struct PathProfile {
     int32_t profile, duration_ticks, accel_ticks, amax;
     template <class W>
-    void profile_fields(W& w) {
+    constexpr void profile_fields(W& w) {
         w.one({"profile", Rep::kInt, "0 trapezoid, 1 cubic, 2 quintic"}, profile);
         w.one({"duration", Rep::kInt, "ticks, > 0"}, duration_ticks);
         w.one({"accel", Rep::kInt, "ticks (trapezoid; 0: from amax)"}, accel_ticks);
@@ -129,7 +131,7 @@ struct Line : PathProfile {
     static constexpr const char* kDoc = "a straight line from the start position";
     int32_t to[3];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         profile_fields(w);
         w.three({"to", Rep::kQ16, "m"}, to);
     }
@@ -140,7 +142,7 @@ struct Circle : PathProfile {
     static constexpr const char* kDoc = "a circle through the start position";
     int32_t radius, centre[3], normal[3];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         profile_fields(w);
         w.one({"radius", Rep::kQ16, "m (0: centre and normal given)"}, radius);
         w.three({"centre", Rep::kQ16, "m"}, centre);
@@ -157,7 +159,7 @@ struct FourierBegin {
     static constexpr const char* kDoc = "begins a Fourier series (traj/fourier.hpp, docs/identification.md); its harmonics follow";
     int32_t period_ticks, harmonics, q0[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"period", Rep::kInt, "ticks, > 1"}, period_ticks);
         w.one({"harmonics", Rep::kInt, "L, 1..6"}, harmonics);
         w.joints({"q0", Rep::kQ16, "rad (m)"}, q0);
@@ -171,7 +173,7 @@ struct FourierHarmonic {
         "(0x41 if it leaves them, as a sinusoid: that harmonic must be sent again)";
     int32_t l, a[kMaxJoints], b[kMaxJoints];
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.one({"l", Rep::kInt, "harmonic index 0..L-1 (frequency (l + 1) / period)"}, l);
         w.joints({"a", Rep::kQ16, "rad/s (m/s)"}, a);
         w.joints({"b", Rep::kQ16, "rad/s (m/s)"}, b);

@@ -403,7 +403,7 @@ private:
                 m.profile = profile_index(r.profile);
                 m.duration_ticks = r.duration_s ? ticks_of(*r.duration_s, rate) : 0;
                 joints(r.q, m.q1);
-                move_limits(r.limits, m);
+                move_limits(r.limits, m.limits);
                 traj(m, "joint_move");
                 break;
             }
@@ -411,7 +411,7 @@ private:
                 trj::WaypointsBegin b{};
                 b.profile = profile_index(r.profile);
                 b.start_hold_ticks = ticks_of(r.initial_hold_s, rate);
-                move_limits(r.limits, b);
+                move_limits(r.limits, b.limits);
                 traj(b, "waypoints");
                 for (const scenario::WaypointSpec& p : r.points) {
                     trj::Waypoint w{};

@@ -163,7 +163,7 @@ void test_documented_offsets(void**) {
     trajectory::JointMove m{};
     m.profile = 3;
     m.duration_ticks = 250;
-    for (int j = 0; j < 3; ++j) m.q1[j] = 10 + j, m.vmax[j] = 20 + j, m.amax[j] = 30 + j, m.jmax[j] = 40 + j;
+    for (int j = 0; j < 3; ++j) m.q1[j] = 10 + j, m.limits.vmax[j] = 20 + j, m.limits.amax[j] = 30 + j, m.limits.jmax[j] = 40 + j;
     ParamBlock b{};
     assert_true(encode_item(m, 3, &b));
     const int32_t want[] = {3, 250, 10, 11, 12, 20, 21, 22, 30, 31, 32, 40, 41, 42};
