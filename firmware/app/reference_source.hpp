@@ -87,8 +87,8 @@ public:
     bool stage_waypoints_end(const Vec& q_now) {
         if (!staging_points_ || count_ < 2) return false;
         points_[0].q = q_now;
-        traj::WaypointPath<S, N, kMaxPoints> probe;
-        if (probe.configure(points_, count_, limits_, profile_, rate_) != traj::TrajError::kOk) return false;
+        if (traj::WaypointPath<S, N, kMaxPoints>::check(points_, count_, limits_, profile_, rate_) != traj::TrajError::kOk)
+            return false;
         staging_points_ = false;
         request_ = Kind::kWaypoints;
         return true;
