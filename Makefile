@@ -52,7 +52,7 @@ ARM_ARCH := -mcpu=cortex-m3 -mthumb
 ARM_CXXFLAGS := -std=c++17 -Os -g $(ARM_ARCH) $(WARN) $(INCLUDES) $(FW_RULES) \
 	-DTAUQ_TARGET -DEIGEN_MAX_STATIC_ALIGN_BYTES=0 \
 	-ffunction-sections -fdata-sections -fno-threadsafe-statics -fno-use-cxa-atexit \
-	-fno-unwind-tables -fno-asynchronous-unwind-tables
+	-fno-unwind-tables -fno-asynchronous-unwind-tables -fcallgraph-info=su
 ARM_LDFLAGS := $(ARM_ARCH) -nostartfiles -T hal/mps2-an385/linker.ld -Wl,--gc-sections \
 	--specs=nano.specs
 
@@ -350,13 +350,24 @@ CONTROL_MAIN := firmware/app/control_main.cpp
 CONTROL_ELFS := $(patsubst %,$(TARGET_DIR)/%/tauq-fw.elf,$(ROBOTS))
 CONTROL_OBJS := $(call obj,$(TARGET_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC))
 firmware: $(CONTROL_ELFS)  # (the rule above is read before CONTROL_ELFS is set)
+# The board's RAM is 16 KiB: the control images reserve this much of it for
+# the stack (linker symbol _min_stack_size); check:target.budget holds it
+# against each image's worst-case call path (docs/performance.md, "Budget").
+CONTROL_STACK_RESERVE := 4608
+# Each object's call graph with its stack frames (-fcallgraph-info=su), which
+# check:target.budget reads; made with the object (an older object has none).
+CONTROL_CIS := $(CONTROL_OBJS:.o=.ci)
+$(TARGET_DIR)/%.ci: %.cpp $(GENERATED) | $(DEPS_STAMP)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -MMD -MP -c $< -o $(@:.ci=.o)
 
-$(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+$(TARGET_DIR)/%/control_main.o $(TARGET_DIR)/%/control_main.ci: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $(TARGET_DIR)/$*/control_main.o
 
-$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
-	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) $(TARGET_DIR)/%/control_main.ci $(CONTROL_CIS) \
+		hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,--defsym=_min_stack_size=$(CONTROL_STACK_RESERVE) -Wl,-Map=$(@:.elf=.map) \
+		$(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 	@tests/target/check_image_symbols.sh $(ARM_NM) $@
 
@@ -574,7 +585,8 @@ TEST_ENTRIES := \
 	check:lint:"tests/lint/run_lint.sh $(GEN)" \
 	check:valgrind.sil:"$(VALGRIND_CMD)" \
 	check:bench.report:"python3 tests/bench/test_bench_report.py" \
-	check:protocol.doc:"tests/tools/protocol_doc.sh $(GEN_PROTOCOL_DOC) docs/protocol.md"
+	check:protocol.doc:"tests/tools/protocol_doc.sh $(GEN_PROTOCOL_DOC) docs/protocol.md" \
+	check:target.budget:"tests/target/check_budget.py --size $(ARM_SIZE) --nm $(ARM_NM) $(CONTROL_ELFS)"
 
 test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(WATCHDOG_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)

@@ -15,8 +15,10 @@ MEMORY
 
 /* Full-descending stack starting at the top of RAM. */
 _estack = ORIGIN(RAM) + LENGTH(RAM);
-/* Space that must stay free between .bss and the top of RAM. */
-_min_stack_size = 64K;
+/* Space that must stay free between .bss and the top of RAM. The control
+ * images link with their own reserve (the Makefile's CONTROL_STACK_RESERVE,
+ * which tests/target/check_budget.py holds against the call graph). */
+PROVIDE(_min_stack_size = 64K);
 
 SECTIONS
 {
