@@ -24,6 +24,17 @@
 #define EIGEN_STRONG_INLINE inline __attribute__((always_inline))
 #endif
 
+// On the target, Eigen unrolls copies and coefficient-wise expressions only up
+// to cost 20 (default 110): copies of 7-vectors and 6x7 matrices become loops,
+// -4.3 KB of iiwa14's flash for +0.x % of its tick. Reductions (sums, dot
+// products, the coefficients of products) keep the default's choice, below:
+// a loop adds left to right and the unrolled code in halves, and saturating
+// Q16.16 sums in another order could differ from SIL's (the host's default).
+#if defined(TAUQ_TARGET) && !defined(EIGEN_UNROLLING_LIMIT)
+#define EIGEN_UNROLLING_LIMIT 20
+#define TAUQ_EIGEN_REDUX_UNROLLING_LIMIT 110  // Eigen's default EIGEN_UNROLLING_LIMIT
+#endif
+
 namespace tauq::fx {
 // A failed Eigen assertion (dimension mismatch, forbidden heap use) stops the
 // program: a HardFault on the board, SIGILL on the host.
@@ -143,3 +154,33 @@ struct NumTraits<tauq::fx::Fixed<F>> : GenericNumTraits<tauq::fx::Fixed<F>> {
 };
 
 }  // namespace Eigen
+
+#ifdef TAUQ_EIGEN_REDUX_UNROLLING_LIMIT
+namespace Eigen::internal {
+// A sum or product reduction the lower EIGEN_UNROLLING_LIMIT would make a
+// loop: unrolled as under the default limit (Eigen's own unroller), or the
+// default's loop, so every reduction adds in the host's order.
+template <typename Func, typename Evaluator>
+struct tauq_redux_in_default_order {
+    using Scalar = typename Evaluator::Scalar;
+    template <typename XprType>
+    EIGEN_STRONG_INLINE static Scalar run(const Evaluator& eval, const Func& func, const XprType& xpr) {
+        if constexpr (redux_traits<Func, Evaluator>::Cost <= TAUQ_EIGEN_REDUX_UNROLLING_LIMIT) {
+            return redux_impl<Func, Evaluator, DefaultTraversal, CompleteUnrolling>::run(eval, func, xpr);
+        } else {  // as redux_impl<Func, Evaluator, DefaultTraversal, NoUnrolling>
+            Scalar res = eval.coeffByOuterInner(0, 0);
+            for (Index i = 1; i < xpr.innerSize(); ++i) res = func(res, eval.coeffByOuterInner(0, i));
+            for (Index i = 1; i < xpr.outerSize(); ++i)
+                for (Index j = 0; j < xpr.innerSize(); ++j) res = func(res, eval.coeffByOuterInner(i, j));
+            return res;
+        }
+    }
+};
+template <typename S, typename Evaluator>
+struct redux_impl<scalar_sum_op<S, S>, Evaluator, DefaultTraversal, NoUnrolling>
+    : tauq_redux_in_default_order<scalar_sum_op<S, S>, Evaluator> {};
+template <typename S, typename Evaluator>
+struct redux_impl<scalar_product_op<S, S>, Evaluator, DefaultTraversal, NoUnrolling>
+    : tauq_redux_in_default_order<scalar_product_op<S, S>, Evaluator> {};
+}  // namespace Eigen::internal
+#endif
