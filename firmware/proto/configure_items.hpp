@@ -23,7 +23,7 @@ struct JointVector {
         static constexpr const char* kName = name;                                  \
         static constexpr const char* kDoc = doc;                                    \
         template <class W>                                                          \
-        constexpr void fields(W& w) {                                                         \
+        constexpr void fields(W& w) {                                               \
             w.joints({name, rep, unit}, v);                                         \
         }                                                                           \
     }
@@ -36,7 +36,7 @@ struct JointVector {
         static constexpr const char* kDoc = doc;                                 \
         int32_t field;                                                           \
         template <class W>                                                       \
-        constexpr void fields(W& w) {                                                      \
+        constexpr void fields(W& w) {                                            \
             w.one({#field, rep, unit}, field);                                   \
         }                                                                        \
     }
@@ -51,7 +51,7 @@ struct Ticks {
         static constexpr const char* kName = name;                               \
         static constexpr const char* kDoc = doc;                                 \
         template <class W>                                                       \
-        constexpr void fields(W& w) {                                                      \
+        constexpr void fields(W& w) {                                            \
             w.one({"ticks", Rep::kInt, unit}, ticks);                            \
         }                                                                        \
     }
