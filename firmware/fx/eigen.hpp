@@ -26,7 +26,7 @@
 
 // On the target, Eigen unrolls copies and coefficient-wise expressions only up
 // to cost 20 (default 110): copies of 7-vectors and 6x7 matrices become loops,
-// -4.3 KB of iiwa14's flash for +0.x % of its tick. Reductions (sums, dot
+// -4.4 KB of iiwa14's flash, its os_id tick 0.4 % fewer instructions. Reductions (sums, dot
 // products, the coefficients of products) keep the default's choice, below:
 // a loop adds left to right and the unrolled code in halves, and saturating
 // Q16.16 sums in another order could differ from SIL's (the host's default).
