@@ -26,6 +26,7 @@
 // (tests/unit/test_proto_codec.cpp) checks every item's layout.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <new>
@@ -57,6 +58,7 @@ enum class Width : uint8_t {
 };
 
 // The int32 slots a field takes in its item.
+constexpr std::size_t kSlotBytes = sizeof(int32_t);
 constexpr unsigned slot_count(Width w) {
     return w == Width::kOne ? 1u : w == Width::kThree ? 3u : w == Width::kJoints ? kMaxJoints : 7u;
 }
@@ -121,9 +123,9 @@ constexpr Shape shape_of() {
     item.fields(w);
     return w.shape;
 }
-constexpr unsigned slot_bytes(const Shape& s) {
-    unsigned bytes = 0;
-    for (unsigned i = 0; i < s.fields && i < Shape::kMaxFields; ++i) bytes += 4u * slot_count(s.width[i]);
+constexpr std::size_t slot_bytes(const Shape& s) {
+    std::size_t bytes = 0;
+    for (unsigned i = 0; i < s.fields && i < Shape::kMaxFields; ++i) bytes += kSlotBytes * slot_count(s.width[i]);
     return bytes;
 }
 template <class Item>
@@ -151,10 +153,10 @@ struct ItemShape {
                            : w == Width::kJoints ? n
                                                  : (b.count - at == 6u ? 6u : 3u);
         if (at + k > b.count) return Error::kBadPayload;
-        std::memcpy(item, &b.values[at], 4u * k);
+        std::memcpy(item, &b.values[at], kSlotBytes * k);
         at += k;
-        if (w == Width::kThreeOrSix) item[4u * 6u] = static_cast<unsigned char>(k);  // the count after the 6 slots
-        item += 4u * slot_count(w);
+        if (w == Width::kThreeOrSix) item[kSlotBytes * 6] = static_cast<unsigned char>(k);  // the count after the 6 slots
+        item += kSlotBytes * slot_count(w);
     }
     return at == b.count ? Error::kNone : Error::kBadPayload;
 }
