@@ -13,8 +13,10 @@ For each image (its linker map ELF.map beside it, its objects compiled with
           for every exception handler in the image, its deepest path and the
           32 B the core stacks on entry (all of them nesting: an upper bound)
 
-and fails, naming the image and the figure, if flash > 65536, RAM > 16384 or
-stack > the reserve (the reserve would not hold the program). The call graph
+and fails, naming the image and the figure, if flash > 65536, RAM > 16384
+or stack > the reserve (the reserve would not hold the program). Run it
+where the images were linked (the repository root: the map's object paths
+are relative to it). The call graph
 must be complete: recursion, an indirect call or a callee with no stack figure
 (other than the C library's leaf routines below) fails too. Exit 0 all within,
 1 over budget, 2 bad input.
