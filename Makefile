@@ -207,6 +207,7 @@ help:
 	@echo "               and $(OUT)/report.html (figures, replays, comparisons)"
 	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
 	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
+	@echo "make hil-bench HIL figures: two seeds in real time against QEMU at 1000/500/250 Hz (docs/hil.md)"
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
@@ -370,6 +371,12 @@ PIL_FAULT_SCENARIOS := host/scenarios/faults/rrr3_encoder_dropout.yaml host/scen
 PIL_DURATION ?=
 pil: $(TAUQ) $(CONTROL_ELFS)
 	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(if $(PIL_DURATION),--duration $(PIL_DURATION)) --out $(OUT)/pil host/scenarios/*.yaml
+
+# HIL figures (docs/hil.md), not in CI: two seeds whole-duration at 1000, 500
+# and 250 Hz through `tauq hil --qemu-board mps2-an385`, against SIL.
+.PHONY: hil-bench
+hil-bench: $(TAUQ) $(CONTROL_ELFS)
+	@/usr/bin/python3 tests/target/hil_bench.py $(CURDIR)/$(TAUQ) $(OUT)/hil-bench
 
 # QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
 # drives the image once gdb continues; without, UART0 is on stdio and
@@ -562,6 +569,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \
 	check:cli.tauq_replay:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_replay.sh" \
 	check:cli.tauq_pil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_pil.sh" \
+	check:cli.tauq_hil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
 	check:watchdog.qemu:"tests/target/expect_trap.sh $(WATCHDOG_ELF) 'kicked 20 times' 'watchdog: the main loop stopped kicking; power stage off, brake on'" \

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "host/cli/gains_command.hpp"
+#include "host/cli/hil_command.hpp"
 #include "host/cli/identify_command.hpp"
 #include "host/cli/model_command.hpp"
 #include "host/cli/plot_command.hpp"
@@ -43,6 +44,7 @@ void add_commands(CLI::App& app) {
     tauq::cli::add_scenario_command(app);
     tauq::cli::add_sil_command(app);
     tauq::cli::add_pil_command(app);
+    tauq::cli::add_hil_command(app);
     tauq::cli::add_suite_command(app);
     tauq::cli::add_sweep_command(app);
     tauq::cli::add_plot_command(app);

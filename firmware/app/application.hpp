@@ -396,6 +396,8 @@ private:
         telemetry_every_ = static_cast<uint32_t>(x.every);
         return proto::Error::kNone;
     }
+    // The control loop answers it (app/control_loop.hpp): an application alone has no timer.
+    proto::Error apply(const proto::config::Timing&) { return proto::Error::kUnknownKind; }
     proto::Error apply(const proto::config::Controller& x) {
         if (!staging_allowed()) return proto::Error::kBadState;
         for (int32_t v : {x.kind, x.variant, x.anti_windup})

@@ -15,6 +15,15 @@
 // loss) and a sample that did not advance is NACKed; the board times each
 // tick against the control period (deadline).
 //
+// Free-running (CONFIGURE timing 1, docs/hil.md): the board's periodic timer
+// interrupt at the HELLO rate starts each period; the first pass of the loop
+// after it runs the tick on the newest SENSOR sample received (a SENSOR frame
+// only replaces the waiting sample), answers ACTUATOR (kActuatorStaleSample
+// when no new sample came) and TELEMETRY. Periods are counted from the first
+// sample after the switch. A period with no tick, or a tick still running when
+// the next period begins, is a deadline fault; more periods without a new
+// sample than the comm timeout, or sample numbers jumping by more, comm loss.
+//
 // The board (a template parameter, so the target pays no indirection) offers:
 //   void start(uint32_t rate_hz);            // at HELLO: the period, the watchdog
 //   void deliver(const proto::Sensor& s);    // the sample to the HAL's lockstep mailbox
@@ -23,21 +32,33 @@
 //   uint16_t tick_cost(uint32_t counts);     // ACTUATOR.tick_cost: counts in bench images, else 0
 //   uint32_t stack_bytes();                  // STATUS_REPORT.stack_bytes: the deepest stack seen, 0 if unknown
 //   hal::LockstepMailbox::Actuation actuation();  // the mailbox's outgoing side: torques, power stage, brake
+//   bool start_timer(uint32_t rate_hz);      // free-running: the periodic interrupt at rate_hz (false: no timer)
+//   uint32_t timer_periods();                // interrupts since start_timer (modulo 2^32)
 #pragma once
 
 #include <cstdint>
 #include <optional>
 
 #include "app/application.hpp"
+#include "app/fault_codes.hpp"
+#include "proto/configure_items.hpp"
 #include "proto/endpoint.hpp"
+#include "proto/param_codec.hpp"
 #include "tauq/hal/lockstep_mailbox.hpp"
 
 namespace tauq::app {
 
-// SENSOR samples ticked, ticks lost between them, stale samples refused (STATUS_REPORT).
+// SENSOR samples ticked, ticks lost between them, stale samples refused;
+// free-running: ticks, timer periods without one, ticks that overran, ticks
+// without a new sample, samples replaced before a tick used them (STATUS_REPORT).
 struct SampleCounters {
     uint32_t samples = 0, lost = 0, stale = 0;
+    uint32_t periods = 0, periods_missed = 0, ticks_late = 0, missing = 0, superseded = 0;
 };
+
+// How ticks are driven (CONFIGURE timing): one per SENSOR frame; the board's
+// timer, waiting for the first sample; the board's timer.
+enum class Timing : uint8_t { kLockstep, kArmed, kFreeRunning };
 
 template <typename S, int N, class Board>
 class ControlLoop {
@@ -50,6 +71,7 @@ public:
     // One pass of the main loop: at most one received frame answered; false
     // when the link had nothing more (every byte received has been handled).
     bool poll() {
+        if (timing_ == Timing::kFreeRunning) run_due_tick();
         switch (link_.poll(&in_)) {
             case proto::RxEvent::kNone: return false;
             case proto::RxEvent::kMessage: on_message(); break;
@@ -62,6 +84,7 @@ public:
     // The application once HELLO created it (null before).
     const App* app() const { return app_ ? &*app_ : nullptr; }
     const SampleCounters& sample_counters() const { return counters_; }
+    Timing timing() const { return timing_; }
 
 private:
     void send() { link_.send(&out_); }
@@ -76,10 +99,17 @@ private:
         switch (in_.type) {
             case proto::MsgType::kSensor: on_sensor(in_.sensor); return;
             case proto::MsgType::kStatus: on_status(); return;
+            case proto::MsgType::kConfigure:
+                if (in_.configure.params.kind == proto::config::Timing::kKind) {
+                    on_timing();
+                    return;
+                }
+                break;
             case proto::MsgType::kHello:
                 if (!app_) {
                     const uint32_t rate = in_.hello.tick_hz != 0 ? in_.hello.tick_hz : hal::tick_hz();
                     app_.emplace(robot_, rate, robot_id_);
+                    rate_ = rate;
                     sampled_ = false;
                     board_.start(rate);
                 }
@@ -108,30 +138,116 @@ private:
             nack(in_.seq, proto::Error::kStaleSample);
             return;
         }
-        ++counters_.samples;
         counters_.lost += elapsed - 1;
         sampled_ = true;
         last_tick_ = s.tick;
+        if (timing_ != Timing::kLockstep) {
+            // The timer ticks on it: it waits, replacing any sample no tick used.
+            if (pending_fresh_) ++counters_.superseded;
+            pending_ = s;
+            pending_seq_ = in_.seq;
+            pending_fresh_ = true;
+            if (timing_ == Timing::kArmed) {
+                timing_ = Timing::kFreeRunning;
+                period_ = board_.timer_periods();
+                ticked_ = false;
+            }
+            return;
+        }
+        ++counters_.samples;
         board_.deliver(s);
         App& a = *app_;
         const uint32_t counts = board_.timed([&a, elapsed] { a.tick(elapsed); });
         if (board_.over_deadline(counts)) a.report_fault(kFaultDeadline);  // acts at the next tick
+        answer(in_.seq, counts, 0);
+    }
+
+    // Free-running: the tick of a period the timer began since the last one.
+    void run_due_tick() {
+        const uint32_t now = board_.timer_periods();
+        if (now == period_) return;
+        const uint32_t elapsed = now - period_;  // 1, more when whole periods passed without a tick
+        period_ = now;
+        App& a = *app_;
+        ++counters_.periods;
+        if (elapsed > 1) {
+            counters_.periods_missed += elapsed - 1;
+            a.report_fault(kFaultDeadline);
+        }
+        const uint32_t timeout = a.supervisor_limits().comm_timeout_ticks;
+        const bool fresh = pending_fresh_;
+        if (fresh) {
+            ++counters_.samples;
+            // Samples lost on the link (numbers jumping) count against the comm timeout too.
+            if (timeout != 0 && ticked_ && pending_.tick - ticked_tick_ > timeout) a.report_fault(kFaultCommLoss);
+            ticked_tick_ = pending_.tick;
+            ticked_ = true;
+            pending_fresh_ = false;
+            without_sample_ = 0;
+        } else {
+            ++counters_.missing;
+            without_sample_ += elapsed;
+            if (timeout != 0 && without_sample_ > timeout) a.report_fault(kFaultCommLoss);
+        }
+        board_.deliver(pending_);  // the newest sample, again when no new one came
+        const uint32_t counts = board_.timed([&a, elapsed] { a.tick(elapsed); });
+        answer(pending_seq_, counts, fresh ? 0 : proto::kActuatorStaleSample);
+        if (board_.timer_periods() != now) {  // the next period began before the tick ended
+            ++counters_.ticks_late;
+            a.report_fault(kFaultDeadline);
+        }
+    }
+
+    // ACTUATOR for the tick just run on the sample of SENSOR seq, then TELEMETRY when due.
+    void answer(uint16_t seq, uint32_t counts, uint8_t extra_flags) {
+        const App& a = *app_;
         out_ = {};
         out_.type = proto::MsgType::kActuator;
         proto::Actuator& act = out_.actuator;
-        act.echoed_seq = in_.seq;
+        act.echoed_seq = seq;
         act.fault = a.faults();
         act.state = static_cast<uint8_t>(a.state());
         const hal::LockstepMailbox::Actuation out = board_.actuation();
         act.flags = static_cast<uint8_t>((a.saturated() != 0 ? proto::kActuatorSaturated : 0) |
                                          (out.enabled ? proto::kActuatorEnabled : 0) |
-                                         (out.brake ? proto::kActuatorBrake : 0));
+                                         (out.brake ? proto::kActuatorBrake : 0) | extra_flags);
         act.tick_cost = board_.tick_cost(counts);
         act.n = N;
         for (int j = 0; j < N; ++j) act.tau[j] = out.torques[j];
         send();
         out_ = {};
         if (a.telemetry(&out_)) send();
+    }
+
+    // CONFIGURE timing: answered here, in any state (the application has no timer).
+    void on_timing() {
+        const uint16_t seq = in_.seq;
+        const proto::Error e = proto::dispatch_item<proto::config::ConfigureItems>(
+            in_.configure.params, N, [this](const auto& item) { return set_timing(item); });
+        if (e != proto::Error::kNone) {
+            nack(seq, e);
+            return;
+        }
+        out_ = {};
+        out_.type = proto::MsgType::kAck;
+        out_.ack.acked_seq = seq;
+        send();
+    }
+    template <class Item>
+    proto::Error set_timing(const Item&) {
+        return proto::Error::kUnknownKind;
+    }
+    proto::Error set_timing(const proto::config::Timing& t) {
+        if (!app_) return proto::Error::kBadState;
+        if (t.mode == 0) {
+            timing_ = Timing::kLockstep;
+            return proto::Error::kNone;
+        }
+        if (t.mode != 1 || !board_.start_timer(rate_)) return proto::Error::kBadValue;
+        timing_ = Timing::kArmed;
+        pending_fresh_ = false;
+        without_sample_ = 0;
+        return proto::Error::kNone;
     }
 
     // STATUS: every counter of the program (proto::StatusReport).
@@ -152,6 +268,8 @@ private:
         s.seq_gaps = q.gaps(), s.seq_lost = q.lost(), s.seq_duplicates = q.duplicates(), s.seq_stale = q.stale();
         s.samples = counters_.samples, s.samples_lost = counters_.lost, s.samples_stale = counters_.stale;
         s.stack_bytes = board_.stack_bytes();
+        s.periods = counters_.periods, s.periods_missed = counters_.periods_missed, s.ticks_late = counters_.ticks_late;
+        s.samples_missing = counters_.missing, s.samples_superseded = counters_.superseded;
         send();
     }
 
@@ -164,6 +282,18 @@ private:
     bool sampled_ = false;   // a SENSOR sample has been ticked since HELLO
     uint32_t last_tick_ = 0;  // its tick number
     SampleCounters counters_;
+    uint32_t rate_ = 0;  // HELLO's control rate
+    // Free-running: the waiting sample and its SENSOR seq, whether a tick has
+    // used it, the timer periods at the last tick, the number of the last
+    // sample ticked on, periods since a new sample.
+    Timing timing_ = Timing::kLockstep;
+    proto::Sensor pending_{};
+    uint16_t pending_seq_ = 0;
+    bool pending_fresh_ = false;
+    uint32_t period_ = 0;
+    bool ticked_ = false;
+    uint32_t ticked_tick_ = 0;
+    uint32_t without_sample_ = 0;
 };
 
 }  // namespace tauq::app

@@ -40,6 +40,7 @@ struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
 #include "model/params_convert.hpp"
 #include "mps2-an385/apb_timer.hpp"
 #include "mps2-an385/lockstep.hpp"
+#include "mps2-an385/systick.hpp"
 #include "mps2-an385/watchdog.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
@@ -92,6 +93,13 @@ struct Mps2Board {
     uint32_t stack_bytes() const { return 0; }
 #endif
     hal::LockstepMailbox::Actuation actuation() const { return hal::mps2::lockstep::actuation(); }
+    // Free-running timing: SysTick at the control rate (rates up to 25 kHz).
+    bool start_timer(uint32_t rate_hz) {
+        if (rate_hz == 0 || rate_hz > 25'000u) return false;
+        hal::mps2::systick::start(rate_hz);
+        return true;
+    }
+    uint32_t timer_periods() const { return hal::mps2::systick::ticks(); }
 };
 
 // Static, not on the stack: the endpoint's buffers and the application are

@@ -213,6 +213,12 @@ TAUQ_TICKS_ITEM(LimitCommTimeout, 61, "comm_timeout", "ticks, >= 0",
                 "a SENSOR sample more than this many ticks after the last latches comm_loss (0: off); default "
                 "rate/200, at least 2");
 
+// --- timing (the control loop's, app/control_loop.hpp; docs/hil.md) ---------------------
+TAUQ_ONE_VALUE_ITEM(Timing, 70, "timing", mode, Rep::kInt, "0 lockstep, 1 free-running",
+                    "how ticks are driven: 0 one tick per SENSOR frame (default; PIL, SIL); 1 the board's periodic "
+                    "timer at the HELLO rate, on the newest SENSOR sample (HIL); answered by the control loop, in any "
+                    "state; 0x41 if the mode is unknown or the board has no timer");
+
 #undef TAUQ_JOINT_VECTOR_ITEM
 #undef TAUQ_ONE_VALUE_ITEM
 #undef TAUQ_TICKS_ITEM
@@ -223,6 +229,7 @@ using ConfigureItems =
     ItemList<Kp, Ki, Kd, FilterTime, TauMax, FfVel, FfAcc, MassDiag, BackCalc, IntegratorMax, Friction, Encoders, Sensors, Telemetry,
              TaskKp, TaskKd, TaskVmax, TaskMd, NullDamping, RestPose, RestGain, TaskDamping, TaskAxes, Controller,
              LimitVelocity, LimitPositionMargin, LimitFollowing, LimitTaskFollowing, LimitSaturation, LimitEncoderJump,
-             LimitEncoderStuck, StopDecel, StopTimeout, RestSpeed, ArithmeticMonitor, LimitCommTimeout>;
+             LimitEncoderStuck, StopDecel, StopTimeout, RestSpeed, ArithmeticMonitor, LimitCommTimeout,
+             Timing>;
 
 }  // namespace tauq::proto::config

@@ -17,7 +17,8 @@
 
 namespace tauq::proto {
 
-constexpr uint8_t kProtocolVersion = 2;  // 2: ACTUATOR flags and tick_cost, STATUS_REPORT stack_bytes
+constexpr uint8_t kProtocolVersion = 3;  // 2: ACTUATOR flags and tick_cost, STATUS_REPORT stack_bytes;
+                                         // 3: free-running timing (CONFIGURE timing, its STATUS_REPORT counters, ACTUATOR stale flag)
 constexpr std::size_t kHeaderSize = 6;
 constexpr std::size_t kCrcSize = 2;
 constexpr std::size_t kMaxPayload = 248;

@@ -139,7 +139,8 @@ void status_fields(IO& io, T& m) {
     for (auto* v : {&m.acked, &m.bad_payload, &m.bad_state, &m.bad_value, &m.busy, &m.unknown_kind, &m.rx_messages,
                     &m.rx_rejected, &m.rx_overrun, &m.rx_cobs, &m.rx_truncated, &m.rx_bad_crc, &m.rx_wrong_version,
                     &m.rx_wrong_length, &m.rx_unknown_type, &m.rx_bad_payload, &m.seq_gaps, &m.seq_lost,
-                    &m.seq_duplicates, &m.seq_stale, &m.samples, &m.samples_lost, &m.samples_stale, &m.stack_bytes})
+                    &m.seq_duplicates, &m.seq_stale, &m.samples, &m.samples_lost, &m.samples_stale, &m.stack_bytes, &m.periods,
+                    &m.periods_missed, &m.ticks_late, &m.samples_missing, &m.samples_superseded})
         io.u32(*v);
 }
 

@@ -66,6 +66,9 @@ struct Sensor {
 constexpr uint8_t kActuatorSaturated = 1u << 0;
 constexpr uint8_t kActuatorEnabled = 1u << 1;
 constexpr uint8_t kActuatorBrake = 1u << 2;
+// ACTUATOR flags bit (free-running timing): no new SENSOR sample came this
+// period; the tick ran on the last one, whose seq this ACTUATOR echoes again.
+constexpr uint8_t kActuatorStaleSample = 1u << 3;
 
 struct Actuator {
     uint16_t echoed_seq;  // sequence number of the SENSOR frame this answers
@@ -113,9 +116,13 @@ struct StatusReport {
     uint32_t samples, samples_lost, samples_stale;
     // the deepest stack the program has used, bytes (bench images; 0: not measured)
     uint32_t stack_bytes;
+    // free-running timing (CONFIGURE timing 1, app/control_loop.hpp): ticks run from the timer, timer
+    // periods that passed without a tick, ticks that ended after the next period began, ticks without
+    // a new sample, samples replaced by a newer one before any tick used them
+    uint32_t periods, periods_missed, ticks_late, samples_missing, samples_superseded;
 };
-constexpr std::size_t kStatusReportBytes = 96;  // 24 u32 on the wire, in the order above
-static_assert(sizeof(StatusReport) == kStatusReportBytes, "StatusReport: 24 u32 fields, no padding");
+constexpr std::size_t kStatusReportBytes = 116;  // 29 u32 on the wire, in the order above
+static_assert(sizeof(StatusReport) == kStatusReportBytes, "StatusReport: 29 u32 fields, no padding");
 
 // One received or to-be-sent message; `type` selects the union member.
 // START and RESET have no payload.

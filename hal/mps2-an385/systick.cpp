@@ -23,10 +23,10 @@ std::atomic<uint32_t> g_ticks{0};
 
 }  // namespace
 
-void start() {
+void start(uint32_t rate_hz) {
     reg(kCsr) = 0;
     g_ticks.store(0, std::memory_order_relaxed);
-    reg(kRvr) = kCountsPerTick - 1u;
+    reg(kRvr) = kClockHz / rate_hz - 1u;
     reg(kCvr) = 0;  // any write clears the counter, so the first period is full
     reg(kCsr) = kCsrEnable | kCsrTickInt | kCsrClkSourceCpu;
 }

@@ -13,8 +13,9 @@ constexpr uint32_t kClockHz = 25'000'000u;
 constexpr uint32_t kTickHz = 1'000u;
 constexpr uint32_t kCountsPerTick = kClockHz / kTickHz;
 
-// Resets the tick counter and starts the periodic interrupt.
-void start();
+// Resets the tick counter and starts the periodic interrupt, at rate_hz
+// (a divisor of kClockHz; the free-running control loop sets HELLO's rate).
+void start(uint32_t rate_hz = kTickHz);
 // Interrupts since start().
 uint32_t ticks();
 

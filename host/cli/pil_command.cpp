@@ -61,6 +61,8 @@ void write_tick_cost(const runner::RunResult& r, int shift, const fs::path& dir)
     sil::write_file_atomic((dir / "target_cost.json").string(), text);
 }
 
+}  // namespace
+
 // build/target/mps2-an385/<robot>/tauq-fw.elf next to this binary (build/host/bin/tauq),
 // or under $TAUQ_TARGET_DIR.
 std::string default_image(const std::string& robot) {
@@ -75,11 +77,21 @@ std::string default_image(const std::string& robot) {
     return (dir / robot / "tauq-fw.elf").lexically_normal().string();
 }
 
+namespace {
+
 void on_signal(int sig) {
     runner::QemuProcess::kill_all_from_signal();
     std::signal(sig, SIG_DFL);
     std::raise(sig);
 }
+
+}  // namespace
+
+void reap_qemu_on_signals() {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+}
+
+namespace {
 
 void show_progress(double fraction) {
     std::fprintf(stderr, "\r  %3.0f %%", fraction * 100);
@@ -109,7 +121,7 @@ void run(const PilCliOptions& o) {
         throw InputError("no control image " + po.image + " for robot " + sc.robot +
                          " (build it with `make firmware`, or give --image ELF)");
     const fs::path dir = o.out.empty() ? fs::path("out") / "pil" / sc.name : fs::path(o.out);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
+    reap_qemu_on_signals();
     if (o.gdb)
         std::fprintf(stderr, "QEMU starts halted; attach with:\n  gdb-multiarch %s -ex 'target remote localhost:1234'\n",
                      po.image.c_str());

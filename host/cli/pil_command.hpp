@@ -6,6 +6,8 @@
 // one fails, 2 on bad input or a failed run (protocol error, timeout).
 #pragma once
 
+#include <string>
+
 namespace CLI {
 class App;
 }
@@ -13,5 +15,11 @@ class App;
 namespace tauq::cli {
 
 void add_pil_command(CLI::App& app);
+
+// The robot's control image: build/target/mps2-an385/<robot>/tauq-fw.elf next
+// to this tauq (build/host/bin/tauq), or under $TAUQ_TARGET_DIR.
+std::string default_image(const std::string& robot);
+// SIGINT, SIGTERM and SIGHUP kill every QEMU this process started, then end it.
+void reap_qemu_on_signals();
 
 }  // namespace tauq::cli

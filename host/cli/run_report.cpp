@@ -36,7 +36,9 @@ void write_link_counts(const runner::RunResult& r, const fs::path& dir) {
         {"rx_wrong_length", f.rx_wrong_length}, {"rx_unknown_type", f.rx_unknown_type},
         {"rx_bad_payload", f.rx_bad_payload}, {"seq_gaps", f.seq_gaps}, {"seq_lost", f.seq_lost},
         {"seq_duplicates", f.seq_duplicates}, {"seq_stale", f.seq_stale}, {"samples", f.samples},
-        {"samples_lost", f.samples_lost}, {"samples_stale", f.samples_stale}};
+        {"samples_lost", f.samples_lost}, {"samples_stale", f.samples_stale}, {"periods", f.periods},
+        {"periods_missed", f.periods_missed}, {"ticks_late", f.ticks_late}, {"samples_missing", f.samples_missing},
+        {"samples_superseded", f.samples_superseded}};
     bool first = true;
     for (const auto& [name, value] : fields) {
         s += std::string(first ? "" : ", ") + "\"" + name + "\": " + std::to_string(value);

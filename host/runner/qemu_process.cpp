@@ -58,19 +58,22 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
     const std::string sock = dir_ + "/uart0.sock";
     const std::string log = dir_ + "/qemu.log";
 
-    listen_fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (listen_fd_ < 0) throw std::runtime_error("socket: " + errno_text());
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, sock.c_str(), sizeof addr.sun_path - 1);
-    if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(listen_fd_, 1) != 0)
-        throw std::runtime_error("cannot listen on " + sock + ": " + errno_text());
-
     std::vector<std::string> args = {o.qemu, "-M", o.machine, "-nographic", "-monitor", "none",
-                                     "-semihosting-config", "enable=on,target=native",
-                                     "-icount", "shift=" + std::to_string(o.icount_shift),
-                                     "-chardev", "socket,id=u0,path=" + sock, "-serial", "chardev:u0",
-                                     "-kernel", o.image};
+                                     "-semihosting-config", "enable=on,target=native"};
+    if (o.pty) {
+        args.insert(args.end(), {"-serial", "pty"});
+    } else {
+        listen_fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+        if (listen_fd_ < 0) throw std::runtime_error("socket: " + errno_text());
+        sockaddr_un addr{};
+        addr.sun_family = AF_UNIX;
+        std::strncpy(addr.sun_path, sock.c_str(), sizeof addr.sun_path - 1);
+        if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(listen_fd_, 1) != 0)
+            throw std::runtime_error("cannot listen on " + sock + ": " + errno_text());
+        args.insert(args.end(), {"-icount", "shift=" + std::to_string(o.icount_shift), "-chardev",
+                                 "socket,id=u0,path=" + sock, "-serial", "chardev:u0"});
+    }
+    args.insert(args.end(), {"-kernel", o.image});
     if (o.gdb) args.insert(args.end(), {"-s", "-S"});
     for (const std::string& a : args) command_line_ += (command_line_.empty() ? "" : " ") + a;
 
@@ -98,6 +101,30 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
     pid_ = pid;
     remember(pid);
 
+    if (o.pty) {
+        // QEMU names the pty on its output: "char device redirected to /dev/pts/N (label serial0)".
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.connect_timeout_s);
+        const std::string marker = "redirected to ";
+        while (pty_.empty()) {
+            const std::string said = log_tail();
+            const std::size_t at = said.find(marker);
+            const std::size_t end = at == std::string::npos ? at : said.find(' ', at + marker.size());
+            if (end != std::string::npos) {
+                pty_ = said.substr(at + marker.size(), end - at - marker.size());
+                break;
+            }
+            int status = 0;
+            if (::waitpid(pid_, &status, WNOHANG) == pid_ || std::chrono::steady_clock::now() > give_up) {
+                const std::string why = log_tail();
+                stop();
+                throw std::runtime_error("QEMU did not open its UART's pty within " +
+                                         std::to_string(o.connect_timeout_s) + " s\n  command: " + command_line_ +
+                                         "\n  QEMU said: " + why);
+            }
+            ::usleep(2000);
+        }
+        return;
+    }
     pollfd p{listen_fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(o.connect_timeout_s * 1000));
     if (ready <= 0) {
@@ -130,6 +157,14 @@ void QemuProcess::stop() {
         forget(pid_);
         pid_ = -1;
     }
+}
+
+void QemuProcess::pause() {
+    if (pid_ > 0) ::kill(pid_, SIGSTOP);
+}
+
+void QemuProcess::resume() {
+    if (pid_ > 0) ::kill(pid_, SIGCONT);
 }
 
 void QemuProcess::write(const uint8_t* data, std::size_t len) {

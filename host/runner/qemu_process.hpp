@@ -5,6 +5,11 @@
 // to DIR/qemu.log. The process is always reaped: by the destructor (also on
 // exceptions), by reap_all() from a signal handler, and by the kernel if the
 // host dies (PR_SET_PDEATHSIG).
+//
+// For HIL (QemuOptions::pty): no -icount (the guest's clock is the host's
+// wall clock) and the UART on a pty (`-serial pty`): pty() names the device
+// for a SerialPort, and this object only owns the process (pause() / resume()
+// stop and continue it: a frozen board).
 #pragma once
 
 #include <cstddef>
@@ -22,6 +27,7 @@ struct QemuOptions {
     int icount_shift = 0;       // -icount shift=S: one instruction = 2^S ns of virtual time
     bool gdb = false;           // -s -S: halted, gdb server on :1234
     double connect_timeout_s = 5;
+    bool pty = false;           // HIL: no -icount, the UART on a pty (read and write it through pty())
 };
 
 // The PIL transport: the image's UART0.
@@ -47,11 +53,16 @@ public:
     // Kills and reaps QEMU now; later calls do nothing.
     void stop();
 
+    // HIL: the pty's device (/dev/pts/N); QEMU stopped (SIGSTOP) and continued (SIGCONT).
+    const std::string& pty() const { return pty_; }
+    void pause();
+    void resume();
+
     // Async-signal-safe: SIGKILL to every live QEMU this process started.
     static void kill_all_from_signal();
 
 private:
-    std::string dir_, command_line_;
+    std::string dir_, command_line_, pty_;
     int listen_fd_ = -1, fd_ = -1;
     int pid_ = -1;
 };

@@ -12,8 +12,11 @@
 #include "host/runner/link_faults.hpp"
 #include "host/runner/run_plant.hpp"
 #include "host/runner/scenario_program.hpp"
+#include "host/runner/monotonic_clock.hpp"
 #include "host/runner/tick_sample.hpp"
+#include "proto/configure_items.hpp"
 #include "proto/endpoint.hpp"
+#include "proto/param_codec.hpp"
 
 namespace tauq::runner {
 namespace {
@@ -71,7 +74,8 @@ public:
             result.notes = program.notes();
             TickSamples samples(n_, ticks);
             const auto t0 = std::chrono::steady_clock::now();
-            for (int64_t k = 0; k < ticks; ++k) {
+            if (o_.realtime) free_running(plant, ticks, samples, result, progress);
+            for (int64_t k = 0; k < ticks && !o_.realtime; ++k) {
                 tick_ = k;
                 const std::vector<double>& q = plant.q();
                 const std::vector<double>& qd = plant.qd();
@@ -98,7 +102,7 @@ public:
             result.info.ticks = static_cast<uint64_t>(ticks);
             result.info.duration_s = static_cast<double>(ticks) / sc_.rate_hz;
             result.injected = {dropped_, corrupted_, delayed_, duplicated_};
-            result.firmware = status();
+            if (!result.timing || !result.timing->gave_up) result.firmware = status();
             result.stack_bytes = result.firmware.stack_bytes;
             const proto::StatusReport& f = result.firmware;
             if (!link_.empty())
@@ -139,7 +143,9 @@ private:
     }
 
     // The next message from the firmware; every wait is bounded by the reply timeout.
-    proto::Message receive(const char* what) {
+    // `stream`: the firmware is free-running, so ACTUATOR and TELEMETRY frames
+    // (and gaps in their numbers, counted by the endpoint) pass by unanswered.
+    proto::Message receive(const char* what, bool stream = false) {
         proto::Message m{};
         std::chrono::steady_clock::time_point deadline{};
         bool waited = false;
@@ -157,7 +163,8 @@ private:
                     throw std::runtime_error(std::string(what) + ": a repeated frame from the firmware");
                 }
                 trail_.note("<-", m.type, m.seq, 0);
-                if (host_.seq_event() == proto::SeqEvent::kGap)
+                if (stream && (m.type == proto::MsgType::kActuator || m.type == proto::MsgType::kTelemetry)) continue;
+                if (!stream && host_.seq_event() == proto::SeqEvent::kGap)
                     throw std::runtime_error(std::string(what) + ": a sequence gap in the firmware's frames");
                 return m;
             }
@@ -178,9 +185,9 @@ private:
                                  std::to_string(o_.reply_timeout_s) + " s");
     }
 
-    proto::Message command(const proto::Message& m, const std::string& what) {
+    proto::Message command(const proto::Message& m, const std::string& what, bool stream = false) {
         send(m);
-        const proto::Message got = receive(what.c_str());
+        const proto::Message got = receive(what.c_str(), stream);
         if (got.type == proto::MsgType::kNack)
             throw std::runtime_error(what + ": the firmware refused it (NACK: " +
                                      proto::error_name(static_cast<proto::Error>(got.nack.error)) + ")");
@@ -268,6 +275,207 @@ private:
         }
     }
 
+    // --- free-running (HIL) --------------------------------------------------------
+    // The firmware on its own timer and the plant in wall-clock time, one
+    // period per absolute deadline (RealTimeOptions in session.hpp).
+    void free_running(RunPlant& plant, int64_t ticks, TickSamples& samples, RunResult& result,
+                      void (*progress)(double)) {
+        const RealTimeOptions& rt = *o_.realtime;
+        HilTiming& tm = result.timing.emplace();
+        tm.budget = rt.budget;
+        tm.sched_fifo = rt.sched_fifo;
+        tm.give_up_s = rt.give_up_s;
+        tm.cut_how = rt.cut_how;
+        timing_ = &tm;
+        plant_ = &plant;
+        const auto k_ticks = static_cast<std::size_t>(std::max<int64_t>(ticks, 0));
+        period_ns_ = static_cast<int64_t>(std::llround(1e9 / sc_.rate_hz));
+        tm.period_ns = period_ns_;
+        tm.period_error_ns.reserve(k_ticks);
+        tm.lateness_ns.reserve(k_ticks);
+        tm.round_trip_ns.reserve(k_ticks);
+        sample_k_.assign(65536, -1);
+        sent_ns_.assign(65536, 0);
+        answered_k_.assign(k_ticks, 0);
+        tels_.assign(k_ticks, proto::Telemetry{});
+        have_tel_.assign(k_ticks, 0);
+        std::vector<double> states;
+        states.reserve(k_ticks * 2 * static_cast<std::size_t>(n_));
+
+        proto::Message timing{};
+        timing.type = proto::MsgType::kConfigure;
+        encode_item(proto::config::Timing{1}, timing.configure.params);
+        command(timing, "timing free-running (CONFIGURE timing 1)");
+
+        const int64_t cut_at = rt.cut_at_s >= 0 ? std::llround(rt.cut_at_s * sc_.rate_hz) : -1;
+        const int64_t cut_end = cut_at + std::max<int64_t>(1, std::llround(rt.cut_s * sc_.rate_hz));
+        const auto give_up_ns = static_cast<int64_t>(rt.give_up_s * 1e9);
+        const int64_t t0 = monotonic_ns() + period_ns_;
+        last_rx_ns_ = t0;
+        int64_t last_send = 0;
+        int64_t k = 0;
+        for (; k < ticks; ++k) {
+            tick_ = k;
+            const int64_t deadline = t0 + k * period_ns_;
+            take_in_until(deadline);
+            if (k == cut_at && rt.cut) {
+                rt.cut();
+                tm.cut_at_s = static_cast<double>(k) / sc_.rate_hz;
+                tm.cut_s = static_cast<double>(cut_end - cut_at) / sc_.rate_hz;
+            }
+            if (k == cut_end && cut_at >= 0 && rt.restore) rt.restore();
+            const bool cut = cut_at >= 0 && k >= cut_at && k < cut_end;
+            // The plant's state of this tick, then its SENSOR frame at once.
+            const std::vector<double>& q = plant.q();
+            const std::vector<double>& qd = plant.qd();
+            states.insert(states.end(), q.begin(), q.begin() + n_);
+            states.insert(states.end(), qd.begin(), qd.begin() + n_);
+            proto::Message s = sensor_message(plant);
+            const std::size_t len = encode(s);
+            const int64_t now = monotonic_ns();
+            tm.lateness_ns.push_back(now - deadline);
+            if (k > 0) tm.period_error_ns.push_back(std::llabs(now - last_send - period_ns_));
+            last_send = now;
+            if (now - deadline > period_ns_ / 10) ++tm.to_firmware.late;
+            if (cut) {
+                trail_.note("->", s.type, s.seq, len, "LINK CUT");
+                ++tm.to_firmware.cut;
+            } else if (!transport_.try_write(host_.tx_data(), len)) {
+                trail_.note("->", s.type, s.seq, len, "REFUSED (no room)");
+                ++tm.to_firmware.refused;
+            } else {
+                trail_.note("->", s.type, s.seq, len);
+                ++tm.to_firmware.sent;
+                sample_k_[s.seq] = k;
+                sent_ns_[s.seq] = now;
+            }
+            plant.tick();
+            if (progress != nullptr && k % 1000 == 0) progress(static_cast<double>(k) / static_cast<double>(ticks));
+            if (monotonic_ns() - last_rx_ns_ > give_up_ns) {
+                tm.gave_up = true;
+                tm.gave_up_at_s = static_cast<double>(k) / sc_.rate_hz;
+                result.notes.push_back("the firmware sent nothing for " + std::to_string(rt.give_up_s) +
+                                       " s: the run ended at " + std::to_string(tm.gave_up_at_s) + " s");
+                ++k;
+                break;
+            }
+        }
+        if (cut_at >= 0 && k < cut_end && rt.restore) rt.restore();
+        if (!tm.gave_up) take_in_until(monotonic_ns() + period_ns_);  // the last period's answers
+        for (int64_t i = 0; i < k; ++i)
+            if (answered_k_[static_cast<std::size_t>(i)] == 0) ++tm.to_firmware.unanswered;
+        tm.to_firmware.unanswered -= std::min(tm.to_firmware.unanswered, tm.to_firmware.cut + tm.to_firmware.refused);
+        tm.to_host.lost = host_.rx_seq().lost();
+        // The log: tick k's plant state with the telemetry of the firmware's tick on sample k (the latest before when none).
+        proto::Telemetry t = tel_;
+        std::vector<double> qv(static_cast<std::size_t>(n_)), qdv(static_cast<std::size_t>(n_));
+        for (int64_t i = 0; i < k; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            if (have_tel_[u] != 0) t = tels_[u];
+            const double* st = states.data() + u * 2 * static_cast<std::size_t>(n_);
+            qv.assign(st, st + n_);
+            qdv.assign(st + n_, st + 2 * n_);
+            samples.add(qv, qdv, t);
+        }
+        tel_ = t;
+        if (!tm.gave_up) {
+            timing.configure = {};
+            encode_item(proto::config::Timing{0}, timing.configure.params);
+            command(timing, "timing lockstep (CONFIGURE timing 0)", true);
+        }
+        timing_ = nullptr;
+    }
+
+    // SENSOR of the plant's encoders and ideal rates now.
+    proto::Message sensor_message(RunPlant& plant) {
+        hal::sil::Backend& b = plant.backend();
+        proto::Message s{};
+        s.type = proto::MsgType::kSensor;
+        s.sensor.tick = sensor_tick_++;
+        s.sensor.n = static_cast<uint8_t>(n_);
+        if (!b.read_encoders(s.sensor.counts, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorEncoderFault;
+        if (b.read_velocities(s.sensor.rates, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorHasRates;
+        return s;
+    }
+
+    template <class Item>
+    static void encode_item(const Item& item, proto::ParamBlock& b) {
+        if (!proto::encode_item(item, static_cast<unsigned>(proto::kMaxJoints), &b))
+            throw std::runtime_error(std::string(Item::kName) + ": cannot encode the item");
+    }
+
+    // Takes in the firmware's frames until CLOCK_MONOTONIC reaches `until`:
+    // ACTUATOR to the plant at once (the next step uses it), TELEMETRY to its sample's log row.
+    void take_in_until(int64_t until) {
+        HilTiming& tm = *timing_;
+        for (;;) {
+            while (pos_ < len_) {
+                proto::Message m{};
+                const proto::RxEvent ev = host_.feed(rx_[pos_++], &m);
+                if (ev == proto::RxEvent::kNone) continue;
+                last_rx_ns_ = rx_ns_;
+                if (ev == proto::RxEvent::kRejected) {
+                    trail_.note("<-", m.type, m.seq, 0, proto::error_name(host_.rx_error()));
+                    ++tm.to_host.rejected;
+                    continue;
+                }
+                if (ev == proto::RxEvent::kRepeat) {
+                    ++tm.to_host.other;
+                    continue;
+                }
+                trail_.note("<-", m.type, m.seq, 0);
+                on_streamed(m);
+            }
+            pos_ = len_ = 0;
+            const int64_t left = until - monotonic_ns();
+            if (left <= 0) return;
+            len_ = transport_.read(rx_.data(), rx_.size(), static_cast<double>(left) / 1e9);
+            rx_ns_ = monotonic_ns();
+        }
+    }
+
+    void on_streamed(const proto::Message& m) {
+        HilTiming& tm = *timing_;
+        switch (m.type) {
+            case proto::MsgType::kActuator: {
+                const proto::Actuator& a = m.actuator;
+                ++tm.to_host.actuator;
+                if (a.n != n_) throw std::runtime_error(at_tick() + ": ACTUATOR for " + std::to_string(a.n) + " joints");
+                const int64_t k = sample_k_[a.echoed_seq];
+                streamed_k_ = k;
+                if ((a.flags & proto::kActuatorStaleSample) != 0) {
+                    ++tm.to_host.stale;
+                } else if (k >= 0 && answered_k_[static_cast<std::size_t>(k)] == 0) {
+                    answered_k_[static_cast<std::size_t>(k)] = 1;
+                    tm.round_trip_ns.push_back(rx_ns_ - sent_ns_[a.echoed_seq]);
+                    // Its torques were for the period after the sample's (k + 1).
+                    if (k + 1 < tick_ || (k + 1 == tick_ && rx_ns_ > sent_ns_[a.echoed_seq] + period_ns_))
+                        ++tm.to_host.late;
+                }
+                if (a.fault != 0 && tm.faults_seen == 0) tm.first_fault_s = static_cast<double>(tick_) / sc_.rate_hz;
+                tm.faults_seen = static_cast<uint16_t>(tm.faults_seen | a.fault);
+                const std::string state = app::state_name(static_cast<app::State>(a.state));
+                if (std::find(tm.states_seen.begin(), tm.states_seen.end(), state) == tm.states_seen.end())
+                    tm.states_seen.push_back(state);
+                actuate(*plant_, a);
+                return;
+            }
+            case proto::MsgType::kTelemetry:
+                ++tm.to_host.telemetry;
+                tel_ = m.telemetry;
+                if (streamed_k_ >= 0 && static_cast<std::size_t>(streamed_k_) < have_tel_.size() &&
+                    have_tel_[static_cast<std::size_t>(streamed_k_)] == 0) {
+                    have_tel_[static_cast<std::size_t>(streamed_k_)] = 1;
+                    tels_[static_cast<std::size_t>(streamed_k_)] = m.telemetry;
+                }
+                return;
+            case proto::MsgType::kNack:
+                ++tm.to_host.nack;
+                return;
+            default: ++tm.to_host.other; return;
+        }
+    }
+
     struct Frame {
         std::vector<uint8_t> bytes;  // the wire frame
         uint16_t seq = 0;
@@ -287,9 +495,18 @@ private:
                 (a.type == proto::MsgType::kNack
                      ? std::string(" (") + proto::error_name(static_cast<proto::Error>(a.nack.error)) + ")"
                      : std::string()));
+        actuate(plant, a.actuator);
+        const proto::Message t = receive("SENSOR");
+        if (t.type != proto::MsgType::kTelemetry)
+            throw std::runtime_error(at_tick() + ": expected TELEMETRY, got " + proto::type_name(t.type));
+        tel_ = t.telemetry;
+    }
+
+    // The firmware's ACTUATOR to the plant: the torques, the power stage and the brake.
+    void actuate(RunPlant& plant, const proto::Actuator& a) {
         hal::sil::Backend& b = plant.backend();
-        const bool enabled = (a.actuator.flags & proto::kActuatorEnabled) != 0;
-        const bool brake = (a.actuator.flags & proto::kActuatorBrake) != 0;
+        const bool enabled = (a.flags & proto::kActuatorEnabled) != 0;
+        const bool brake = (a.flags & proto::kActuatorBrake) != 0;
         if (enabled != enabled_) {
             if (enabled) {
                 b.enable();
@@ -302,14 +519,10 @@ private:
             b.set_brake(brake);
             brake_ = brake;
         }
-        b.apply_torques(a.actuator.tau, static_cast<unsigned>(n_));
-        if ((a.actuator.flags & proto::kActuatorSaturated) != 0) ++saturated_ticks_;
-        cost_ = a.actuator.tick_cost;
+        b.apply_torques(a.tau, static_cast<unsigned>(n_));
+        if ((a.flags & proto::kActuatorSaturated) != 0) ++saturated_ticks_;
+        cost_ = a.tick_cost;
         answered_ = true;
-        const proto::Message t = receive("SENSOR");
-        if (t.type != proto::MsgType::kTelemetry)
-            throw std::runtime_error(at_tick() + ": expected TELEMETRY, got " + proto::type_name(t.type));
-        tel_ = t.telemetry;
     }
 
     const Scenario& sc_;
@@ -331,6 +544,17 @@ private:
     Frame held_;              // the frame frame_delay holds back
     proto::Telemetry tel_{};  // the last telemetry received
     uint64_t dropped_ = 0, corrupted_ = 0, delayed_ = 0, duplicated_ = 0;
+    // Free-running: the timing being measured, the plant, the period; per SENSOR seq the
+    // tick it sampled and when it was sent; per tick whether an ACTUATOR ticked on its
+    // sample and that tick's TELEMETRY; when the last bytes came and the last frame.
+    HilTiming* timing_ = nullptr;
+    RunPlant* plant_ = nullptr;
+    int64_t period_ns_ = 0;
+    std::vector<int64_t> sample_k_, sent_ns_;
+    std::vector<uint8_t> answered_k_, have_tel_;
+    std::vector<proto::Telemetry> tels_;
+    int64_t streamed_k_ = -1;
+    int64_t rx_ns_ = 0, last_rx_ns_ = 0;
 };
 
 }  // namespace

@@ -15,10 +15,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "host/runner/hil_timing.hpp"
 #include "host/runner/transport.hpp"
 #include "host/scenario/scenario.hpp"
 #include "host/sil/metrics.hpp"
@@ -43,6 +45,25 @@ struct RunResult {
     } injected;
     // The firmware's counters at the end of the run (its STATUS report).
     proto::StatusReport firmware{};
+    // A free-running run's timing and link (SessionOptions::realtime).
+    std::optional<HilTiming> timing;
+};
+
+// Free-running HIL (docs/hil.md): after the commands the session switches
+// the firmware to its own timer (CONFIGURE timing 1) and runs the plant in
+// wall-clock time, one period per absolute CLOCK_MONOTONIC deadline: at each
+// it sends the SENSOR sample and steps the plant with the newest torques the
+// firmware answered, taking in ACTUATOR and TELEMETRY as they arrive (one
+// period of latency: the pipelining). Link faults of the scenario do not
+// apply; a cut link does.
+struct RealTimeOptions {
+    double give_up_s = 2;   // no frame from the firmware this long: the run ends there (recorded)
+    double cut_at_s = -1;   // run time (s) at which the link is cut (< 0: never) ...
+    double cut_s = 0.05;    // ... for this long
+    std::string cut_how;    // what cut and restore do, for timing.json
+    std::function<void()> cut, restore;
+    LinkBudget budget;      // for timing.json
+    bool sched_fifo = false;
 };
 
 struct SessionOptions {
@@ -50,6 +71,7 @@ struct SessionOptions {
     double reply_timeout_s = 5;
     std::optional<double> duration_s;  // run only this long (shorter than the scenario)
     bool tick_cost = false;            // keep ACTUATOR tick_cost per tick in RUN
+    std::optional<RealTimeOptions> realtime;  // free-running HIL instead of lockstep
 };
 
 // Runs `sc` against the firmware behind `transport`. progress(fraction) is

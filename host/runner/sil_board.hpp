@@ -2,7 +2,7 @@
 // and the tests and fuzzers that run the loop on the host): the SIL HAL
 // bound to the lockstep mailbox the MPS2 HAL uses, so the firmware reads the
 // SENSOR frame's sample and its torques, power stage and brake leave in
-// ACTUATOR as on the board; no timer (no deadline, no tick cost), no stack paint.
+// ACTUATOR as on the board; no timer (no deadline, no tick cost, no free-running), no stack paint.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +49,9 @@ struct SilBoard {
     uint16_t tick_cost(uint32_t) const { return 0; }
     uint32_t stack_bytes() const { return 0; }
     hal::LockstepMailbox::Actuation actuation() const { return mailbox->box.actuation(); }
+    // No periodic timer: lockstep only (CONFIGURE timing 1 is refused).
+    bool start_timer(uint32_t) { return false; }
+    uint32_t timer_periods() const { return 0; }
 };
 
 }  // namespace tauq::runner

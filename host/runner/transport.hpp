@@ -1,8 +1,8 @@
 // How a session's frames reach the firmware and come back: a byte stream
 // both ways. Two implementations: the firmware's control loop in this
 // process (memory_transport.hpp: SIL, any scalar) and QEMU's UART on a
-// UNIX socket (qemu_process.hpp: PIL). A serial device (HIL) is a third:
-// open the port, write, and read with a timeout; the session is the same.
+// UNIX socket (qemu_process.hpp: PIL), and a serial device (serial_port.hpp:
+// HIL, a board or QEMU's UART on a pty); the session is the same.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +16,12 @@ public:
     virtual ~Transport() = default;
     // Queues len bytes for the firmware (all of them, or throws).
     virtual void write(const uint8_t* data, std::size_t len) = 0;
+    // The free-running session's write: false (nothing sent) when the link
+    // cannot take the whole frame now; a frame is never waited for.
+    virtual bool try_write(const uint8_t* data, std::size_t len) {
+        write(data, len);
+        return true;
+    }
     // Up to cap bytes from the firmware, waiting at most timeout_s (host wall
     // clock) for the first; 0 when none came. Throws if the other end is gone.
     virtual std::size_t read(uint8_t* buf, std::size_t cap, double timeout_s) = 0;

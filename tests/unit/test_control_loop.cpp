@@ -7,7 +7,11 @@
 // counted and a gap beyond the comm timeout latches comm_loss; a tick over
 // the board's deadline latches deadline; a corrupted frame is
 // NACKed with its frame error; the power stage and brake travel in
-// ACTUATOR flags; STATUS reports every counter.
+// ACTUATOR flags; STATUS reports every counter. Free-running (CONFIGURE
+// timing 1): SENSOR frames only replace the waiting sample, each timer period
+// ticks once on the newest (the stale flag when none came), whole periods
+// without a tick latch deadline, periods without a sample beyond the comm
+// timeout latch comm_loss, and a board without a timer refuses the mode.
 #include <cstring>
 #include <vector>
 
@@ -40,6 +44,14 @@ struct TestBoard : runner::SilBoard {
     bool over_deadline(uint32_t counts) const { return counts > 1000; }
     uint16_t tick_cost(uint32_t counts) const { return static_cast<uint16_t>(counts); }
     uint32_t stack_bytes() const { return 1234; }
+    // A periodic timer the test advances by hand.
+    bool has_timer = true;
+    uint32_t periods = 0, timer_rate = 0;
+    bool start_timer(uint32_t rate) {
+        timer_rate = rate;
+        return has_timer;
+    }
+    uint32_t timer_periods() const { return periods; }
 };
 
 struct Pipe final : hal::sil::Link {
@@ -100,6 +112,16 @@ struct Rig {
         Message m = test::command(MsgType::kHello);
         m.hello = {proto::kProtocolVersion, 3, 1000, 0};
         return m;
+    }
+    Message timing(int32_t mode) {
+        Message m = test::command(MsgType::kConfigure);
+        assert_true(proto::encode_item(proto::config::Timing{mode}, 3, &m.configure.params));
+        return m;
+    }
+    // The timer's next period, and the loop's answers to it.
+    std::vector<Message> period(uint32_t n = 1) {
+        board.periods += n;
+        return send_bytes({});
     }
     proto::StatusReport status() {
         const std::vector<Message> r = send(test::command(MsgType::kStatus));
@@ -225,11 +247,65 @@ void test_power_stage_and_brake_in_flags(void**) {
 
 }  // namespace
 
+void test_free_running(void**) {
+    Rig r;
+    r.send(r.hello());
+    std::vector<Message> a = r.send(r.timing(2));
+    assert_int_equal(a.size(), 1);
+    assert_int_equal(a[0].nack.error, static_cast<int>(proto::Error::kBadValue));
+    a = r.send(r.timing(1));
+    assert_int_equal(static_cast<int>(a[0].type), static_cast<int>(MsgType::kAck));
+    assert_int_equal(r.board.timer_rate, 1000);
+    assert_int_equal(static_cast<int>(r.loop.timing()), static_cast<int>(app::Timing::kArmed));
+    assert_int_equal(r.period().size(), 0);  // armed: the first sample starts the periods
+    assert_int_equal(r.send(r.sensor(0)).size(), 0);  // no tick on arrival
+    assert_int_equal(static_cast<int>(r.loop.timing()), static_cast<int>(app::Timing::kFreeRunning));
+    assert_int_equal(r.send(r.sensor(1)).size(), 0);
+    const uint16_t seq1 = r.host.next_tx_seq() - 1;
+    a = r.period();  // ticks on the newest sample (1), sample 0 was superseded
+    assert_int_equal(a.size(), 2);
+    assert_int_equal(static_cast<int>(a[0].type), static_cast<int>(MsgType::kActuator));
+    assert_int_equal(a[0].actuator.echoed_seq, seq1);
+    assert_int_equal(a[0].actuator.flags & proto::kActuatorStaleSample, 0);
+    assert_int_equal(static_cast<int>(a[1].type), static_cast<int>(MsgType::kTelemetry));
+    assert_int_equal(r.loop.app()->ticks(), 1);
+    assert_int_equal(r.period().size(), 2);
+    a = r.period();  // no new sample: the same one again, flagged
+    assert_int_equal(a[0].actuator.echoed_seq, seq1);
+    assert_true((a[0].actuator.flags & proto::kActuatorStaleSample) != 0);
+    assert_int_equal(a[0].actuator.fault, 0);
+    a = r.period(3);  // two whole periods passed without a tick: deadline, and the tick covers 3
+    assert_true((a[0].actuator.fault & app::kFaultDeadline) != 0);
+    assert_int_equal(r.loop.app()->ticks(), 6);
+    assert_int_equal(a[0].actuator.fault & app::kFaultCommLoss, 0);  // 5 periods without a sample: the timeout
+    a = r.period();  // the 6th: comm loss
+    assert_true((a[0].actuator.fault & app::kFaultCommLoss) != 0);
+    const proto::StatusReport s = r.status();
+    assert_int_equal(s.periods, 5);
+    assert_int_equal(s.periods_missed, 2);
+    assert_int_equal(s.ticks_late, 0);
+    assert_int_equal(s.samples, 1);
+    assert_int_equal(s.samples_missing, 4);
+    assert_int_equal(s.samples_superseded, 1);
+    a = r.send(r.timing(0));  // lockstep again: a SENSOR ticks at once, the timer does nothing
+    assert_int_equal(static_cast<int>(a[0].type), static_cast<int>(MsgType::kAck));
+    assert_int_equal(r.period().size(), 0);
+    assert_int_equal(r.send(r.sensor(9)).size(), 2);
+    Rig none;  // a board without a timer refuses free-running
+    none.board.has_timer = false;
+    none.send(none.hello());
+    a = none.send(none.timing(1));
+    assert_int_equal(a[0].nack.error, static_cast<int>(proto::Error::kBadValue));
+    Rig early;  // before HELLO there is nothing to time
+    a = early.send(early.timing(1));
+    assert_int_equal(a[0].nack.error, static_cast<int>(proto::Error::kBadState));
+}
+
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_hello_creates_the_application), cmocka_unit_test(test_samples_stale_and_lost),
         cmocka_unit_test(test_comm_loss_and_deadline),        cmocka_unit_test(test_corrupt_frame_nacked),
-        cmocka_unit_test(test_power_stage_and_brake_in_flags),
+        cmocka_unit_test(test_power_stage_and_brake_in_flags), cmocka_unit_test(test_free_running),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

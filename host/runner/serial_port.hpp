@@ -1,0 +1,56 @@
+// The HIL transport: a serial device (a board's /dev/ttyACM0 or /dev/ttyUSB0,
+// or QEMU's UART on a pty), termios raw 8N1 at the given baud, non-blocking.
+// Ptys, USB CDC and QEMU ignore the baud, so the port paces its own writes to
+// it: a frame is handed to the device when its last byte would have arrived
+// over a wire at that baud, and the wire stays busy for it (the throughput and
+// the per-frame delay of a real UART; --no-pace when the device's UART does
+// it). A frame the device's buffer cannot take whole is refused, not waited
+// for (try_write). cut() / reconnect() close and reopen the device (a pulled
+// cable); while cut, nothing is written or read.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "host/runner/transport.hpp"
+
+namespace tauq::runner {
+
+class SerialPort final : public Transport {
+public:
+    // Opens and configures the device; throws std::runtime_error naming it.
+    SerialPort(std::string device, uint32_t baud, bool pace);
+    ~SerialPort() override;
+    SerialPort(const SerialPort&) = delete;
+    SerialPort& operator=(const SerialPort&) = delete;
+
+    // All len bytes (paced), waiting at most 1 s for room; throws otherwise.
+    void write(const uint8_t* data, std::size_t len) override;
+    // Paced like write(); false (nothing written) when cut or the device
+    // buffer has no room for the whole frame now.
+    bool try_write(const uint8_t* data, std::size_t len);
+    // Bytes received within timeout_s (CLOCK_MONOTONIC, sub-millisecond); 0 on
+    // timeout or while cut. Throws if the other end hung up for good (EIO
+    // after a QEMU exit is reported as such).
+    std::size_t read(uint8_t* buf, std::size_t cap, double timeout_s) override;
+    std::string describe() const override;
+
+    void cut();
+    void reconnect();
+    bool is_cut() const { return fd_ < 0; }
+    uint32_t baud() const { return baud_; }
+
+private:
+    void open_device();
+    // Sleeps until the frame's last byte would have arrived; marks the wire busy.
+    void pace(std::size_t len);
+
+    std::string device_;
+    uint32_t baud_;
+    bool pace_;
+    int fd_ = -1;
+    int64_t wire_free_ns_ = 0;  // CLOCK_MONOTONIC when the wire has sent everything written
+};
+
+}  // namespace tauq::runner

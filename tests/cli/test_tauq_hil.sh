@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Tests of `tauq hil` (host/cli/hil_command.cpp, host/runner/hil_runner.cpp,
+# the free-running control loop in firmware/app/control_loop.hpp) through the
+# built binary and the rrr3 control image in QEMU mps2-an385 without -icount,
+# its UART on a pty (docs/hil.md): a short run in wall-clock time follows the
+# SIL run within one period of latency, its timing.json counts every frame and
+# its link budget has the frame sizes the protocol implies; a link budget that
+# does not fit is refused (exit 2) with what would fit; a cut link (the pty
+# closed, QEMU stopped) latches comm_loss and a category-1 stop while the
+# plant runs on; a firmware that stays silent ends the run after --give-up;
+# QEMU is reaped every time.
+#   TAUQ=/path/to/tauq tests/cli/test_tauq_hil.sh
+set -euo pipefail
+
+NAME=test_tauq_hil
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
+
+scen=$root/host/scenarios
+# QEMU through a wrapper that leaves its pid, to check it is gone afterwards.
+cat >"$tmp/qemu" <<WRAP
+#!/bin/sh
+echo \$\$ >"$tmp/qemu.pid"
+exec qemu-system-arm "\$@"
+WRAP
+chmod +x "$tmp/qemu"
+reaped() {
+    local pid
+    pid=$(cat "$tmp/qemu.pid" 2>/dev/null || echo "")
+    if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then fail "$1: QEMU pid $pid still running"; else pass "$1: QEMU reaped"; fi
+    rm -f "$tmp/qemu.pid"
+}
+
+# 1. A short run: 0.5 s of rrr3_js_full at 1 kHz.
+if expect_done "rrr3_js_full hil 0.5 s" hil "$scen/rrr3_js_full.yaml" --qemu-board mps2-an385 --qemu "$tmp/qemu" \
+    --duration 0.5 -o "$tmp/hil"; then
+    pass "rrr3_js_full hil: $(head -c 240 "$tmp/out" | tr '\n' ' ')"
+fi
+reaped "short run"
+if expect_ok "rrr3_js_full sil" sil "$scen/rrr3_js_full.yaml" -o "$tmp/sil"; then
+    check_py "HIL log, timing.json and link budget" '
+import csv, json, math, sys
+hil = list(csv.DictReader(open(sys.argv[1] + "/log.csv"))); sil = list(csv.DictReader(open(sys.argv[2] + "/log.csv")))
+t = json.load(open(sys.argv[1] + "/timing.json")); json.load(open(sys.argv[1] + "/metrics.json"))
+assert len(hil) == 500, len(hil)
+tx, rx, fw, b = t["to_firmware"], t["to_host"], t["firmware"], t["link_budget"]
+assert tx["sent"] + tx["refused"] == 500 and tx["cut"] == 0, tx
+# Every SENSOR but the last few is answered by a tick on it; the firmware ran its own periods.
+assert tx["unanswered"] <= 5, tx
+assert rx["actuator"] >= 450 and rx["telemetry"] == rx["actuator"] and rx["rejected"] == 0 and rx["lost"] == 0, rx
+assert 450 <= fw["periods"] <= 560, fw
+assert t["round_trip"]["n"] >= 450 and 0 < t["round_trip"]["p50_us"] < 3000, t["round_trip"]
+assert t["faults_seen"] == [], t["faults_seen"]
+# 3 joints: SENSOR payload 4+4+1+12+12 = 33 B, ACTUATOR 9+12 = 21, TELEMETRY 12+5*12 = 72; a frame is
+# COBS(6 + payload + 2) (one overhead byte below 254) and its 0x00.
+assert (b["sensor_bytes"], b["actuator_bytes"], b["telemetry_bytes"]) == (33 + 10, 21 + 10, 72 + 10), b
+assert b["to_host_bytes_per_tick"] == 31 + 82 and abs(b["capacity_bytes_per_tick"] - 300.0) < 1e-9, b
+assert b["baud_needed"] == 113 * 10 * 1000, b
+# The plant follows the SIL run within what one period of latency and the host clock allow.
+worst = 0.0
+for k in range(500):
+    for j in range(3):
+        worst = max(worst, abs(float(hil[k]["q%d" % j]) - float(sil[k]["q%d" % j])))
+assert worst < 2e-3, worst
+print("500 ticks, %d answered, round trip p50 %.0f us, |q_hil - q_sil| <= %.2g rad" %
+      (rx["actuator"] - rx["stale"], t["round_trip"]["p50_us"], worst))' "$tmp/hil" "$tmp/sil"
+fi
+
+# 2. The link budget: 7 joints at 1 kHz do not fit 921600 baud.
+expect_error "budget refused" "does not fit.*fits at [0-9]+ Hz.*from [0-9]+ baud" hil "$scen/iiwa14_os_circle_trap.yaml" \
+    --qemu-board mps2-an385 --baud 921600 -o "$tmp/refused"
+if [ -e "$tmp/refused" ]; then fail "budget refused: wrote $tmp/refused"; else pass "budget refused: nothing written"; fi
+expect_error "no port" "one of --port" hil "$scen/rrr3_js_full.yaml" -o "$tmp/none"
+expect_error "bad board" "not one of mps2-an385" hil "$scen/rrr3_js_full.yaml" --qemu-board nosuch -o "$tmp/none"
+expect_error "bad baud" "not a termios rate" hil "$scen/rrr3_js_full.yaml" --port /dev/null --baud 1234567 -o "$tmp/none"
+
+# 3. A cut link, both ways: 50 ms at 0.3 s into a 0.8 s run.
+for how in close sigstop; do
+    start=$(date +%s.%N)
+    run hil "$scen/rrr3_js_full.yaml" --qemu-board mps2-an385 --qemu "$tmp/qemu" --duration 0.8 \
+        --cut-at 0.3 --cut-ms 50 --cut-how "$how" -o "$tmp/cut_$how"
+    took=$(echo "$(date +%s.%N) - $start" | bc)
+    if [ "$rc" -le 1 ] && [ -s "$tmp/cut_$how/timing.json" ] && [ -s "$tmp/cut_$how/log.csv" ]; then
+        check_py "cut link ($how): comm_loss, category-1 stop, plant ran on (${took} s)" '
+import csv, json, sys
+t = json.load(open(sys.argv[1] + "/timing.json")); log = list(csv.DictReader(open(sys.argv[1] + "/log.csv")))
+assert "comm_loss" in t["faults_seen"], t["faults_seen"]
+assert t["cut_link"]["how"] == sys.argv[2] and abs(t["cut_link"]["at_s"] - 0.3) < 1e-9, t["cut_link"]
+assert 0.3 <= t["first_fault_s"] <= 0.3 + 0.05 + 1.2, t["first_fault_s"]
+# Category 1: the firmware decelerates under control (STOPPING) before torque off.
+s = t["states_seen"]
+assert "stopping" in s and (("fault" not in s) or s.index("stopping") < s.index("fault")), s
+assert len(log) == 800, len(log)
+if sys.argv[2] == "close":
+    assert t["to_firmware"]["cut"] == 50, t["to_firmware"]
+print("states %s, first fault at %.3f s, %d SENSOR not sent, firmware: %d ticks without a new sample" %
+      (s, t["first_fault_s"], t["to_firmware"]["cut"], t["firmware"]["samples_missing"]))' "$tmp/cut_$how" "$how"
+    else
+        fail "cut link ($how): exit $rc" "$(cat "$tmp/out" "$tmp/err")"
+    fi
+    reaped "cut link ($how)"
+done
+
+# 4. The firmware frozen for longer than --give-up: the run ends, recorded, exit 1.
+start=$(date +%s)
+run hil "$scen/rrr3_js_full.yaml" --qemu-board mps2-an385 --qemu "$tmp/qemu" --duration 3 \
+    --cut-at 0.2 --cut-ms 5000 --cut-how sigstop --give-up 0.3 -o "$tmp/gaveup"
+took=$(($(date +%s) - start))
+if [ "$rc" -eq 1 ] && [ "$took" -le 4 ] &&
+    "$py" -c 'import json,sys; t=json.load(open(sys.argv[1])); assert t["gave_up"] and 0.4 <= t["gave_up_at_s"] <= 1.0, t' \
+        "$tmp/gaveup/timing.json" 2>"$tmp/py.err"; then
+    pass "gave up after 0.3 s of silence: exit 1 in ${took} s, $(grep -o '"gave_up_at_s": [0-9.]*' "$tmp/gaveup/timing.json")"
+else
+    fail "give up: exit $rc in ${took} s" "$(cat "$tmp/out" "$tmp/err" "$tmp/py.err" 2>/dev/null)"
+fi
+reaped "give up"
+
+if expect_ok "help" hil --help && grep -q -- "--qemu-board" "$tmp/out" && grep -q -- "--baud" "$tmp/out"; then
+    pass "help: options"
+fi
+
+finish
