@@ -101,13 +101,17 @@ void SerialPort::pace(std::size_t len) {
 
 bool SerialPort::try_write(const uint8_t* data, std::size_t len) {
     if (fd_ < 0) return false;
+    const int64_t wire_before = wire_free_ns_;
     pace(len);
     std::size_t done = 0;
     while (done < len) {
         const ssize_t n = ::write(fd_, data + done, len - done);
         if (n < 0) {
             if (errno == EINTR) continue;
-            if (errno == EAGAIN && done == 0) return false;  // no room: the frame is refused whole
+            if (errno == EAGAIN && done == 0) {  // no room: the frame is refused whole, it never took the wire
+                wire_free_ns_ = wire_before;
+                return false;
+            }
             if (errno == EAGAIN) {
                 // Part of the frame is in: the rest must follow (a torn frame would be a CRC error).
                 pollfd p{fd_, POLLOUT, 0};

@@ -99,8 +99,8 @@ public:
                 if (k + 1 == samples.size()) state = app::state_name(static_cast<app::State>(t.state));
             }
             result.info = program.info(o_.scalar, wall, state, saturated_ticks_);
-            result.info.ticks = static_cast<uint64_t>(ticks);
-            result.info.duration_s = static_cast<double>(ticks) / sc_.rate_hz;
+            result.info.ticks = static_cast<uint64_t>(samples.size());  // fewer when a free-running run gave up
+            result.info.duration_s = static_cast<double>(samples.size()) / sc_.rate_hz;
             result.injected = {dropped_, corrupted_, delayed_, duplicated_};
             if (!result.timing || !result.timing->gave_up) result.firmware = status();
             result.stack_bytes = result.firmware.stack_bytes;
@@ -311,7 +311,7 @@ private:
         const int64_t cut_end = cut_at + std::max<int64_t>(1, std::llround(rt.cut_s * sc_.rate_hz));
         const auto give_up_ns = static_cast<int64_t>(rt.give_up_s * 1e9);
         const int64_t t0 = monotonic_ns() + period_ns_;
-        last_rx_ns_ = t0;
+        last_rx_ns_ = rx_ns_ = t0;
         int64_t last_send = 0;
         int64_t k = 0;
         for (; k < ticks; ++k) {
@@ -448,9 +448,8 @@ private:
                 } else if (k >= 0 && answered_k_[static_cast<std::size_t>(k)] == 0) {
                     answered_k_[static_cast<std::size_t>(k)] = 1;
                     tm.round_trip_ns.push_back(rx_ns_ - sent_ns_[a.echoed_seq]);
-                    // Its torques were for the period after the sample's (k + 1).
-                    if (k + 1 < tick_ || (k + 1 == tick_ && rx_ns_ > sent_ns_[a.echoed_seq] + period_ns_))
-                        ++tm.to_host.late;
+                    // Its torques are for period k + 1: late once the wait for that period's deadline is over.
+                    if (k + 1 < tick_) ++tm.to_host.late;
                 }
                 if (a.fault != 0 && tm.faults_seen == 0) tm.first_fault_s = static_cast<double>(tick_) / sc_.rate_hz;
                 tm.faults_seen = static_cast<uint16_t>(tm.faults_seen | a.fault);
