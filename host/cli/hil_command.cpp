@@ -31,11 +31,6 @@ struct HilCliOptions {
     bool no_pace = false, no_fifo = false;
 };
 
-void show_progress(double fraction) {
-    std::fprintf(stderr, "\r  %3.0f %%", fraction * 100);
-    std::fflush(stderr);
-}
-
 void run(const HilCliOptions& o) {
     scenario::LoadOptions options;
     options.robots_dir = robots_dir();

@@ -87,16 +87,17 @@ void on_signal(int sig) {
 
 }  // namespace
 
+void show_progress(double fraction) {
+    std::fprintf(stderr, "\r  %3.0f %%", fraction * 100);
+    std::fflush(stderr);
+}
+
 void reap_qemu_on_signals() {
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
 }
 
 namespace {
 
-void show_progress(double fraction) {
-    std::fprintf(stderr, "\r  %3.0f %%", fraction * 100);
-    std::fflush(stderr);
-}
 
 void run(const PilCliOptions& o) {
     scenario::LoadOptions options;

@@ -21,5 +21,7 @@ void add_pil_command(CLI::App& app);
 std::string default_image(const std::string& robot);
 // SIGINT, SIGTERM and SIGHUP kill every QEMU this process started, then end it.
 void reap_qemu_on_signals();
+// "\r  NN %" on stderr: a long run's progress.
+void show_progress(double fraction);
 
 }  // namespace tauq::cli

@@ -232,13 +232,7 @@ private:
     // comes (the frame lost, refused or held back) the plant keeps the
     // torques last applied and tel_ the last telemetry.
     void tick(RunPlant& plant, LinkAction act) {
-        hal::sil::Backend& b = plant.backend();
-        proto::Message s{};
-        s.type = proto::MsgType::kSensor;
-        s.sensor.tick = sensor_tick_++;
-        s.sensor.n = static_cast<uint8_t>(n_);
-        if (!b.read_encoders(s.sensor.counts, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorEncoderFault;
-        if (b.read_velocities(s.sensor.rates, static_cast<unsigned>(n_))) s.sensor.status |= proto::kSensorHasRates;
+        proto::Message s = sensor_message(plant);
         const std::size_t len = encode(s);
         switch (act) {
             case LinkAction::kSend: exchange(plant, host_.tx_data(), len, s.seq); break;
