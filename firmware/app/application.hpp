@@ -97,23 +97,32 @@ public:
     // SENSOR tick numbers). The reference and the stop ramp skip the lost
     // ticks, so they stay on the plant's clock; a gap longer than the
     // supervisor's comm timeout is a comm-loss fault.
-    void tick(uint32_t elapsed = 1) {
+    void tick(uint32_t elapsed = 1) { tick(elapsed, elapsed, true); }
+    // Free-running (app/control_loop.hpp): `elapsed` periods of the firmware's
+    // own clock since the last tick; `gap` periods of the samples' clock since
+    // the sample the estimator and the sensor checks saw last, and whether this
+    // tick has a new one (without, the estimate and the sensor checks hold and
+    // the next new sample is judged over the whole gap).
+    void tick(uint32_t elapsed, uint32_t gap, bool sampled) {
         if (elapsed < 1) elapsed = 1;
+        if (gap < 1) gap = 1;
         const uint32_t lost = elapsed - 1;
         if (state_ == State::kRun) run_ticks_ += lost;
         if (state_ == State::kStopping) stop_ticks_ += lost;
-        int32_t counts[N];
-        const bool encoders_ok = hal::read_encoders(counts, N) == hal::Status::kOk;
-        if (encoders_ok) estimator_.update(counts, elapsed);
-        q_ = estimator_.q();
-        qd_ = estimator_.qd();
-        if (ideal_rates_) {
-            int32_t rates[N];
-            if (hal::read_velocities(rates, N) == hal::Status::kOk)
-                for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
+        if (sampled) {
+            int32_t counts[N];
+            const bool encoders_ok = hal::read_encoders(counts, N) == hal::Status::kOk;
+            if (encoders_ok) estimator_.update(counts, gap);
+            q_ = estimator_.q();
+            qd_ = estimator_.qd();
+            if (ideal_rates_) {
+                int32_t rates[N];
+                if (hal::read_velocities(rates, N) == hal::Status::kOk)
+                    for (int i = 0; i < N; ++i) qd_(i) = fx::from_raw_q16<S>(rates[i]);
+            }
+            supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active(), gap);
+            if (state_ == State::kBoot && encoders_ok) state_ = State::kIdle;
         }
-        supervisor_.check_sensors(encoders_ok, counts, q_, hal::estop_active(), elapsed);
-        if (state_ == State::kBoot && encoders_ok) state_ = State::kIdle;
         if (powered()) {
             control::TorqueCommand<S, N> cmd = state_ == State::kRun ? run_control() : stopping_control();
             supervisor_.check_motion(robot_, q_, qd_, cmd.saturated);

@@ -18,8 +18,9 @@
 // Free-running (CONFIGURE timing 1, docs/hil.md): the board's periodic timer
 // interrupt at the HELLO rate starts each period; the first pass of the loop
 // after it runs the tick on the newest SENSOR sample received (a SENSOR frame
-// only replaces the waiting sample), answers ACTUATOR (kActuatorStaleSample
-// when no new sample came) and TELEMETRY. Periods are counted from the first
+// only replaces the waiting sample), answers ACTUATOR and TELEMETRY; with no
+// new sample the tick holds the estimate and skips the sensor checks (the next
+// sample is judged over the whole gap) and ACTUATOR says kActuatorStaleSample. Periods are counted from the first
 // sample after the switch. A period with no tick, or a tick still running when
 // the next period begins, is a deadline fault; more periods without a new
 // sample than the comm timeout, or sample numbers jumping by more, comm loss.
@@ -176,21 +177,23 @@ private:
         }
         const uint32_t timeout = a.supervisor_limits().comm_timeout_ticks;
         const bool fresh = pending_fresh_;
+        // Sample periods since the last sample ticked on: the supervisor judges the
+        // jump and the comm timeout over them (sample numbers jumping: lost on the link).
+        uint32_t gap = 1;
         if (fresh) {
             ++counters_.samples;
-            // Samples lost on the link (numbers jumping) count against the comm timeout too.
-            if (timeout != 0 && ticked_ && pending_.tick - ticked_tick_ > timeout) a.report_fault(kFaultCommLoss);
+            if (ticked_) gap = pending_.tick - ticked_tick_;
             ticked_tick_ = pending_.tick;
             ticked_ = true;
             pending_fresh_ = false;
             without_sample_ = 0;
+            board_.deliver(pending_);
         } else {
             ++counters_.missing;
             without_sample_ += elapsed;
             if (timeout != 0 && without_sample_ > timeout) a.report_fault(kFaultCommLoss);
         }
-        board_.deliver(pending_);  // the newest sample, again when no new one came
-        const uint32_t counts = board_.timed([&a, elapsed] { a.tick(elapsed); });
+        const uint32_t counts = board_.timed([&a, elapsed, gap, fresh] { a.tick(elapsed, gap, fresh); });
         answer(pending_seq_, counts, fresh ? 0 : proto::kActuatorStaleSample);
         if (board_.timer_periods() != now) {  // the next period began before the tick ended
             ++counters_.ticks_late;

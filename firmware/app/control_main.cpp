@@ -39,6 +39,7 @@ struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
 #include "mps2-an385/apb_timer.hpp"
+#include "mps2-an385/idle.hpp"
 #include "mps2-an385/lockstep.hpp"
 #include "mps2-an385/systick.hpp"
 #include "mps2-an385/watchdog.hpp"
@@ -116,8 +117,10 @@ int main() {
 #endif
     hal::init();
     hal::mps2::lockstep::serve(N);
+    hal::mps2::idle::start();
     for (;;) {
         hal::watchdog_kick();
-        g_loop.poll();
+        const uint32_t seen = hal::mps2::systick::ticks();
+        if (!g_loop.poll()) hal::mps2::idle::wait(seen);  // nothing received: sleep until an interrupt
     }
 }

@@ -3,6 +3,7 @@
 
 #include "fault.hpp"
 #include "semihosting.hpp"
+#include "idle.hpp"
 #include "systick.hpp"
 #include "watchdog.hpp"
 
@@ -72,7 +73,7 @@ const VectorTable g_vector_table = {
         SysTick_Handler,
     },
     {
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
+        Uart0Rx_Handler /* IRQ 0: UART0 RX (idle.hpp) */, Default_Handler, Default_Handler, Default_Handler,
         Default_Handler, Default_Handler, Default_Handler, Default_Handler,
         Default_Handler, Default_Handler, Default_Handler, Default_Handler,
         Default_Handler, Default_Handler, Default_Handler, Default_Handler,

@@ -17,6 +17,11 @@ public:
     void puts(const char* text) const;
     // Non-blocking: false if no byte has arrived.
     bool getc(uint8_t& byte) const;
+    // A byte is waiting (getc would return it).
+    bool rx_ready() const;
+    // The RX interrupt (a wake-up source, idle.hpp); the byte is still read by getc.
+    void enable_rx_interrupt() const;
+    void clear_rx_interrupt() const;
 
 private:
     static constexpr uint32_t kData = 0x00;

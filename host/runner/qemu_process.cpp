@@ -61,7 +61,9 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
     std::vector<std::string> args = {o.qemu, "-M", o.machine, "-nographic", "-monitor", "none",
                                      "-semihosting-config", "enable=on,target=native"};
     if (o.pty) {
-        args.insert(args.end(), {"-serial", "pty"});
+        // One thread for the CPU and the I/O: the UART takes one byte at a time, and
+        // every byte would otherwise cost two wake-ups across QEMU's threads.
+        args.insert(args.end(), {"-accel", "tcg,thread=single", "-serial", "pty"});
     } else {
         listen_fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
         if (listen_fd_ < 0) throw std::runtime_error("socket: " + errno_text());

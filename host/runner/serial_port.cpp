@@ -79,6 +79,7 @@ void SerialPort::open_device() {
 void SerialPort::cut() {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
+    out_.clear();  // bytes not yet written go with the cable
 }
 
 void SerialPort::reconnect() {
@@ -100,35 +101,31 @@ void SerialPort::pace(std::size_t len) {
 }
 
 bool SerialPort::try_write(const uint8_t* data, std::size_t len) {
-    if (fd_ < 0) return false;
-    const int64_t wire_before = wire_free_ns_;
+    if (fd_ < 0 || out_.size() + len > kQueueBytes) return false;  // cut, or the device is not taking bytes
     pace(len);
-    std::size_t done = 0;
-    while (done < len) {
-        const ssize_t n = ::write(fd_, data + done, len - done);
+    out_.insert(out_.end(), data, data + len);
+    flush();
+    return true;
+}
+
+void SerialPort::flush() {
+    while (fd_ >= 0 && !out_.empty()) {
+        const ssize_t n = ::write(fd_, out_.data(), out_.size());
         if (n < 0) {
             if (errno == EINTR) continue;
-            if (errno == EAGAIN && done == 0) {  // no room: the frame is refused whole, it never took the wire
-                wire_free_ns_ = wire_before;
-                return false;
-            }
-            if (errno == EAGAIN) {
-                // Part of the frame is in: the rest must follow (a torn frame would be a CRC error).
-                pollfd p{fd_, POLLOUT, 0};
-                if (::poll(&p, 1, 100) <= 0) throw std::runtime_error("writing to " + device_ + ": stalled mid-frame");
-                continue;
-            }
-            throw std::runtime_error("writing to " + device_ + ": " + errno_text());
+            if (errno == EAGAIN) return;  // the rest goes out from read(), while the other side's bytes come in
+            throw std::runtime_error("writing to " + device_ + ": " + errno_text() + " (the other end closed it)");
         }
-        done += static_cast<std::size_t>(n);
+        out_.erase(out_.begin(), out_.begin() + n);
     }
-    return true;
 }
 
 void SerialPort::write(const uint8_t* data, std::size_t len) {
     if (fd_ < 0) throw std::runtime_error("writing to " + device_ + ": the link is cut");
+    pace(len);
+    out_.insert(out_.end(), data, data + len);
     const int64_t give_up = monotonic_ns() + 1'000'000'000;
-    while (!try_write(data, len)) {
+    for (flush(); !out_.empty(); flush()) {
         if (monotonic_ns() > give_up) throw std::runtime_error("writing to " + device_ + ": no room for 1 s");
         pollfd p{fd_, POLLOUT, 0};
         ::poll(&p, 1, 10);
@@ -136,24 +133,31 @@ void SerialPort::write(const uint8_t* data, std::size_t len) {
 }
 
 std::size_t SerialPort::read(uint8_t* buf, std::size_t cap, double timeout_s) {
-    const int64_t wait_ns = timeout_s > 0 ? static_cast<int64_t>(timeout_s * 1e9) : 0;
+    const int64_t until = monotonic_ns() + (timeout_s > 0 ? static_cast<int64_t>(timeout_s * 1e9) : 0);
     if (fd_ < 0) {
-        sleep_until_ns(monotonic_ns() + wait_ns);
+        sleep_until_ns(until);
         return 0;
     }
-    pollfd p{fd_, POLLIN, 0};
-    const timespec t = to_timespec(wait_ns);
-    const int ready = ::ppoll(&p, 1, &t, nullptr);
-    if (ready < 0 && errno != EINTR) throw std::runtime_error("poll " + device_ + ": " + errno_text());
-    if (ready <= 0) return 0;
-    if ((p.revents & POLLIN) == 0 && (p.revents & (POLLHUP | POLLERR)) != 0)
-        throw std::runtime_error(device_ + ": the other end hung up");
-    const ssize_t n = ::read(fd_, buf, cap);
-    if (n < 0) {
-        if (errno == EAGAIN || errno == EINTR) return 0;
-        throw std::runtime_error("reading " + device_ + ": " + errno_text() + " (the other end closed it)");
+    for (;;) {
+        flush();
+        const int64_t left = until - monotonic_ns();
+        if (left <= 0) return 0;
+        pollfd p{fd_, static_cast<short>(POLLIN | (out_.empty() ? 0 : POLLOUT)), 0};
+        const timespec t = to_timespec(left);
+        const int ready = ::ppoll(&p, 1, &t, nullptr);
+        if (ready < 0 && errno != EINTR) throw std::runtime_error("poll " + device_ + ": " + errno_text());
+        if (ready <= 0) continue;
+        if ((p.revents & POLLIN) == 0) {
+            if ((p.revents & (POLLHUP | POLLERR)) != 0) throw std::runtime_error(device_ + ": the other end hung up");
+            continue;  // room to write: flushed at the top
+        }
+        const ssize_t n = ::read(fd_, buf, cap);
+        if (n < 0) {
+            if (errno == EAGAIN || errno == EINTR) continue;
+            throw std::runtime_error("reading " + device_ + ": " + errno_text() + " (the other end closed it)");
+        }
+        return static_cast<std::size_t>(n);
     }
-    return static_cast<std::size_t>(n);
 }
 
 }  // namespace tauq::runner

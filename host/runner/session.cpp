@@ -400,6 +400,7 @@ private:
 
     // Takes in the firmware's frames until CLOCK_MONOTONIC reaches `until`:
     // ACTUATOR to the plant at once (the next step uses it), TELEMETRY to its sample's log row.
+    static constexpr int64_t kReadBatchNs = 100'000;  // the round trip's resolution
     void take_in_until(int64_t until) {
         HilTiming& tm = *timing_;
         for (;;) {
@@ -421,7 +422,14 @@ private:
                 on_streamed(m);
             }
             pos_ = len_ = 0;
-            const int64_t left = until - monotonic_ns();
+            int64_t now = monotonic_ns();
+            if (rx_ns_ > 0 && now - rx_ns_ < kReadBatchNs && until - now > kReadBatchNs) {
+                // A real-time reader woken by every byte would preempt the writer that sends
+                // them one at a time (QEMU's UART): let a batch come in first.
+                sleep_until_ns(rx_ns_ + kReadBatchNs);
+                now = monotonic_ns();
+            }
+            const int64_t left = until - now;
             if (left <= 0) return;
             len_ = transport_.read(rx_.data(), rx_.size(), static_cast<double>(left) / 1e9);
             rx_ns_ = monotonic_ns();

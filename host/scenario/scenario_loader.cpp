@@ -99,6 +99,8 @@ Sensors read_sensors(const Field& f, uint32_t rate_hz) {
                     format_number(nyquist) + " Hz)");
         }
     }
+    // Ideal sensors use no filter, but the firmware checks the cutoff it is sent: below Nyquist at any rate.
+    if (s.kind == SensorKind::kIdeal && s.cutoff_hz >= rate_hz / 2.0) s.cutoff_hz = rate_hz / 4.0;
     r.finish("sensors kind '" + kind + "'");
     return s;
 }
