@@ -296,6 +296,7 @@ private:
         std::vector<double> states;
         states.reserve(k_ticks * 2 * static_cast<std::size_t>(n_));
 
+        const proto::Telemetry before = tel_;  // the log's rows until the first free-running tick's
         proto::Message timing{};
         timing.type = proto::MsgType::kConfigure;
         encode_item(proto::config::Timing{1}, timing.configure.params);
@@ -361,7 +362,8 @@ private:
         tm.to_firmware.unanswered -= std::min(tm.to_firmware.unanswered, tm.to_firmware.cut + tm.to_firmware.refused);
         tm.to_host.lost = host_.rx_seq().lost();
         // The log: tick k's plant state with the telemetry of the firmware's tick on sample k (the latest before when none).
-        proto::Telemetry t = tel_;
+        const proto::Telemetry last = tel_;
+        proto::Telemetry t = before;
         std::vector<double> qv(static_cast<std::size_t>(n_)), qdv(static_cast<std::size_t>(n_));
         for (int64_t i = 0; i < k; ++i) {
             const auto u = static_cast<std::size_t>(i);
@@ -371,7 +373,7 @@ private:
             qdv.assign(st + n_, st + 2 * n_);
             samples.add(qv, qdv, t);
         }
-        tel_ = t;
+        tel_ = last;
         if (!tm.gave_up) {
             timing.configure = {};
             encode_item(proto::config::Timing{0}, timing.configure.params);

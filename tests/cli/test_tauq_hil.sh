@@ -33,8 +33,11 @@ reaped() {
 # The scenario at 100 Hz: an s-curve joint move under PD + gravity (gentle
 # enough for one period of latency), frames small against the baud, and a
 # rate a loaded 2-core CI machine sustains (docs/hil.md has the 1 kHz figures).
+# Its comm timeout is 80 ms: QEMU under load delays frames by tens of ms (the
+# 2-tick default at 100 Hz would trip without a cut), and the cut is 200 ms.
 sed -e "s/^robot: rrr3/robot: rrr3\nrate_hz: 100/" -e "s/cutoff_hz: 200/cutoff_hz: 20/" \
     "$scen/rrr3_js_move_scurve.yaml" >"$tmp/scurve.yaml"
+printf 'supervisor:\n  comm_timeout_s: 0.08\n' >>"$tmp/scurve.yaml"
 
 # 1. A short run: 1 s.
 run hil "$tmp/scurve.yaml" --qemu-board mps2-an385 --qemu "$tmp/qemu" --duration 1 -o "$tmp/hil"
@@ -76,11 +79,11 @@ expect_error "no port" "one of --port" hil "$scen/rrr3_js_full.yaml" -o "$tmp/no
 expect_error "bad board" "not one of mps2-an385" hil "$scen/rrr3_js_full.yaml" --qemu-board nosuch -o "$tmp/none"
 expect_error "bad baud" "not a termios rate" hil "$scen/rrr3_js_full.yaml" --port /dev/null --baud 1234567 -o "$tmp/none"
 
-# 3. A cut link, both ways: 50 ms at 0.3 s into a 1 s run.
+# 3. A cut link, both ways: 200 ms at 0.3 s into a 1 s run.
 for how in close sigstop; do
     start=$(date +%s.%N)
     run hil "$tmp/scurve.yaml" --qemu-board mps2-an385 --qemu "$tmp/qemu" --duration 1 \
-        --cut-at 0.3 --cut-ms 50 --cut-how "$how" -o "$tmp/cut_$how"
+        --cut-at 0.3 --cut-ms 200 --cut-how "$how" -o "$tmp/cut_$how"
     took=$(echo "$(date +%s.%N) - $start" | bc)
     if [ "$rc" -le 1 ] && [ -s "$tmp/cut_$how/timing.json" ] && [ -s "$tmp/cut_$how/log.csv" ]; then
         check_py "cut link ($how): comm_loss, category-1 stop, plant ran on (${took} s)" '
@@ -88,11 +91,13 @@ import csv, json, sys
 t = json.load(open(sys.argv[1] + "/timing.json")); log = list(csv.DictReader(open(sys.argv[1] + "/log.csv")))
 assert "comm_loss" in t["faults_seen"], t["faults_seen"]
 c = t["cut_link"]
-assert c["how"] == sys.argv[2] and abs(c["at_s"] - 0.3) < 1e-9 and abs(c["duration_s"] - 0.05) < 1e-9, c
+assert c["how"] == sys.argv[2] and abs(c["at_s"] - 0.3) < 1e-9 and abs(c["duration_s"] - 0.2) < 1e-9, c
 # Category 1: the firmware decelerates under control (STOPPING) before torque off.
 s = t["states_seen"]
 assert "stopping" in s and (("fault" not in s) or s.index("stopping") < s.index("fault")), s
-assert len(log) == 100 and t["to_firmware"]["cut"] == 5, (len(log), t["to_firmware"])
+assert len(log) == 100 and t["to_firmware"]["cut"] == 20, (len(log), t["to_firmware"])
+# The plant ran on through the cut: every tick logged. (first_fault_s is not held to the cut:
+# a loaded machine may delay frames past the timeout before it.)
 print("states %s, first fault at %.2f s, %d SENSOR not sent, firmware: %d ticks without a new sample" %
       (s, t["first_fault_s"], t["to_firmware"]["cut"], t["firmware"]["samples_missing"]))' "$tmp/cut_$how" "$how"
     else
