@@ -22,6 +22,14 @@ std::string percentiles_us(std::vector<int64_t> v) {
     return s;
 }
 
+// Text for a JSON string: quotes, backslashes and control characters dropped.
+std::string json_safe(const std::string& s) {
+    std::string o;
+    for (char c : s)
+        if (c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20) o += c;
+    return o.size() > 300 ? o.substr(0, 300) : o;
+}
+
 std::string fault_list(uint16_t bits) {
     std::string s = "[";
     for (int b = 0; b < app::kFaultBits; ++b)
@@ -68,15 +76,16 @@ std::string timing_json(const HilTiming& t, const proto::StatusReport& f) {
                   f.periods, f.periods_missed, f.ticks_late, f.samples, f.samples_missing, f.samples_superseded,
                   f.samples_lost, f.seq_lost, f.rx_rejected, fault_list(t.faults_seen).c_str(), t.first_fault_s,
                   states.c_str());
-    char tail[1024];
+    char tail[1536];
     std::snprintf(tail, sizeof tail,
                   "  \"cut_link\": {\"at_s\": %.6g, \"duration_s\": %.6g, \"how\": \"%s\"},\n"
-                  "  \"gave_up\": %s,\n  \"gave_up_at_s\": %.6g,\n  \"give_up_s\": %.6g,\n"
+                  "  \"gave_up\": %s,\n  \"gave_up_at_s\": %.6g,\n  \"give_up_s\": %.6g,\n  \"ended\": \"%s\",\n"
                   "  \"link_budget\": {\"dof\": %d, \"rate_hz\": %u, \"baud\": %u, \"sensor_bytes\": %zu, "
                   "\"actuator_bytes\": %zu, \"telemetry_bytes\": %zu, \"to_firmware_bytes_per_tick\": %zu, "
                   "\"to_host_bytes_per_tick\": %zu, \"capacity_bytes_per_tick\": %.2f, \"to_firmware_use\": %.3f, "
                   "\"to_host_use\": %.3f, \"baud_needed\": %llu, \"max_rate_hz\": %u}\n}\n",
                   t.cut_at_s, t.cut_s, t.cut_how.c_str(), t.gave_up ? "true" : "false", t.gave_up_at_s, t.give_up_s,
+                  json_safe(t.ended).c_str(),
                   b.dof, b.rate_hz, b.baud, b.sensor_bytes, b.actuator_bytes, b.telemetry_bytes, b.to_firmware,
                   b.to_host, b.capacity, b.capacity > 0 ? static_cast<double>(b.to_firmware) / b.capacity : 0.0,
                   b.capacity > 0 ? static_cast<double>(b.to_host) / b.capacity : 0.0,

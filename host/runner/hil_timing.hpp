@@ -40,7 +40,8 @@ struct HilTiming {
     std::vector<std::string> states_seen;  // firmware states, in the order first seen
     double cut_at_s = -1, cut_s = 0;       // the cut link, if any
     std::string cut_how;
-    bool gave_up = false;  // no frame from the firmware for give_up_s: the run ended early
+    bool gave_up = false;  // no frame from the firmware for give_up_s, or the link failed: the run ended early
+    std::string ended;     // why it ended early
     double gave_up_at_s = 0, give_up_s = 0;
     bool sched_fifo = false;  // the loop ran SCHED_FIFO
     LinkBudget budget;

@@ -309,7 +309,7 @@ private:
         last_rx_ns_ = rx_ns_ = t0;
         int64_t last_send = 0;
         int64_t k = 0;
-        for (; k < ticks; ++k) {
+        for (; k < ticks; ++k) try {
             tick_ = k;
             const int64_t deadline = t0 + k * period_ns_;
             take_in_until(deadline);
@@ -349,11 +349,20 @@ private:
             if (monotonic_ns() - last_rx_ns_ > give_up_ns) {
                 tm.gave_up = true;
                 tm.gave_up_at_s = static_cast<double>(k) / sc_.rate_hz;
-                result.notes.push_back("the firmware sent nothing for " + std::to_string(rt.give_up_s) +
-                                       " s: the run ended at " + std::to_string(tm.gave_up_at_s) + " s");
+                tm.ended = "the firmware sent nothing for " + std::to_string(rt.give_up_s) + " s";
+                result.notes.push_back(tm.ended + ": the run ended at " + std::to_string(tm.gave_up_at_s) + " s");
                 ++k;
                 break;
             }
+        } catch (const std::exception& e) {
+            // The link closed under the run (a board reset, QEMU exited): the run so far is the result.
+            tm.gave_up = true;
+            tm.gave_up_at_s = static_cast<double>(k) / sc_.rate_hz;
+            tm.ended = std::string("the link failed: ") + e.what();
+            result.notes.push_back(tm.ended + " (at " + std::to_string(tm.gave_up_at_s) + " s)");
+            if (sample_k_.size() > 0 && static_cast<std::size_t>(k) * 2 * static_cast<std::size_t>(n_) > states.size())
+                k = static_cast<int64_t>(states.size() / (2 * static_cast<std::size_t>(n_)));
+            break;
         }
         if (cut_at >= 0 && k < cut_end && rt.restore) rt.restore();
         if (!tm.gave_up) take_in_until(monotonic_ns() + period_ns_);  // the last period's answers
