@@ -98,6 +98,7 @@ struct Mps2Board {
     bool start_timer(uint32_t rate_hz) {
         if (rate_hz == 0 || rate_hz > 25'000u) return false;
         hal::mps2::systick::start(rate_hz);
+        hal::mps2::idle::start();  // a received byte ends the main loop's sleep
         return true;
     }
     uint32_t timer_periods() const { return hal::mps2::systick::ticks(); }
@@ -117,10 +118,11 @@ int main() {
 #endif
     hal::init();
     hal::mps2::lockstep::serve(N);
-    hal::mps2::idle::start();
     for (;;) {
         hal::watchdog_kick();
         const uint32_t seen = hal::mps2::systick::ticks();
-        if (!g_loop.poll()) hal::mps2::idle::wait(seen);  // nothing received: sleep until an interrupt
+        // Free-running with nothing received: sleep until an interrupt. Lockstep
+        // spins: under -icount a sleeping core lets virtual time run at the host's pace.
+        if (!g_loop.poll() && g_loop.timing() != app::Timing::kLockstep) hal::mps2::idle::wait(seen);
     }
 }

@@ -2,8 +2,9 @@
 // (SysTick, or a byte on UART0 once its RX interrupt is on), so the core does
 // not spin on the UART. Under QEMU without -icount (HIL) a spinning guest
 // takes a host CPU from QEMU's own I/O thread, which hands the UART its bytes
-// one at a time; under -icount (PIL) a sleeping core changes nothing the
-// firmware computes.
+// one at a time. Only the free-running loop sleeps: under -icount (PIL) a
+// sleeping core lets virtual time run at the host's pace (the watchdog would
+// see a slow host), while a spinning one advances it by instructions.
 #pragma once
 
 #include <cstdint>
