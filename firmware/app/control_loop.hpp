@@ -225,8 +225,9 @@ private:
     // CONFIGURE timing: answered here, in any state (the application has no timer).
     void on_timing() {
         const uint16_t seq = in_.seq;
-        const proto::Error e = proto::dispatch_item<proto::config::ConfigureItems>(
-            in_.configure.params, N, [this](const auto& item) { return set_timing(item); });
+        // Decoded as the one item it is (the whole table's decoders would cost 1 KB of flash).
+        const proto::Error e = proto::dispatch_item<proto::ItemList<proto::config::Timing>>(
+            in_.configure.params, N, [this](const proto::config::Timing& item) { return set_timing(item); });
         if (e != proto::Error::kNone) {
             nack(seq, e);
             return;
@@ -235,10 +236,6 @@ private:
         out_.type = proto::MsgType::kAck;
         out_.ack.acked_seq = seq;
         send();
-    }
-    template <class Item>
-    proto::Error set_timing(const Item&) {
-        return proto::Error::kUnknownKind;
     }
     proto::Error set_timing(const proto::config::Timing& t) {
         if (!app_) return proto::Error::kBadState;
