@@ -39,7 +39,9 @@ struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
 #include "mps2-an385/apb_timer.hpp"
+#include "mps2-an385/idle.hpp"
 #include "mps2-an385/lockstep.hpp"
+#include "mps2-an385/systick.hpp"
 #include "mps2-an385/watchdog.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
@@ -91,6 +93,14 @@ struct Mps2Board {
     uint32_t stack_bytes() const { return 0; }
 #endif
     hal::LockstepMailbox::Actuation actuation() const { return hal::mps2::lockstep::actuation(); }
+    // Free-running timing: SysTick at the control rate (rates up to 25 kHz).
+    bool start_timer(uint32_t rate_hz) {
+        if (rate_hz == 0 || rate_hz > 25'000u) return false;
+        hal::mps2::systick::start(rate_hz);
+        hal::mps2::idle::start();  // a received byte ends the main loop's sleep
+        return true;
+    }
+    uint32_t timer_periods() const { return hal::mps2::systick::ticks(); }
 };
 
 // Static, not on the stack: the endpoint's buffers and the application are
@@ -109,6 +119,9 @@ int main() {
     hal::mps2::lockstep::serve(N);
     for (;;) {
         hal::watchdog_kick();
-        g_loop.poll();
+        const uint32_t seen = hal::mps2::systick::ticks();
+        // Free-running with nothing received: sleep until an interrupt. Lockstep
+        // spins: under -icount a sleeping core lets virtual time run at the host's pace.
+        if (!g_loop.poll() && g_loop.timing() != app::Timing::kLockstep) hal::mps2::idle::wait(seen);
     }
 }
