@@ -21,6 +21,7 @@ enum class TrajError : uint8_t {
     kOutOfRange,           // planning does not fit the scalar's range
     kTooManyPoints,        // more waypoints than the generator holds
     kBadKind,              // unknown profile or path kind
+    kBadTarget,            // a target velocity or acceleration outside the limits
 };
 
 constexpr const char* error_name(TrajError e) {
@@ -39,6 +40,7 @@ constexpr const char* error_name(TrajError e) {
         case TrajError::kOutOfRange: return "out of the scalar's range";
         case TrajError::kTooManyPoints: return "too many points";
         case TrajError::kBadKind: return "unknown kind";
+        case TrajError::kBadTarget: return "target velocity or acceleration outside the limits";
     }
     return "unknown error";
 }

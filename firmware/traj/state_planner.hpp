@@ -1,0 +1,273 @@
+// Planning of one axis from any state (p0, v0, a0) to any target
+// (pf, vf, af) under traj::JerkLimits: the minimum time, and the profile of
+// a given (longer) duration, both as a traj::StateProfile.
+//
+// The profile's velocity extremum vp, at zero acceleration, splits it into
+// two closed-form velocity changes (traj/velocity_change.hpp) around a cruise
+// at vp (Haschke, Weitnauer and Ritter 2008). For a given vp the changes fix
+// the distance they cover, d(vp), and their time t(vp):
+//   minimum time:  cruise at vmax (or vmin) if d(vp) leaves a distance of the
+//                  right sign, else no cruise and d(vp) = D; the fastest
+//                  candidate wins;
+//   duration T:    d(vp) + vp (T - t(vp)) = D with t(vp) <= T.
+// The roots are bracketed on a fixed grid of kGrid velocities over
+// [vmin, vmax] (plus the bracket [vp_opt, 0] for a duration) and refined by
+// a fixed number of bisections: no unbounded iteration. A start outside the
+// limits is brought back inside first: the first change ramps an
+// acceleration beyond amax (amin) back to it at jmax, and a velocity beyond
+// vmax (vmin) is slowed to the cruise velocity, which lies inside; on the
+// way back the limits are necessarily exceeded, as with Ruckig.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/generic.hpp"
+#include "traj/jerk_limits.hpp"
+#include "traj/state_profile.hpp"
+#include "traj/status.hpp"
+#include "traj/velocity_change.hpp"
+
+namespace tauq::traj {
+
+namespace detail {
+
+constexpr int kGrid = 16;  // grid intervals over [vmin, vmax] that bracket the roots
+
+// Bisections: enough to resolve vp to the scalar's resolution.
+template <typename S>
+constexpr int bisections() {
+    if constexpr (fx::kIsFixed<S>) {
+        return 24;
+    } else if constexpr (sizeof(S) <= 4) {
+        return 28;
+    } else {
+        return 56;
+    }
+}
+
+// The two velocity changes of cruise velocity vp and what they cover.
+template <typename S>
+struct Shape {
+    VelocityChange<S> a, b_rev;
+    S distance{0};  // d(vp): p after A plus p covered by B
+    S time{0};      // t(vp)
+};
+
+template <typename S>
+Shape<S> shape(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
+    Shape<S> s;
+    s.a = velocity_change(x0.v, x0.a, vp, l.amax, l.amin, l.jmax);
+    s.b_rev = velocity_change(S(-xf.v), xf.a, S(-vp), l.amax, l.amin, l.jmax);
+    const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a});
+    const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a});
+    s.distance = ea.p - eb.p;
+    s.time = s.a.duration + s.b_rev.duration;
+    return s;
+}
+
+template <typename S>
+S grid_velocity(const JerkLimits<S>& l, int i) {
+    return l.vmin + fx::scale_ratio(S(l.vmax - l.vmin), i, kGrid);
+}
+
+constexpr int kBreaks = 6;                   // kinks of d(vp): see velocity_breaks()
+constexpr int kSearchPoints = kGrid + 1 + kBreaks;
+
+// The velocities where a change switches branch, at which d(vp) and t(vp)
+// have kinks (two roots can hide between grid points around one): the
+// velocity vs reached by bringing the acceleration to zero at once, and the
+// velocities beyond which the change holds amax or amin.
+template <typename S>
+void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
+    const S abs_a = a < S(0) ? S(-a) : a;
+    const S two_j = l.jmax + l.jmax;
+    const S half_a2 = fx::mul_div(a, a, two_j);
+    out[0] = v + sign * fx::mul_div(a, abs_a, two_j);
+    out[1] = v + sign * (fx::mul_div(l.amax, l.amax, l.jmax) - half_a2);
+    out[2] = v - sign * (fx::mul_div(l.amin, l.amin, l.jmax) - half_a2);
+}
+
+// The search velocities in increasing order: the grid over [vmin, vmax] and
+// the kinks of both changes inside it (a fixed-size insertion sort).
+template <typename S>
+int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S (&out)[kSearchPoints]) {
+    S breaks[kBreaks];
+    velocity_breaks(x0.v, x0.a, S(1), l, breaks);
+    velocity_breaks(xf.v, xf.a, S(-1), l, breaks + 3);
+    int n = 0;
+    for (int i = 0; i <= kGrid; ++i) out[n++] = i == kGrid ? l.vmax : grid_velocity(l, i);
+    for (const S b : breaks)
+        if (b > l.vmin && b < l.vmax) out[n++] = b;
+    for (int i = 1; i < n; ++i)
+        for (int k = i; k > 0 && out[k] < out[k - 1]; --k) {
+            const S t = out[k];
+            out[k] = out[k - 1], out[k - 1] = t;
+        }
+    return n;
+}
+
+// The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
+// after bisections<S>() halvings; `f` returns the residual.
+template <typename S, typename F>
+S bisect(S lo, S hi, F f) {
+    const bool lo_negative = f(lo) < S(0);
+    for (int i = 0; i < bisections<S>(); ++i) {
+        const S mid = lo + fx::scale_ratio(S(hi - lo), 1, 2);
+        if ((f(mid) < S(0)) == lo_negative) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    return lo + fx::scale_ratio(S(hi - lo), 1, 2);
+}
+
+template <typename S>
+TrajError check_states(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l) {
+    if (const TrajError e = check_limits(l); e != TrajError::kOk) return e;
+    if (!fx::is_finite(x0.p) || !fx::is_finite(x0.v) || !fx::is_finite(x0.a) || !fx::is_finite(xf.p) ||
+        !fx::is_finite(xf.v) || !fx::is_finite(xf.a))
+        return TrajError::kNotFinite;
+    // The target must lie inside the limits (a start may not: it is brought back).
+    if (xf.v > l.vmax || xf.v < l.vmin || xf.a > l.amax || xf.a < l.amin) return TrajError::kBadTarget;
+    return TrajError::kOk;
+}
+
+}  // namespace detail
+
+// The minimum-time plan: its duration (s) and its cruise velocity.
+template <typename S>
+struct StateTiming {
+    S duration{0};
+    S vp{0};
+    S cruise{0};  // seconds at vp
+};
+
+template <typename S>
+TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
+                              StateTiming<S>& out) {
+    if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
+    const S d = xf.p - x0.p;
+    bool found = false;
+    StateTiming<S> best;
+    const auto consider = [&](S vp, S time, S cruise) {
+        if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
+        found = true;
+    };
+    {  // cruise at a velocity limit
+        const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
+        if (!(up.distance > d)) consider(l.vmax, up.time, (d - up.distance) / l.vmax);
+        const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
+        if (!(down.distance < d)) consider(l.vmin, down.time, (d - down.distance) / l.vmin);
+    }
+    const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
+    S grid[detail::kSearchPoints];
+    const int n = detail::search_velocities(x0, xf, l, grid);
+    S prev_v = grid[0];
+    S prev_r = residual(prev_v);
+    for (int i = 1; i < n; ++i) {
+        const S v = grid[i];
+        const S r = residual(v);
+        if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
+            const S vp = detail::bisect(prev_v, v, residual);
+            consider(vp, detail::shape(x0, xf, l, vp).time, S(0));
+        }
+        prev_v = v;
+        prev_r = r;
+    }
+    if (!found) return TrajError::kInfeasible;
+    out = best;
+    return TrajError::kOk;
+}
+
+namespace detail {
+
+// d(vp) + vp (T - t(vp)) - D; t(vp) > T reads as "vp too far from zero".
+template <typename S>
+struct DurationResidual {
+    const KinState<S>& x0;
+    const KinState<S>& xf;
+    const JerkLimits<S>& l;
+    S d, duration;
+    bool feasible(S vp) const { return !(shape(x0, xf, l, vp).time > duration); }
+    S operator()(S vp) const {
+        const Shape<S> s = shape(x0, xf, l, vp);
+        return s.distance + vp * (duration - s.time) - d;
+    }
+};
+
+// Bisection of r on [near, far] (near: the end nearer zero velocity), an
+// infeasible midpoint moving `far` in.
+template <typename S>
+S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
+    const bool near_negative = r(near) < S(0);
+    for (int i = 0; i < bisections<S>(); ++i) {
+        const S mid = near + fx::scale_ratio(S(far - near), 1, 2);
+        if (!r.feasible(mid) || (r(mid) < S(0)) != near_negative) {
+            far = mid;
+        } else {
+            near = mid;
+        }
+    }
+    return near;
+}
+
+}  // namespace detail
+
+// The profile from x0 to xf lasting exactly `duration` seconds (>= the
+// minimum time; `min_time` from plan_state_min_time). kInfeasible when no
+// profile of this family has that duration (a blocked interval).
+template <typename S>
+TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
+                              const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
+    if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
+    if (duration < min_time.duration) return TrajError::kInfeasible;
+    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration};
+    // The optimum's cruise velocity, stretched toward zero velocity, first.
+    const S opt = min_time.vp;
+    const S zero(0);
+    const S r_opt = r(opt);
+    bool found = false;
+    S vp(0);
+    if (r_opt == S(0)) {
+        vp = opt, found = true;
+    } else if (r.feasible(zero) && (r(zero) < S(0)) != (r_opt < S(0))) {
+        vp = detail::bisect_feasible(zero, opt, r), found = true;
+    }
+    // Else the first sign change on the grid between feasible velocities.
+    S grid[detail::kSearchPoints];
+    const int n = detail::search_velocities(x0, xf, l, grid);
+    S prev_v = grid[0];
+    bool prev_ok = r.feasible(prev_v);
+    S prev_r = prev_ok ? r(prev_v) : S(0);
+    for (int i = 1; !found && i < n; ++i) {
+        const S v = grid[i];
+        const bool ok = r.feasible(v);
+        const S rv = ok ? r(v) : S(0);
+        if (ok && prev_ok && ((prev_r < S(0)) != (rv < S(0)) || rv == S(0))) {
+            const bool prev_nearer = (prev_v < S(0) ? S(-prev_v) : prev_v) < (v < S(0) ? S(-v) : v);
+            vp = prev_nearer ? detail::bisect_feasible(prev_v, v, r) : detail::bisect_feasible(v, prev_v, r);
+            found = true;
+        }
+        prev_v = v, prev_ok = ok, prev_r = rv;
+    }
+    if (!found || !r.feasible(vp)) return TrajError::kInfeasible;
+    const detail::Shape<S> s = detail::shape(x0, xf, l, vp);
+    StateProfile<S> p;
+    p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf);
+    out = p;
+    return TrajError::kOk;
+}
+
+// Velocity target (jogging): the time-optimal change to velocity v at zero
+// acceleration (v inside [vmin, vmax]), then v for ever.
+template <typename S>
+TrajError plan_state_velocity(const KinState<S>& x0, S v, const JerkLimits<S>& l, StateProfile<S>& out) {
+    if (const TrajError e = detail::check_states(x0, KinState<S>{S(0), v, S(0)}, l); e != TrajError::kOk) return e;
+    StateProfile<S> p;
+    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax));
+    out = p;
+    return TrajError::kOk;
+}
+
+}  // namespace tauq::traj

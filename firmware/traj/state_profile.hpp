@@ -1,0 +1,137 @@
+// A jerk-limited profile of one axis from any state to any state: a
+// velocity change A from the start to a velocity vp at zero acceleration,
+// a cruise at vp, and a velocity change B from vp to the target velocity and
+// acceleration (seven stretches in all, each of constant jerk). The split at
+// the velocity extremum vp is the decomposition of Haschke, Weitnauer and
+// Ritter (2008); traj/state_planner.hpp chooses vp and the cruise time.
+//
+// A's stretches start from states integrated forward from the start, B's
+// from states integrated backward from the target, and the cruise joins the
+// two linearly in position: the target is met exactly (whatever the
+// rounding of the scalar), and the last sample of the profile is the target.
+// Open-ended profiles (velocity targets, jogging) have no B: they cruise at
+// vp for ever after A.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/generic.hpp"
+#include "traj/jerk_segment.hpp"
+#include "traj/velocity_change.hpp"
+
+namespace tauq::traj {
+
+template <typename S>
+class StateProfile {
+public:
+    static constexpr int kStretches = 7;
+    static constexpr int kCruise = 3;
+
+    // A from `start`, then tc seconds at vp, then B (given time-reversed, as
+    // the change from (-vf, af) to (-vp, 0)) into `target`.
+    void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
+                   const VelocityChange<S>& b_reversed, const KinState<S>& target) {
+        open_ = false;
+        start_ = start;
+        target_ = target;
+        vp_ = vp;
+        KinState<S> x = start;
+        for (int i = 0; i < 3; ++i) {
+            seg_[i] = a.seg[i];
+            from_[i] = x;
+            x = advance(x, a.seg[i].j, a.seg[i].t);
+        }
+        seg_[kCruise] = {tc, S(0)};
+        from_[kCruise] = {x.p, vp, S(0)};
+        // Backward from the target: y(tau) = x(T - tau) has velocity -v and jerk -j.
+        KinState<S> y{target.p, S(-target.v), target.a};
+        for (int r = 0; r < 3; ++r) {
+            y = advance(y, b_reversed.seg[r].j, b_reversed.seg[r].t);
+            const int i = kStretches - 1 - r;
+            seg_[i] = {b_reversed.seg[r].t, S(-b_reversed.seg[r].j)};
+            from_[i] = {y.p, S(-y.v), y.a};
+        }
+        cruise_to_ = from_[kCruise + 1].p;
+        finish_times();
+    }
+
+    // A from `start` to velocity vp, then vp for ever.
+    void configure_open(const KinState<S>& start, const VelocityChange<S>& a) {
+        open_ = true;
+        start_ = start;
+        KinState<S> x = start;
+        for (int i = 0; i < 3; ++i) {
+            seg_[i] = a.seg[i];
+            from_[i] = x;
+            x = advance(x, a.seg[i].j, a.seg[i].t);
+        }
+        vp_ = x.v;
+        for (int i = kCruise; i < kStretches; ++i) seg_[i] = {S(0), S(0)}, from_[i] = {x.p, x.v, S(0)};
+        from_[kCruise].v = vp_;
+        target_ = from_[kCruise];
+        cruise_to_ = x.p;
+        finish_times();
+    }
+
+    // Every stretch's start state and jerk through f(x, j, y, jy) (a profile
+    // scaled onto another axis), ending exactly on `target`.
+    template <typename F>
+    void map(F f, const KinState<S>& target) {
+        KinState<S> y;
+        S jy(0);
+        for (int i = 0; i < kStretches; ++i) {
+            f(from_[i], seg_[i].j, y, jy);
+            from_[i] = y, seg_[i].j = jy;
+        }
+        f(start_, S(0), y, jy);
+        start_ = y;
+        f(KinState<S>{cruise_to_, S(0), S(0)}, S(0), y, jy);
+        cruise_to_ = y.p;
+        vp_ = from_[kCruise].v;
+        target_ = target;
+    }
+
+    S duration() const { return end_; }
+    bool open_ended() const { return open_; }
+    S cruise_velocity() const { return vp_; }
+    const JerkSegment<S>& stretch(int i) const { return seg_[i]; }
+    const KinState<S>& stretch_start(int i) const { return from_[i]; }
+    const KinState<S>& start() const { return start_; }
+    const KinState<S>& target() const { return target_; }
+
+    // The state t seconds after the start (the start before 0; the target,
+    // or the open cruise, after the end).
+    KinState<S> at(S t) const {
+        if (!(t > S(0))) return start_;
+        if (open_ && !(t < end_)) return {target_.p + vp_ * (t - end_), vp_, S(0)};
+        if (!(t < end_)) return target_;
+        int i = 0;
+        while (i < kStretches - 1 && !(t < begin_[i + 1])) ++i;
+        const S tau = t - begin_[i];
+        if (i == kCruise) {
+            const S tc = seg_[kCruise].t;
+            const S p = tc > S(0) ? from_[i].p + fx::mul_div(cruise_to_ - from_[i].p, tau, tc) : from_[i].p;
+            return {p, vp_, S(0)};
+        }
+        return advance(from_[i], seg_[i].j, tau);
+    }
+
+private:
+    void finish_times() {
+        S t(0);
+        for (int i = 0; i < kStretches; ++i) {
+            begin_[i] = t;
+            t = t + seg_[i].t;
+        }
+        end_ = t;
+    }
+
+    JerkSegment<S> seg_[kStretches];
+    KinState<S> from_[kStretches];
+    S begin_[kStretches] = {};
+    KinState<S> start_, target_;
+    S vp_{0}, cruise_to_{0}, end_{0};
+    bool open_ = false;
+};
+
+}  // namespace tauq::traj
