@@ -33,4 +33,32 @@ KinState<S> advance(const KinState<S>& x, S j, S tau) {
     return y;
 }
 
+// The time within a stretch when sampling: the scalar itself in floating
+// point; in fixed point 8 more fraction bits than the scalar (Q8.24 for
+// Q16.16: 60 ns), so that the instants of successive ticks are exact enough
+// for the acceleration of a stretch of high jerk (a Q16.16 time of 15 us at
+// 500 rad/s^3 would be 7.6e-3 rad/s^2).
+template <typename S>
+struct FineTime {
+    using type = S;
+};
+template <int F>
+struct FineTime<fx::Fixed<F>> {
+    using type = fx::Fixed<(F + 8 < 30 ? F + 8 : 30)>;
+};
+template <typename S>
+using FineTimeT = typename FineTime<S>::type;
+
+// advance() with the time in the fine format (one rounding per product).
+template <typename S>
+KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
+    const S jt = fx::mul_as<S>(tau, j);
+    KinState<S> y;
+    y.a = x.a + jt;
+    y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::scale_ratio(jt, 1, 2)));
+    const S inner = x.v + fx::mul_as<S>(tau, S(fx::scale_ratio(x.a, 1, 2) + fx::scale_ratio(jt, 1, 6)));
+    y.p = x.p + fx::mul_as<S>(tau, inner);
+    return y;
+}
+
 }  // namespace tauq::traj

@@ -7,11 +7,16 @@
 // scaled onto every joint (a straight line in joint space), exists when
 // every joint starts and ends at rest: then the joint with the largest
 // travel carries the profile under the tightest of the joints' limits scaled
-// to its travel, as traj::JointMove does. A joint that cannot be re-planned
-// to the common duration (a blocked interval of its profile family) keeps
-// its own minimum-time profile and holds its target from its own end: the
-// move then reports synchronized() false. From the last tick on the sample
-// is the target exactly.
+// to its travel, as traj::JointMove does.
+//
+// Blocked intervals: the profile family has, for some moves, durations it
+// cannot take (near the minimum, an island of durations, then a gap). When a
+// joint cannot take the common duration, the end moves up to kExtraTicks
+// later; beyond that the joints that can take it do, and each other one
+// takes its own minimum time, ends between two ticks, and then continues
+// from its target at the target's acceleration (a target at rest: it holds
+// it); synchronized() is then false. From the last tick on, a synchronised
+// joint's sample is its target exactly.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +33,8 @@ namespace tauq::traj {
 template <typename S, int N>
 class StateMove {
 public:
+    static constexpr int kExtraTicks = 2;  // later ends tried when a duration is blocked
+
     using Vec = model::VecN<S, N>;
     using States = KinState<S>[N];
     using Limits = JerkLimits<S>[N];
@@ -45,24 +52,41 @@ public:
         }
         int64_t ticks = 0;
         if (!detail::to_ticks(longest, rate_hz, ticks) || ticks > int64_t{kMaxTicks}) return TrajError::kOutOfRange;
-        const S duration = rounded_duration(ticks, rate_hz, longest);
         StateProfile<S> p[N];
-        bool synced = true;
-        if (at_rest && ticks > 0 && phase_synchronise(x0, xf, lim, duration, p)) {
-            phase_ = true;
-        } else {
-            phase_ = false;
-            for (int i = 0; i < N; ++i) {
-                if (plan_state_duration(x0[i], xf[i], lim[i], timing[i], duration, p[i]) == TrajError::kOk) continue;
-                synced = false;  // blocked: its own minimum time, rounded up to a tick
-                int64_t own = 0;
-                detail::to_ticks(timing[i].duration, rate_hz, own);
-                const TrajError e = plan_state_duration(x0[i], xf[i], lim[i], timing[i],
-                                                        rounded_duration(own, rate_hz, timing[i].duration), p[i]);
-                if (e != TrajError::kOk) return e;
-            }
+        Tick own_ticks[N];
+        bool synced = false;
+        phase_ = at_rest && ticks > 0 && phase_synchronise(x0, xf, lim, rounded_duration(ticks, rate_hz, longest), p);
+        synced = phase_;
+        // Every joint re-planned to the common duration; one that falls in a
+        // blocked interval moves the common end a tick later (kExtraTicks at most).
+        for (int extra = 0; !synced && extra <= kExtraTicks; ++extra) {
+            const S duration = rounded_duration(ticks + extra, rate_hz, longest);
+            synced = true;
+            for (int i = 0; synced && i < N; ++i)
+                synced = plan_state_duration(x0[i], xf[i], lim[i], timing[i], duration, p[i]) == TrajError::kOk;
+            if (synced) ticks += extra;
         }
-        for (int i = 0; i < N; ++i) profile_[i] = p[i];
+        if (!synced) {
+            // Blocked: the joints that fit the common duration take it; the
+            // others their own minimum time, ending between ticks and then
+            // continuing from their target at its acceleration (at rest: holding it).
+            for (int i = 0; i < N; ++i) {
+                own_ticks[i] = static_cast<Tick>(ticks);
+                if (plan_state_duration(x0[i], xf[i], lim[i], timing[i], rounded_duration(ticks, rate_hz, longest),
+                                        p[i]) == TrajError::kOk)
+                    continue;
+                own_ticks[i] = 0;
+                if (const TrajError e = plan_state_min_profile(x0[i], xf[i], lim[i], timing[i], p[i]); e != TrajError::kOk)
+                    return e;
+            }
+        } else {
+            for (Tick& t : own_ticks) t = static_cast<Tick>(ticks);
+        }
+        for (int i = 0; i < N; ++i) {
+            profile_[i] = p[i];
+            joint_ticks_[i] = own_ticks[i];
+            if (inside(x0[i], lim[i])) profile_[i].clamp_to(lim[i]);
+        }
         ticks_ = static_cast<Tick>(ticks);
         rate_ = rate_hz;
         synced_ = synced;
@@ -75,7 +99,11 @@ public:
         StateProfile<S> p[N];
         for (int i = 0; i < N; ++i)
             if (const TrajError e = plan_state_velocity(x0[i], v(i), lim[i], p[i]); e != TrajError::kOk) return e;
-        for (int i = 0; i < N; ++i) profile_[i] = p[i];
+        for (int i = 0; i < N; ++i) {
+            profile_[i] = p[i];
+            joint_ticks_[i] = 0;
+            if (inside(x0[i], lim[i])) profile_[i].clamp_to(lim[i]);
+        }
         ticks_ = 0;
         rate_ = rate_hz;
         synced_ = false;
@@ -86,12 +114,14 @@ public:
     // Ticks to the target (0 for a velocity target: it never ends).
     Tick duration() const { return ticks_; }
     bool synchronized() const { return synced_; }
+    // False for a joint that ends between ticks (blocked) or never (a velocity target).
+    bool ends_on_tick(int i) const { return joint_ticks_[i] != 0; }
     bool phase_synchronized() const { return phase_; }
     const StateProfile<S>& profile(int i) const { return profile_[i]; }
 
     KinState<S> joint_at(int i, Tick k) const {
-        if (ticks_ != 0 && k >= ticks_) return profile_[i].target();
-        return profile_[i].at(fx::ratio<S>(k, rate_));
+        if (joint_ticks_[i] != 0 && k >= joint_ticks_[i]) return profile_[i].target();
+        return profile_[i].at_tick(k, joint_ticks_[i], rate_);
     }
 
     JointSample<S, N> sample(Tick k) const {
@@ -160,6 +190,9 @@ private:
         return out;
     }
 
+    static bool inside(const KinState<S>& x, const JerkLimits<S>& l) {
+        return !(x.v > l.vmax) && !(x.v < l.vmin) && !(x.a > l.amax) && !(x.a < l.amin);
+    }
     static S abs_of(S x) { return x < S(0) ? S(-x) : x; }
     static void tighten(S& shared, S lim, S dmax, S d, bool first) {
         if (first || fx::product_less(lim, dmax, shared, d)) shared = fx::mul_div(lim, dmax, d);
@@ -167,6 +200,7 @@ private:
 
     StateProfile<S> profile_[N];
     Tick ticks_ = 0;
+    Tick joint_ticks_[N] = {};  // ticks_, or 0: the joint's own end between ticks (blocked; velocity targets)
     uint32_t rate_ = 1000;
     bool synced_ = true, phase_ = false;
 };

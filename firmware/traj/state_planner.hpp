@@ -45,6 +45,19 @@ constexpr int bisections() {
     }
 }
 
+// A distance residual that is only the scalar's rounding (of the roots'
+// bisection included): 4 LSB in fixed point, 1e-9 in double, 1e-4 in float.
+template <typename S>
+S residual_tolerance() {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(4);
+    } else if constexpr (sizeof(S) <= 4) {
+        return S(1e-4f);
+    } else {
+        return S(1e-9);
+    }
+}
+
 // The two velocity changes of cruise velocity vp and what they cover.
 template <typename S>
 struct Shape {
@@ -58,8 +71,8 @@ Shape<S> shape(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>
     Shape<S> s;
     s.a = velocity_change(x0.v, x0.a, vp, l.amax, l.amin, l.jmax);
     s.b_rev = velocity_change(S(-xf.v), xf.a, S(-vp), l.amax, l.amin, l.jmax);
-    const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a});
-    const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a});
+    const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a}, l.jmax);
+    const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a}, l.jmax);
     s.distance = ea.p - eb.p;
     s.time = s.a.duration + s.b_rev.duration;
     return s;
@@ -71,7 +84,7 @@ S grid_velocity(const JerkLimits<S>& l, int i) {
 }
 
 constexpr int kBreaks = 6;                   // kinks of d(vp): see velocity_breaks()
-constexpr int kSearchPoints = kGrid + 1 + kBreaks;
+constexpr int kSearchPoints = kGrid + 2 + kBreaks;
 
 // The velocities where a change switches branch, at which d(vp) and t(vp)
 // have kinks (two roots can hide between grid points around one): the
@@ -87,10 +100,11 @@ void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     out[2] = v - sign * (fx::mul_div(l.amin, l.amin, l.jmax) - half_a2);
 }
 
-// The search velocities in increasing order: the grid over [vmin, vmax] and
-// the kinks of both changes inside it (a fixed-size insertion sort).
+// The search velocities in increasing order: the grid over [vmin, vmax],
+// the kinks of both changes and `extra` inside it (a fixed-size insertion sort).
 template <typename S>
-int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S (&out)[kSearchPoints]) {
+int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S extra,
+                      S (&out)[kSearchPoints]) {
     S breaks[kBreaks];
     velocity_breaks(x0.v, x0.a, S(1), l, breaks);
     velocity_breaks(xf.v, xf.a, S(-1), l, breaks + 3);
@@ -98,6 +112,7 @@ int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLi
     for (int i = 0; i <= kGrid; ++i) out[n++] = i == kGrid ? l.vmax : grid_velocity(l, i);
     for (const S b : breaks)
         if (b > l.vmin && b < l.vmax) out[n++] = b;
+    if (extra > l.vmin && extra < l.vmax) out[n++] = extra;
     for (int i = 1; i < n; ++i)
         for (int k = i; k > 0 && out[k] < out[k - 1]; --k) {
             const S t = out[k];
@@ -162,7 +177,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     }
     const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
     S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, grid);
+    const int n = detail::search_velocities(x0, xf, l, l.vmax, grid);
     S prev_v = grid[0];
     S prev_r = residual(prev_v);
     for (int i = 1; i < n; ++i) {
@@ -196,8 +211,8 @@ struct DurationResidual {
     }
 };
 
-// Bisection of r on [near, far] (near: the end nearer zero velocity), an
-// infeasible midpoint moving `far` in.
+// Bisection of r on [near, far] (near: feasible), an infeasible midpoint
+// moving `far` in.
 template <typename S>
 S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
     const bool near_negative = r(near) < S(0);
@@ -212,6 +227,31 @@ S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
     return near;
 }
 
+// A root of r between u and w, at least one of them feasible: both
+// feasible, a sign change; one feasible, first the edge of feasibility
+// between them, then a sign change between the edge and the feasible end.
+template <typename S>
+bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
+    const bool fu = r.feasible(u), fw = r.feasible(w);
+    if (!fu && !fw) return false;
+    S ok = fu ? u : w;
+    S edge = fu ? (fw ? w : u) : w;
+    if (!(fu && fw)) {  // the feasibility edge, from the feasible side
+        S bad = fu ? w : u;
+        edge = ok;
+        for (int i = 0; i < bisections<S>(); ++i) {
+            const S mid = edge + fx::scale_ratio(S(bad - edge), 1, 2);
+            (r.feasible(mid) ? edge : bad) = mid;
+        }
+    }
+    const S r_ok = r(ok), r_edge = r(edge);
+    if (r_ok == S(0)) return vp = ok, true;
+    if (r_edge == S(0)) return vp = edge, true;
+    if ((r_ok < S(0)) == (r_edge < S(0))) return false;
+    vp = bisect_feasible(ok, edge, r);
+    return true;
+}
+
 }  // namespace detail
 
 // The profile from x0 to xf lasting exactly `duration` seconds (>= the
@@ -223,38 +263,39 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
     const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration};
-    // The optimum's cruise velocity, stretched toward zero velocity, first.
+    // The optimum's cruise velocity stretched toward zero velocity first,
+    // then the grid's neighbours of the optimum, then the whole grid.
     const S opt = min_time.vp;
-    const S zero(0);
-    const S r_opt = r(opt);
-    bool found = false;
     S vp(0);
-    if (r_opt == S(0)) {
-        vp = opt, found = true;
-    } else if (r.feasible(zero) && (r(zero) < S(0)) != (r_opt < S(0))) {
-        vp = detail::bisect_feasible(zero, opt, r), found = true;
-    }
-    // Else the first sign change on the grid between feasible velocities.
+    // The optimum itself when its residual is rounding (the duration within
+    // rounding of the minimum): the cruise, or a jump of that size, takes it.
+    const S r_opt = r(opt);
+    bool found = !(r_opt > detail::residual_tolerance<S>()) && !(r_opt < S(-detail::residual_tolerance<S>()));
+    if (found) vp = opt;
+    if (!found) found = detail::solve_pair(S(0), opt, r, vp);
     S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, grid);
-    S prev_v = grid[0];
-    bool prev_ok = r.feasible(prev_v);
-    S prev_r = prev_ok ? r(prev_v) : S(0);
-    for (int i = 1; !found && i < n; ++i) {
-        const S v = grid[i];
-        const bool ok = r.feasible(v);
-        const S rv = ok ? r(v) : S(0);
-        if (ok && prev_ok && ((prev_r < S(0)) != (rv < S(0)) || rv == S(0))) {
-            const bool prev_nearer = (prev_v < S(0) ? S(-prev_v) : prev_v) < (v < S(0) ? S(-v) : v);
-            vp = prev_nearer ? detail::bisect_feasible(prev_v, v, r) : detail::bisect_feasible(v, prev_v, r);
-            found = true;
-        }
-        prev_v = v, prev_ok = ok, prev_r = rv;
-    }
+    const int n = detail::search_velocities(x0, xf, l, opt, grid);
+    int at = 0;
+    while (at < n - 1 && grid[at] < opt) ++at;
+    if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r, vp);
+    if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], r, vp);
+    for (int i = 1; !found && i < n; ++i) found = detail::solve_pair(grid[i - 1], grid[i], r, vp);
     if (!found || !r.feasible(vp)) return TrajError::kInfeasible;
     const detail::Shape<S> s = detail::shape(x0, xf, l, vp);
     StateProfile<S> p;
-    p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf);
+    p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
+    out = p;
+    return TrajError::kOk;
+}
+
+// The minimum-time profile itself (its duration not rounded to ticks).
+template <typename S>
+TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
+                                 const StateTiming<S>& min_time, StateProfile<S>& out) {
+    if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
+    const detail::Shape<S> s = detail::shape(x0, xf, l, min_time.vp);
+    StateProfile<S> p;
+    p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;
     return TrajError::kOk;
 }
@@ -265,7 +306,7 @@ template <typename S>
 TrajError plan_state_velocity(const KinState<S>& x0, S v, const JerkLimits<S>& l, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, KinState<S>{S(0), v, S(0)}, l); e != TrajError::kOk) return e;
     StateProfile<S> p;
-    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax));
+    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), l.jmax);
     out = p;
     return TrajError::kOk;
 }

@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "fx/generic.hpp"
+#include "traj/jerk_limits.hpp"
 #include "traj/jerk_segment.hpp"
 #include "traj/velocity_change.hpp"
 
@@ -30,25 +31,26 @@ public:
     // A from `start`, then tc seconds at vp, then B (given time-reversed, as
     // the change from (-vf, af) to (-vp, 0)) into `target`.
     void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
-                   const VelocityChange<S>& b_reversed, const KinState<S>& target) {
+                   const VelocityChange<S>& b_reversed, const KinState<S>& target, S jmax) {
         open_ = false;
         start_ = start;
         target_ = target;
         vp_ = vp;
         KinState<S> x = start;
         for (int i = 0; i < 3; ++i) {
-            seg_[i] = a.seg[i];
+            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
             from_[i] = x;
-            x = advance(x, a.seg[i].j, a.seg[i].t);
+            x = after_stretch(a, i, x, jmax);
         }
         seg_[kCruise] = {tc, S(0)};
         from_[kCruise] = {x.p, vp, S(0)};
         // Backward from the target: y(tau) = x(T - tau) has velocity -v and jerk -j.
         KinState<S> y{target.p, S(-target.v), target.a};
         for (int r = 0; r < 3; ++r) {
-            y = advance(y, b_reversed.seg[r].j, b_reversed.seg[r].t);
+            const S j = knot_jerk(b_reversed, r, y.a, jmax);
+            y = after_stretch(b_reversed, r, y, jmax);
             const int i = kStretches - 1 - r;
-            seg_[i] = {b_reversed.seg[r].t, S(-b_reversed.seg[r].j)};
+            seg_[i] = {b_reversed.seg[r].t, S(-j)};
             from_[i] = {y.p, S(-y.v), y.a};
         }
         cruise_to_ = from_[kCruise + 1].p;
@@ -56,14 +58,14 @@ public:
     }
 
     // A from `start` to velocity vp, then vp for ever.
-    void configure_open(const KinState<S>& start, const VelocityChange<S>& a) {
+    void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
         open_ = true;
         start_ = start;
         KinState<S> x = start;
         for (int i = 0; i < 3; ++i) {
-            seg_[i] = a.seg[i];
+            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
             from_[i] = x;
-            x = advance(x, a.seg[i].j, a.seg[i].t);
+            x = after_stretch(a, i, x, jmax);
         }
         vp_ = x.v;
         for (int i = kCruise; i < kStretches; ++i) seg_[i] = {S(0), S(0)}, from_[i] = {x.p, x.v, S(0)};
@@ -91,6 +93,14 @@ public:
         target_ = target;
     }
 
+    // Samples clamped to the limits' velocity and acceleration bands (a start
+    // inside them: the rounding of the scalar's stretch durations, up to
+    // a few LSB in fixed point, then never shows beyond a limit).
+    void clamp_to(const JerkLimits<S>& l) {
+        clamp_ = true;
+        lim_ = l;
+    }
+
     S duration() const { return end_; }
     bool open_ended() const { return open_; }
     S cruise_velocity() const { return vp_; }
@@ -99,12 +109,55 @@ public:
     const KinState<S>& start() const { return start_; }
     const KinState<S>& target() const { return target_; }
 
-    // The state t seconds after the start (the start before 0; the target,
-    // or the open cruise, after the end).
-    KinState<S> at(S t) const {
+    // The state t seconds after the start (the start before 0; after the end,
+    // the open cruise, or the target continued at its acceleration).
+    KinState<S> at(S t) const { return clamped(unclamped(t)); }
+
+    // The state at tick k of a profile sampled in `ticks` ticks (k = ticks is
+    // its end, exactly): the instants are k * duration() / ticks, resolved to
+    // FineTimeT<S> inside the stretches of non-zero jerk. Open-ended profiles
+    // pass ticks = 0 and their clock's rate: the instants are k / rate_hz.
+    KinState<S> at_tick(uint32_t k, uint32_t ticks, uint32_t rate_hz) const {
+        if constexpr (!fx::kIsFixed<S>) {
+            return at(ticks != 0 ? end_ * static_cast<S>(k) / static_cast<S>(ticks)
+                                 : static_cast<S>(k) / static_cast<S>(rate_hz));
+        } else {
+            using Fine = FineTimeT<S>;
+            constexpr int kExtra = Fine::kFracBits - S::kFracBits;
+            int64_t t = 0;
+            if (ticks != 0) {  // k * end / ticks without overflow: end = q ticks + r
+                const int64_t end = int64_t{end_.raw()} << kExtra;
+                t = end / ticks * k + (end % ticks) * k / ticks;
+            } else {
+                t = fx::detail::div_round(int64_t{k} << Fine::kFracBits, rate_hz);
+            }
+            const S coarse = S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra)));
+            if (!(coarse > S(0)) || !(coarse < end_)) return at(coarse);
+            int i = 0;
+            while (i < kStretches - 1 && t >= (int64_t{begin_[i + 1].raw()} << kExtra)) ++i;
+            if (i == kCruise) return at(coarse);
+            const int64_t tau = t - (int64_t{begin_[i].raw()} << kExtra);
+            return clamped(advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau))));
+        }
+    }
+
+private:
+    KinState<S> clamped(KinState<S> x) const {
+        if (clamp_) {
+            x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);
+            x.a = x.a > lim_.amax ? lim_.amax : (x.a < lim_.amin ? lim_.amin : x.a);
+        }
+        return x;
+    }
+
+    KinState<S> unclamped(S t) const {
         if (!(t > S(0))) return start_;
         if (open_ && !(t < end_)) return {target_.p + vp_ * (t - end_), vp_, S(0)};
-        if (!(t < end_)) return target_;
+        if (!(t < end_)) {  // beyond the target at its acceleration
+            const S tau = t - end_;
+            return {target_.p + tau * (target_.v + fx::scale_ratio(S(target_.a * tau), 1, 2)),
+                    target_.v + target_.a * tau, target_.a};
+        }
         int i = 0;
         while (i < kStretches - 1 && !(t < begin_[i + 1])) ++i;
         const S tau = t - begin_[i];
@@ -116,7 +169,6 @@ public:
         return advance(from_[i], seg_[i].j, tau);
     }
 
-private:
     void finish_times() {
         S t(0);
         for (int i = 0; i < kStretches; ++i) {
@@ -131,7 +183,8 @@ private:
     S begin_[kStretches] = {};
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
-    bool open_ = false;
+    bool open_ = false, clamp_ = false;
+    JerkLimits<S> lim_;
 };
 
 }  // namespace tauq::traj

@@ -22,6 +22,7 @@ namespace tauq::traj {
 template <typename S>
 struct VelocityChange {
     JerkSegment<S> seg[3];
+    S knot[3] = {};  // the acceleration at the end of each stretch (exact: the profile's knots)
     S duration{0};
 };
 
@@ -36,6 +37,17 @@ template <typename S>
 S root(S x) {
     using std::sqrt;  // fx::sqrt by argument-dependent lookup
     return sqrt(x);
+}
+
+// da / jmax (da >= 0), rounded up in fixed point so that the ramp's jerk
+// da / t never exceeds jmax.
+template <typename S>
+S ramp_time(S da, S jmax) {
+    const S t = da / jmax;
+    if constexpr (fx::kIsFixed<S>) {
+        if (fx::product_less(t, jmax, da, S(1))) return S::from_raw(t.raw() + 1);
+    }
+    return t;
 }
 
 }  // namespace detail
@@ -53,28 +65,48 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
     const S ap = detail::root(ap2);
     VelocityChange<S> out;
     if (!(ap > cap)) {
-        out.seg[0] = {detail::nonneg(S((ap - b0) / jmax)), jmax};
+        out.seg[0] = {detail::ramp_time(detail::nonneg(S(ap - b0)), jmax), jmax};
         out.seg[1] = {S(0), S(0)};
-        out.seg[2] = {ap / jmax, S(-jmax)};
+        out.seg[2] = {detail::ramp_time(ap, jmax), S(-jmax)};
+        out.knot[0] = out.knot[1] = ap;
     } else {
         const bool falling = b0 > cap;  // start acceleration beyond the limit
-        const S ramp = (falling ? S(b0 - cap) : S(cap - b0)) / jmax;
+        const S ramp = detail::ramp_time(falling ? S(b0 - cap) : S(cap - b0), jmax);
         // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
         const S gained = fx::scale_ratio(ramp * (b0 + cap), 1, 2) + fx::mul_div(cap, cap, S(jmax + jmax));
         out.seg[0] = {ramp, falling ? S(-jmax) : jmax};
         out.seg[1] = {detail::nonneg(S((dw - gained) / cap)), S(0)};
-        out.seg[2] = {cap / jmax, S(-jmax)};
+        out.seg[2] = {detail::ramp_time(cap, jmax), S(-jmax)};
+        out.knot[0] = out.knot[1] = cap;
     }
     if (!up)
-        for (JerkSegment<S>& s : out.seg) s.j = -s.j;
+        for (int i = 0; i < 3; ++i) out.seg[i].j = -out.seg[i].j, out.knot[i] = -out.knot[i];
     out.duration = out.seg[0].t + out.seg[1].t + out.seg[2].t;
     return out;
 }
 
+// The jerk of stretch i entered at acceleration a: the one that ends exactly
+// on the stretch's knot (within +-jmax: it differs from seg[i].j only by the
+// rounding of the stretch's duration).
+template <typename S>
+S knot_jerk(const VelocityChange<S>& c, int i, S a, S jmax) {
+    if (!(c.seg[i].t > S(0))) return S(0);
+    const S j = (c.knot[i] - a) / c.seg[i].t;
+    return j > jmax ? jmax : (j < -jmax ? S(-jmax) : j);
+}
+
+// The state after stretch i from x, on the stretch's knot.
+template <typename S>
+KinState<S> after_stretch(const VelocityChange<S>& c, int i, const KinState<S>& x, S jmax) {
+    KinState<S> y = advance(x, knot_jerk(c, i, x.a, jmax), c.seg[i].t);
+    y.a = c.knot[i];
+    return y;
+}
+
 // The state after the change from x.
 template <typename S>
-KinState<S> after(const VelocityChange<S>& c, KinState<S> x) {
-    for (const JerkSegment<S>& s : c.seg) x = advance(x, s.j, s.t);
+KinState<S> after(const VelocityChange<S>& c, KinState<S> x, S jmax) {
+    for (int i = 0; i < 3; ++i) x = after_stretch(c, i, x, jmax);
     return x;
 }
 

@@ -101,9 +101,25 @@ inline long double ref_min_time(const RefState& x0, const RefState& xf, const Re
         ref_shape(x0, xf, l, vp, dd, tt);
         return dd - dist;
     };
+    // The scan, plus the velocities where a change switches shape (its
+    // distance has a kink there, and two roots may sit close beside it).
+    long double pts[8];
+    int np = 0;
+    const auto kinks = [&](long double v, long double a, long double sign) {
+        const long double j = l.jmax;
+        pts[np++] = sign * (v + a * std::fabs(a) / (2 * j));
+        pts[np++] = sign * (v + (2 * l.amax * l.amax - a * a) / (2 * j));
+        pts[np++] = sign * (v - (2 * l.amin * l.amin - a * a) / (2 * j));
+    };
+    kinks(x0.v, x0.a, 1);
+    kinks(-xf.v, xf.a, -1);
     long double v_prev = l.vmin, r_prev = residual(v_prev);
     for (int i = 1; i <= scan; ++i) {
-        const long double v = l.vmin + (l.vmax - l.vmin) * i / scan;
+        long double v = l.vmin + (l.vmax - l.vmin) * i / scan;
+        bool kink = false;
+        for (int k = 0; k < np; ++k)  // a kink inside this interval: scan to it first
+            if (pts[k] > v_prev && pts[k] < v) v = pts[k], kink = true;
+        if (kink) --i;
         const long double r = residual(v);
         if ((r_prev < 0) != (r < 0) || r == 0) {
             long double lo = v_prev, hi = v;

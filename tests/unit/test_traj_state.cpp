@@ -6,8 +6,8 @@
 // reference's, the limits never exceeded (double: 1e-9; Q16.16: 1 LSB), the
 // stretches continuous, all joints ending together on the target exactly.
 //
-// TAUQ_TRAJ_CASES=N sets the random cases per joint count (default 1000;
-// `make traj-state-sweep` runs 100,000).
+// TAUQ_TRAJ_CASES=N sets the random cases per joint count and scalar
+// (default 400 in double, 100 in Q16.16; `make traj-sweep` runs 100,000).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +31,7 @@ using tauq::test::RefState;
 using tauq::test::to_d;
 
 constexpr uint32_t kRate = 1000;
+constexpr double kMaxGap = 64;  // largest jump between stretches, in units of lsb<S>()
 
 void test_velocity_change_closed_form(void**) {
     // 0 -> 1 m/s, amax 2, j 10: ramps of 0.2 s, plateau (1 - 0.4) / 2 = 0.3 s.
@@ -42,13 +43,13 @@ void test_velocity_change_closed_form(void**) {
     assert_true(std::fabs(t.seg[0].t - 0.1) < 1e-12 && t.seg[1].t == 0 && std::fabs(t.seg[2].t - 0.1) < 1e-12);
     // Slowing down with a0 = +1 (asymmetric amin -1): the mirrored branch, ending at v1, a = 0.
     const VelocityChange<double> d = velocity_change(1.0, 1.0, -1.0, 2.0, -1.0, 10.0);
-    const KinState<double> e = after(d, KinState<double>{0, 1.0, 1.0});
+    const KinState<double> e = after(d, KinState<double>{0, 1.0, 1.0}, 10.0);
     assert_true(std::fabs(e.v + 1.0) < 1e-12 && std::fabs(e.a) < 1e-12);
     assert_true(d.seg[0].j < 0 && d.seg[1].t > 0);
     // Start acceleration beyond amax (3 > 2): first ramped down to 2 at jmax.
     const VelocityChange<double> o = velocity_change(0.0, 3.0, 2.0, 2.0, -2.0, 10.0);
     assert_true(o.seg[0].j < 0 && std::fabs(o.seg[0].t - 0.1) < 1e-12);
-    const KinState<double> oe = after(o, KinState<double>{0, 0.0, 3.0});
+    const KinState<double> oe = after(o, KinState<double>{0, 0.0, 3.0}, 10.0);
     assert_true(std::fabs(oe.v - 2.0) < 1e-12 && std::fabs(oe.a) < 1e-12);
 }
 
@@ -98,6 +99,7 @@ struct Stats {
     long cases = 0, failures = 0, unsynced = 0, phase = 0;
     long worst_ticks = -1000;        // K - ceil(reference * rate), worst case
     double worst_limit = 0;          // limit excess (units of the tolerance)
+    double worst_stretch_limit = 0;  // the same at the stretches' ends (before the samples' clamp)
     double worst_gap = 0;            // discontinuity between stretches
 };
 
@@ -192,7 +194,8 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
             const KinState<S> next = s + 1 < StateProfile<S>::kStretches ? p.stretch_start(s + 1) : xf[i];
             double gap = std::max(std::fabs(to_d(y.v) - to_d(next.v)), std::fabs(to_d(y.a) - to_d(next.a)));
             if (s != StateProfile<S>::kCruise) gap = std::max(gap, std::fabs(to_d(y.p) - to_d(next.p)));
-            st.worst_gap = std::max(st.worst_gap, gap);
+            st.worst_gap = std::max(st.worst_gap, gap / tol);
+            if (gap > kMaxGap * tol) ok = false;
             double vx = std::max(to_d(x.v), to_d(y.v)), vn = std::min(to_d(x.v), to_d(y.v));
             const double ax = to_d(x.a), jx = to_d(g.j);
             if (jx != 0 && ax / jx < 0 && -ax / jx < to_d(g.t)) {  // a crosses zero inside: v extremum
@@ -201,20 +204,28 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
             }
             const double excess_l = std::max({vx - vmax, vmin - vn, std::max(to_d(x.a), to_d(y.a)) - amax,
                                               amin - std::min(to_d(x.a), to_d(y.a))});
-            st.worst_limit = std::max(st.worst_limit, excess_l / tol);
-            if (excess_l > tol) ok = false;
+            // Fixed point: the stretches' own states may pass a limit by the rounding of their
+            // durations; the samples are clamped (checked below).
+            st.worst_stretch_limit = std::max(st.worst_stretch_limit, excess_l / tol);
+            if (excess_l > tol && !tauq::fx::kIsFixed<S>) ok = false;
         }
         // Ends on the target exactly, on the common last tick.
-        const KinState<S> last = m.joint_at(i, m.duration());
+        // (a blocked joint: on its own end, between ticks).
+        const KinState<S> last = m.ends_on_tick(i) ? m.joint_at(i, m.duration()) : p.at(p.duration());
         if (!(last.p == xf[i].p && last.v == xf[i].v && last.a == xf[i].a)) ok = false;
         if (sampled) {
             double prev_a = to_d(m.joint_at(i, 0).a);
             for (Tick k = 1; k <= m.duration(); ++k) {
                 const KinState<S> x = m.joint_at(i, k);
                 const double a = to_d(x.a);
-                if (std::fabs(a - prev_a) > jmax / kRate + 2 * tol || to_d(x.v) > vmax + tol ||
-                    to_d(x.v) < vmin - tol || a > amax + tol || a < amin - tol)
+                const double over = std::max({to_d(x.v) - vmax, vmin - to_d(x.v), a - amax, amin - a});
+                st.worst_limit = std::max(st.worst_limit, over / tol);
+                if (std::fabs(a - prev_a) > jmax / kRate + 2 * tol || over > tol) {
+                    if (ok)
+                        std::printf("case %ld joint %d tick %u: a %.6f after %.6f (jerk step %.6f), v %.6f\n", st.cases,
+                                    i, k, a, prev_a, jmax / kRate, to_d(x.v));
                     ok = false;
+                }
                 prev_a = a;
             }
         }
@@ -223,36 +234,39 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
             break;
         }
     }
-    if (!ok) ++st.failures;
     return ok;
 }
 
-long case_count() {
+// Random cases per joint count: TAUQ_TRAJ_CASES, or `fallback` (a few seconds in make test).
+long case_count(long fallback) {
     const char* env = std::getenv("TAUQ_TRAJ_CASES");
-    return env != nullptr ? std::max(1L, std::atol(env)) : 1000L;
+    return env != nullptr ? std::max(1L, std::atol(env)) : fallback;
 }
 
 template <typename S, int N>
 void random_moves(const char* scalar, long cases) {
     std::mt19937_64 rng(0x7a0c25 + N);
     Stats st;
-    for (long c = 0; c < cases; ++c) check_case<S, N>(rng, c < 50, st);
+    for (long c = 0; c < cases; ++c)
+        if (!check_case<S, N>(rng, c < 50, st)) ++st.failures;
+    const char* unit = tauq::fx::kIsFixed<S> ? "LSB" : "x 1e-9";
     std::printf("%s, %d joint(s), %ld random cases: %ld failing; duration vs reference within %ld ticks; "
-                "limits exceeded by at most %.2f %s; largest stretch gap %.3g; %ld unsynchronised, %ld phase-synchronised\n",
-                scalar, N, st.cases, st.failures, st.worst_ticks, st.worst_limit,
-                tauq::fx::kIsFixed<S> ? "LSB" : "x 1e-9", st.worst_gap, st.unsynced, st.phase);
+                "samples beyond a limit by at most %.2f %s (stretch ends %.2f); largest gap between stretches "
+                "%.3g %s; %ld unsynchronised, %ld phase-synchronised\n",
+                scalar, N, st.cases, st.failures, st.worst_ticks, st.worst_limit, unit, st.worst_stretch_limit,
+                st.worst_gap, unit, st.unsynced, st.phase);
     assert_int_equal(st.failures, 0);
 }
 
 void test_random_double(void**) {
-    const long n = case_count();
+    const long n = case_count(400);
     random_moves<double, 1>("double", n);
     random_moves<double, 3>("double", n);
     random_moves<double, 7>("double", n);
 }
 
 void test_random_q16(void**) {
-    const long n = case_count() / 4 + 1;
+    const long n = case_count(100);
     random_moves<q16, 1>("Q16.16", n);
     random_moves<q16, 3>("Q16.16", n);
     random_moves<q16, 7>("Q16.16", n);
