@@ -191,6 +191,7 @@ help:
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
+	@echo "make traj-sweep  100,000 random jerk-limited moves from any state x 1, 3, 7 joints (double, Q16.16)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
 	@echo "make lint      cppcheck + clang-tidy over firmware/ and hal/: zero findings"
@@ -298,6 +299,11 @@ $(FX_REPORT): $(BUILD)/host/tests/tools/fx_error_report.o
 
 fx-report: $(FX_REPORT)
 	@$<
+
+# 100,000 random moves from any state for 1, 3 and 7 joints, in double and Q16.16 (docs/trajectories.md; minutes).
+.PHONY: traj-sweep
+traj-sweep: $(BUILD)/host/tests/test_traj_state
+	TAUQ_TRAJ_CASES=100000 $<
 
 MODEL_FX_REPORT := $(BUILD)/host/bin/model_fx_report
 $(MODEL_FX_REPORT): $(BUILD)/host/tests/tools/model_fx_report.o $(call obj,$(BUILD)/host,$(PLANT_SRC))

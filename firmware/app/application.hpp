@@ -14,7 +14,9 @@
 // and brake on at once -> STOPPED (FAULT). STOP category 1 (or a category-1
 // fault): STOPPING, a controlled deceleration to rest (app/stop_ramp.hpp)
 // under the active controller, then torque off and brake on -> STOPPED
-// (FAULT); if the arm leaves the ramp or is not at rest in time, category 0. Faults latch
+// (FAULT); if the arm leaves the ramp or is not at rest in time, category 0. With a
+// stop jerk configured (CONFIGURE stop_jerk) the ramp is jerk-limited. TRAJECTORY in
+// RUN: a joint move or joint velocities replanned from the current reference. Faults latch
 // (app/supervisor.hpp) and only RESET, in STOPPED or FAULT, clears them.
 //
 // Everything is fixed-size; nothing allocates; the same code runs in SIL
@@ -270,7 +272,13 @@ private:
     void begin_stop(bool for_fault) {
         stop_for_fault_ = for_fault;
         stop_ticks_ = 0;
-        stop_ramp_.begin(q_, qd_, supervisor_.limits().stop_decel, rate_);
+        const SupervisorLimits<S, N>& l = supervisor_.limits();
+        bool jerk = true;
+        for (int i = 0; i < N; ++i) jerk = jerk && l.stop_jerk(i) > S(0);
+        // Jerk-limited where configured, from the reference's acceleration; else (or if it
+        // cannot be planned) the constant-deceleration ramp.
+        if (!jerk || !stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_))
+            stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
         stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
         state_ = State::kStopping;
@@ -381,6 +389,7 @@ private:
             case ConfigItem::kRestSpeed:
             case ConfigItem::kArithmeticMonitor:
             case ConfigItem::kLimitCommTimeout:
+            case ConfigItem::kStopJerk:
                 return configure_limit(static_cast<ConfigItem>(b.kind), b);
             case ConfigItem::kController: {
                 if (!staging_allowed()) return proto::Error::kBadState;
@@ -437,6 +446,7 @@ private:
                 if (e == proto::Error::kNone) e = vec(1, l.stuck_speed, false);
                 break;
             case ConfigItem::kStopDecel: e = vec(0, l.stop_decel, true); break;
+            case ConfigItem::kStopJerk: e = vec(0, l.stop_jerk, false); break;
             case ConfigItem::kStopTimeout:
                 e = b.count == 1 ? count(l.stop_timeout_ticks, true) : proto::Error::kBadPayload;
                 break;
@@ -468,16 +478,18 @@ private:
             case TrajItem::kEeHold: return 3;
             case TrajItem::kLine: return 7;
             case TrajItem::kCircle: return 11;
+            case TrajItem::kJointVelocity: return 4 * N;
         }
         return -1;
     }
 
     proto::Error trajectory(const proto::ParamBlock& b) {
-        if (!staging_allowed()) return proto::Error::kBadState;
+        if (!staging_allowed() && state_ != State::kRun) return proto::Error::kBadState;
         // A wrong parameter count is a malformed payload (as for CONFIGURE), not a bad value.
         const int want = trajectory_count(static_cast<TrajItem>(b.kind));
         if (want < 0) return proto::Error::kUnknownKind;
         if (b.count != want) return proto::Error::kBadPayload;
+        if (state_ == State::kRun) return trajectory_online(b);
         Vec q;
         traj::JointLimits<S, N> lim;
         bool ok = false;
@@ -545,6 +557,9 @@ private:
                                            circle ? v3(8) : zero);
                 break;
             }
+            case TrajItem::kJointVelocity:
+                ok = read_vec(b, 0, q) && read_limits(b, N, lim) && reference_.stage_joint_velocity(q, lim);
+                break;
             case TrajItem::kStartDelay:
                 ok = b.values[0] >= 0;
                 if (ok) reference_.set_start_delay(static_cast<traj::Tick>(b.values[0]));
@@ -552,6 +567,28 @@ private:
             default: break;  // not reached: trajectory_count() refused unknown kinds
         }
         return ok ? proto::Error::kNone : proto::Error::kBadValue;
+    }
+
+    // RUN: a joint move (S-curve, minimum time) or joint velocities, planned
+    // from the current reference state and followed from the next tick on.
+    // Joint-space controllers only; other items wait for IDLE.
+    proto::Error trajectory_online(const proto::ParamBlock& b) {
+        const auto kind = static_cast<TrajItem>(b.kind);
+        if ((kind != TrajItem::kJointMove && kind != TrajItem::kJointVelocity) || !bank_.tracks_joints() ||
+            is_task_space(bank_.active()))
+            return proto::Error::kBadState;
+        Vec q;
+        traj::JointLimits<S, N> lim;
+        const bool move = kind == TrajItem::kJointMove;
+        const bool ok = move ? b.values[0] == static_cast<int32_t>(traj::ProfileKind::kSCurve) && b.values[1] == 0 &&
+                                   read_vec(b, 2, q) && inside_limits(q) && read_limits(b, 2 + N, lim)
+                             : read_vec(b, 0, q) && read_limits(b, N, lim);
+        if (!ok) return proto::Error::kBadValue;
+        // ref_ is the reference of tick run_ticks_ - 1: the plan's tick 0.
+        const uint64_t now = run_ticks_ > 0 ? run_ticks_ - 1 : 0;
+        return reference_.replan(ref_, now, move ? &q : nullptr, q, lim) == traj::TrajError::kOk
+                   ? proto::Error::kNone
+                   : proto::Error::kBadValue;
     }
 
     proto::Error start() {

@@ -53,6 +53,7 @@ enum class ConfigItem : uint8_t {
     kRestSpeed = 59,           // N values: at rest below, rad/s (m/s), > 0
     kArithmeticMonitor = 60,   // [on]: 1 (default) latch arithmetic saturation as a fault, 0 off
     kLimitCommTimeout = 61,    // [ticks]: a sensor sample at most this many ticks after the last, >= 0
+    kStopJerk = 62,            // N values: category-1 jerk limit, rad/s^3 (m/s^3), >= 0; all > 0: jerk-limited stop
 };
 
 enum class ControllerKind : uint8_t {
@@ -100,6 +101,8 @@ enum class TrajItem : uint8_t {
     kEeHold = 8,          // [x: 3]: step to an EE position and hold it, m
     kLine = 9,            // [profile, duration ticks, accel ticks (trapezoid; 0: from amax), amax m/s^2, to: 3]
     kCircle = 10,         // [profile, duration ticks, accel ticks, amax, radius (0: centre given), centre: 3, normal: 3]
+    // Jogging: each joint to velocity v (jerk-limited, then v until the next item or STOP).
+    kJointVelocity = 11,  // [v: N, vmax: N, amax: N, jmax: N]; also in RUN (kJointMove too, scurve, duration 0)
 };
 
 // Supervisor states as reported in ACTUATOR / TELEMETRY (app/application.hpp).

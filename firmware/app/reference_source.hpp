@@ -2,6 +2,12 @@
 // and planned at START from the measured joint positions (a move starts
 // where the arm is), then sampled once per tick. The reference holds the
 // start position for `start_delay` ticks first.
+//
+// Online (RUN): a joint move (S-curve, minimum time) or a joint velocity
+// (jogging) replans from the reference's current state, position, velocity
+// and acceleration, so the reference stays continuous in all three: the
+// new plan's tick 0 is the tick whose reference was last sampled, and the
+// next tick samples its tick 1 (traj/state_move.hpp).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +19,7 @@
 #include "traj/cartesian_path.hpp"
 #include "traj/joint_move.hpp"
 #include "traj/sinusoid.hpp"
+#include "traj/state_move.hpp"
 #include "traj/waypoints.hpp"
 
 namespace tauq::app {
@@ -23,7 +30,7 @@ public:
     using Vec = model::VecN<S, N>;
     static constexpr int kMaxPoints = 16;
 
-    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle };
+    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kStateMove };
 
     ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
 
@@ -90,7 +97,37 @@ public:
         request_ = Kind::kWaypoints;
         return true;
     }
+    // Jogging from START: each joint to velocity v under the limits (jerk-limited).
+    bool stage_joint_velocity(const Vec& v, const traj::JointLimits<S, N>& lim) {
+        for (int i = 0; i < N; ++i)
+            if (v(i) > lim.v[i] || v(i) < S(-lim.v[i])) return false;
+        request_ = Kind::kStateMove;
+        velocity_ = v, limits_ = lim;
+        return true;
+    }
     void set_start_delay(traj::Tick ticks) { delay_ = ticks; }
+
+    // RUN: a new plan from `now`, the reference sampled at tick `tick_now`
+    // (since START), to the joint target q1 at rest (minimum time), or, with
+    // q1 null, to the joint velocities v. The reference is unchanged on error.
+    traj::TrajError replan(const control::JointReference<S, N>& now, uint64_t tick_now, const Vec* q1, const Vec& v,
+                           const traj::JointLimits<S, N>& lim) {
+        typename traj::StateMove<S, N>::States x0, xf;
+        typename traj::StateMove<S, N>::Limits l;
+        for (int i = 0; i < N; ++i) {
+            x0[i] = {now.q(i), now.qd(i), now.qdd(i)};
+            xf[i] = {q1 != nullptr ? (*q1)(i) : S(0), S(0), S(0)};
+            l[i] = traj::symmetric_limits(lim.v[i], lim.a[i], lim.j[i]);
+        }
+        traj::StateMove<S, N> m;
+        const traj::TrajError e =
+            q1 != nullptr ? m.configure(x0, xf, l, rate_) : m.configure_velocity(x0, v, l, rate_);
+        if (e != traj::TrajError::kOk) return e;
+        state_move_ = m;
+        state_origin_ = tick_now;
+        active_ = Kind::kStateMove;
+        return traj::TrajError::kOk;
+    }
 
     Kind requested() const { return request_; }
 
@@ -122,6 +159,12 @@ public:
                 points_[0].q = q_now;
                 const traj::TrajError e = path_.configure(points_, count_, limits_, profile_, rate_);
                 if (e != traj::TrajError::kOk) return e;
+                break;
+            }
+            case Kind::kStateMove: {  // jogging from rest at the measured position
+                const control::JointReference<S, N> rest = control::JointReference<S, N>::hold(q_now);
+                if (const traj::TrajError e = replan(rest, delay_, nullptr, velocity_, limits_); e != traj::TrajError::kOk)
+                    return e;
                 break;
             }
             case Kind::kEeHold:
@@ -171,6 +214,12 @@ public:
 
     // The reference at tick k since START.
     control::JointReference<S, N> sample(uint64_t k) const {
+        if (active_ == Kind::kStateMove) {  // from its own origin (a replan may come during the start delay)
+            const uint64_t since = k > state_origin_ ? k - state_origin_ : 0;
+            const traj::JointSample<S, N> m =
+                state_move_.sample(since > 0x7FFFFFFFu ? 0x7FFFFFFFu : static_cast<traj::Tick>(since));
+            return {m.q, m.qd, m.qdd, Vec::Zero()};
+        }
         if (active_ == Kind::kNone || k < delay_) return control::JointReference<S, N>::hold(start_q_);
         const uint64_t t = k - delay_;
         const traj::Tick tick = t > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<traj::Tick>(t);
@@ -210,6 +259,9 @@ private:
     int count_ = 0;
     bool staging_points_ = false;
     traj::WaypointPath<S, N, kMaxPoints> path_;
+    Vec velocity_ = Vec::Zero();
+    traj::StateMove<S, N> state_move_;
+    uint64_t state_origin_ = 0;  // the tick since START of the state move's tick 0
 };
 
 }  // namespace tauq::app

@@ -34,6 +34,7 @@ struct SupervisorLimits {
     uint32_t stuck_ticks;         // ticks of frozen counts allowed while |qd_des| > stuck_speed
     Vec stuck_speed;              // rad/s (m/s)
     Vec stop_decel;               // category-1 deceleration, rad/s^2 (> 0)
+    Vec stop_jerk;                // category-1 jerk limit, rad/s^3 (all > 0: jerk-limited stop; 0: constant deceleration)
     uint32_t stop_timeout_ticks;  // a category-1 stop must reach rest within this (> 0)
     Vec rest_speed;               // at rest when every |qd| is below, rad/s (> 0)
     bool arithmetic = true;       // fixed-point saturation in the control path is a fault
@@ -64,6 +65,7 @@ SupervisorLimits<S, N> default_limits(const model::ChainParams<S, N>& robot, uin
     }
     l.position_margin = fx::ratio<S>(1, 20);
     l.follow_max.setZero();
+    l.stop_jerk.setZero();
     l.task_follow_max = S(0);
     l.saturation_ticks = rate_hz / 10 > 0 ? rate_hz / 10 : 1;
     l.stuck_ticks = rate_hz / 50 > 2 ? rate_hz / 50 : 2;

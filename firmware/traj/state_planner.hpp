@@ -306,7 +306,7 @@ template <typename S>
 TrajError plan_state_velocity(const KinState<S>& x0, S v, const JerkLimits<S>& l, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, KinState<S>{S(0), v, S(0)}, l); e != TrajError::kOk) return e;
     StateProfile<S> p;
-    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), l.jmax);
+    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), v, l.jmax);
     out = p;
     return TrajError::kOk;
 }

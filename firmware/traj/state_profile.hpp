@@ -57,8 +57,8 @@ public:
         finish_times();
     }
 
-    // A from `start` to velocity vp, then vp for ever.
-    void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
+    // A from `start` to velocity vp (exactly, after A), then vp for ever.
+    void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S vp, S jmax) {
         open_ = true;
         start_ = start;
         KinState<S> x = start;
@@ -67,7 +67,7 @@ public:
             from_[i] = x;
             x = after_stretch(a, i, x, jmax);
         }
-        vp_ = x.v;
+        vp_ = vp;
         for (int i = kCruise; i < kStretches; ++i) seg_[i] = {S(0), S(0)}, from_[i] = {x.p, x.v, S(0)};
         from_[kCruise].v = vp_;
         target_ = from_[kCruise];

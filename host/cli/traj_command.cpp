@@ -7,6 +7,7 @@
 #include "traj/cartesian_path.hpp"
 #include "traj/joint_move.hpp"
 #include "traj/profile.hpp"
+#include "traj/state_move.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -185,18 +186,99 @@ void joint_rows(const TrajOptions& o, uint32_t rate, ProfileKind kind, const std
     }
 }
 
-// Per-joint values: one per joint, or one for all.
-std::vector<double> per_joint(const std::string& option, const std::string& text, size_t n, bool required) {
+enum class Sign { kPositive, kNegative, kAny };
+
+// Per-joint values: one per joint, or one for all; `fallback` for each joint when not given.
+std::vector<double> per_joint(const std::string& option, const std::string& text, size_t n, bool required,
+                              Sign sign = Sign::kPositive, double fallback = 1.0) {
     std::vector<double> v = parse_number_list(option, text);
-    if (v.empty() && !required) return std::vector<double>(n, 1.0);  // unused
+    if (v.empty() && !required) return std::vector<double>(n, fallback);
     if (v.empty()) throw InputError(option + " is required here (one value per joint, or one for all)");
     if (v.size() == 1) v.assign(n, v[0]);
     if (v.size() != n)
         throw InputError(option + " expects 1 or " + std::to_string(n) + " values (one per joint), got " +
                          std::to_string(v.size()));
-    for (double x : v)
-        if (!(x > 0)) throw InputError(option + ": limits must be positive");
+    for (double x : v) {
+        if (sign == Sign::kPositive && !(x > 0)) throw InputError(option + ": limits must be positive");
+        if (sign == Sign::kNegative && !(x < 0)) throw InputError(option + ": lower limits must be negative");
+    }
     return v;
+}
+
+// The boundary states and limits of a move from any state, in doubles.
+struct StateInputs {
+    std::vector<double> from, to, from_vel, from_acc, to_vel, to_acc, vmax, vmin, amax, amin, jmax;
+};
+
+template <typename S, int N>
+void state_rows(const StateInputs& in, uint32_t rate, Csv& csv) {
+    traj::KinState<S> x0[N], xf[N];
+    traj::JerkLimits<S> lim[N];
+    for (int i = 0; i < N; ++i) {
+        const size_t k = static_cast<size_t>(i);
+        x0[i] = {to_s<S>(in.from[k]), to_s<S>(in.from_vel[k]), to_s<S>(in.from_acc[k])};
+        xf[i] = {to_s<S>(in.to[k]), to_s<S>(in.to_vel[k]), to_s<S>(in.to_acc[k])};
+        lim[i] = {to_s<S>(in.vmax[k]), to_s<S>(in.vmin[k]), to_s<S>(in.amax[k]), to_s<S>(in.amin[k]),
+                  to_s<S>(in.jmax[k])};
+        if (in.to_vel[k] > in.vmax[k] || in.to_vel[k] < in.vmin[k])
+            throw InputError("--to-vel: joint " + std::to_string(i + 1) + " target velocity outside [--vmin, --vmax]");
+        if (in.to_acc[k] > in.amax[k] || in.to_acc[k] < in.amin[k])
+            throw InputError("--to-acc: joint " + std::to_string(i + 1) +
+                             " target acceleration outside [--amin, --amax]");
+    }
+    traj::StateMove<S, N> m;
+    check(m.configure(x0, xf, lim, rate), "joint move from any state");
+    std::vector<std::string> names{"t"};
+    for (const char* prefix : {"q", "qd", "qdd"})
+        for (int i = 1; i <= N; ++i) names.push_back(prefix + std::to_string(i));
+    csv.header(names);
+    std::vector<double> values(3 * N);
+    for (Tick k = 0; k <= m.duration(); ++k) {
+        const traj::JointSample<S, N> s = m.sample(k);
+        for (int i = 0; i < N; ++i) {
+            values[i] = to_d(s.q(i));
+            values[N + i] = to_d(s.qd(i));
+            values[2 * N + i] = to_d(s.qdd(i));
+        }
+        csv.row(static_cast<double>(k) / rate, values);
+    }
+}
+
+bool any_state_option(const TrajOptions& o) {
+    return !o.from_vel.empty() || !o.from_acc.empty() || !o.to_vel.empty() || !o.to_acc.empty() || !o.vmin.empty() ||
+           !o.amin.empty();
+}
+
+void run_state_joint(const TrajOptions& o, uint32_t rate, size_t n, Csv& csv) {
+    if (o.duration > 0) throw InputError("--duration does not apply to a move from any state (it takes minimum time)");
+    StateInputs in;
+    in.from = parse_number_list("--from", o.from);
+    in.to = parse_number_list("--to", o.to);
+    in.vmax = per_joint("--vmax", o.vmax, n, true);
+    in.amax = per_joint("--amax", o.amax, n, true);
+    in.jmax = per_joint("--jmax", o.jmax, n, true);
+    in.vmin = per_joint("--vmin", o.vmin, n, false, Sign::kNegative, 0);
+    in.amin = per_joint("--amin", o.amin, n, false, Sign::kNegative, 0);
+    for (size_t i = 0; i < n; ++i) {
+        if (o.vmin.empty()) in.vmin[i] = -in.vmax[i];
+        if (o.amin.empty()) in.amin[i] = -in.amax[i];
+    }
+    in.from_vel = per_joint("--from-vel", o.from_vel, n, false, Sign::kAny, 0);
+    in.from_acc = per_joint("--from-acc", o.from_acc, n, false, Sign::kAny, 0);
+    in.to_vel = per_joint("--to-vel", o.to_vel, n, false, Sign::kAny, 0);
+    in.to_acc = per_joint("--to-acc", o.to_acc, n, false, Sign::kAny, 0);
+    with_scalar(o.scalar, [&](auto zero) {
+        using S = decltype(zero);
+        switch (n) {
+            case 1: state_rows<S, 1>(in, rate, csv); break;
+            case 2: state_rows<S, 2>(in, rate, csv); break;
+            case 3: state_rows<S, 3>(in, rate, csv); break;
+            case 4: state_rows<S, 4>(in, rate, csv); break;
+            case 5: state_rows<S, 5>(in, rate, csv); break;
+            case 6: state_rows<S, 6>(in, rate, csv); break;
+            default: state_rows<S, 7>(in, rate, csv); break;
+        }
+    });
 }
 
 void run_joint(const TrajOptions& o, Csv& csv) {
@@ -209,6 +291,12 @@ void run_joint(const TrajOptions& o, Csv& csv) {
                          std::to_string(to.size()));
     const size_t n = from.size();
     if (n > 7) throw InputError("--from: at most 7 joints, got " + std::to_string(n));
+    if (any_state_option(o)) {
+        if (kind != ProfileKind::kSCurve)
+            throw InputError("--from-vel, --from-acc, --to-vel, --to-acc, --vmin and --amin apply to --kind scurve only");
+        run_state_joint(o, rate, n, csv);
+        return;
+    }
     const std::vector<double> v = per_joint("--vmax", o.vmax, n, true), a = per_joint("--amax", o.amax, n, true);
     const std::vector<double> j = per_joint("--jmax", o.jmax, n, kind == ProfileKind::kSCurve);
     with_scalar(o.scalar, [&](auto zero) {
@@ -317,6 +405,13 @@ void add_traj_command(CLI::App& app) {
     joint->add_option("--amax", opts->amax, "acceleration limits, rad/s^2")->required();
     joint->add_option("--jmax", opts->jmax, "jerk limits (scurve), rad/s^3");
     joint->add_option("--duration", opts->duration, "duration, s (default: minimum time)");
+    joint->add_option("--from-vel", opts->from_vel, "scurve from any state: start velocities, rad/s (default 0)");
+    joint->add_option("--from-acc", opts->from_acc, "scurve from any state: start accelerations, rad/s^2 (default 0)");
+    joint->add_option("--to-vel", opts->to_vel, "scurve from any state: target velocities, rad/s (default 0)");
+    joint->add_option("--to-acc", opts->to_acc, "scurve from any state: target accelerations, rad/s^2 (default 0)");
+    joint->add_option("--vmin", opts->vmin, "scurve from any state: lower velocity limits (< 0), rad/s (default -vmax)");
+    joint->add_option("--amin", opts->amin,
+                      "scurve from any state: lower acceleration limits (< 0), rad/s^2 (default -amax)");
     common(joint);
 
     CLI::App* path = traj->add_subcommand(

@@ -2,7 +2,8 @@
 // generators (firmware/traj/) and prints CSV on stdout (a header line, SI
 // units, one row per tick from 0 to the end of the move inclusive):
 //   profile  t,s,sd,sdd
-//   joint    t,q1..qN,qd1..qdN,qdd1..qddN
+//   joint    t,q1..qN,qd1..qdN,qdd1..qddN (with --from-vel ... --amin: the
+//            jerk-limited move from any state to any state)
 //   path     t,s,x,y,z,vx,vy,vz,ax,ay,az
 // --scalar double|float|fixed (default fixed: what the firmware computes).
 // Invalid arguments: a message on stderr, exit 2, no CSV.
@@ -32,6 +33,9 @@ struct TrajOptions {
     double radius = 0;      // m
     std::string from, to, center, normal;  // comma-separated lists
     std::string vmax, amax, jmax;          // joint: per-joint or one value for all
+    // joint --kind scurve from any state (traj/state_move.hpp): boundary rates
+    // and the lower (negative) limits; empty: not given (rest, -vmax, -amax).
+    std::string from_vel, from_acc, to_vel, to_acc, vmin, amin;
 };
 
 // Runs one form and writes the whole CSV to `out` once it succeeded; throws

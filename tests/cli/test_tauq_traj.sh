@@ -2,7 +2,8 @@
 # Tests of `tauq traj` (host/cli/traj_command.cpp) through the built binary:
 # the seed 000 trapezoid and the cubic against their closed forms, a
 # synchronized joint move ending exactly on target, the seed circle returning
-# to its start, fixed against double, and the error paths (exit 2, no CSV, a
+# to its start, fixed against double, a jerk-limited move from any state to
+# any state (start state, target, limits, jerk), and the error paths (exit 2, no CSV, a
 # message naming the problem). One line per check, then "N passed, M failed".
 #   TAUQ=/path/to/tauq tests/cli/test_tauq_traj.sh
 set -euo pipefail
@@ -100,7 +101,46 @@ assert 0.49 < amax <= 0.5 + 1e-12, amax
 print("peak acceleration %.6f m/s^2 (amax 0.5)" % amax)' "$tmp/out"
 fi
 
+# --- joint move from any state: starts on the start state, ends on the target, limits and jerk held ---
+state_check='
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+start = [[float(x) for x in a.split(",")] for a in sys.argv[2:5]]
+end = [[float(x) for x in a.split(",")] for a in sys.argv[5:8]]
+vmax, vmin, amax, amin, jmax = (float(x) for x in sys.argv[8:13])
+tol = float(sys.argv[13])
+n = len(start[0])
+for i in range(n):
+    for k, p in enumerate(("q", "qd", "qdd")):
+        assert abs(float(rows[0]["%s%d" % (p, i + 1)]) - start[k][i]) <= tol, (p, i, rows[0])
+        assert float(rows[-1]["%s%d" % (p, i + 1)]) == end[k][i] or abs(float(rows[-1]["%s%d" % (p, i + 1)]) - end[k][i]) <= 0.5 / 65536, (p, i, rows[-1])
+worst_j = 0.0
+for a, b in zip(rows, rows[1:]):
+    dt = float(b["t"]) - float(a["t"])
+    for i in range(1, n + 1):
+        assert vmin - tol <= float(b["qd%d" % i]) <= vmax + tol, b
+        assert amin - tol <= float(b["qdd%d" % i]) <= amax + tol, b
+        worst_j = max(worst_j, abs(float(b["qdd%d" % i]) - float(a["qdd%d" % i])) / dt)
+assert worst_j <= jmax * (1 + 1e-6) + tol / 0.001, worst_j
+print("%d rows (%.3f s): starts on the start state, ends on the target, peak jerk %.3f (limit %g)" % (len(rows), float(rows[-1]["t"]), worst_j, jmax))
+'
+for scalar in double fixed; do
+    tol=1e-9; [ $scalar = fixed ] && tol=$(python3 -c 'print(1.01 / 65536)')
+    if expect_ok "joint from any state ($scalar)" traj joint --from 0,0.5 --to 1,-0.5 --from-vel 0.5,-0.3 --from-acc 1,0 \
+        --to-vel 0.2,0 --kind scurve --vmax 1 --vmin -0.8 --amax 2 --amin -1.5 --jmax 10 --dt 0.001 --scalar $scalar; then
+        check_py "joint from any state to any state ($scalar)" "$state_check" "$tmp/out" 0,0.5 0.5,-0.3 1,0 1,-0.5 0.2,0 0,0 \
+            1 -0.8 2 -1.5 10 $tol
+    fi
+done
+
 # --- errors: exit 2, no CSV ------------------------------------------------
+expect_error "state option, other kind" "apply to --kind scurve only" traj joint --from 0 --to 1 --from-vel 0.5 --kind cubic --vmax 1 --amax 1
+expect_error "positive vmin" "lower limits must be negative" traj joint --from 0 --to 1 --kind scurve --vmax 1 --amax 1 --jmax 10 --vmin 0.5
+expect_error "target velocity beyond" "target velocity outside" traj joint --from 0 --to 1 --kind scurve --vmax 1 --amax 1 --jmax 10 --to-vel 2
+expect_error "target acceleration beyond" "target acceleration outside" traj joint --from 0 --to 1 --kind scurve --vmax 1 --amax 1 --jmax 10 --amin -0.5 --to-acc -0.7
+expect_error "state with duration" "does not apply" traj joint --from 0 --to 1 --kind scurve --vmax 1 --amax 1 --jmax 10 --from-vel 0.2 --duration 3
+expect_error "from-vel count" "--from-vel expects 1 or 2" traj joint --from 0,0 --to 1,1 --kind scurve --vmax 1 --amax 1 --jmax 10 --from-vel 1,2,3
+expect_error "state without jerk" "--jmax is required" traj joint --from 0 --to 1 --kind scurve --vmax 1 --amax 1 --from-acc 1
 expect_error "tc > tf/2" "acceleration time" traj profile --kind trapezoid --duration 5 --accel-time 3 --dt 0.001
 expect_error "trapezoid without tc" "accel-time" traj profile --kind trapezoid --duration 5 --dt 0.001
 expect_error "unknown kind" "'sine' is not one of" traj profile --kind sine --duration 5 --dt 0.001

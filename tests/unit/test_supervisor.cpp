@@ -8,7 +8,10 @@
 //   are validated (state unchanged on a NACK);
 // - lost sensor samples: up to the comm timeout the tick rides through on
 //   the plant's clock (rate estimate and reference as if nothing was lost),
-//   beyond it comm loss stops the arm in category 1.
+//   beyond it comm loss stops the arm in category 1;
+// - TRAJECTORY in RUN (three target changes, jogging) and the jerk-limited
+//   category-1 stop: the reference's jerk bounded throughout.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -283,6 +286,94 @@ void category1_stop() {
     assert_int_equal(r.state(), kIdle);
 }
 
+// The largest change of the joint reference's acceleration between two ticks, in rad/s^3.
+template <typename S>
+struct JerkWatch {
+    double worst = 0, prev[3] = {0, 0, 0};
+    bool first = true;
+    void see(const control::JointReference<S, 3>& ref) {
+        for (int i = 0; i < 3; ++i) {
+            const double a = test::to_d(ref.qdd(i));
+            if (!first) worst = std::max(worst, std::fabs(a - prev[i]) * 1000.0);
+            prev[i] = a;
+        }
+        first = false;
+    }
+};
+
+// TRAJECTORY in RUN: the target changed at three points of a move, then jogging;
+// the reference continuous in q, qd, qdd (jerk <= 100 rad/s^3), ending on the target.
+template <typename S>
+void online_replanning() {
+    Rig<S> r;
+    r.start_move();  // S-curve to 1 rad, jmax 100
+    JerkWatch<S> w;
+    const auto retarget = [&](double q1) {
+        std::vector<int32_t> move = {3, 0};
+        for (int32_t v : raws({q1, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) move.push_back(v);
+        return r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointMove), move));
+    };
+    for (const double q1 : {0.4, 1.2, -0.3}) {
+        for (int k = 0; k < 150; ++k) r.tick(), w.see(r.a.reference());
+        assert_int_equal(retarget(q1), 0);
+    }
+    for (int k = 0; k < 3000; ++k) r.tick(), w.see(r.a.reference());
+    assert_true(r.a.reference().q(0) == from_d<S>(-0.3) && r.a.reference().qd(0) == S(0));
+    // Jogging at -0.5 rad/s, then back to rest by a velocity of 0.
+    std::vector<int32_t> jog;
+    for (int32_t v : raws({-0.5, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) jog.push_back(v);
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointVelocity), jog)), 0);
+    for (int k = 0; k < 500; ++k) r.tick(), w.see(r.a.reference());
+    assert_true(std::fabs(test::to_d(r.a.reference().qd(0)) + 0.5) < 1e-4);
+    jog[0] = 0;
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointVelocity), jog)), 0);
+    for (int k = 0; k < 500; ++k) r.tick(), w.see(r.a.reference());
+    assert_true(r.a.reference().qd(0) == S(0));
+    print_message("three target changes and a jog in RUN: reference jerk at most %.2f rad/s^3 (limit 100)\n", w.worst);
+    assert_true(w.worst <= 100.0 * (1 + 1e-6) + 1000.0 * 2 / 65536);
+    // Only joint moves (S-curve, minimum time) and velocities in RUN.
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kHold), raws({0, 0, 0}))), kBadState);
+    std::vector<int32_t> cubic = {1, 0};
+    for (int32_t v : raws({0.5, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) cubic.push_back(v);
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointMove), cubic)), kBadValue);
+    jog[0] = raw(5);  // beyond vmax 2
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(app::TrajItem::kJointVelocity), jog)), kBadValue);
+    assert_int_equal(r.state(), kRun);
+}
+
+// CONFIGURE stop_jerk: the category-1 stop from full speed jerk-limited, still monitored.
+template <typename S>
+void jerk_limited_stop() {
+    Rig<S> r;
+    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(ConfigItem::kStopJerk), raws({-1, 1, 1}))), kBadValue);
+    assert_int_equal(r.send(block(MsgType::kConfigure, uint8_t(ConfigItem::kStopJerk), raws({2000, 2000, 2000}))), 0);
+    r.start_move();
+    r.tick(300);  // cruising at 2 rad/s
+    JerkWatch<S> w;
+    w.see(r.a.reference());
+    proto::Message stop = command(MsgType::kStop);
+    stop.stop.category = 1;
+    assert_int_equal(r.send(stop), 0);
+    int ticks = 0;
+    while (r.state() == kStopping && ticks < 3000) r.tick(), w.see(r.a.reference()), ++ticks;
+    print_message("jerk-limited STOP 1 from 2 rad/s: at rest after %d ticks, reference jerk at most %.1f rad/s^3 "
+                  "(limit 2000)\n", ticks, w.worst);
+    assert_int_equal(r.state(), kStopped);
+    assert_int_equal(r.a.faults(), 0);
+    assert_true(ticks > 27 && ticks < 300);
+    assert_true(w.worst <= 2000.0 * (1 + 1e-6) + 1000.0 * 2 / 65536);
+}
+
+void test_online_replanning(void**) {
+    online_replanning<double>();
+    online_replanning<q16>();
+}
+
+void test_jerk_limited_stop(void**) {
+    jerk_limited_stop<double>();
+    jerk_limited_stop<q16>();
+}
+
 template <typename S>
 void category0_fault_and_reset() {
     Rig<S> r;
@@ -439,7 +530,8 @@ int main() {
         cmocka_unit_test(test_monitors),         cmocka_unit_test(test_stop_ramp),
         cmocka_unit_test(test_category1_stop),   cmocka_unit_test(test_category0_fault),
         cmocka_unit_test(test_category1_fault),  cmocka_unit_test(test_limits_validated),
-        cmocka_unit_test(test_lost_samples),
+        cmocka_unit_test(test_lost_samples),     cmocka_unit_test(test_online_replanning),
+        cmocka_unit_test(test_jerk_limited_stop),
     };
     return cmocka_run_group_tests_name("app: safety supervisor", tests, nullptr, nullptr);
 }

@@ -9,6 +9,7 @@
 // TAUQ_TRAJ_CASES=N sets the random cases per joint count and scalar
 // (default 400 in double, 100 in Q16.16; `make traj-sweep` runs 100,000).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -101,6 +102,7 @@ struct Stats {
     double worst_limit = 0;          // limit excess (units of the tolerance)
     double worst_stretch_limit = 0;  // the same at the stretches' ends (before the samples' clamp)
     double worst_gap = 0;            // discontinuity between stretches
+    double plan_seconds = 0;         // wall time in StateMove::configure
 };
 
 template <typename S>
@@ -157,7 +159,9 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
     }
     ++st.cases;
     StateMove<S, N> m;
+    const auto t0 = std::chrono::steady_clock::now();
     const TrajError e = m.configure(x0, xf, l, kRate);
+    st.plan_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (e != TrajError::kOk) {
         std::printf("case %ld: %s\n", st.cases, error_name(e));
         return false;
@@ -252,9 +256,9 @@ void random_moves(const char* scalar, long cases) {
     const char* unit = tauq::fx::kIsFixed<S> ? "LSB" : "x 1e-9";
     std::printf("%s, %d joint(s), %ld random cases: %ld failing; duration vs reference within %ld ticks; "
                 "samples beyond a limit by at most %.2f %s (stretch ends %.2f); largest gap between stretches "
-                "%.3g %s; %ld unsynchronised, %ld phase-synchronised\n",
+                "%.3g %s; %ld unsynchronised, %ld phase-synchronised; %.1f us per plan (host)\n",
                 scalar, N, st.cases, st.failures, st.worst_ticks, st.worst_limit, unit, st.worst_stretch_limit,
-                st.worst_gap, unit, st.unsynced, st.phase);
+                st.worst_gap, unit, st.unsynced, st.phase, 1e6 * st.plan_seconds / static_cast<double>(st.cases));
     assert_int_equal(st.failures, 0);
 }
 
