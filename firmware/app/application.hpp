@@ -476,15 +476,17 @@ private:
     }
     // RUN: a joint move (S-curve, minimum time) or joint velocities, planned
     // from the current reference state and followed from the next tick on,
-    // under a joint-space controller; every other kind waits for IDLE.
+    // under a joint-space controller; every other kind waits for IDLE (bad state).
     template <class Item>
     proto::Error replan_reference(const Item&) {
         return proto::Error::kBadState;
     }
     proto::Error replan_reference(const proto::trajectory::JointMove& x) {
         const Vec q = vec(x.q1);
-        if (x.profile != static_cast<int32_t>(traj::ProfileKind::kSCurve) || x.duration_ticks != 0 || !inside_limits(q))
-            return proto::Error::kBadValue;
+        // Other profiles or a set duration are rest-to-rest moves: they wait for IDLE.
+        if (x.profile != static_cast<int32_t>(traj::ProfileKind::kSCurve) || x.duration_ticks != 0)
+            return proto::Error::kBadState;
+        if (!inside_limits(q)) return proto::Error::kBadValue;
         return replan(x, &q, q);
     }
     proto::Error replan_reference(const proto::trajectory::JointVelocity& x) {

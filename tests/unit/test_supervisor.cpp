@@ -334,7 +334,7 @@ void online_replanning() {
     assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::Hold::kKind), raws({0, 0, 0}))), kBadState);
     std::vector<int32_t> cubic = {1, 0};
     for (int32_t v : raws({0.5, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) cubic.push_back(v);
-    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), cubic)), int(proto::Error::kBadValue));
+    assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), cubic)), kBadState);
     jog[0] = raw(5);  // beyond vmax 2
     assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointVelocity::kKind), jog)), int(proto::Error::kBadValue));
     assert_int_equal(r.state(), kRun);
