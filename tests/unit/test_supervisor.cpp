@@ -288,12 +288,17 @@ void category1_stop() {
 // The largest change of the joint reference's acceleration between two ticks, in rad/s^3.
 template <typename S>
 struct JerkWatch {
-    double worst = 0, prev[3] = {0, 0, 0};
+    double worst = 0, prev[3] = {0, 0, 0}, worst_from = 0, worst_to = 0;
+    int count = 0, worst_at = 0;
     bool first = true;
     void see(const control::JointReference<S, 3>& ref) {
+        ++count;
         for (int i = 0; i < 3; ++i) {
             const double a = test::to_d(ref.qdd(i));
-            if (!first) worst = std::max(worst, std::fabs(a - prev[i]) * 1000.0);
+            if (!first && std::fabs(a - prev[i]) * 1000.0 > worst) {
+                worst = std::fabs(a - prev[i]) * 1000.0;
+                worst_at = count, worst_from = prev[i], worst_to = a;
+            }
             prev[i] = a;
         }
         first = false;
@@ -305,19 +310,21 @@ struct JerkWatch {
 template <typename S>
 void online_replanning() {
     Rig<S> r;
-    r.start_move();  // S-curve to 1 rad, jmax 100
+    r.start_move();  // a trapezoid to 1 rad (acceleration steps of its own)
     JerkWatch<S> w;
     const auto retarget = [&](double q1) {
         std::vector<int32_t> move = {3, 0};
         for (int32_t v : raws({q1, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) move.push_back(v);
         return r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointMove::kKind), move));
     };
+    r.tick(150);
+    w.see(r.a.reference());  // from here on (the last trapezoid sample included), jerk-limited
     for (const double q1 : {0.4, 1.2, -0.3}) {
-        for (int k = 0; k < 150; ++k) r.tick(), w.see(r.a.reference());
         assert_int_equal(retarget(q1), 0);
+        for (int k = 0; k < 150; ++k) r.tick(), w.see(r.a.reference());
     }
     for (int k = 0; k < 3000; ++k) r.tick(), w.see(r.a.reference());
-    assert_true(r.a.reference().q(0) == from_d<S>(-0.3) && r.a.reference().qd(0) == S(0));
+    assert_true(r.a.reference().q(0) == fx::from_raw_q16<S>(raw(-0.3)) && r.a.reference().qd(0) == S(0));
     // Jogging at -0.5 rad/s, then back to rest by a velocity of 0.
     std::vector<int32_t> jog;
     for (int32_t v : raws({-0.5, 0, 0, 2, 2, 2, 20, 20, 20, 100, 100, 100})) jog.push_back(v);
@@ -328,7 +335,8 @@ void online_replanning() {
     assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::JointVelocity::kKind), jog)), 0);
     for (int k = 0; k < 500; ++k) r.tick(), w.see(r.a.reference());
     assert_true(r.a.reference().qd(0) == S(0));
-    print_message("three target changes and a jog in RUN: reference jerk at most %.2f rad/s^3 (limit 100)\n", w.worst);
+    print_message("three target changes and a jog in RUN: reference jerk at most %.2f rad/s^3 (limit 100; tick %d: "
+                  "qdd %.5f -> %.5f)\n", w.worst, w.worst_at, w.worst_from, w.worst_to);
     assert_true(w.worst <= 100.0 * (1 + 1e-6) + 1000.0 * 2 / 65536);
     // Only joint moves (S-curve, minimum time) and velocities in RUN.
     assert_int_equal(r.send(block(MsgType::kTrajectory, uint8_t(proto::trajectory::Hold::kKind), raws({0, 0, 0}))), kBadState);
