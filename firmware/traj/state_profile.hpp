@@ -33,15 +33,9 @@ public:
     void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
                    const VelocityChange<S>& b_reversed, const KinState<S>& target, S jmax) {
         open_ = false;
-        start_ = start;
         target_ = target;
         vp_ = vp;
-        KinState<S> x = start;
-        for (int i = 0; i < 3; ++i) {
-            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
-            from_[i] = x;
-            x = after_stretch(a, i, x, jmax);
-        }
+        const KinState<S> x = begin_with(start, a, jmax);
         seg_[kCruise] = {tc, S(0)};
         from_[kCruise] = {x.p, vp, S(0)};
         // Backward from the target: y(tau) = x(T - tau) has velocity -v and jerk -j.
@@ -60,13 +54,7 @@ public:
     // A from `start` to velocity vp (exactly, after A), then vp for ever.
     void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S vp, S jmax) {
         open_ = true;
-        start_ = start;
-        KinState<S> x = start;
-        for (int i = 0; i < 3; ++i) {
-            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
-            from_[i] = x;
-            x = after_stretch(a, i, x, jmax);
-        }
+        const KinState<S> x = begin_with(start, a, jmax);
         vp_ = vp;
         for (int i = kCruise; i < kStretches; ++i) seg_[i] = {S(0), S(0)}, from_[i] = {x.p, x.v, S(0)};
         from_[kCruise].v = vp_;
@@ -142,6 +130,18 @@ public:
     }
 
 private:
+    // Change A's stretches from `start`, integrated forward; the state after them.
+    KinState<S> begin_with(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
+        start_ = start;
+        KinState<S> x = start;
+        for (int i = 0; i < 3; ++i) {
+            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
+            from_[i] = x;
+            x = after_stretch(a, i, x, jmax);
+        }
+        return x;
+    }
+
     KinState<S> clamped(KinState<S> x) const {
         if (clamp_) {
             x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);

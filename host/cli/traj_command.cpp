@@ -153,6 +153,25 @@ void run_profile(const TrajOptions& o, Csv& csv) {
     });
 }
 
+// t,q1..qN,qd1..qdN,qdd1..qddN of every tick of a joint move (any generator with duration() and sample()).
+template <typename S, int N, typename Move>
+void joint_csv(const Move& m, uint32_t rate, Csv& csv) {
+    std::vector<std::string> names{"t"};
+    for (const char* prefix : {"q", "qd", "qdd"})
+        for (int i = 1; i <= N; ++i) names.push_back(prefix + std::to_string(i));
+    csv.header(names);
+    std::vector<double> values(3 * N);
+    for (Tick k = 0; k <= m.duration(); ++k) {
+        const traj::JointSample<S, N> s = m.sample(k);
+        for (int i = 0; i < N; ++i) {
+            values[i] = to_d(s.q(i));
+            values[N + i] = to_d(s.qd(i));
+            values[2 * N + i] = to_d(s.qdd(i));
+        }
+        csv.row(static_cast<double>(k) / rate, values);
+    }
+}
+
 template <typename S, int N>
 void joint_rows(const TrajOptions& o, uint32_t rate, ProfileKind kind, const std::vector<double>& from,
                 const std::vector<double>& to, const std::vector<double>& v, const std::vector<double>& a,
@@ -170,20 +189,7 @@ void joint_rows(const TrajOptions& o, uint32_t rate, ProfileKind kind, const std
     const Tick duration = o.duration > 0 ? ticks_of("--duration", o.duration, rate) : 0;
     traj::JointMove<S, N> m;
     check(m.configure(q0, q1, lim, kind, rate, duration), "joint move");
-    std::vector<std::string> names{"t"};
-    for (const char* prefix : {"q", "qd", "qdd"})
-        for (int i = 1; i <= N; ++i) names.push_back(prefix + std::to_string(i));
-    csv.header(names);
-    std::vector<double> values(3 * N);
-    for (Tick k = 0; k <= m.duration(); ++k) {
-        const traj::JointSample<S, N> s = m.sample(k);
-        for (int i = 0; i < N; ++i) {
-            values[i] = to_d(s.q(i));
-            values[N + i] = to_d(s.qd(i));
-            values[2 * N + i] = to_d(s.qdd(i));
-        }
-        csv.row(static_cast<double>(k) / rate, values);
-    }
+    joint_csv<S, N>(m, rate, csv);
 }
 
 enum class Sign { kPositive, kNegative, kAny };
@@ -228,20 +234,7 @@ void state_rows(const StateInputs& in, uint32_t rate, Csv& csv) {
     }
     traj::StateMove<S, N> m;
     check(m.configure(x0, xf, lim, rate), "joint move from any state");
-    std::vector<std::string> names{"t"};
-    for (const char* prefix : {"q", "qd", "qdd"})
-        for (int i = 1; i <= N; ++i) names.push_back(prefix + std::to_string(i));
-    csv.header(names);
-    std::vector<double> values(3 * N);
-    for (Tick k = 0; k <= m.duration(); ++k) {
-        const traj::JointSample<S, N> s = m.sample(k);
-        for (int i = 0; i < N; ++i) {
-            values[i] = to_d(s.q(i));
-            values[N + i] = to_d(s.qd(i));
-            values[2 * N + i] = to_d(s.qdd(i));
-        }
-        csv.row(static_cast<double>(k) / rate, values);
-    }
+    joint_csv<S, N>(m, rate, csv);
 }
 
 bool any_state_option(const TrajOptions& o) {
