@@ -325,6 +325,9 @@ model-fx-report: $(MODEL_FX_REPORT)
 
 # ---------------------------------------------------------------------------
 # Target image
+# The target images leave out the online references (app/online_trajectories.hpp) until they fit
+# 64 KiB of flash: about 9.5 KB more (rrr3 70.2 KB, iiwa14 74.0 KB with them). `make TARGET_ONLINE_TRAJ=` keeps them.
+TARGET_ONLINE_TRAJ ?= -DTAUQ_ONLINE_TRAJ=0
 $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
@@ -343,7 +346,7 @@ firmware: $(CONTROL_ELFS)  # (the rule above is read before CONTROL_ELFS is set)
 
 $(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -fstack-usage -MMD -MP -c $< -o $@
 
 $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
@@ -391,13 +394,13 @@ BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(TARGET_BENCH_DIR)/$(b)/
 
 $(TARGET_BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 
 $(TARGET_BENCH_DIR)/m3-%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@

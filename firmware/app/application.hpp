@@ -26,6 +26,7 @@
 #include "app/commands.hpp"
 #include "app/controller_bank.hpp"
 #include "app/joint_estimator.hpp"
+#include "app/online_trajectories.hpp"
 #include "app/reference_source.hpp"
 #include "app/stop_ramp.hpp"
 #include "app/supervisor.hpp"
@@ -280,12 +281,14 @@ private:
         stop_for_fault_ = for_fault;
         stop_ticks_ = 0;
         const SupervisorLimits<S, N>& l = supervisor_.limits();
-        bool jerk = true;
+        bool jerk = true;  // then: the jerk-limited ramp is yet to begin
         for (int i = 0; i < N; ++i) jerk = jerk && l.stop_jerk(i) > S(0);
         // Jerk-limited where configured, from the reference's acceleration; else (or if it
         // cannot be planned) the constant-deceleration ramp.
-        if (!jerk || !stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_))
-            stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
+        if constexpr (kOnlineTrajectories) {
+            if (jerk && stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_)) jerk = false;
+        }
+        if (jerk || !kOnlineTrajectories) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
         stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
         state_ = State::kStopping;
@@ -465,7 +468,10 @@ private:
     proto::Error apply(const proto::config::LimitCommTimeout& x) {
         return set_limit(x, &Limits::comm_timeout_ticks, false);
     }
-    proto::Error apply(const proto::config::StopJerk& x) { return set_limit(x, &Limits::stop_jerk, false); }
+    proto::Error apply(const proto::config::StopJerk& x) {
+        if (!kOnlineTrajectories) return proto::Error::kUnknownKind;
+        return set_limit(x, &Limits::stop_jerk, false);
+    }
 
     // --- TRAJECTORY: one handler per kind of proto::trajectory::TrajectoryItems --
     proto::Error trajectory(const proto::ParamBlock& b) {
@@ -494,7 +500,7 @@ private:
         return replan(x, nullptr, v);
     }
     proto::Error replan(const proto::trajectory::MoveLimits& m, const Vec* q1, const Vec& v) {
-        if (!bank_.tracks_joints() || is_task_space(bank_.active())) return proto::Error::kBadState;
+        if (!kOnlineTrajectories || !bank_.tracks_joints() || is_task_space(bank_.active())) return proto::Error::kBadState;
         traj::JointLimits<S, N> lim;
         if (!read_limits(m, lim)) return proto::Error::kLimitOutOfRange;
         if (q1 == nullptr)
@@ -502,8 +508,10 @@ private:
                 if (v(i) > lim.v[i] || v(i) < S(-lim.v[i])) return proto::Error::kBadValue;
         // ref_ is the reference of tick run_ticks_ - 1: the plan's tick 0.
         const uint64_t now = run_ticks_ > 0 ? run_ticks_ - 1 : 0;
-        return reference_.replan(ref_, now, q1, v, lim) == traj::TrajError::kOk ? proto::Error::kNone
-                                                                                : proto::Error::kInfeasibleMove;
+        if constexpr (kOnlineTrajectories) {
+            if (reference_.replan(ref_, now, q1, v, lim) == traj::TrajError::kOk) return proto::Error::kNone;
+        }
+        return proto::Error::kInfeasibleMove;
     }
     static bool joint_profile(int32_t p) { return p >= 0 && p <= 3; }
     proto::Error stage_reference(const proto::trajectory::Hold& x) {
@@ -560,6 +568,7 @@ private:
         return reference_.stage_waypoints_end(q_) ? proto::Error::kNone : proto::Error::kInfeasibleMove;
     }
     proto::Error stage_reference(const proto::trajectory::JointVelocity& x) {
+        if (!kOnlineTrajectories) return proto::Error::kUnknownKind;
         traj::JointLimits<S, N> lim;
         if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
         return reference_.stage_joint_velocity(vec(x.v), lim) ? proto::Error::kNone : proto::Error::kBadValue;

@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "app/commands.hpp"
+#include "app/online_trajectories.hpp"
 #include "control/op_space_pose.hpp"
 #include "control/types.hpp"
 #include "model/kinematics.hpp"
@@ -164,9 +165,12 @@ public:
                 break;
             }
             case Kind::kStateMove: {  // jogging from rest at the measured position
-                const control::JointReference<S, N> rest = control::JointReference<S, N>::hold(q_now);
-                if (const traj::TrajError e = replan(rest, delay_, nullptr, velocity_, limits_); e != traj::TrajError::kOk)
-                    return e;
+                if constexpr (kOnlineTrajectories) {
+                    const control::JointReference<S, N> rest = control::JointReference<S, N>::hold(q_now);
+                    if (const traj::TrajError e = replan(rest, delay_, nullptr, velocity_, limits_);
+                        e != traj::TrajError::kOk)
+                        return e;
+                }
                 break;
             }
             case Kind::kEeHold:
@@ -216,11 +220,13 @@ public:
 
     // The reference at tick k since START.
     control::JointReference<S, N> sample(uint64_t k) const {
-        if (active_ == Kind::kStateMove) {  // from its own origin (a replan may come during the start delay)
-            const uint64_t since = k > state_origin_ ? k - state_origin_ : 0;
-            const traj::JointSample<S, N> m =
-                state_move_.sample(since > 0x7FFFFFFFu ? 0x7FFFFFFFu : static_cast<traj::Tick>(since));
-            return {m.q, m.qd, m.qdd, Vec::Zero()};
+        if constexpr (kOnlineTrajectories) {
+            if (active_ == Kind::kStateMove) {  // from its own origin (a replan may come during the start delay)
+                const uint64_t since = k > state_origin_ ? k - state_origin_ : 0;
+                const traj::JointSample<S, N> m =
+                    state_move_.sample(since > 0x7FFFFFFFu ? 0x7FFFFFFFu : static_cast<traj::Tick>(since));
+                return {m.q, m.qd, m.qdd, Vec::Zero()};
+            }
         }
         if (active_ == Kind::kNone || k < delay_) return control::JointReference<S, N>::hold(start_q_);
         const uint64_t t = k - delay_;
@@ -262,7 +268,7 @@ private:
     bool staging_points_ = false;
     traj::WaypointPath<S, N, kMaxPoints> path_;
     Vec velocity_ = Vec::Zero();
-    traj::StateMove<S, N> state_move_;
+    IfOnline<traj::StateMove<S, N>> state_move_;
     uint64_t state_origin_ = 0;  // the tick since START of the state move's tick 0
 };
 

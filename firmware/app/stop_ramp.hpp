@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "control/types.hpp"
+#include "app/online_trajectories.hpp"
 #include "model/spatial.hpp"
 #include "traj/state_move.hpp"
 
@@ -64,9 +65,11 @@ public:
 
     // Ticks since begin(); beyond 32767 (32 s at 1 kHz) every joint holds.
     control::JointReference<S, N> sample(uint32_t k) const {
-        if (jerk_limited_) {
-            const traj::JointSample<S, N> s = jerked_.sample(k < done_ticks_ ? k : done_ticks_);
-            return {s.q, s.qd, s.qdd, Vec::Zero()};
+        if constexpr (kOnlineTrajectories) {
+            if (jerk_limited_) {
+                const traj::JointSample<S, N> s = jerked_.sample(k < done_ticks_ ? k : done_ticks_);
+                return {s.q, s.qd, s.qdd, Vec::Zero()};
+            }
         }
         control::JointReference<S, N> r = control::JointReference<S, N>::hold(q0_);
         const S t = k < 32768 ? S(static_cast<int>(k)) / rate_ : S(32767);
@@ -93,7 +96,7 @@ private:
     Vec q0_ = Vec::Zero(), v0_ = Vec::Zero(), a_ = Vec::Ones(), t_stop_ = Vec::Zero();
     S rate_{1000};
     bool jerk_limited_ = false;
-    traj::StateMove<S, N> jerked_;
+    IfOnline<traj::StateMove<S, N>> jerked_;
     uint32_t done_ticks_ = 0;
 };
 
