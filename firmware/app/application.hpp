@@ -281,14 +281,15 @@ private:
         stop_for_fault_ = for_fault;
         stop_ticks_ = 0;
         const SupervisorLimits<S, N>& l = supervisor_.limits();
-        bool jerk = true;  // then: the jerk-limited ramp is yet to begin
+        bool jerk = true;
         for (int i = 0; i < N; ++i) jerk = jerk && l.stop_jerk(i) > S(0);
         // Jerk-limited where configured, from the reference's acceleration; else (or if it
         // cannot be planned) the constant-deceleration ramp.
+        bool planned = false;
         if constexpr (kOnlineTrajectories) {
-            if (jerk && stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_)) jerk = false;
+            if (jerk) planned = stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_);
         }
-        if (jerk || !kOnlineTrajectories) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
+        if (!planned) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
         stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
         state_ = State::kStopping;
