@@ -305,7 +305,7 @@ private:
     // --- CONFIGURE: one handler per item of proto::config::ConfigureItems --------
     proto::Error configure(const proto::ParamBlock& b) {
         return proto::dispatch_item<proto::config::ConfigureItems>(b, N,
-                                                                   [this](const auto& item) { return apply(item); });
+                                                                   [&](const auto& item) { return apply(item); });
     }
     template <uint8_t K>
     proto::Error stage(const proto::config::JointVector<K>& x, Vec& dst) {
@@ -477,7 +477,7 @@ private:
     // --- TRAJECTORY: one handler per kind of proto::trajectory::TrajectoryItems --
     proto::Error trajectory(const proto::ParamBlock& b) {
         if (!staging_allowed() && state_ != State::kRun) return proto::Error::kBadState;
-        return proto::dispatch_item<proto::trajectory::TrajectoryItems>(b, N, [this](const auto& item) {
+        return proto::dispatch_item<proto::trajectory::TrajectoryItems>(b, N, [&](const auto& item) {
             return state_ == State::kRun ? replan_reference(item) : stage_reference(item);
         });
     }

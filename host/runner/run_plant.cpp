@@ -9,6 +9,7 @@
 #include "plant/ode_plant.hpp"
 #include "plant/reference_plant.hpp"
 #include "plant/payload.hpp"
+#include "plant/perturbation.hpp"
 #include "plant/plant_backend.hpp"
 #include "fx/generic.hpp"
 #include "tauq/hal/hal.hpp"
@@ -47,7 +48,7 @@ private:
 plant::PlantOptions plant_options(const scenario::Scenario& sc) {
     plant::PlantOptions o;
     o.control_period = 1.0 / sc.rate_hz;
-    o.substeps = sc.plant.substeps;
+    o.substeps = scenario::plant_substeps(sc.plant);
     o.counts_per_rev = static_cast<double>(sc.plant.counts_per_rev);
     o.counts_per_metre = static_cast<double>(sc.plant.counts_per_m);
     o.noise_counts = sc.plant.noise_counts;
@@ -111,7 +112,9 @@ struct RunPlant::Parts {
 namespace {
 plant::Chain plant_body(const scenario::Scenario& sc) {
     const double ee_offset[3] = {0, 0, 0};
-    return sc.plant.payload_kg > 0 ? plant::with_payload(sc.chain, sc.plant.payload_kg, ee_offset) : sc.chain;
+    // The model mismatch: plant.robot's body (default the firmware's), perturbed.
+    const plant::Chain body = plant::perturbed(sc.plant.body ? *sc.plant.body : sc.chain, sc.plant.perturb);
+    return sc.plant.payload_kg > 0 ? plant::with_payload(body, sc.plant.payload_kg, ee_offset) : body;
 }
 std::vector<scenario::Disturbance> joint_loads(const scenario::Scenario& sc) {
     std::vector<scenario::Disturbance> loads;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "plant/perturbation.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace tauq::scenario {
@@ -103,10 +104,14 @@ enum class PlantEngine { kOde, kReference };
 const char* engine_name(PlantEngine e);  // "ode", "reference"
 // The engine named `name`; false if there is none.
 bool parse_engine(const std::string& name, PlantEngine* out);
+struct PlantOptions;
+// Plant steps per control tick: plant.substeps, else the engine's default
+// (ODE 4 dWorldSteps, docs/plant.md; the reference plant 1 RK4 step).
+int plant_substeps(const PlantOptions& p);
 
 struct PlantOptions {
     PlantEngine engine = PlantEngine::kOde;
-    int substeps = 4;                           // plant steps per control tick
+    int substeps = 0;                           // plant steps per control tick; 0: the engine's (plant_substeps)
     std::vector<double> viscous;                // N·m·s/rad per joint, default zeros
     std::vector<double> coulomb;                // N·m per joint, default zeros
     double payload_kg = 0;                      // point mass at the end effector
@@ -115,6 +120,13 @@ struct PlantOptions {
     double noise_counts = 0;                    // standard deviation of encoder noise
     uint64_t seed = 1;                          // of every random draw in the plant
     bool brake = false;                         // the arm has a holding brake
+    // Model mismatch (host/scenario/plant_mismatch.hpp): the body the plant
+    // simulates when it is not the firmware's model. viscous / coulomb above
+    // already include plant.perturb's friction.
+    std::string robot;                  // plant.robot as written; empty: the scenario's robot
+    std::string urdf_path;              // plant.robot resolved; empty: the scenario's
+    std::optional<plant::Chain> body;   // plant.robot's chain, when given
+    plant::Perturbation perturb;        // per link: mass, inertia, COM
 };
 
 enum class SensorKind { kEncoders, kIdeal };
