@@ -81,6 +81,7 @@ int configure_count(unsigned kind, int n) {
         case 59: return n;
         case 60: return 1;
         case 61: return 1;
+        case 62: return n;  // stop_jerk (added after the codec)
         default: return -1;
     }
 }
@@ -96,6 +97,7 @@ int trajectory_count(unsigned kind, int n) {
         case 8: return 3;
         case 9: return 7;
         case 10: return 11;
+        case 11: return 4 * n;  // joint_velocity (added after the codec)
         default: return -1;
     }
 }
@@ -134,8 +136,8 @@ void round_trips(int (*count)(unsigned, int), unsigned expected_items) {
     assert_int_equal(kinds.size(), expected_items);
 }
 
-void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 35); }
-void test_trajectory_items_round_trip(void**) { round_trips<trajectory::TrajectoryItems>(trajectory_count, 10); }
+void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 36); }
+void test_trajectory_items_round_trip(void**) { round_trips<trajectory::TrajectoryItems>(trajectory_count, 11); }
 
 // Task gains: 3 values (position) or 6; 4 or 5 are refused.
 void test_task_gains_three_or_six(void**) {
