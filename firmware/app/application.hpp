@@ -330,6 +330,19 @@ private:
     proto::Error apply(const proto::config::MassDiag& x) { return stage(x, staged().mass_diag); }
     proto::Error apply(const proto::config::BackCalc& x) { return stage(x, staged().back_calc); }
     proto::Error apply(const proto::config::IntegratorMax& x) { return stage(x, staged().integrator_max); }
+    proto::Error apply(const proto::config::Friction& x) {
+        if (x.on < 0 || x.on > 1) return proto::Error::kBadValue;
+        if (x.on == 0) {
+            staged().friction = false;
+            return proto::Error::kNone;
+        }
+        const control::JointFriction<S, N> f{vec(x.viscous), vec(x.coulomb), vec(x.offset), vec(x.band)};
+        control::FrictionModel<S, N> probe;  // coulomb / band must fit the scalar
+        if (probe.configure(f) != control::ControlStatus::kOk) return proto::Error::kBadGain;
+        staged().friction = true;
+        staged().friction_params = f;
+        return proto::Error::kNone;
+    }
     template <uint8_t K>
     static void task_gains(const proto::config::TaskGains<K>& x, control::Vec6<S>& dst) {
         for (int i = 0; i < 6; ++i) dst(i) = fx::from_raw_q16<S>(x.v[x.count == 6 ? i : i % 3]);
@@ -578,6 +591,17 @@ private:
         if (x.ticks < 0) return proto::Error::kBadValue;
         reference_.set_start_delay(static_cast<traj::Tick>(x.ticks));
         return proto::Error::kNone;
+    }
+    proto::Error stage_reference(const proto::trajectory::FourierBegin& x) {
+        if (x.period_ticks < 2) return proto::Error::kBadValue;
+        return reference_.stage_fourier_begin(static_cast<uint32_t>(x.period_ticks), x.harmonics, vec(x.q0))
+                   ? proto::Error::kNone
+                   : proto::Error::kBadValue;
+    }
+    proto::Error stage_reference(const proto::trajectory::FourierHarmonic& x) {
+        if (x.l < 0 || x.l >= reference_.fourier_harmonics()) return proto::Error::kBadValue;
+        return reference_.stage_fourier_harmonic(x.l, vec(x.a), vec(x.b)) ? proto::Error::kNone
+                                                                            : proto::Error::kBadValue;
     }
     proto::Error stage_reference(const proto::trajectory::EeHold& x) {
         reference_.stage_ee_hold(vec3(x.x));

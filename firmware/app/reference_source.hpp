@@ -18,6 +18,7 @@
 #include "control/types.hpp"
 #include "model/kinematics.hpp"
 #include "traj/cartesian_path.hpp"
+#include "traj/fourier.hpp"
 #include "traj/joint_move.hpp"
 #include "traj/sinusoid.hpp"
 #include "traj/state_move.hpp"
@@ -31,7 +32,7 @@ public:
     using Vec = model::VecN<S, N>;
     static constexpr int kMaxPoints = 16;
 
-    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kStateMove };
+    enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kFourier, kStateMove };
 
     ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
 
@@ -132,6 +133,41 @@ public:
         return traj::TrajError::kOk;
     }
 
+    // Fourier series: begin (period, L, q0), then every harmonic once; the
+    // series is planned (and its reach checked against the joint limits)
+    // when the last arrives.
+    bool stage_fourier_begin(uint32_t period_ticks, int harmonics, const Vec& q0) {
+        if (period_ticks < 2 || harmonics < 1 || harmonics > traj::kMaxHarmonics) return false;
+        fourier_params_ = traj::FourierParams<S, N>{};
+        fourier_params_.period_ticks = period_ticks;
+        fourier_params_.harmonics = harmonics;
+        for (int i = 0; i < N; ++i) fourier_params_.offset[i] = q0(i);
+        fourier_staged_ = 0;
+        return true;
+    }
+    // The harmonics of the series begun (0: none begun).
+    int fourier_harmonics() const { return fourier_params_.harmonics; }
+    // Harmonic l (0..fourier_harmonics() - 1, the caller checks) of every
+    // joint; false if it completes a series that leaves the joint limits.
+    bool stage_fourier_harmonic(int l, const Vec& a, const Vec& b) {
+        for (int i = 0; i < N; ++i) {
+            fourier_params_.a[i][l] = a(i);
+            fourier_params_.b[i][l] = b(i);
+        }
+        fourier_staged_ |= 1u << l;
+        if (fourier_staged_ != (1u << fourier_params_.harmonics) - 1u) return true;
+        traj::FourierSeries<S, N> probe;
+        bool ok = probe.configure(fourier_params_, rate_) == traj::TrajError::kOk;
+        for (int i = 0; ok && i < N; ++i) ok = probe.inside(i, robot_.joints[i].q_min, robot_.joints[i].q_max, rate_);
+        if (!ok) {
+            fourier_staged_ &= ~(1u << l);  // refused: the harmonic must be sent again
+            return false;
+        }
+        fourier_ = probe;
+        request_ = Kind::kFourier;
+        return true;
+    }
+
     Kind requested() const { return request_; }
 
     // --- START: plan from the measured position --------------------------
@@ -146,6 +182,7 @@ public:
             case Kind::kNone:
             case Kind::kHold:
             case Kind::kSinusoid:
+            case Kind::kFourier:
                 break;
             case Kind::kJointMove: {
                 traj::JointMove<S, N> m;
@@ -236,6 +273,7 @@ public:
             case Kind::kHold: return control::JointReference<S, N>::hold(hold_q_);
             case Kind::kJointMove: s = move_.sample(tick); break;
             case Kind::kSinusoid: s = sine_.sample(t); break;
+            case Kind::kFourier: s = fourier_.sample(t); break;
             case Kind::kWaypoints: s = path_.sample(tick); break;
             default: return control::JointReference<S, N>::hold(start_q_);
         }
@@ -263,6 +301,9 @@ private:
     traj::JointLimits<S, N> limits_;
     traj::JointMove<S, N> move_;
     traj::Sinusoid<S, N> sine_;
+    traj::FourierParams<S, N> fourier_params_;  // being staged
+    uint32_t fourier_staged_ = 0;               // harmonics staged (bit l)
+    traj::FourierSeries<S, N> fourier_;
     traj::Waypoint<S, N> points_[kMaxPoints];
     int count_ = 0;
     bool staging_points_ = false;

@@ -69,6 +69,23 @@ TAUQ_JOINT_VECTOR_ITEM(MassDiag, 8, "mass_diag", Rep::kQ16, "kg·m²",
                        "decentralized computed torque: constant diagonal mass (all 0: diag M(0))");
 TAUQ_JOINT_VECTOR_ITEM(BackCalc, 9, "back_calc", Rep::kQ16, "1/s", "pid back-calculation gain 1/Tt");
 TAUQ_JOINT_VECTOR_ITEM(IntegratorMax, 10, "integrator_max", Rep::kQ16, "N·m", "pid integrator clamp");
+struct Friction {
+    static constexpr uint8_t kKind = 11;
+    static constexpr const char* kName = "friction";
+    static constexpr const char* kDoc =
+        "the joint friction tau_f = viscous qd + coulomb clamp(qd / band, -1, 1) + offset compensated by the next "
+        "controller applied (control/friction.hpp, docs/identification.md); default off; 0x46 if a value is out of "
+        "range or coulomb / band does not fit Q16.16";
+    int32_t on, viscous[kMaxJoints], coulomb[kMaxJoints], offset[kMaxJoints], band[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.one({"on", Rep::kInt, "0 off (the other values ignored), 1 on"}, on);
+        w.joints({"viscous", Rep::kQ16, "N·m·s/rad (N·s/m), >= 0"}, viscous);
+        w.joints({"coulomb", Rep::kQ16, "N·m (N), >= 0"}, coulomb);
+        w.joints({"offset", Rep::kQ16, "N·m (N)"}, offset);
+        w.joints({"band", Rep::kQ16, "rad/s (m/s), > 0"}, band);
+    }
+};
 
 // --- sensing and telemetry ----------------------------------------------------------
 TAUQ_JOINT_VECTOR_ITEM(Encoders, 20, "counts", Rep::kInt, "counts per revolution (revolute) or per metre (prismatic)",
@@ -205,7 +222,7 @@ TAUQ_JOINT_VECTOR_ITEM(StopJerk, 62, "stop_jerk", Rep::kQ16, "rad/s³ (m/s³), >
 // Every CONFIGURE item. Adding one: its struct above and an entry here (and
 // what it does in the application).
 using ConfigureItems =
-    ItemList<Kp, Ki, Kd, FilterTime, TauMax, FfVel, FfAcc, MassDiag, BackCalc, IntegratorMax, Encoders, Sensors, Telemetry,
+    ItemList<Kp, Ki, Kd, FilterTime, TauMax, FfVel, FfAcc, MassDiag, BackCalc, IntegratorMax, Friction, Encoders, Sensors, Telemetry,
              TaskKp, TaskKd, TaskVmax, TaskMd, NullDamping, RestPose, RestGain, TaskDamping, TaskAxes, Controller,
              LimitVelocity, LimitPositionMargin, LimitFollowing, LimitTaskFollowing, LimitSaturation, LimitEncoderJump,
              LimitEncoderStuck, StopDecel, StopTimeout, RestSpeed, ArithmeticMonitor, LimitCommTimeout, StopJerk>;

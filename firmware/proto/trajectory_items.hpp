@@ -164,9 +164,38 @@ struct JointVelocity : MoveLimits {
     }
 };
 
+// Fourier series joint reference (traj/fourier.hpp), q_i(t) = q0_i + sum_l a_il/(w l) sin(w l t) - b_il/(w l) cos(w l t):
+// a begin, then one item per harmonic (all L); the last one staged checks the joint limits.
+struct FourierBegin {
+    static constexpr uint8_t kKind = 12;
+    static constexpr const char* kName = "fourier";
+    static constexpr const char* kDoc = "begins a Fourier series (traj/fourier.hpp, docs/identification.md); its harmonics follow";
+    int32_t period_ticks, harmonics, q0[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.one({"period", Rep::kInt, "ticks, > 1"}, period_ticks);
+        w.one({"harmonics", Rep::kInt, "L, 1..6"}, harmonics);
+        w.joints({"q0", Rep::kQ16, "rad (m)"}, q0);
+    }
+};
+struct FourierHarmonic {
+    static constexpr uint8_t kKind = 13;
+    static constexpr const char* kName = "fourier_harmonic";
+    static constexpr const char* kDoc =
+        "one harmonic of the series begun; once all L are staged the series is checked against the joint limits "
+        "(0x41 if it leaves them, as a sinusoid: that harmonic must be sent again)";
+    int32_t l, a[kMaxJoints], b[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.one({"l", Rep::kInt, "harmonic index 0..L-1 (frequency (l + 1) / period)"}, l);
+        w.joints({"a", Rep::kQ16, "rad/s (m/s)"}, a);
+        w.joints({"b", Rep::kQ16, "rad/s (m/s)"}, b);
+    }
+};
+
 // Every TRAJECTORY kind. Adding one: its struct above and an entry here (and
 // what it does in the application).
 using TrajectoryItems = ItemList<Hold, JointMove, Sinusoid, WaypointsBegin, Waypoint, WaypointsEnd, StartDelay, EeHold,
-                                 Line, Circle, JointVelocity>;
+                                 Line, Circle, JointVelocity, FourierBegin, FourierHarmonic>;
 
 }  // namespace tauq::proto::trajectory

@@ -3,6 +3,7 @@
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
 #include "app/commands.hpp"
+#include "control/friction.hpp"
 #include "fx/generic.hpp"
 #include "proto/configure_items.hpp"
 #include "proto/trajectory_items.hpp"
@@ -298,7 +299,26 @@ private:
         } else {
             throw std::runtime_error("controller kind '" + kind + "' is not supported by tauq sil");
         }
+        friction(pd);
         stage(cfg::Controller{static_cast<int32_t>(ck), variant, anti_windup}, "controller " + kind);
+    }
+
+    // controller.friction (firmware/control/friction.hpp): model takes the
+    // robot file's viscous and Coulomb friction (offset 0, the firmware's band).
+    void friction(const model::ChainParams<double, N>& pd) {
+        const scenario::FrictionSpec& f = sc_.controller.friction;
+        if (f.mode == "off") return;
+        std::vector<double> v = f.viscous, c = f.coulomb, o = f.offset, b = f.band;
+        if (f.mode == "model") {
+            v.clear(), c.clear();
+            for (int i = 0; i < N; ++i) v.push_back(pd.joints[i].viscous), c.push_back(pd.joints[i].coulomb);
+            o.assign(N, 0.0);
+            b.assign(N, control::default_friction_band<double>());
+        }
+        cfg::Friction x{};
+        x.on = 1;
+        joints(v, x.viscous), joints(c, x.coulomb), joints(o, x.offset), joints(b, x.band);
+        stage(x, "friction");
     }
 
     // Seed 002 eq. 3-7: Km = 1/F, Tm = B/F with B = diag M(0), F the joint's
@@ -411,6 +431,32 @@ private:
                 joints(r.freq_hz.empty() ? zero : r.freq_hz, v.freq_hz);
                 joints(r.phase.empty() ? zero : r.phase, v.phase);
                 traj(v, "sinusoid");
+                break;
+            }
+            case scenario::ReferenceKind::kFourier: {
+                const int harmonics = static_cast<int>(r.fourier_a.front().size());
+                const double w = 2 * M_PI / r.period_s;
+                std::vector<double> offset = r.offset;
+                if (offset.empty()) {  // from an IK-solved start: begin at q0
+                    offset = q0_;
+                    for (int i = 0; i < N; ++i)
+                        for (int l = 0; l < harmonics; ++l)
+                            offset[static_cast<size_t>(i)] += r.fourier_b[static_cast<size_t>(i)][static_cast<size_t>(l)] / (w * (l + 1));
+                }
+                trj::FourierBegin begin{};
+                begin.period_ticks = ticks_of(r.period_s, rate);
+                begin.harmonics = harmonics;
+                joints(offset, begin.q0);
+                traj(begin, "fourier");
+                for (int l = 0; l < harmonics; ++l) {
+                    trj::FourierHarmonic h{};
+                    h.l = l;
+                    for (int i = 0; i < N; ++i) {
+                        const auto u = static_cast<size_t>(i), k = static_cast<size_t>(l);
+                        h.a[i] = raw(r.fourier_a[u][k]), h.b[i] = raw(r.fourier_b[u][k]);
+                    }
+                    traj(h, "fourier harmonic " + std::to_string(l));
+                }
                 break;
             }
             default:

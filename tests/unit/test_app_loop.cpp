@@ -179,10 +179,46 @@ void test_commands_validated(void**) {
 
 }  // namespace
 
+// Issue 24's items through the application: CONFIGURE friction refuses a
+// Coulomb/band ratio that does not fit Q16.16 (0x46 bad gain) and a bad on
+// flag (0x41); a Fourier series is staged harmonic by harmonic, the last one
+// checks the joint limits (0x41, that harmonic sent again is taken).
+void test_friction_and_fourier_items(void**) {
+    using S = q16;
+    const model::ChainParams<S, 3> p =
+        model::convert_params<S>(test::robot<3>("rrr3"), [](double v) { return test::from_d<S>(v); });
+    Application<S, 3> a(p, 1000, 3);
+    const uint8_t friction = proto::config::Friction::kKind, begin = proto::trajectory::FourierBegin::kKind,
+                  harmonic = proto::trajectory::FourierHarmonic::kKind;
+    const auto friction_block = [&](int32_t on, double coulomb, double band) {
+        std::vector<int32_t> v = {on};
+        for (double x : {0.5, coulomb, 0.0, band})
+            for (int j = 0; j < 3; ++j) v.push_back(raw(x));
+        return block(proto::MsgType::kConfigure, friction, v);
+    };
+    assert_true(acked(a, friction_block(1, 300, 0.01)));
+    assert_int_equal(nack_code(a, friction_block(1, 400, 0.01)), static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, friction_block(1, 1, 0)), static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, friction_block(2, 1, 0.01)), static_cast<int>(proto::Error::kBadValue));
+    assert_true(acked(a, friction_block(0, 0, 0)));
+    const int bad_value = static_cast<int>(proto::Error::kBadValue);
+    // A harmonic before any begin, a period of one tick, seven harmonics.
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {0, 0, 0, 0, 0, 0, 0})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, begin, {1, 2, 0, 0, 0})), bad_value);
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, begin, {1000, 7, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, begin, {1000, 2, 0, 0, 0})));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {2, 0, 0, 0, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, harmonic, {0, raw(1), raw(1), raw(1), 0, 0, 0})));
+    // 100 rad/s at 2 Hz (harmonic index 1): an amplitude of 8 rad, beyond rrr3's 2 pi.
+    assert_int_equal(nack_code(a, block(proto::MsgType::kTrajectory, harmonic, {1, raw(100), 0, 0, 0, 0, 0})), bad_value);
+    assert_true(acked(a, block(proto::MsgType::kTrajectory, harmonic, {1, raw(1), 0, 0, 0, 0, 0})));
+}
+
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_computed_torque_tracks),
         cmocka_unit_test(test_commands_validated),
+        cmocka_unit_test(test_friction_and_fourier_items),
     };
     return cmocka_run_group_tests_name("app: application loop on the reference plant", tests, nullptr, nullptr);
 }

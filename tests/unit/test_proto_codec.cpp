@@ -57,6 +57,7 @@ private:
 int configure_count(unsigned kind, int n) {
     switch (kind) {
         case 1: case 2: case 3: case 4: case 5: case 6: case 7: case 8: case 9: case 10: return n;
+        case 11: return 1 + 4 * n;  // friction (issue 24): on, viscous, coulomb, offset, band
         case 20: return n;
         case 21: return 2;
         case 22: return 1;
@@ -98,6 +99,8 @@ int trajectory_count(unsigned kind, int n) {
         case 9: return 7;
         case 10: return 11;
         case 11: return 4 * n;  // joint_velocity (added after the codec)
+        case 12: return 2 + n;      // Fourier begin (issue 24): period, L, q0
+        case 13: return 1 + 2 * n;  // Fourier harmonic: l, a, b
         default: return -1;
     }
 }
@@ -136,8 +139,8 @@ void round_trips(int (*count)(unsigned, int), unsigned expected_items) {
     assert_int_equal(kinds.size(), expected_items);
 }
 
-void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 36); }
-void test_trajectory_items_round_trip(void**) { round_trips<trajectory::TrajectoryItems>(trajectory_count, 11); }
+void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 37); }
+void test_trajectory_items_round_trip(void**) { round_trips<trajectory::TrajectoryItems>(trajectory_count, 13); }
 
 // Task gains: 3 values (position) or 6; 4 or 5 are refused.
 void test_task_gains_three_or_six(void**) {
@@ -157,7 +160,7 @@ void test_task_gains_three_or_six(void**) {
 }
 
 // Values at their documented positions: JOINT_MOVE [profile, duration, q1: N, vmax: N, amax: N, jmax: N],
-// CIRCLE [profile, duration, accel, amax, radius, centre: 3, normal: 3].
+// CIRCLE [profile, duration, accel, amax, radius, centre: 3, normal: 3], FOURIER_HARMONIC, FRICTION.
 void test_documented_offsets(void**) {
     trajectory::JointMove m{};
     m.profile = 3;
@@ -176,6 +179,22 @@ void test_documented_offsets(void**) {
     const int32_t want_c[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
     assert_int_equal(b.count, 11);
     assert_memory_equal(b.values, want_c, sizeof want_c);
+
+    // FOURIER_HARMONIC [l, a: N, b: N]; FRICTION [on, viscous: N, coulomb: N, offset: N, band: N].
+    trajectory::FourierHarmonic h{};
+    h.l = 2;
+    for (int j = 0; j < 3; ++j) h.a[j] = 10 + j, h.b[j] = 20 + j;
+    assert_true(encode_item(h, 3, &b));
+    const int32_t want_h[] = {2, 10, 11, 12, 20, 21, 22};
+    assert_int_equal(b.count, 7);
+    assert_memory_equal(b.values, want_h, sizeof want_h);
+    config::Friction f{};
+    f.on = 1;
+    for (int j = 0; j < 2; ++j) f.viscous[j] = 10 + j, f.coulomb[j] = 20 + j, f.offset[j] = 30 + j, f.band[j] = 40 + j;
+    assert_true(encode_item(f, 2, &b));
+    const int32_t want_f[] = {1, 10, 11, 20, 21, 30, 31, 40, 41};
+    assert_int_equal(b.count, 9);
+    assert_memory_equal(b.values, want_f, sizeof want_f);
 }
 
 // Dispatch: the handler of the block's kind runs with the decoded item;
