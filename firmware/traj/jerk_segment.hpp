@@ -21,15 +21,17 @@ struct JerkSegment {
     S j{0};
 };
 
-// The state tau seconds after x under jerk j (Horner form: each product stays
-// near the size of its result, which keeps fixed point within a few LSB).
+// The state tau seconds after x under jerk j. The position from the mean
+// velocity, p + tau (v + v') / 2 - j tau^3 / 12 (exact), so that fixed point
+// rounds each product once: the Horner form p + tau (v + tau (a/2 + ...))
+// carried the rounding of a/2 times tau^2, 85 LSB over a 9 s plateau.
 template <typename S>
 KinState<S> advance(const KinState<S>& x, S j, S tau) {
     const S jt = j * tau;
     KinState<S> y;
     y.a = x.a + jt;
     y.v = x.v + tau * (x.a + fx::scale_ratio(jt, 1, 2));
-    y.p = x.p + tau * (x.v + tau * (fx::scale_ratio(x.a, 1, 2) + fx::scale_ratio(jt, 1, 6)));
+    y.p = x.p + fx::scale_ratio(S(tau * (x.v + y.v)), 1, 2) - fx::scale_ratio(S(tau * (jt * tau)), 1, 12);
     return y;
 }
 
@@ -56,8 +58,8 @@ KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
     KinState<S> y;
     y.a = x.a + jt;
     y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::scale_ratio(jt, 1, 2)));
-    const S inner = x.v + fx::mul_as<S>(tau, S(fx::scale_ratio(x.a, 1, 2) + fx::scale_ratio(jt, 1, 6)));
-    y.p = x.p + fx::mul_as<S>(tau, inner);
+    y.p = x.p + fx::scale_ratio(fx::mul_as<S>(tau, S(x.v + y.v)), 1, 2) -
+          fx::scale_ratio(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 1, 12);
     return y;
 }
 

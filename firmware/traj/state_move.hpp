@@ -12,7 +12,8 @@
 // Blocked intervals: the profile family has, for some moves, durations it
 // cannot take (near the minimum, an island of durations, then a gap). When a
 // joint cannot take the common duration, the end moves up to kExtraTicks
-// later; beyond that the joints that can take it do, and each other one
+// after the optimum's tick (in fixed point: that of the minimum time less its
+// rounding, detail::min_time_rounding); beyond that the joints that can take it do, and each other one
 // takes its own minimum time, ends between two ticks, and then continues
 // from its target at the target's acceleration (a target at rest: it holds
 // it); synchronized() is then false. From the last tick on, a synchronised
@@ -58,13 +59,21 @@ public:
         phase_ = at_rest && ticks > 0 && phase_synchronise(x0, xf, lim, rounded_duration(ticks, rate_hz, longest), p);
         synced = phase_;
         // Every joint re-planned to the common duration; one that falls in a
-        // blocked interval moves the common end a tick later (kExtraTicks at most).
-        for (int extra = 0; !synced && extra <= kExtraTicks; ++extra) {
-            const S duration = rounded_duration(ticks + extra, rate_hz, longest);
+        // blocked interval moves the common end a tick later, up to kExtraTicks
+        // after the optimum's tick. In fixed point the optimum is counted from
+        // the minimum time less its rounding (which alone can cost a tick).
+        int64_t last_end = ticks + kExtraTicks;
+        if constexpr (fx::kIsFixed<S>) {
+            int64_t optimum = 0;
+            if (detail::to_ticks(S(longest - detail::min_time_rounding<S>()), rate_hz, optimum))
+                last_end = optimum + kExtraTicks;
+        }
+        for (int64_t end = ticks; !synced && end <= last_end; ++end) {
+            const S duration = rounded_duration(end, rate_hz, longest);
             synced = true;
             for (int i = 0; synced && i < N; ++i)
                 synced = plan_state_duration(x0[i], xf[i], lim[i], timing[i], duration, p[i]) == TrajError::kOk;
-            if (synced) ticks += extra;
+            if (synced) ticks = end;
         }
         if (!synced) {
             // Blocked: the joints that fit the common duration take it; the

@@ -58,6 +58,19 @@ S residual_tolerance() {
     }
 }
 
+// The most a fixed-point minimum time exceeds the exact one: each of the up
+// to four ramps rounded up by less than 1 LSB (so that |jerk| <= jmax), the
+// plateaus' and the cruise's quotients and the root's last bit (measured
+// over 100,000 random moves: under 5 LSB).
+template <typename S>
+S min_time_rounding() {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(6);
+    } else {
+        return S(0);
+    }
+}
+
 // The two velocity changes of cruise velocity vp and what they cover.
 template <typename S>
 struct Shape {
@@ -86,6 +99,24 @@ S grid_velocity(const JerkLimits<S>& l, int i) {
 constexpr int kBreaks = 6;                   // kinks of d(vp): see velocity_breaks()
 constexpr int kSearchPoints = kGrid + 2 + kBreaks;
 
+// a |a| / (2 jmax), the velocity gained by bringing a to zero at once; in
+// fixed point its magnitude rounded up. Beside vs = v + that, on the side
+// toward v, the change's peak acceleration is the root of a small number and
+// d(vp) and t(vp) grow as the square root of the distance to vs: half an LSB
+// of vp there moves d(vp) by tens of LSB (a root at vs, where the minimum
+// time often lies, escaped the search). Rounded away from v, the kink lies
+// on the side where d(vp) is smooth.
+template <typename S>
+S zero_acceleration_gain(S a, S abs_a, S two_j) {
+    if constexpr (fx::kIsFixed<S>) {
+        const int64_t num = int64_t{abs_a.raw()} * abs_a.raw(), den = two_j.raw();
+        const int64_t mag = (num + den - 1) / den;
+        return S::from_raw(fx::detail::saturate(a < S(0) ? -mag : mag));
+    } else {
+        return a * abs_a / two_j;
+    }
+}
+
 // The velocities where a change switches branch, at which d(vp) and t(vp)
 // have kinks (two roots can hide between grid points around one): the
 // velocity vs reached by bringing the acceleration to zero at once, and the
@@ -95,7 +126,7 @@ void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     const S abs_a = a < S(0) ? S(-a) : a;
     const S two_j = l.jmax + l.jmax;
     const S half_a2 = fx::mul_div(a, a, two_j);
-    out[0] = v + sign * fx::mul_div(a, abs_a, two_j);
+    out[0] = v + sign * zero_acceleration_gain(a, abs_a, two_j);
     out[1] = v + sign * (fx::mul_div(l.amax, l.amax, l.jmax) - half_a2);
     out[2] = v - sign * (fx::mul_div(l.amin, l.amin, l.jmax) - half_a2);
 }

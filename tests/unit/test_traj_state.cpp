@@ -16,6 +16,7 @@
 #include <random>
 
 #include "support/jerk_reference.hpp"
+#include "support/random_state_moves.hpp"
 #include "support/traj_samples.hpp"
 #include "traj/profile.hpp"
 #include "traj/state_move.hpp"
@@ -106,40 +107,6 @@ struct Stats {
 };
 
 template <typename S>
-struct Case {
-    KinState<S> x0, xf;
-    JerkLimits<S> l;
-};
-
-// A random joint: asymmetric limits, a start from which a stop stays inside
-// them, a target reachable inside them (at rest, with a velocity, or with
-// velocity and acceleration).
-template <typename S>
-Case<S> random_joint(std::mt19937_64& rng) {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double vmax = 0.5 + 2.5 * u(rng), vmin = -vmax * (0.5 + u(rng));
-    const double amax = 1.0 + 19.0 * u(rng), amin = -amax * (0.5 + u(rng));
-    const double j = 10.0 + 490.0 * u(rng);
-    const auto inside = [&](double v, double a, double sign) {
-        const double vs = v + sign * a * std::fabs(a) / (2 * j);
-        return vs <= vmax && vs >= vmin;
-    };
-    double v0 = vmin + (vmax - vmin) * u(rng), a0 = amin + (amax - amin) * u(rng);
-    while (!inside(v0, a0, 1)) a0 *= 0.5;
-    const int kind = static_cast<int>(u(rng) * 3);
-    double vf = kind == 0 ? 0.0 : vmin + (vmax - vmin) * u(rng), af = kind == 2 ? amin + (amax - amin) * u(rng) : 0.0;
-    while (!inside(vf, af, -1)) af *= 0.5;
-    const double p0 = -1.0 + 2.0 * u(rng), pf = p0 - 3.0 + 6.0 * u(rng);
-    Case<S> c;
-    c.x0 = {from_d<S>(p0), from_d<S>(v0), from_d<S>(a0)};
-    c.xf = {from_d<S>(pf), from_d<S>(vf), from_d<S>(af)};
-    c.l = {from_d<S>(vmax), from_d<S>(vmin), from_d<S>(amax), from_d<S>(amin), from_d<S>(j)};
-    if (!(c.xf.v <= c.l.vmax && c.xf.v >= c.l.vmin)) c.xf.v = S(0);
-    if (!(c.xf.a <= c.l.amax && c.xf.a >= c.l.amin)) c.xf.a = S(0);
-    return c;
-}
-
-template <typename S>
 double lsb() {
     if constexpr (tauq::fx::kIsFixed<S>) {
         return 1.0 / 65536.0;
@@ -154,7 +121,7 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
     KinState<S> x0[N], xf[N];
     JerkLimits<S> l[N];
     for (int i = 0; i < N; ++i) {
-        const Case<S> c = random_joint<S>(rng);
+        const tauq::test::RandomJoint<S> c = tauq::test::random_joint<S>(rng);
         x0[i] = c.x0, xf[i] = c.xf, l[i] = c.l;
     }
     ++st.cases;
@@ -249,7 +216,7 @@ long case_count(long fallback) {
 
 template <typename S, int N>
 void random_moves(const char* scalar, long cases) {
-    std::mt19937_64 rng(0x7a0c25 + N);
+    std::mt19937_64 rng = tauq::test::random_moves_stream(N);
     Stats st;
     for (long c = 0; c < cases; ++c)
         if (!check_case<S, N>(rng, c < 50, st)) ++st.failures;
