@@ -196,7 +196,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target bench
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target bench bench-traj-target
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -208,6 +208,7 @@ help:
 	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
 	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
+	@echo "make bench-traj-target  instructions of a 7-joint plan from any state and of its sampling on the M3 (QEMU)"
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make traj-sweep  100,000 random jerk-limited moves from any state x 1, 3, 7 joints (double, Q16.16)"
@@ -428,6 +429,18 @@ BENCH_TARGET_JSON := $(BUILD)/bench/target.json
 bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
 	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(TARGET_BENCH_DIR) \
 		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
+
+# Cost on the M3 of the planner from any state (docs/trajectories.md): 7-joint
+# plans of test_traj_state's random set and sampling, instructions under -icount.
+TRAJ_BENCH_ELF := $(TARGET_BENCH_DIR)/tauq-traj-bench.elf
+$(TARGET_BENCH_DIR)/traj_bench_main.o: tests/target/traj_bench_main.cpp $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -Itests -MMD -MP -c $< -o $@
+$(TRAJ_BENCH_ELF): $(TARGET_BENCH_DIR)/traj_bench_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
+		hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+bench-traj-target: $(TRAJ_BENCH_ELF)
+	@tests/target/bench_traj.sh $<
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<

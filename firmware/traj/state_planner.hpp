@@ -58,10 +58,11 @@ S residual_tolerance() {
     }
 }
 
-// The most a fixed-point minimum time exceeds the exact one: each of the up
-// to four ramps rounded up by less than 1 LSB (so that |jerk| <= jmax), the
-// plateaus' and the cruise's quotients and the root's last bit (measured
-// over 100,000 random moves: under 5 LSB).
+// What the rounding of a fixed-point minimum time adds to the exact one:
+// each of the up to four ramps rounded up by less than 1 LSB (so that
+// |jerk| <= jmax), the plateaus' and the cruise's quotients. (Beside a kink
+// where t(vp) grows as a square root the last bit of vp can cost more; the
+// blocked-duration rule of traj/state_move.hpp then ends the joint between ticks.)
 template <typename S>
 S min_time_rounding() {
     if constexpr (fx::kIsFixed<S>) {

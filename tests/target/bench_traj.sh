@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# make bench-traj-target: runs tests/target/traj_bench_main.cpp's image under
+# QEMU -icount and prints its timer counts as instructions (counts * 40 / 2^S;
+# instructions executed, not cycles) beside the budgets of issue 25:
+# a 7-joint plan <= 30,000 in the worst case, sampling <= 1,000 per tick.
+#
+#   bench_traj.sh ELF
+set -euo pipefail
+[[ $# -eq 1 ]] || { echo "usage: $0 ELF" >&2; exit 2; }
+shift_s=2
+out=$(QEMU_EXTRA_ARGS="-icount shift=$shift_s" "$(dirname "$0")/run_qemu.sh" "$1" 600)
+echo "$out" | head -1
+echo "$out" | awk -v per=$((40 >> shift_s)) '
+    /^plan: / || /^sample per tick: / {
+        name = $0; sub(/:.*/, "", name)
+        match($0, /worst [0-9]+/); worst = substr($0, RSTART + 6, RLENGTH - 6) * per
+        match($0, /mean [0-9]+/); mean = substr($0, RSTART + 5, RLENGTH - 5) * per
+        match($0, /\(at [0-9]+\)/); at = substr($0, RSTART + 4, RLENGTH - 5)
+        match($0, /n [0-9]+$/); n = substr($0, RSTART + 2)
+        budget = name == "plan" ? 30000 : 1000
+        printf "%-16s worst %10d instructions (%s %s), mean %10d, over %d; budget %d: %s\n", name, worst,
+               name == "plan" ? "move" : "tick", at, mean, n, budget, worst <= budget ? "met" : "NOT met"
+    }
+    /^failed plans: / { print }'
