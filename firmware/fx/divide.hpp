@@ -47,6 +47,22 @@ TAUQ_FX_INLINE constexpr uint32_t divide_64_by_32(uint32_t hi, uint32_t lo, uint
 
 }  // namespace detail
 
+// x / d rounded to nearest (ties away from zero), 0 < d: scale_ratio(x, 1, d)
+// bit for bit, in fixed point one 32-bit division (the hardware SDIV),
+// where scale_ratio's 64-bit one is the libgcc call.
+template <typename T>
+constexpr T divide_by(T x, int32_t d) {
+    if constexpr (kIsFixed<T>) {
+        const int32_t r = x.raw();
+        int32_t q = r / d;
+        const int32_t m = r - q * d;
+        if (2 * (m < 0 ? -m : m) >= d) q += r < 0 ? -1 : 1;
+        return T::from_raw(q);
+    } else {
+        return x / static_cast<T>(d);
+    }
+}
+
 template <typename T>
 constexpr T divide(T a, T b) {
     if constexpr (kIsFixed<T>) {

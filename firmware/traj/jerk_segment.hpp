@@ -3,6 +3,7 @@
 // profiles from any state (traj/state_profile.hpp).
 #pragma once
 
+#include "fx/divide.hpp"
 #include "fx/generic.hpp"
 
 namespace tauq::traj {
@@ -30,8 +31,8 @@ KinState<S> advance(const KinState<S>& x, S j, S tau) {
     const S jt = j * tau;
     KinState<S> y;
     y.a = x.a + jt;
-    y.v = x.v + tau * (x.a + fx::scale_ratio(jt, 1, 2));
-    y.p = x.p + fx::scale_ratio(S(tau * (x.v + y.v)), 1, 2) - fx::scale_ratio(S(tau * (jt * tau)), 1, 12);
+    y.v = x.v + tau * (x.a + fx::divide_by(jt, 2));
+    y.p = x.p + fx::divide_by(S(tau * (x.v + y.v)), 2) - fx::divide_by(S(tau * (jt * tau)), 12);
     return y;
 }
 
@@ -57,9 +58,9 @@ KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
     const S jt = fx::mul_as<S>(tau, j);
     KinState<S> y;
     y.a = x.a + jt;
-    y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::scale_ratio(jt, 1, 2)));
-    y.p = x.p + fx::scale_ratio(fx::mul_as<S>(tau, S(x.v + y.v)), 1, 2) -
-          fx::scale_ratio(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 1, 12);
+    y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::divide_by(jt, 2)));
+    y.p = x.p + fx::divide_by(fx::mul_as<S>(tau, S(x.v + y.v)), 2) -
+          fx::divide_by(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 12);
     return y;
 }
 

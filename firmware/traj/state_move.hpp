@@ -94,6 +94,7 @@ public:
         for (int i = 0; i < N; ++i) {
             profile_[i] = p[i];
             joint_ticks_[i] = own_ticks[i];
+            profile_[i].sample_in(own_ticks[i], rate_hz);
             if (inside(x0[i], lim[i])) profile_[i].clamp_to(lim[i]);
         }
         ticks_ = static_cast<Tick>(ticks);
@@ -111,6 +112,7 @@ public:
         for (int i = 0; i < N; ++i) {
             profile_[i] = p[i];
             joint_ticks_[i] = 0;
+            profile_[i].sample_in(0, rate_hz);
             if (inside(x0[i], lim[i])) profile_[i].clamp_to(lim[i]);
         }
         ticks_ = 0;
@@ -130,7 +132,7 @@ public:
 
     KinState<S> joint_at(int i, Tick k) const {
         if (joint_ticks_[i] != 0 && k >= joint_ticks_[i]) return profile_[i].target();
-        return profile_[i].at_tick(k, joint_ticks_[i], rate_);
+        return profile_[i].at_tick(k);
     }
 
     JointSample<S, N> sample(Tick k) const {

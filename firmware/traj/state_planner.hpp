@@ -159,14 +159,14 @@ template <typename S, typename F>
 S bisect(S lo, S hi, F f) {
     const bool lo_negative = f(lo) < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = lo + fx::scale_ratio(S(hi - lo), 1, 2);
+        const S mid = lo + fx::divide_by(S(hi - lo), 2);
         if ((f(mid) < S(0)) == lo_negative) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    return lo + fx::scale_ratio(S(hi - lo), 1, 2);
+    return lo + fx::divide_by(S(hi - lo), 2);
 }
 
 template <typename S>
@@ -203,9 +203,9 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     };
     {  // cruise at a velocity limit
         const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
-        if (!(up.distance > d)) consider(l.vmax, up.time, (d - up.distance) / l.vmax);
+        if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
         const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
-        if (!(down.distance < d)) consider(l.vmin, down.time, (d - down.distance) / l.vmin);
+        if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
     }
     const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
     S grid[detail::kSearchPoints];
@@ -249,7 +249,7 @@ template <typename S>
 S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
     const bool near_negative = r(near) < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = near + fx::scale_ratio(S(far - near), 1, 2);
+        const S mid = near + fx::divide_by(S(far - near), 2);
         if (!r.feasible(mid) || (r(mid) < S(0)) != near_negative) {
             far = mid;
         } else {
@@ -272,7 +272,7 @@ bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
         S bad = fu ? w : u;
         edge = ok;
         for (int i = 0; i < bisections<S>(); ++i) {
-            const S mid = edge + fx::scale_ratio(S(bad - edge), 1, 2);
+            const S mid = edge + fx::divide_by(S(bad - edge), 2);
             (r.feasible(mid) ? edge : bad) = mid;
         }
     }

@@ -101,24 +101,34 @@ public:
     // the open cruise, or the target continued at its acceleration).
     KinState<S> at(S t) const { return clamped(unclamped(t)); }
 
-    // The state at tick k of a profile sampled in `ticks` ticks (k = ticks is
-    // its end, exactly): the instants are k * duration() / ticks, resolved to
-    // FineTimeT<S> inside the stretches of non-zero jerk. Open-ended profiles
-    // pass ticks = 0 and their clock's rate: the instants are k / rate_hz.
-    KinState<S> at_tick(uint32_t k, uint32_t ticks, uint32_t rate_hz) const {
+    // Sampling in `ticks` ticks (k = ticks is the end): the instants are
+    // k * duration() / ticks; open-ended profiles pass ticks = 0 and their
+    // clock's rate: the instants are k / rate_hz. In fixed point the instant's
+    // step per tick, in FineTimeT<S>, as a whole part and a 32-bit fraction,
+    // so that sampling needs no division (two 64-bit ones cost ~300
+    // instructions per joint and tick on the M3).
+    void sample_in(uint32_t ticks, uint32_t rate_hz) {
+        ticks_ = ticks, rate_ = rate_hz;
+        if constexpr (fx::kIsFixed<S>) {
+            using Fine = FineTimeT<S>;
+            constexpr int kExtra = Fine::kFracBits - S::kFracBits;
+            const int64_t span = ticks != 0 ? int64_t{end_.raw()} << kExtra : int64_t{1} << Fine::kFracBits;
+            const int64_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
+            step_ = span / den;
+            step_frac_ = static_cast<uint32_t>((static_cast<uint64_t>(span % den) << 32) / static_cast<uint64_t>(den));
+        }
+    }
+
+    // The state at tick k of the sampling set by sample_in, resolved to
+    // FineTimeT<S> inside the stretches of non-zero jerk.
+    KinState<S> at_tick(uint32_t k) const {
         if constexpr (!fx::kIsFixed<S>) {
-            return at(ticks != 0 ? end_ * static_cast<S>(k) / static_cast<S>(ticks)
-                                 : static_cast<S>(k) / static_cast<S>(rate_hz));
+            return at(ticks_ != 0 ? end_ * static_cast<S>(k) / static_cast<S>(ticks_)
+                                  : static_cast<S>(k) / static_cast<S>(rate_));
         } else {
             using Fine = FineTimeT<S>;
             constexpr int kExtra = Fine::kFracBits - S::kFracBits;
-            int64_t t = 0;
-            if (ticks != 0) {  // k * end / ticks without overflow: end = q ticks + r
-                const int64_t end = int64_t{end_.raw()} << kExtra;
-                t = end / ticks * k + (end % ticks) * k / ticks;
-            } else {
-                t = fx::detail::div_round(int64_t{k} << Fine::kFracBits, rate_hz);
-            }
+            const int64_t t = step_ * k + static_cast<int64_t>((uint64_t{step_frac_} * k) >> 32);
             const S coarse = S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra)));
             if (!(coarse > S(0)) || !(coarse < end_)) return at(coarse);
             int i = 0;
@@ -155,7 +165,7 @@ private:
         if (open_ && !(t < end_)) return {target_.p + vp_ * (t - end_), vp_, S(0)};
         if (!(t < end_)) {  // beyond the target at its acceleration
             const S tau = t - end_;
-            return {target_.p + tau * (target_.v + fx::scale_ratio(S(target_.a * tau), 1, 2)),
+            return {target_.p + tau * (target_.v + fx::divide_by(S(target_.a * tau), 2)),
                     target_.v + target_.a * tau, target_.a};
         }
         int i = 0;
@@ -183,6 +193,9 @@ private:
     S begin_[kStretches] = {};
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
+    uint32_t ticks_ = 0, rate_ = 1000;  // sample_in
+    int64_t step_ = 0;                  // fixed point: FineTimeT<S> raw per tick, and its fraction / 2^32
+    uint32_t step_frac_ = 0;
     bool open_ = false, clamp_ = false;
     JerkLimits<S> lim_;
 };

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "fx/divide.hpp"
 #include "fx/generic.hpp"
 #include "fx/sqrt.hpp"
 #include "traj/jerk_segment.hpp"
@@ -43,7 +44,7 @@ S root(S x) {
 // da / t never exceeds jmax.
 template <typename S>
 S ramp_time(S da, S jmax) {
-    const S t = da / jmax;
+    const S t = fx::divide(da, jmax);
     if constexpr (fx::kIsFixed<S>) {
         if (fx::product_less(t, jmax, da, S(1))) return S::from_raw(t.raw() + 1);
     }
@@ -61,7 +62,7 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
     const S dw = up ? S(v1 - v0) : S(v0 - v1);
     const S b0 = up ? a0 : S(-a0);
     const S cap = up ? amax : S(-amin);
-    const S ap2 = detail::nonneg(S(dw * jmax + fx::scale_ratio(b0 * b0, 1, 2)));
+    const S ap2 = detail::nonneg(S(dw * jmax + fx::divide_by(b0 * b0, 2)));
     const S ap = detail::root(ap2);
     VelocityChange<S> out;
     if (!(ap > cap)) {
@@ -73,9 +74,9 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
         const bool falling = b0 > cap;  // start acceleration beyond the limit
         const S ramp = detail::ramp_time(falling ? S(b0 - cap) : S(cap - b0), jmax);
         // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
-        const S gained = fx::scale_ratio(ramp * (b0 + cap), 1, 2) + fx::mul_div(cap, cap, S(jmax + jmax));
+        const S gained = fx::divide_by(ramp * (b0 + cap), 2) + fx::mul_div(cap, cap, S(jmax + jmax));
         out.seg[0] = {ramp, falling ? S(-jmax) : jmax};
-        out.seg[1] = {detail::nonneg(S((dw - gained) / cap)), S(0)};
+        out.seg[1] = {detail::nonneg(fx::divide(S(dw - gained), cap)), S(0)};
         out.seg[2] = {detail::ramp_time(cap, jmax), S(-jmax)};
         out.knot[0] = out.knot[1] = cap;
     }
@@ -91,7 +92,7 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
 template <typename S>
 S knot_jerk(const VelocityChange<S>& c, int i, S a, S jmax) {
     if (!(c.seg[i].t > S(0))) return S(0);
-    const S j = (c.knot[i] - a) / c.seg[i].t;
+    const S j = fx::divide(S(c.knot[i] - a), c.seg[i].t);
     return j > jmax ? jmax : (j < -jmax ? S(-jmax) : j);
 }
 
