@@ -579,6 +579,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_sweep_resume:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_resume.sh" \
 	check:cli.tauq_sweep_slurm:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_slurm.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
+	check:scenario.online:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_online_suite.sh" \
 	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
 	check:safety.link_faults:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_link_faults.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \

@@ -46,6 +46,7 @@ public:
     std::vector<double> q0_, qd0_, step_target_;
     std::vector<std::string> notes_;
     std::vector<Command> commands_;
+    std::vector<ScheduledCommand> scheduled_;
 };
 
 template <int N>
@@ -56,6 +57,7 @@ public:
         configure(pd_);
         reference(pd_);
         emit(command(proto::MsgType::kStart), "START");
+        schedule();
     }
 
     sil::TickRecord record(int64_t k, const std::vector<double>& q, const std::vector<double>& qd,
@@ -123,10 +125,14 @@ private:
         emit(m, "CONFIGURE " + what);
     }
     template <class Item>
-    void traj(const Item& item, const std::string& what) {
+    static proto::Message trajectory_message(const Item& item, const std::string& what) {
         proto::Message m = command(proto::MsgType::kTrajectory);
         if (!proto::encode_item(item, N, &m.trajectory.params)) throw std::runtime_error(what + ": too many values");
-        emit(m, "TRAJECTORY " + what);
+        return m;
+    }
+    template <class Item>
+    void traj(const Item& item, const std::string& what) {
+        emit(trajectory_message(item, what), "TRAJECTORY " + what);
     }
     // Per-joint wire values (raw Q16.16).
     void joints(const std::vector<double>& x, int32_t (&out)[proto::kMaxJoints]) const {
@@ -187,6 +193,37 @@ private:
         if (o.arithmetic) stage(cfg::ArithmeticMonitor{*o.arithmetic ? 1 : 0}, "supervisor.arithmetic");
         if (o.comm_timeout_s)
             stage(with_ticks<cfg::LimitCommTimeout>(ticks(*o.comm_timeout_s)), "supervisor.comm_timeout_s");
+        if (o.stop_jerk) stage(joint_item<cfg::StopJerk>(*o.stop_jerk), "supervisor.stop_jerk");
+    }
+
+    // `commands:`: each sent before its tick of the run.
+    void schedule() {
+        for (const scenario::TimedCommand& c : sc_.commands) {
+            const int64_t tick = ticks_of(c.at_s, sc_.rate_hz);
+            const std::string at = " at " + std::to_string(c.at_s) + " s";
+            proto::Message m{};
+            std::string what;
+            if (c.kind == scenario::TimedCommand::Kind::kStop) {
+                m = command(proto::MsgType::kStop);
+                m.stop.category = static_cast<uint8_t>(c.stop_category);
+                what = "STOP " + std::to_string(c.stop_category);
+            } else if (c.kind == scenario::TimedCommand::Kind::kJointMove) {
+                trj::JointMove x{};
+                x.profile = profile_index("scurve");
+                x.duration_ticks = 0;
+                joints(c.values, x.q1);
+                move_limits(c.limits, x);
+                m = trajectory_message(x, "joint_move");
+                what = "TRAJECTORY joint_move";
+            } else {
+                trj::JointVelocity x{};
+                joints(c.values, x.v);
+                move_limits(c.limits, x);
+                m = trajectory_message(x, "joint_velocity");
+                what = "TRAJECTORY joint_velocity";
+            }
+            scheduled_.push_back({tick, {m, what + at}});
+        }
     }
 
     void configure(const model::ChainParams<double, N>& pd) {
@@ -577,6 +614,7 @@ ScenarioProgram::~ScenarioProgram() = default;
 const std::vector<double>& ScenarioProgram::q0() const { return impl_->program->q0_; }
 const std::vector<double>& ScenarioProgram::qd0() const { return impl_->program->qd0_; }
 const std::vector<Command>& ScenarioProgram::commands() const { return impl_->program->commands_; }
+const std::vector<ScheduledCommand>& ScenarioProgram::scheduled() const { return impl_->program->scheduled_; }
 const std::vector<std::string>& ScenarioProgram::notes() const { return impl_->program->notes_; }
 
 sil::TickRecord ScenarioProgram::record(int64_t k, const std::vector<double>& q, const std::vector<double>& qd,

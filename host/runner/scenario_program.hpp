@@ -23,6 +23,13 @@ struct Command {
     std::string what;  // e.g. "CONFIGURE kp"
 };
 
+// A command of the scenario's `commands:`, sent (and ACKed) before tick
+// `tick` of the run (0: the first tick after START).
+struct ScheduledCommand {
+    int64_t tick = 0;
+    Command command;
+};
+
 class ScenarioProgram {
 public:
     // Throws std::runtime_error naming what the scenario asks that cannot be
@@ -34,6 +41,8 @@ public:
     const std::vector<double>& qd0() const;  // empty: at rest
     // After the HELLO handshake, in this order; START is the last.
     const std::vector<Command>& commands() const;
+    // During the run, in tick order.
+    const std::vector<ScheduledCommand>& scheduled() const;
     const std::vector<std::string>& notes() const;  // e.g. "initial.ee solved by IK: q = ..."
 
     // The log record of tick k: the plant's state q, qd before the tick and

@@ -71,8 +71,14 @@ public:
             result.notes = program.notes();
             TickSamples samples(n_, ticks);
             const auto t0 = std::chrono::steady_clock::now();
+            std::size_t next_command = 0;  // of program.scheduled()
             for (int64_t k = 0; k < ticks; ++k) {
                 tick_ = k;
+                for (; next_command < program.scheduled().size() && program.scheduled()[next_command].tick <= k;
+                     ++next_command) {
+                    const Command& c = program.scheduled()[next_command].command;
+                    command(c.message, c.what);
+                }
                 const std::vector<double>& q = plant.q();
                 const std::vector<double>& qd = plant.qd();
                 if (link_.releases(k)) exchange(plant, held_.bytes.data(), held_.bytes.size(), held_.seq);

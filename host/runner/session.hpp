@@ -3,7 +3,7 @@
 //
 // The session does the HELLO handshake (protocol version, DOF, tick rate,
 // robot id), sends the scenario's commands (ScenarioProgram) and waits for
-// each ACK, then per tick sends a SENSOR frame (encoder counts and the
+// each ACK (the scenario's `commands:` before their tick), then per tick sends a SENSOR frame (encoder counts and the
 // plant's ideal rates), with what the scenario's link faults do to it
 // (link_faults.hpp), waits for the ACTUATOR answer and TELEMETRY, applies the
 // torques, the power stage and the brake as ACTUATOR says, and steps the

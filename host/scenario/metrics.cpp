@@ -9,6 +9,7 @@ const std::vector<MetricInfo>& metric_catalog() {
         {"max_joint_error_rad", MetricShape::kPerJoint, "rad (m for prismatic joints)"},
         {"overshoot_pct", MetricShape::kPerJoint, "% of the step"},
         {"peak_torque_nm", MetricShape::kPerJoint, "N·m (N for prismatic joints)"},
+        {"peak_ref_jerk", MetricShape::kPerJoint, "rad/s³ (m/s³), of the reference"},
         {"stopping_distance", MetricShape::kPerJoint, "rad or m, from fault detection to rest"},
         {"settling_time_s", MetricShape::kScalar, "s"},
         {"rms_ee_error_m", MetricShape::kScalar, "m"},

@@ -171,6 +171,19 @@ struct SupervisorOptions {
     std::optional<double> stop_timeout_s;                // > 0
     std::optional<bool> arithmetic;                      // Q16.16 saturation in the control path is a fault
     std::optional<double> comm_timeout_s;                // longest gap between sensor samples ridden through, s
+    std::optional<std::vector<double>> stop_jerk;        // rad/s^3 (m/s^3), > 0: the category-1 stop jerk-limited
+};
+
+// `commands:` sent during the run (after START), each at its tick: a joint
+// move or a joint velocity (jog) replanned from the reference's current
+// state (docs/trajectories.md "Online"), or a STOP of category 0 or 1.
+struct TimedCommand {
+    enum class Kind { kJointMove, kJointVelocity, kStop };
+    Kind kind = Kind::kJointMove;
+    double at_s = 0;
+    std::vector<double> values;  // joint_move: to (rad); joint_velocity: v (rad/s)
+    MoveLimits limits;           // vmax, amax, jmax (required)
+    int stop_category = 1;
 };
 
 struct Fault {
@@ -217,6 +230,7 @@ struct Scenario {
     std::vector<Disturbance> disturbances;
     SupervisorOptions supervisor;
     std::vector<Fault> faults;
+    std::vector<TimedCommand> commands;
     std::vector<Expectation> expect;
 };
 

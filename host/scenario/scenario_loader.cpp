@@ -144,6 +144,7 @@ SupervisorOptions read_supervisor(const Field& f, const plant::Chain& chain) {
     if (const auto v = r.get("stop_timeout_s")) o.stop_timeout_s = v->positive();
     if (const auto v = r.get("arithmetic")) o.arithmetic = v->one_of({"on", "off"}) == "on";
     if (const auto v = r.get("comm_timeout_s")) o.comm_timeout_s = limit_value(*v);
+    if (const auto v = r.get("stop_jerk")) o.stop_jerk = joint_values_at_least(*v, chain, true, 1e-3);
     r.finish("supervisor");
     return o;
 }
@@ -168,6 +169,53 @@ std::vector<Fault> read_faults(const Field& f, const plant::Chain& chain, double
         }
         r.finish("fault kind '" + fault.kind + "'");
         out.push_back(fault);
+    }
+    return out;
+}
+
+// commands: [{at: s, trajectory: {kind: joint_move, to, vmax, amax, jmax}}, {at: s, trajectory: {kind:
+// joint_velocity, v, vmax, amax, jmax}}, {at: s, stop: 0 | 1}], in time order, within the run.
+std::vector<TimedCommand> read_commands(const Field& f, const plant::Chain& chain, double duration_s) {
+    std::vector<TimedCommand> out;
+    const size_t n = static_cast<size_t>(chain.dof());
+    for (const Field& item : f.items()) {
+        MapReader r(item);
+        TimedCommand c;
+        const Field at = r.require("at");
+        c.at_s = at.number_at_least(0);
+        if (c.at_s >= duration_s) at.fail("must be before the end of the run (duration_s " + format_number(duration_s) + " s)");
+        if (!out.empty() && c.at_s < out.back().at_s)
+            at.fail("commands must be in time order (the one before is at " + format_number(out.back().at_s) + " s)");
+        const std::optional<Field> trajectory = r.get("trajectory");
+        const std::optional<Field> stop = r.get("stop");
+        if (trajectory && stop) stop->fail("give either trajectory or stop, not both");
+        if (stop) {
+            c.kind = TimedCommand::Kind::kStop;
+            c.stop_category = static_cast<int>(stop->integer(0, 1));
+        } else if (trajectory) {
+            MapReader t(*trajectory);
+            const std::string kind = t.require("kind").one_of({"joint_move", "joint_velocity"});
+            if (kind == "joint_move") {
+                c.kind = TimedCommand::Kind::kJointMove;
+                c.values = joint_positions(t.require("to"), chain);
+            } else {
+                c.kind = TimedCommand::Kind::kJointVelocity;
+                c.values = joint_values(t.require("v"), chain, true);
+            }
+            c.limits.vmax = gain(t.require("vmax"), n, 0, true);
+            c.limits.amax = gain(t.require("amax"), n, 0, true);
+            c.limits.jmax = gain(t.require("jmax"), n, 0, true);
+            if (c.kind == TimedCommand::Kind::kJointVelocity)
+                for (size_t i = 0; i < n; ++i)
+                    if (std::fabs(c.values[i]) > c.limits.vmax->at(i))
+                        t.require("v").fail("joint " + std::to_string(i + 1) + ": |v| " + format_number(std::fabs(c.values[i])) +
+                                            " exceeds vmax " + format_number(c.limits.vmax->at(i)));
+            t.finish("trajectory kind '" + kind + "'");
+        } else {
+            Field(item.node(), item.path() + ".trajectory", &item.file()).fail("missing required field (give trajectory or stop)");
+        }
+        r.finish("a command");
+        out.push_back(c);
     }
     return out;
 }
@@ -224,6 +272,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& display_name, 
     if (const auto f = r.get("disturbances")) s.disturbances = read_disturbances(*f, s.chain);
     if (const auto f = r.get("supervisor")) s.supervisor = read_supervisor(*f, s.chain);
     if (const auto f = r.get("faults")) s.faults = read_faults(*f, s.chain, s.duration_s);
+    if (const auto f = r.get("commands")) s.commands = read_commands(*f, s.chain, s.duration_s);
     if (const auto f = r.get("expect")) s.expect = read_expectations(*f, s.dof);
     r.finish("a scenario");
     return s;

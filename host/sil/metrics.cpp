@@ -114,6 +114,28 @@ double peak_ee_speed(const std::vector<TickRecord>& r) {
     return peak;
 }
 
+// The reference's jerk from the logged reference velocity: second
+// differences over kJerkSpan (the telemetry carries q̇_des in Q16.16, whose
+// 2 LSB over one 1 ms tick squared would be 30.5 rad/s³ of noise; over 5 ms,
+// 1.2 rad/s³). Constant jerk j reads as j; a step Δq̈ as Δq̈ / span.
+constexpr double kJerkSpan = 0.005;  // s
+
+std::vector<double> peak_ref_jerk(const RunLog& log) {
+    const std::vector<TickRecord>& r = log.records();
+    if (r.size() < 3) return {};
+    const double h = r[1].t - r[0].t;
+    if (!(h > 0)) return {};
+    const size_t w = std::max<size_t>(1, static_cast<size_t>(std::llround(kJerkSpan / h)));
+    std::vector<double> out(static_cast<size_t>(log.dof()), 0.0);
+    for (size_t k = w; k + w < r.size(); ++k) {
+        const double span = r[k + w].t - r[k].t;
+        if (!(span > 0)) continue;
+        for (size_t i = 0; i < out.size(); ++i)
+            out[i] = std::max(out[i], std::fabs(r[k + w].qd_des[i] - 2 * r[k].qd_des[i] + r[k - w].qd_des[i]) / (span * span));
+    }
+    return out;
+}
+
 // The first tick with a latched fault: detection latency after the injected
 // fault, and each joint's excursion from there to the end of the run.
 void fault_response(const RunLog& log, const RunInfo& info, RunMetrics& m) {
@@ -143,6 +165,7 @@ RunMetrics compute_metrics(const RunLog& log, const RunInfo& info) {
     step_response(log, info, m);
     ee_errors(log, m);
     m.peak_ee_speed_mps = peak_ee_speed(log.records());
+    m.peak_ref_jerk = peak_ref_jerk(log);
     m.torque_saturation_ticks = info.torque_saturation_ticks;
     m.final_state = info.final_state;
     if (m.final_state.empty() && !log.records().empty()) m.final_state = log.records().back().state;

@@ -41,6 +41,10 @@ struct RunMetrics {
     double peak_ee_speed_mps = 0;
     double time_to_within_1mm_s = 0, time_to_within_3mm_s = 0;
     std::vector<double> peak_torque_nm;  // [dof]
+    // [dof] the reference's jerk: max |qd_des(t+d) - 2 qd_des(t) + qd_des(t-d)| / d^2,
+    // d = 5 ms (metrics.cpp kJerkSpan); a step of its acceleration shows as
+    // step / d; empty with fewer than three records.
+    std::vector<double> peak_ref_jerk;
     // After an injected fault: ticks until the firmware latched a fault, and
     // how far each joint moved from there (max |q - q at detection|).
     double fault_detection_ticks = std::numeric_limits<double>::quiet_NaN();

@@ -78,6 +78,7 @@ std::string metrics_json(const RunMetrics& m) {
       << "  \"time_to_within_1mm_s\": " << json_number(m.time_to_within_1mm_s) << ",\n"
       << "  \"time_to_within_3mm_s\": " << json_number(m.time_to_within_3mm_s) << ",\n"
       << "  \"peak_torque_nm\": " << json_numbers(m.peak_torque_nm) << ",\n"
+      << "  \"peak_ref_jerk\": " << json_numbers(m.peak_ref_jerk) << ",\n"
       << "  \"torque_saturation_ticks\": " << m.torque_saturation_ticks << ",\n"
       << "  \"final_state\": " << json_quote(m.final_state) << ",\n"
       << "  \"faults\": " << strings(m.faults) << ",\n"
@@ -118,6 +119,7 @@ RunMetrics read_metrics_json(const std::string& path) {
     m.time_to_within_1mm_s = r.number("time_to_within_1mm_s");
     m.time_to_within_3mm_s = r.number("time_to_within_3mm_s");
     m.peak_torque_nm = r.numbers("peak_torque_nm");
+    if (root.find("peak_ref_jerk") != nullptr) m.peak_ref_jerk = r.numbers("peak_ref_jerk");
     m.torque_saturation_ticks = r.count("torque_saturation_ticks");
     m.fault_detection_ticks = r.number("fault_detection_ticks");
     m.stopping_distance = r.numbers("stopping_distance");
@@ -140,6 +142,7 @@ scenario::Metrics to_expectation_metrics(const RunMetrics& m) {
     per_joint("max_joint_error_rad", m.max_joint_error_rad);
     per_joint("overshoot_pct", m.overshoot_pct);
     per_joint("peak_torque_nm", m.peak_torque_nm);
+    per_joint("peak_ref_jerk", m.peak_ref_jerk);
     per_joint("stopping_distance", m.stopping_distance);
     one("settling_time_s", m.settling_time_s);
     one("rms_ee_error_m", m.rms_ee_error_m);

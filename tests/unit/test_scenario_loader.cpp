@@ -226,6 +226,24 @@ void full_sections(void** /*state*/) {
     assert_int_equal(s.expect[0].column, 3);
 }
 
+// commands: (docs/scenario-format.md): values read back; supervisor.stop_jerk.
+void timed_commands(void** /*state*/) {
+    const sc::Scenario s = load(std::string(kBase) +
+                                "supervisor: {stop_jerk: 50}\n"
+                                "commands:\n"
+                                "  - {at: 0.25, trajectory: {kind: joint_move, to: [0.5, 1, -1], vmax: 1, amax: 2, jmax: [10, 20, 30]}}\n"
+                                "  - {at: 0.5, trajectory: {kind: joint_velocity, v: 0.5, vmax: 1, amax: 2, jmax: 10}}\n"
+                                "  - {at: 0.75, stop: 1}\n");
+    assert_int_equal(static_cast<int>(s.commands.size()), 3);
+    assert_int_equal(static_cast<int>(s.commands[0].kind), static_cast<int>(sc::TimedCommand::Kind::kJointMove));
+    assert_true(s.commands[0].at_s == 0.25 && s.commands[0].values[2] == -1 && s.commands[0].limits.jmax->at(2) == 30);
+    assert_int_equal(static_cast<int>(s.commands[1].kind), static_cast<int>(sc::TimedCommand::Kind::kJointVelocity));
+    assert_true(s.commands[1].values.size() == 3 && s.commands[1].values[1] == 0.5);
+    assert_int_equal(static_cast<int>(s.commands[2].kind), static_cast<int>(sc::TimedCommand::Kind::kStop));
+    assert_int_equal(s.commands[2].stop_category, 1);
+    assert_true(s.supervisor.stop_jerk && (*s.supervisor.stop_jerk)[2] == 50);
+}
+
 // plant.robot and plant.perturb (host/scenario/plant_mismatch.hpp): values
 // read back, perturb friction adds to plant.friction, and each bad field
 // gives its located message.
@@ -303,7 +321,7 @@ void error_messages(void** /*state*/) {
     const ErrorCase cases[] = {
         // Unknown key (at the key), with the allowed fields.
         {b + "colour: red\n",
-         "dir/t.yaml:12:1: field 'colour': unknown field for a scenario (fields: controller, description, "
+         "dir/t.yaml:12:1: field 'colour': unknown field for a scenario (fields: commands, controller, description, "
          "disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, "
          "sensors, supervisor)"},
         {replace(b, "  kd: 1\n", "  kd: 1\n  ki: 3\n"),
@@ -344,6 +362,15 @@ void error_messages(void** /*state*/) {
         // Missing required field (at the enclosing map).
         {replace(b, "  kd: 1\n", ""), "dir/t.yaml:6:3: field 'controller.kd': missing required field"},
         {replace(b, "robot: rrr3\n", ""), "dir/t.yaml:1:1: field 'robot': missing required field"},
+        // Timed commands: range, time order, |v| <= vmax, one of trajectory / stop.
+        {b + "commands:\n  - {at: 0.5, stop: 2}\n", "dir/t.yaml:13:21: field 'commands[0].stop': must be in [0, 1], got '2'"},
+        {b + "commands:\n  - {at: 1, stop: 1}\n",
+         "dir/t.yaml:13:10: field 'commands[0].at': must be before the end of the run (duration_s 1 s)"},
+        {b + "commands:\n  - {at: 0.5, stop: 1}\n  - {at: 0.2, stop: 0}\n",
+         "dir/t.yaml:14:10: field 'commands[1].at': commands must be in time order (the one before is at 0.5 s)"},
+        {b + "commands:\n  - {at: 0.5}\n", "dir/t.yaml:13:5: field 'commands[0].trajectory': missing required field (give trajectory or stop)"},
+        {b + "commands:\n  - {at: 0.5, trajectory: {kind: joint_velocity, v: [0, 2, 0], vmax: 1, amax: 2, jmax: 10}}\n",
+         "dir/t.yaml:13:53: field 'commands[0].trajectory.v': joint 2: |v| 2 exceeds vmax 1"},
         {b + "faults:\n  - {kind: torque_loss, t_s: 0.5}\n",
          "dir/t.yaml:13:5: field 'faults[0].joint': missing required field"},
         {replace(b, "  kind: pd\n  kp: 1\n  kd: 1\n", "  kind: pid\n  wn: 3\n"),
@@ -354,7 +381,7 @@ void error_messages(void** /*state*/) {
         // Unknown metric, bad bound shapes.
         {b + "expect:\n  happiness: {min: 1}\n",
          "dir/t.yaml:13:3: field 'expect.happiness': unknown metric (metrics: rms_joint_error_rad, "
-         "max_joint_error_rad, overshoot_pct, peak_torque_nm, stopping_distance, settling_time_s, "
+         "max_joint_error_rad, overshoot_pct, peak_torque_nm, peak_ref_jerk, stopping_distance, settling_time_s, "
          "rms_ee_error_m, max_ee_error_m, final_ee_error_m, peak_ee_speed_mps, time_to_within_1mm_s, "
          "time_to_within_3mm_s, torque_saturation_ticks, fault_detection_ticks, real_time_factor, "
          "wall_time_s, final_state, faults)"},
@@ -538,6 +565,7 @@ int main() {
         cmocka_unit_test(expectations_pass_and_fail),
         cmocka_unit_test(mutations_give_scenario_errors),
         cmocka_unit_test(model_mismatch),
+        cmocka_unit_test(timed_commands),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
