@@ -63,7 +63,11 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
     const S b0 = up ? a0 : S(-a0);
     const S cap = up ? amax : S(-amin);
     const S ap2 = detail::nonneg(S(dw * jmax + fx::divide_by(b0 * b0, 2)));
-    const S ap = detail::root(ap2);
+    // Exactly, ap >= b0 whenever the change speeds up (v1 >= vs); vs's
+    // rounding can put v1 a fraction of an LSB below it, and the first ramp
+    // would then start with a step of the acceleration (70 LSB seen).
+    const S root_ap = detail::root(ap2);
+    const S ap = root_ap < b0 ? b0 : root_ap;
     VelocityChange<S> out;
     if (!(ap > cap)) {
         out.seg[0] = {detail::ramp_time(detail::nonneg(S(ap - b0)), jmax), jmax};
