@@ -343,7 +343,8 @@ model-fx-report: $(MODEL_FX_REPORT)
 # ---------------------------------------------------------------------------
 # Target image
 # The target images leave out the online references (app/online_trajectories.hpp) until they fit
-# 64 KiB of flash: about 9.5 KB more (rrr3 70.2 KB, iiwa14 74.0 KB with them). `make TARGET_ONLINE_TRAJ=` keeps them.
+# 64 KiB of flash: about 9.3 KB more (rrr3 64,470 -> 73,698 B, iiwa14 68,542 -> 78,030 B with them,
+# docs/trajectories.md). `make TARGET_ONLINE_TRAJ=` keeps them.
 TARGET_ONLINE_TRAJ ?= -DTAUQ_ONLINE_TRAJ=0
 $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
