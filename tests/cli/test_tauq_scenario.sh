@@ -80,7 +80,7 @@ printf '%s\n' "${base/kind: pd/kind: fuzzy}" >"$tmp/kind.yaml"
 printf '%s\nexpect:\n  joy_factor: {max: 1}\n' "$base" >"$tmp/metric.yaml"
 
 expect_error "unknown field" \
-    "$tmp/unknown.yaml:7:1: field 'wobble': unknown field for a scenario (fields: controller, description, disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, sensors, supervisor)" \
+    "$tmp/unknown.yaml:7:1: field 'wobble': unknown field for a scenario (fields: commands, controller, description, disturbances, duration_s, expect, faults, initial, name, plant, rate_hz, reference, robot, scalar, sensors, supervisor)" \
     scenario check "$tmp/unknown.yaml"
 expect_error "position outside the joint limits" \
     "$tmp/limits.yaml:4:13: field 'initial.q[2]': joint 3 (rrr3_joint_3) = 9 rad is outside its limits [-6.28319, 6.28319] rad" \
@@ -91,7 +91,7 @@ expect_error "unknown controller kind" \
     "$tmp/kind.yaml:5:20: field 'controller.kind': unknown value 'fuzzy' (one of: pid, p, pd, pd_gravity, computed_torque, clik, js_id_ik, os_id, impedance, task_jt, task_pinv, task_dpinv, task_nullspace)" \
     scenario check "$tmp/kind.yaml"
 expect_error "unknown metric" \
-    "$tmp/metric.yaml:8:3: field 'expect.joy_factor': unknown metric (metrics: rms_joint_error_rad, max_joint_error_rad, overshoot_pct, peak_torque_nm, stopping_distance, settling_time_s, rms_ee_error_m, max_ee_error_m, final_ee_error_m, peak_ee_speed_mps, time_to_within_1mm_s, time_to_within_3mm_s, torque_saturation_ticks, fault_detection_ticks, real_time_factor, wall_time_s, final_state, faults)" \
+    "$tmp/metric.yaml:8:3: field 'expect.joy_factor': unknown metric (metrics: rms_joint_error_rad, max_joint_error_rad, overshoot_pct, peak_torque_nm, peak_ref_jerk, stopping_distance, settling_time_s, rms_ee_error_m, max_ee_error_m, final_ee_error_m, peak_ee_speed_mps, time_to_within_1mm_s, time_to_within_3mm_s, torque_saturation_ticks, fault_detection_ticks, real_time_factor, wall_time_s, final_state, faults)" \
     scenario check "$tmp/metric.yaml"
 expect_error "missing file" "$tmp/none.yaml: cannot open the scenario file" scenario check "$tmp/none.yaml"
 
