@@ -196,7 +196,7 @@ ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 
 # ---------------------------------------------------------------------------
-.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target bench
+.PHONY: all deps firmware test run clean help check-image size test-unit fx-report model-fx-report figures pil debug-target bench-target bench bench-traj-target
 
 help:
 	@echo "make deps      install the Debian packages tauq needs (idempotent)"
@@ -209,8 +209,10 @@ help:
 	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
 	@echo "make hil-bench HIL figures: two seeds in real time against QEMU at 1000/500/250 Hz (docs/hil.md)"
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
+	@echo "make bench-traj-target  instructions of a 7-joint plan from any state and of its sampling on the M3 (QEMU)"
 	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
+	@echo "make traj-sweep  100,000 random jerk-limited moves from any state x 1, 3, 7 joints (double, Q16.16)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
 	@echo "make lint      cppcheck + clang-tidy over firmware/ and hal/: zero findings"
@@ -327,6 +329,11 @@ $(FX_REPORT): $(BUILD)/host/tests/tools/fx_error_report.o
 fx-report: $(FX_REPORT)
 	@$<
 
+# 100,000 random moves from any state for 1, 3 and 7 joints, in double and Q16.16 (docs/trajectories.md; minutes).
+.PHONY: traj-sweep
+traj-sweep: $(BUILD)/host/tests/test_traj_state
+	TAUQ_TRAJ_CASES=100000 $<
+
 MODEL_FX_REPORT := $(BUILD)/host/bin/model_fx_report
 $(MODEL_FX_REPORT): $(BUILD)/host/tests/tools/model_fx_report.o $(call obj,$(BUILD)/host,$(PLANT_SRC))
 	$(HOST_CXX) $^ $(URDF_LIBS) -o $@
@@ -336,6 +343,10 @@ model-fx-report: $(MODEL_FX_REPORT)
 
 # ---------------------------------------------------------------------------
 # Target image
+# The target images leave out the online references (app/online_trajectories.hpp) until they fit
+# 64 KiB of flash: about 9.3 KB more (rrr3 64,470 -> 73,698 B, iiwa14 68,542 -> 78,030 B with them,
+# docs/trajectories.md). `make TARGET_ONLINE_TRAJ=` keeps them.
+TARGET_ONLINE_TRAJ ?= -DTAUQ_ONLINE_TRAJ=0
 $(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
@@ -363,7 +374,7 @@ $(TARGET_DIR)/%.ci: %.cpp $(GENERATED) | $(DEPS_STAMP)
 
 $(TARGET_DIR)/%/control_main.o $(TARGET_DIR)/%/control_main.ci: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $(TARGET_DIR)/$*/control_main.o
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -fstack-usage -MMD -MP -c $< -o $(TARGET_DIR)/$*/control_main.o
 
 $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) $(TARGET_DIR)/%/control_main.ci $(CONTROL_CIS) \
 		hal/mps2-an385/linker.ld
@@ -419,13 +430,13 @@ BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(TARGET_BENCH_DIR)/$(b)/
 
 $(TARGET_BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* $(TARGET_ONLINE_TRAJ) -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 
 $(TARGET_BENCH_DIR)/m3-%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
@@ -437,6 +448,18 @@ BENCH_TARGET_JSON := $(BUILD)/bench/target.json
 bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
 	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(TARGET_BENCH_DIR) \
 		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
+
+# Cost on the M3 of the planner from any state (docs/trajectories.md): 7-joint
+# plans of test_traj_state's random set and sampling, instructions under -icount.
+TRAJ_BENCH_ELF := $(TARGET_BENCH_DIR)/tauq-traj-bench.elf
+$(TARGET_BENCH_DIR)/traj_bench_main.o: tests/target/traj_bench_main.cpp $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -Itests -MMD -MP -c $< -o $@
+$(TRAJ_BENCH_ELF): $(TARGET_BENCH_DIR)/traj_bench_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
+		hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+bench-traj-target: $(TRAJ_BENCH_ELF)
+	@tests/target/bench_traj.sh $<
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<
@@ -575,6 +598,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_sweep_resume:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_resume.sh" \
 	check:cli.tauq_sweep_slurm:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_sweep_slurm.sh" \
 	check:seed.suite:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_seed_suite.sh" \
+	check:scenario.online:"TAUQ=$(CURDIR)/$(TAUQ) tests/scenarios/test_online_suite.sh" \
 	check:safety.fault_matrix:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_fault_matrix.sh" \
 	check:safety.link_faults:"TAUQ=$(CURDIR)/$(TAUQ) tests/safety/test_link_faults.sh" \
 	check:cli.tauq_plot:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_plot.sh" \

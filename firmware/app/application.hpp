@@ -26,6 +26,7 @@
 #include "app/commands.hpp"
 #include "app/controller_bank.hpp"
 #include "app/joint_estimator.hpp"
+#include "app/online_trajectories.hpp"
 #include "app/reference_source.hpp"
 #include "app/stop_ramp.hpp"
 #include "app/supervisor.hpp"
@@ -288,7 +289,16 @@ private:
     void begin_stop(bool for_fault) {
         stop_for_fault_ = for_fault;
         stop_ticks_ = 0;
-        stop_ramp_.begin(q_, qd_, supervisor_.limits().stop_decel, rate_);
+        const SupervisorLimits<S, N>& l = supervisor_.limits();
+        bool jerk = true;
+        for (int i = 0; i < N; ++i) jerk = jerk && l.stop_jerk(i) > S(0);
+        // Jerk-limited where configured, from the reference's acceleration; else (or if it
+        // cannot be planned) the constant-deceleration ramp.
+        bool planned = false;
+        if constexpr (kOnlineTrajectories) {
+            if (jerk) planned = stop_ramp_.begin_jerk(q_, qd_, ref_.qdd, l.stop_decel, l.stop_jerk, rate_);
+        }
+        if (!planned) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
         stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
         state_ = State::kStopping;
@@ -483,12 +493,50 @@ private:
     proto::Error apply(const proto::config::LimitCommTimeout& x) {
         return set_limit(x, &Limits::comm_timeout_ticks, false);
     }
+    proto::Error apply(const proto::config::StopJerk& x) {
+        if (!kOnlineTrajectories) return proto::Error::kUnknownKind;
+        return set_limit(x, &Limits::stop_jerk, false);
+    }
 
     // --- TRAJECTORY: one handler per kind of proto::trajectory::TrajectoryItems --
     proto::Error trajectory(const proto::ParamBlock& b) {
-        if (!staging_allowed()) return proto::Error::kBadState;
-        return proto::dispatch_item<proto::trajectory::TrajectoryItems>(
-            b, N, [&](const auto& item) { return stage_reference(item); });
+        if (!staging_allowed() && state_ != State::kRun) return proto::Error::kBadState;
+        return proto::dispatch_item<proto::trajectory::TrajectoryItems>(b, N, [&](const auto& item) {
+            return state_ == State::kRun ? replan_reference(item) : stage_reference(item);
+        });
+    }
+    // RUN: a joint move (S-curve, minimum time) or joint velocities, planned
+    // from the current reference state and followed from the next tick on,
+    // under a joint-space controller; every other kind waits for IDLE (bad state).
+    template <class Item>
+    proto::Error replan_reference(const Item&) {
+        return proto::Error::kBadState;
+    }
+    proto::Error replan_reference(const proto::trajectory::JointMove& x) {
+        const Vec q = vec(x.q1);
+        // Other profiles or a set duration are rest-to-rest moves: they wait for IDLE.
+        if (x.profile != static_cast<int32_t>(traj::ProfileKind::kSCurve) || x.duration_ticks != 0)
+            return proto::Error::kBadState;
+        if (!inside_limits(q)) return proto::Error::kBadValue;
+        return replan(x, &q, q);
+    }
+    proto::Error replan_reference(const proto::trajectory::JointVelocity& x) {
+        const Vec v = vec(x.v);
+        return replan(x, nullptr, v);
+    }
+    proto::Error replan(const proto::trajectory::MoveLimits& m, const Vec* q1, const Vec& v) {
+        if (!kOnlineTrajectories || !bank_.tracks_joints() || is_task_space(bank_.active())) return proto::Error::kBadState;
+        traj::JointLimits<S, N> lim;
+        if (!read_limits(m, lim)) return proto::Error::kLimitOutOfRange;
+        if (q1 == nullptr)
+            for (int i = 0; i < N; ++i)
+                if (v(i) > lim.v[i] || v(i) < S(-lim.v[i])) return proto::Error::kBadValue;
+        // ref_ is the reference of tick run_ticks_ - 1: the plan's tick 0.
+        const uint64_t now = run_ticks_ > 0 ? run_ticks_ - 1 : 0;
+        if constexpr (kOnlineTrajectories) {
+            if (reference_.replan(ref_, now, q1, v, lim) == traj::TrajError::kOk) return proto::Error::kNone;
+        }
+        return proto::Error::kInfeasibleMove;
     }
     static bool joint_profile(int32_t p) { return p >= 0 && p <= 3; }
     proto::Error stage_reference(const proto::trajectory::Hold& x) {
@@ -543,6 +591,12 @@ private:
     proto::Error stage_reference(const proto::trajectory::WaypointsEnd&) {
         if (!reference_.waypoints_staged()) return proto::Error::kBadValue;
         return reference_.stage_waypoints_end(q_) ? proto::Error::kNone : proto::Error::kInfeasibleMove;
+    }
+    proto::Error stage_reference(const proto::trajectory::JointVelocity& x) {
+        if (!kOnlineTrajectories) return proto::Error::kUnknownKind;
+        traj::JointLimits<S, N> lim;
+        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        return reference_.stage_joint_velocity(vec(x.v), lim) ? proto::Error::kNone : proto::Error::kBadValue;
     }
     proto::Error stage_reference(const proto::trajectory::StartDelay& x) {
         if (x.ticks < 0) return proto::Error::kBadValue;

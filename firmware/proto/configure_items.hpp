@@ -212,6 +212,8 @@ TAUQ_ONE_VALUE_ITEM(ArithmeticMonitor, 60, "arithmetic_monitor", on, Rep::kInt, 
 TAUQ_TICKS_ITEM(LimitCommTimeout, 61, "comm_timeout", "ticks, >= 0",
                 "a SENSOR sample more than this many ticks after the last latches comm_loss (0: off); default "
                 "rate/200, at least 2");
+TAUQ_JOINT_VECTOR_ITEM(StopJerk, 62, "stop_jerk", Rep::kQ16, "rad/s³ (m/s³), >= 0",
+                       "category-1 jerk limit: all > 0, the stop is jerk-limited (traj/state_move.hpp); default 0");
 
 // --- timing (the control loop's, app/control_loop.hpp; docs/hil.md) ---------------------
 TAUQ_ONE_VALUE_ITEM(Timing, 70, "timing", mode, Rep::kInt, "0 lockstep, 1 free-running",
@@ -229,7 +231,7 @@ using ConfigureItems =
     ItemList<Kp, Ki, Kd, FilterTime, TauMax, FfVel, FfAcc, MassDiag, BackCalc, IntegratorMax, Friction, Encoders, Sensors, Telemetry,
              TaskKp, TaskKd, TaskVmax, TaskMd, NullDamping, RestPose, RestGain, TaskDamping, TaskAxes, Controller,
              LimitVelocity, LimitPositionMargin, LimitFollowing, LimitTaskFollowing, LimitSaturation, LimitEncoderJump,
-             LimitEncoderStuck, StopDecel, StopTimeout, RestSpeed, ArithmeticMonitor, LimitCommTimeout,
+             LimitEncoderStuck, StopDecel, StopTimeout, RestSpeed, ArithmeticMonitor, LimitCommTimeout, StopJerk,
              Timing>;
 
 }  // namespace tauq::proto::config

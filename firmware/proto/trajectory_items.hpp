@@ -150,9 +150,24 @@ struct Circle : PathProfile {
     }
 };
 
+// Jogging (traj/state_move.hpp): each joint to velocity v, jerk-limited, then v
+// until the next item or STOP. Also in RUN, as is joint_move (S-curve, minimum
+// time): both replanned from the reference's current state.
+struct JointVelocity : MoveLimits {
+    static constexpr uint8_t kKind = 11;
+    static constexpr const char* kName = "joint_velocity";
+    static constexpr const char* kDoc =
+        "jog: each joint to velocity v (|v| <= vmax), jerk-limited; in RUN from the current reference";
+    int32_t v[kMaxJoints];
+    template <class W>
+    void fields(W& w) {
+        w.joints({"v", Rep::kQ16, "rad/s (m/s)"}, v);
+        limit_fields(w);
+    }
+};
+
 // Fourier series joint reference (traj/fourier.hpp), q_i(t) = q0_i + sum_l a_il/(w l) sin(w l t) - b_il/(w l) cos(w l t):
 // a begin, then one item per harmonic (all L); the last one staged checks the joint limits.
-// (Kind 11 is taken by joint_velocity on branch anystate.)
 struct FourierBegin {
     static constexpr uint8_t kKind = 12;
     static constexpr const char* kName = "fourier";
@@ -182,8 +197,7 @@ struct FourierHarmonic {
 
 // Every TRAJECTORY kind. Adding one: its struct above and an entry here (and
 // what it does in the application).
-using TrajectoryItems =
-    ItemList<Hold, JointMove, Sinusoid, WaypointsBegin, Waypoint, WaypointsEnd, StartDelay, EeHold, Line, Circle, FourierBegin,
-           FourierHarmonic>;
+using TrajectoryItems = ItemList<Hold, JointMove, Sinusoid, WaypointsBegin, Waypoint, WaypointsEnd, StartDelay, EeHold,
+                                 Line, Circle, JointVelocity, FourierBegin, FourierHarmonic>;
 
 }  // namespace tauq::proto::trajectory

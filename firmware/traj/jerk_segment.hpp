@@ -1,0 +1,67 @@
+// The kinematic state of one axis (position, velocity, acceleration) and its
+// motion under a constant jerk: the building block of the jerk-limited
+// profiles from any state (traj/state_profile.hpp).
+#pragma once
+
+#include "fx/divide.hpp"
+#include "fx/generic.hpp"
+
+namespace tauq::traj {
+
+template <typename S>
+struct KinState {
+    S p{0};  // position (rad or m)
+    S v{0};  // velocity (per s)
+    S a{0};  // acceleration (per s^2)
+};
+
+// A stretch of constant jerk j (per s^3) lasting t seconds.
+template <typename S>
+struct JerkSegment {
+    S t{0};
+    S j{0};
+};
+
+// The state tau seconds after x under jerk j. The position from the mean
+// velocity, p + tau (v + v') / 2 - j tau^3 / 12 (exact), so that fixed point
+// rounds each product once: the Horner form p + tau (v + tau (a/2 + ...))
+// carried the rounding of a/2 times tau^2, 85 LSB over a 9 s plateau.
+template <typename S>
+KinState<S> advance(const KinState<S>& x, S j, S tau) {
+    const S jt = j * tau;
+    KinState<S> y;
+    y.a = x.a + jt;
+    y.v = x.v + tau * (x.a + fx::divide_by(jt, 2));
+    y.p = x.p + fx::divide_by(S(tau * (x.v + y.v)), 2) - fx::divide_by(S(tau * (jt * tau)), 12);
+    return y;
+}
+
+// The time within a stretch when sampling: the scalar itself in floating
+// point; in fixed point 8 more fraction bits than the scalar (Q8.24 for
+// Q16.16: 60 ns), so that the instants of successive ticks are exact enough
+// for the acceleration of a stretch of high jerk (a Q16.16 time of 15 us at
+// 500 rad/s^3 would be 7.6e-3 rad/s^2).
+template <typename S>
+struct FineTime {
+    using type = S;
+};
+template <int F>
+struct FineTime<fx::Fixed<F>> {
+    using type = fx::Fixed<(F + 8 < 30 ? F + 8 : 30)>;
+};
+template <typename S>
+using FineTimeT = typename FineTime<S>::type;
+
+// advance() with the time in the fine format (one rounding per product).
+template <typename S>
+KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
+    const S jt = fx::mul_as<S>(tau, j);
+    KinState<S> y;
+    y.a = x.a + jt;
+    y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::divide_by(jt, 2)));
+    y.p = x.p + fx::divide_by(fx::mul_as<S>(tau, S(x.v + y.v)), 2) -
+          fx::divide_by(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 12);
+    return y;
+}
+
+}  // namespace tauq::traj

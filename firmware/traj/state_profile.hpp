@@ -1,0 +1,203 @@
+// A jerk-limited profile of one axis from any state to any state: a
+// velocity change A from the start to a velocity vp at zero acceleration,
+// a cruise at vp, and a velocity change B from vp to the target velocity and
+// acceleration (seven stretches in all, each of constant jerk). The split at
+// the velocity extremum vp is the decomposition of Haschke, Weitnauer and
+// Ritter (2008); traj/state_planner.hpp chooses vp and the cruise time.
+//
+// A's stretches start from states integrated forward from the start, B's
+// from states integrated backward from the target, and the cruise joins the
+// two linearly in position: the target is met exactly (whatever the
+// rounding of the scalar), and the last sample of the profile is the target.
+// Open-ended profiles (velocity targets, jogging) have no B: they cruise at
+// vp for ever after A.
+#pragma once
+
+#include <cstdint>
+
+#include "fx/generic.hpp"
+#include "traj/jerk_limits.hpp"
+#include "traj/jerk_segment.hpp"
+#include "traj/velocity_change.hpp"
+
+namespace tauq::traj {
+
+template <typename S>
+class StateProfile {
+public:
+    static constexpr int kStretches = 7;
+    static constexpr int kCruise = 3;
+
+    // A from `start`, then tc seconds at vp, then B (given time-reversed, as
+    // the change from (-vf, af) to (-vp, 0)) into `target`.
+    void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
+                   const VelocityChange<S>& b_reversed, const KinState<S>& target, S jmax) {
+        open_ = false;
+        target_ = target;
+        vp_ = vp;
+        const KinState<S> x = begin_with(start, a, jmax);
+        seg_[kCruise] = {tc, S(0)};
+        from_[kCruise] = {x.p, vp, S(0)};
+        // Backward from the target: y(tau) = x(T - tau) has velocity -v and jerk -j.
+        KinState<S> y{target.p, S(-target.v), target.a};
+        for (int r = 0; r < 3; ++r) {
+            const S j = knot_jerk(b_reversed, r, y.a, jmax);
+            y = after_stretch(b_reversed, r, y, jmax);
+            const int i = kStretches - 1 - r;
+            seg_[i] = {b_reversed.seg[r].t, S(-j)};
+            from_[i] = {y.p, S(-y.v), y.a};
+        }
+        cruise_to_ = from_[kCruise + 1].p;
+        finish_times();
+    }
+
+    // A from `start` to velocity vp (exactly, after A), then vp for ever.
+    void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S vp, S jmax) {
+        open_ = true;
+        const KinState<S> x = begin_with(start, a, jmax);
+        vp_ = vp;
+        for (int i = kCruise; i < kStretches; ++i) seg_[i] = {S(0), S(0)}, from_[i] = {x.p, x.v, S(0)};
+        from_[kCruise].v = vp_;
+        target_ = from_[kCruise];
+        cruise_to_ = x.p;
+        finish_times();
+    }
+
+    // Every stretch's start state and jerk through f(x, j, y, jy) (a profile
+    // scaled onto another axis), ending exactly on `target`.
+    template <typename F>
+    void map(F f, const KinState<S>& target) {
+        KinState<S> y;
+        S jy(0);
+        for (int i = 0; i < kStretches; ++i) {
+            f(from_[i], seg_[i].j, y, jy);
+            from_[i] = y, seg_[i].j = jy;
+        }
+        f(start_, S(0), y, jy);
+        start_ = y;
+        f(KinState<S>{cruise_to_, S(0), S(0)}, S(0), y, jy);
+        cruise_to_ = y.p;
+        vp_ = from_[kCruise].v;
+        target_ = target;
+    }
+
+    // Samples clamped to the limits' velocity and acceleration bands (a start
+    // inside them: the rounding of the scalar's stretch durations, up to
+    // a few LSB in fixed point, then never shows beyond a limit).
+    void clamp_to(const JerkLimits<S>& l) {
+        clamp_ = true;
+        lim_ = l;
+    }
+
+    S duration() const { return end_; }
+    bool open_ended() const { return open_; }
+    S cruise_velocity() const { return vp_; }
+    const JerkSegment<S>& stretch(int i) const { return seg_[i]; }
+    const KinState<S>& stretch_start(int i) const { return from_[i]; }
+    const KinState<S>& start() const { return start_; }
+    const KinState<S>& target() const { return target_; }
+
+    // The state t seconds after the start (the start before 0; after the end,
+    // the open cruise, or the target continued at its acceleration).
+    KinState<S> at(S t) const { return clamped(unclamped(t)); }
+
+    // Sampling in `ticks` ticks (k = ticks is the end): the instants are
+    // k * duration() / ticks; open-ended profiles pass ticks = 0 and their
+    // clock's rate: the instants are k / rate_hz. In fixed point the instant's
+    // step per tick, in FineTimeT<S>, as a whole part and a 32-bit fraction,
+    // so that sampling needs no division (two 64-bit ones cost ~300
+    // instructions per joint and tick on the M3).
+    void sample_in(uint32_t ticks, uint32_t rate_hz) {
+        ticks_ = ticks, rate_ = rate_hz;
+        if constexpr (fx::kIsFixed<S>) {
+            using Fine = FineTimeT<S>;
+            constexpr int kExtra = Fine::kFracBits - S::kFracBits;
+            const int64_t span = ticks != 0 ? int64_t{end_.raw()} << kExtra : int64_t{1} << Fine::kFracBits;
+            const int64_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
+            step_ = span / den;
+            step_frac_ = static_cast<uint32_t>((static_cast<uint64_t>(span % den) << 32) / static_cast<uint64_t>(den));
+        }
+    }
+
+    // The state at tick k of the sampling set by sample_in, resolved to
+    // FineTimeT<S> inside the stretches of non-zero jerk.
+    KinState<S> at_tick(uint32_t k) const {
+        if constexpr (!fx::kIsFixed<S>) {
+            return at(ticks_ != 0 ? end_ * static_cast<S>(k) / static_cast<S>(ticks_)
+                                  : static_cast<S>(k) / static_cast<S>(rate_));
+        } else {
+            using Fine = FineTimeT<S>;
+            constexpr int kExtra = Fine::kFracBits - S::kFracBits;
+            const int64_t t = step_ * k + static_cast<int64_t>((uint64_t{step_frac_} * k) >> 32);
+            const S coarse = S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra)));
+            if (!(coarse > S(0)) || !(coarse < end_)) return at(coarse);
+            int i = 0;
+            while (i < kStretches - 1 && t >= (int64_t{begin_[i + 1].raw()} << kExtra)) ++i;
+            if (i == kCruise) return at(coarse);
+            const int64_t tau = t - (int64_t{begin_[i].raw()} << kExtra);
+            return clamped(advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau))));
+        }
+    }
+
+private:
+    // Change A's stretches from `start`, integrated forward; the state after them.
+    KinState<S> begin_with(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
+        start_ = start;
+        KinState<S> x = start;
+        for (int i = 0; i < 3; ++i) {
+            seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
+            from_[i] = x;
+            x = after_stretch(a, i, x, jmax);
+        }
+        return x;
+    }
+
+    KinState<S> clamped(KinState<S> x) const {
+        if (clamp_) {
+            x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);
+            x.a = x.a > lim_.amax ? lim_.amax : (x.a < lim_.amin ? lim_.amin : x.a);
+        }
+        return x;
+    }
+
+    KinState<S> unclamped(S t) const {
+        if (!(t > S(0))) return start_;
+        if (open_ && !(t < end_)) return {target_.p + vp_ * (t - end_), vp_, S(0)};
+        if (!(t < end_)) {  // beyond the target at its acceleration
+            const S tau = t - end_;
+            return {target_.p + tau * (target_.v + fx::divide_by(S(target_.a * tau), 2)),
+                    target_.v + target_.a * tau, target_.a};
+        }
+        int i = 0;
+        while (i < kStretches - 1 && !(t < begin_[i + 1])) ++i;
+        const S tau = t - begin_[i];
+        if (i == kCruise) {
+            const S tc = seg_[kCruise].t;
+            const S p = tc > S(0) ? from_[i].p + fx::mul_div(cruise_to_ - from_[i].p, tau, tc) : from_[i].p;
+            return {p, vp_, S(0)};
+        }
+        return advance(from_[i], seg_[i].j, tau);
+    }
+
+    void finish_times() {
+        S t(0);
+        for (int i = 0; i < kStretches; ++i) {
+            begin_[i] = t;
+            t = t + seg_[i].t;
+        }
+        end_ = t;
+    }
+
+    JerkSegment<S> seg_[kStretches];
+    KinState<S> from_[kStretches];
+    S begin_[kStretches] = {};
+    KinState<S> start_, target_;
+    S vp_{0}, cruise_to_{0}, end_{0};
+    uint32_t ticks_ = 0, rate_ = 1000;  // sample_in
+    int64_t step_ = 0;                  // fixed point: FineTimeT<S> raw per tick, and its fraction / 2^32
+    uint32_t step_frac_ = 0;
+    bool open_ = false, clamp_ = false;
+    JerkLimits<S> lim_;
+};
+
+}  // namespace tauq::traj

@@ -1,0 +1,118 @@
+// The time-optimal jerk-limited change of velocity from (v0, a0) to (v1, 0)
+// under amin <= a <= amax and |jerk| <= jmax, in closed form (one square
+// root): at most three stretches of jerk +-jmax, 0, +-jmax.
+//
+// With vs = v0 + a0 |a0| / (2 jmax), the velocity reached by bringing a0 to
+// zero at once, the change speeds up when v1 >= vs and slows down otherwise;
+// slowing down is speeding up mirrored (v, a and the limits negated). When
+// speeding up, the peak acceleration ap solves (2 ap^2 - a0^2) / (2 jmax) =
+// v1 - v0; beyond amax the profile holds amax (a plateau) instead. A start
+// acceleration outside the band is first ramped back to the limit at jmax
+// (the plateau branch, with a falling first ramp).
+#pragma once
+
+#include <cmath>
+
+#include "fx/divide.hpp"
+#include "fx/generic.hpp"
+#include "fx/sqrt.hpp"
+#include "traj/jerk_segment.hpp"
+
+namespace tauq::traj {
+
+template <typename S>
+struct VelocityChange {
+    JerkSegment<S> seg[3];
+    S knot[3] = {};  // the acceleration at the end of each stretch (exact: the profile's knots)
+    S duration{0};
+};
+
+namespace detail {
+
+template <typename S>
+S nonneg(S x) {
+    return x < S(0) ? S(0) : x;
+}
+
+template <typename S>
+S root(S x) {
+    using std::sqrt;  // fx::sqrt by argument-dependent lookup
+    return sqrt(x);
+}
+
+// da / jmax (da >= 0), rounded up in fixed point so that the ramp's jerk
+// da / t never exceeds jmax.
+template <typename S>
+S ramp_time(S da, S jmax) {
+    const S t = fx::divide(da, jmax);
+    if constexpr (fx::kIsFixed<S>) {
+        if (fx::product_less(t, jmax, da, S(1))) return S::from_raw(t.raw() + 1);
+    }
+    return t;
+}
+
+}  // namespace detail
+
+template <typename S>
+VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
+    const S abs_a0 = a0 < S(0) ? S(-a0) : a0;
+    const S vs = v0 + fx::mul_div(a0, abs_a0, S(jmax + jmax));
+    const bool up = !(v1 < vs);
+    // Mirrored so that the change speeds up: w = +-v, b = +-a, cap = the limit ahead.
+    const S dw = up ? S(v1 - v0) : S(v0 - v1);
+    const S b0 = up ? a0 : S(-a0);
+    const S cap = up ? amax : S(-amin);
+    const S ap2 = detail::nonneg(S(dw * jmax + fx::divide_by(b0 * b0, 2)));
+    // Exactly, ap >= b0 whenever the change speeds up (v1 >= vs); vs's
+    // rounding can put v1 a fraction of an LSB below it, and the first ramp
+    // would then start with a step of the acceleration (70 LSB seen).
+    const S root_ap = detail::root(ap2);
+    const S ap = root_ap < b0 ? b0 : root_ap;
+    VelocityChange<S> out;
+    if (!(ap > cap)) {
+        out.seg[0] = {detail::ramp_time(detail::nonneg(S(ap - b0)), jmax), jmax};
+        out.seg[1] = {S(0), S(0)};
+        out.seg[2] = {detail::ramp_time(ap, jmax), S(-jmax)};
+        out.knot[0] = out.knot[1] = ap;
+    } else {
+        const bool falling = b0 > cap;  // start acceleration beyond the limit
+        const S ramp = detail::ramp_time(falling ? S(b0 - cap) : S(cap - b0), jmax);
+        // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
+        const S gained = fx::divide_by(ramp * (b0 + cap), 2) + fx::mul_div(cap, cap, S(jmax + jmax));
+        out.seg[0] = {ramp, falling ? S(-jmax) : jmax};
+        out.seg[1] = {detail::nonneg(fx::divide(S(dw - gained), cap)), S(0)};
+        out.seg[2] = {detail::ramp_time(cap, jmax), S(-jmax)};
+        out.knot[0] = out.knot[1] = cap;
+    }
+    if (!up)
+        for (int i = 0; i < 3; ++i) out.seg[i].j = -out.seg[i].j, out.knot[i] = -out.knot[i];
+    out.duration = out.seg[0].t + out.seg[1].t + out.seg[2].t;
+    return out;
+}
+
+// The jerk of stretch i entered at acceleration a: the one that ends exactly
+// on the stretch's knot (within +-jmax: it differs from seg[i].j only by the
+// rounding of the stretch's duration).
+template <typename S>
+S knot_jerk(const VelocityChange<S>& c, int i, S a, S jmax) {
+    if (!(c.seg[i].t > S(0))) return S(0);
+    const S j = fx::divide(S(c.knot[i] - a), c.seg[i].t);
+    return j > jmax ? jmax : (j < -jmax ? S(-jmax) : j);
+}
+
+// The state after stretch i from x, on the stretch's knot.
+template <typename S>
+KinState<S> after_stretch(const VelocityChange<S>& c, int i, const KinState<S>& x, S jmax) {
+    KinState<S> y = advance(x, knot_jerk(c, i, x.a, jmax), c.seg[i].t);
+    y.a = c.knot[i];
+    return y;
+}
+
+// The state after the change from x.
+template <typename S>
+KinState<S> after(const VelocityChange<S>& c, KinState<S> x, S jmax) {
+    for (int i = 0; i < 3; ++i) x = after_stretch(c, i, x, jmax);
+    return x;
+}
+
+}  // namespace tauq::traj
