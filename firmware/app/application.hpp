@@ -518,11 +518,11 @@ private:
         if (x.profile != static_cast<int32_t>(traj::ProfileKind::kSCurve) || x.duration_ticks != 0)
             return proto::Error::kBadState;
         if (!inside_limits(q)) return proto::Error::kBadValue;
-        return replan(x, &q, q);
+        return replan(x.limits, &q, q);
     }
     proto::Error replan_reference(const proto::trajectory::JointVelocity& x) {
         const Vec v = vec(x.v);
-        return replan(x, nullptr, v);
+        return replan(x.limits, nullptr, v);
     }
     proto::Error replan(const proto::trajectory::MoveLimits& m, const Vec* q1, const Vec& v) {
         if (!kOnlineTrajectories || !bank_.tracks_joints() || is_task_space(bank_.active())) return proto::Error::kBadState;
@@ -595,7 +595,7 @@ private:
     proto::Error stage_reference(const proto::trajectory::JointVelocity& x) {
         if (!kOnlineTrajectories) return proto::Error::kUnknownKind;
         traj::JointLimits<S, N> lim;
-        if (!read_limits(x, lim)) return proto::Error::kLimitOutOfRange;
+        if (!read_limits(x.limits, lim)) return proto::Error::kLimitOutOfRange;
         return reference_.stage_joint_velocity(vec(x.v), lim) ? proto::Error::kNone : proto::Error::kBadValue;
     }
     proto::Error stage_reference(const proto::trajectory::StartDelay& x) {

@@ -153,16 +153,17 @@ struct Circle : PathProfile {
 // Jogging (traj/state_move.hpp): each joint to velocity v, jerk-limited, then v
 // until the next item or STOP. Also in RUN, as is joint_move (S-curve, minimum
 // time): both replanned from the reference's current state.
-struct JointVelocity : MoveLimits {
+struct JointVelocity {
     static constexpr uint8_t kKind = 11;
     static constexpr const char* kName = "joint_velocity";
     static constexpr const char* kDoc =
         "jog: each joint to velocity v (|v| <= vmax), jerk-limited; in RUN from the current reference";
     int32_t v[kMaxJoints];
+    MoveLimits limits;
     template <class W>
-    void fields(W& w) {
+    constexpr void fields(W& w) {
         w.joints({"v", Rep::kQ16, "rad/s (m/s)"}, v);
-        limit_fields(w);
+        limits.fields(w);
     }
 };
 

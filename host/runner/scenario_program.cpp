@@ -212,13 +212,13 @@ private:
                 x.profile = profile_index("scurve");
                 x.duration_ticks = 0;
                 joints(c.values, x.q1);
-                move_limits(c.limits, x);
+                move_limits(c.limits, x.limits);
                 m = trajectory_message(x, "joint_move");
                 what = "TRAJECTORY joint_move";
             } else {
                 trj::JointVelocity x{};
                 joints(c.values, x.v);
-                move_limits(c.limits, x);
+                move_limits(c.limits, x.limits);
                 m = trajectory_message(x, "joint_velocity");
                 what = "TRAJECTORY joint_velocity";
             }
