@@ -69,10 +69,10 @@ public:
                 last_end = optimum + kExtraTicks;
         }
         for (int64_t end = ticks; !synced && end <= last_end; ++end) {
-            const S duration = rounded_duration(end, rate_hz, longest);
+            const S stretched = rounded_duration(end, rate_hz, longest);
             synced = true;
             for (int i = 0; synced && i < N; ++i)
-                synced = plan_state_duration(x0[i], xf[i], lim[i], timing[i], duration, p[i]) == TrajError::kOk;
+                synced = plan_state_duration(x0[i], xf[i], lim[i], timing[i], stretched, p[i]) == TrajError::kOk;
             if (synced) ticks = end;
         }
         if (!synced) {

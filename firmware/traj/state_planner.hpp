@@ -277,8 +277,14 @@ bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
         }
     }
     const S r_ok = r(ok), r_edge = r(edge);
-    if (r_ok == S(0)) return vp = ok, true;
-    if (r_edge == S(0)) return vp = edge, true;
+    if (r_ok == S(0)) {
+        vp = ok;
+        return true;
+    }
+    if (r_edge == S(0)) {
+        vp = edge;
+        return true;
+    }
     if ((r_ok < S(0)) == (r_edge < S(0))) return false;
     vp = bisect_feasible(ok, edge, r);
     return true;

@@ -128,7 +128,7 @@ public:
         } else {
             using Fine = FineTimeT<S>;
             constexpr int kExtra = Fine::kFracBits - S::kFracBits;
-            const int64_t t = step_ * k + static_cast<int64_t>((uint64_t{step_frac_} * k) >> 32);
+            const int64_t t = step_ * k + static_cast<int64_t>((static_cast<uint64_t>(step_frac_) * k) >> 32);
             const S coarse = S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra)));
             if (!(coarse > S(0)) || !(coarse < end_)) return at(coarse);
             int i = 0;

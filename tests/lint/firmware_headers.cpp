@@ -68,6 +68,8 @@ template class Application<fx::q16, 3>;
 struct LintBoard {
     hal::LockstepMailbox box;
     void start(uint32_t) {}
+    bool start_timer(uint32_t) { return false; }
+    uint32_t timer_periods() const { return 0; }
     void deliver(const proto::Sensor& s) { box.deliver(s.counts, s.rates_or_null(), s.n, s.encoders_ok()); }
     template <typename F>
     uint32_t timed(F&& f) {

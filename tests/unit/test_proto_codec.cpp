@@ -83,6 +83,7 @@ int configure_count(unsigned kind, int n) {
         case 60: return 1;
         case 61: return 1;
         case 62: return n;  // stop_jerk (added after the codec)
+        case 70: return 1;  // timing (added after the codec)
         default: return -1;
     }
 }
