@@ -140,7 +140,7 @@ void round_trips(int (*count)(unsigned, int), unsigned expected_items) {
     assert_int_equal(kinds.size(), expected_items);
 }
 
-void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 37); }
+void test_configure_items_round_trip(void**) { round_trips<config::ConfigureItems>(configure_count, 38); }
 void test_trajectory_items_round_trip(void**) { round_trips<trajectory::TrajectoryItems>(trajectory_count, 13); }
 
 // Task gains: 3 values (position) or 6; 4 or 5 are refused.
