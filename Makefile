@@ -607,7 +607,7 @@ TEST_ENTRIES := \
 	check:cli.tauq_hil:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hil.sh" \
 	check:selftest.qemu:"tests/target/run_qemu.sh $(SELFTEST_ELF) 60" \
 	check:trap.qemu:"tests/target/expect_trap.sh $(TRAP_ELF)" \
-	check:watchdog.qemu:"tests/target/expect_trap.sh $(WATCHDOG_ELF) 'kicked 20 times' 'watchdog: the main loop stopped kicking; power stage off, brake on'" \
+	check:watchdog.qemu:"QEMU_EXTRA_ARGS='-icount shift=4' tests/target/expect_trap.sh $(WATCHDOG_ELF) 'kicked 20 times' 'watchdog: the main loop stopped kicking; power stage off, brake on'" \
 	check:image.symbols:"tests/target/check_image_symbols.sh $(ARM_NM) $(SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
