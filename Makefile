@@ -495,6 +495,7 @@ FUZZ_LIBS_scenario := $(SCENARIO_LIBS) $(URDF_LIBS)
 FUZZ_SRC_urdf := tests/fuzz/fuzz_urdf.cpp $(PLANT_SRC)
 FUZZ_LIBS_urdf := $(URDF_LIBS) -lconsole_bridge
 FUZZ_HEADERS := $(wildcard firmware/*/*.hpp hal/*/*.hpp hal/include/tauq/hal/*.hpp host/scenario/*.hpp plant/*.hpp \
+	host/runner/mailbox_backend.hpp \
 	tests/support/*.hpp)
 FUZZ_BINS := $(addprefix $(FUZZ_DIR)/fuzz_,$(FUZZ_TARGETS))
 

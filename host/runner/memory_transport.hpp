@@ -11,6 +11,7 @@
 // Before any Eigen header: the firmware's Eigen configuration.
 #include "fx/eigen.hpp"
 #include "app/control_loop.hpp"
+#include "app/lockstep_board.hpp"
 #include "app/robot_id.hpp"
 #include "model/params_convert.hpp"
 
@@ -20,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "host/runner/sil_board.hpp"
+#include "host/runner/mailbox_backend.hpp"
 #include "host/runner/transport.hpp"
 #include "sil/sil.hpp"
 
@@ -32,7 +33,7 @@ public:
     MemoryTransport(const model::ChainParams<double, N>& robot, const std::string& robot_name, uint32_t rate_hz)
         : params_(model::convert_params<S>(robot, [](double v) { return to_s(v); })),
           mailbox_(N),
-          board_{&mailbox_},
+          board_{mailbox_.box},
           loop_(params_, app::robot_id(robot_name.c_str()), endpoint_, board_) {
         hal::sil::bind(&mailbox_);
         hal::sil::bind_link(&pipe_);
@@ -89,10 +90,10 @@ private:
 
     const model::ChainParams<S, N> params_;
     MailboxBackend mailbox_;
-    SilBoard board_;
+    app::LockstepBoard board_;
     Pipe pipe_;
     proto::Endpoint endpoint_;
-    app::ControlLoop<S, N, SilBoard> loop_;
+    app::ControlLoop<S, N, app::LockstepBoard> loop_;
 };
 
 }  // namespace tauq::runner

@@ -74,28 +74,12 @@ public:
             result.notes = program.notes();
             TickSamples samples(n_, ticks);
             const auto t0 = std::chrono::steady_clock::now();
-            std::size_t next_command = 0;  // of program.scheduled()
             if (o_.realtime && !program.scheduled().empty())
                 throw std::runtime_error("the scenario's timed commands (commands:) run in SIL and PIL, not yet in HIL");
-            if (o_.realtime) free_running(plant, ticks, samples, result, progress);
-            for (int64_t k = 0; k < ticks && !o_.realtime; ++k) {
-                tick_ = k;
-                for (; next_command < program.scheduled().size() && program.scheduled()[next_command].tick <= k;
-                     ++next_command) {
-                    const Command& c = program.scheduled()[next_command].command;
-                    command(c.message, c.what);
-                }
-                const std::vector<double>& q = plant.q();
-                const std::vector<double>& qd = plant.qd();
-                if (link_.releases(k)) exchange(plant, held_.bytes.data(), held_.bytes.size(), held_.seq);
-                answered_ = false;
-                tick(plant, link_.action(k));
-                if (o_.tick_cost && answered_ && tel_.state == static_cast<uint8_t>(app::State::kRun))
-                    result.tick_counts.push_back(cost_);
-                samples.add(q, qd, tel_);  // before plant.tick() moves the state on
-                plant.tick();
-                if (progress != nullptr && k % 1000 == 0) progress(static_cast<double>(k) / static_cast<double>(ticks));
-            }
+            if (o_.realtime)
+                free_running(plant, ticks, samples, result, progress);
+            else
+                lockstep(program, plant, ticks, samples, result, progress);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             result.log.reserve(samples.size());
             std::vector<double> q, qd;
@@ -274,6 +258,31 @@ private:
                 ++corrupted_;
                 break;
             }
+        }
+    }
+
+    // The host holds the clock: one SENSOR exchange per tick, the timed
+    // commands sent before their tick.
+    void lockstep(const ScenarioProgram& program, RunPlant& plant, int64_t ticks, TickSamples& samples,
+                  RunResult& result, void (*progress)(double)) {
+        std::size_t next_command = 0;  // of program.scheduled()
+        for (int64_t k = 0; k < ticks; ++k) {
+            tick_ = k;
+            for (; next_command < program.scheduled().size() && program.scheduled()[next_command].tick <= k;
+                 ++next_command) {
+                const Command& c = program.scheduled()[next_command].command;
+                command(c.message, c.what);
+            }
+            const std::vector<double>& q = plant.q();
+            const std::vector<double>& qd = plant.qd();
+            if (link_.releases(k)) exchange(plant, held_.bytes.data(), held_.bytes.size(), held_.seq);
+            answered_ = false;
+            tick(plant, link_.action(k));
+            if (o_.tick_cost && answered_ && tel_.state == static_cast<uint8_t>(app::State::kRun))
+                result.tick_counts.push_back(cost_);
+            samples.add(q, qd, tel_);  // before plant.tick() moves the state on
+            plant.tick();
+            if (progress != nullptr && k % 1000 == 0) progress(static_cast<double>(k) / static_cast<double>(ticks));
         }
     }
 

@@ -87,6 +87,36 @@ check_py() {
     if [ "$prc" -eq 0 ]; then pass "$name: ${msg##*$'\n'}"; else fail "$name" "$msg"; fi
 }
 
+# check_suite NAME DIR OUT ARGS...: `tauq suite DIR -o OUT ARGS...`; passes
+# on exit 0 with the suite's closing line, else fails with its failures.
+check_suite() {
+    local name=$1 dir=$2 out=$3
+    shift 3
+    run suite "$dir" -o "$out" "$@"
+    if [ "$rc" -eq 0 ]; then
+        pass "$name: $(tail -1 "$tmp/out")"
+    else
+        fail "$name: exit $rc: $(tail -1 "$tmp/out")" \
+            "$(sed -n '/^## Failures/,$p' "$out/summary.md" 2>/dev/null | head -40; tail -5 "$tmp/err")"
+    fi
+}
+
+# check_cmd NAME PROGRAM ARGS...: runs a checking program; passes on exit 0
+# with its last output line, else fails with the lines that are not PASS or skip.
+check_cmd() {
+    local name=$1
+    shift
+    set +e
+    "$@" >"$tmp/check.out" 2>&1
+    local crc=$?
+    set -e
+    if [ "$crc" -eq 0 ]; then
+        pass "$name: $(tail -1 "$tmp/check.out")"
+    else
+        fail "$name: exit $crc" "$(grep -v '^PASS\|^skip' "$tmp/check.out")"
+    fi
+}
+
 # The closing line; exits non-zero if any check failed.
 finish() {
     echo "$passed passed, $failed failed"

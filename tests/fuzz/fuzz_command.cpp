@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "app/control_loop.hpp"
+#include "app/lockstep_board.hpp"
 #include "fx/eigen.hpp"
 #include "proto/cobs.hpp"
 #include "proto/crc16.hpp"
@@ -36,7 +37,7 @@
 #include "robots/rrr3.gen.hpp"
 #include "sil/fake_plant.hpp"
 #include "sil/sil.hpp"
-#include "host/runner/sil_board.hpp"
+#include "host/runner/mailbox_backend.hpp"
 
 namespace {
 
@@ -76,7 +77,7 @@ bool known_error(uint8_t e) {
 int32_t robot_limit(int i) { return robots::rrr3::kParamsQ16.joints[i].tau_max.raw(); }
 
 using runner::MailboxBackend;
-using runner::SilBoard;
+
 
 struct Link final : hal::sil::Link {
     uint8_t buf[1 << 12];
@@ -98,10 +99,10 @@ struct Link final : hal::sil::Link {
 struct Firmware {
     hal::sil::FakePlant plant{3, (1 << 20) / 6.283185307179586, 1e-3};
     MailboxBackend mailbox{3};
-    SilBoard board{&mailbox};
+    app::LockstepBoard board{mailbox.box};
     Link link;
     proto::Endpoint ep, host;
-    app::ControlLoop<fx::q16, 3, SilBoard> loop{robots::rrr3::kParamsQ16, 3, ep, board};
+    app::ControlLoop<fx::q16, 3, app::LockstepBoard> loop{robots::rrr3::kParamsQ16, 3, ep, board};
     uint16_t seq = 0;        // the host's sequence numbers (records and the harness's SENSOR frames)
     uint32_t sensor_tick = 0;
     int32_t tau[3] = {};     // the last ACTUATOR torques, driving the plant

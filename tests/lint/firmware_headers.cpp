@@ -7,6 +7,7 @@
 #include "app/controller_bank.hpp"
 #include "app/controller_kinds.hpp"
 #include "app/joint_estimator.hpp"
+#include "app/lockstep_board.hpp"
 #include "app/reference_source.hpp"
 #include "app/text_out.hpp"
 #include "control/computed_torque.hpp"
@@ -65,21 +66,5 @@ namespace tauq::app {
 template class Application<fx::q16, 3>;
 
 // The control loop with a board that offers what the loop asks (app/control_loop.hpp).
-struct LintBoard {
-    hal::LockstepMailbox box;
-    void start(uint32_t) {}
-    bool start_timer(uint32_t) { return false; }
-    uint32_t timer_periods() const { return 0; }
-    void deliver(const proto::Sensor& s) { box.deliver(s.counts, s.rates_or_null(), s.n, s.encoders_ok()); }
-    template <typename F>
-    uint32_t timed(F&& f) {
-        f();
-        return 0;
-    }
-    bool over_deadline(uint32_t) const { return false; }
-    uint16_t tick_cost(uint32_t) const { return 0; }
-    uint32_t stack_bytes() const { return 0; }
-    hal::LockstepMailbox::Actuation actuation() const { return box.actuation(); }
-};
-template class ControlLoop<fx::q16, 3, LintBoard>;
+template class ControlLoop<fx::q16, 3, LockstepBoard>;
 }  // namespace tauq::app

@@ -13,12 +13,7 @@ source "$(dirname "$0")/../cli/cli_lib.sh"
 dir=$root/host/scenarios/online
 
 for scalar in fixed double; do
-    run suite "$dir" -o "$tmp/$scalar" --scalar "$scalar"
-    if [ "$rc" -eq 0 ]; then
-        pass "online scenarios in $scalar: $(tail -1 "$tmp/out")"
-    else
-        fail "online scenarios in $scalar: exit $rc" "$(sed -n '/^## Failures/,$p' "$tmp/$scalar/summary.md" | head -40; tail -5 "$tmp/err")"
-    fi
+    check_suite "online scenarios in $scalar" "$dir" "$tmp/$scalar" --scalar "$scalar"
 done
 
 marks_retarget=0.6,1.3,2.0
@@ -30,16 +25,9 @@ for s in retarget jog; do
         fail "jerk of rrr3_online_$s: no log" ""
         continue
     fi
-    set +e
-    "$py" "$root/host/plot/traj_jerk_figure.py" "$log" "$tmp/fixed/rrr3_online_$s/jerk.png" --jmax 10 \
-        --mark "${!marks}" --title "rrr3_online_$s (SIL, Q16.16): the reference" >"$tmp/fig" 2>&1
-    rc=$?
-    set -e
-    if [ "$rc" -eq 0 ]; then
-        pass "jerk of rrr3_online_$s: $(tail -1 "$tmp/fig")"
-    else
-        fail "jerk of rrr3_online_$s: exit $rc" "$(cat "$tmp/fig")"
-    fi
+    check_cmd "jerk of rrr3_online_$s" "$py" "$root/host/plot/traj_jerk_figure.py" "$log" \
+        "$tmp/fixed/rrr3_online_$s/jerk.png" --jmax 10 --mark "${!marks}" \
+        --title "rrr3_online_$s (SIL, Q16.16): the reference"
 done
 
 finish

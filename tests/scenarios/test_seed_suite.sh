@@ -9,37 +9,14 @@ NAME=test_seed_suite
 source "$(dirname "$0")/../cli/cli_lib.sh"
 here=$root/tests/scenarios
 
-run suite "$root/host/scenarios" -o "$tmp/fixed" --scalar fixed
-summary=$(tail -1 "$tmp/out")
-if [ "$rc" -eq 0 ]; then
-    pass "suite in fixed point: $summary"
-else
-    fail "suite in fixed point: exit $rc: $summary" "$(sed -n '/^## Failures/,$p' "$tmp/fixed/summary.md" | head -40; tail -5 "$tmp/err")"
-fi
-
+check_suite "suite in fixed point" "$root/host/scenarios" "$tmp/fixed" --scalar fixed
 if [ -f "$tmp/fixed/rrr3_js_full/metrics.json" ]; then
-    set +e
-    "$py" "$here/seed_claims.py" "$tmp/fixed" --tauq "$tauq" >"$tmp/claims" 2>&1
-    rc=$?
-    set -e
-    if [ "$rc" -eq 0 ]; then
-        pass "seed claims: $(tail -1 "$tmp/claims")"
-    else
-        fail "seed claims: exit $rc" "$(grep -v '^PASS' "$tmp/claims")"
-    fi
+    check_cmd "seed claims" "$py" "$here/seed_claims.py" "$tmp/fixed" --tauq "$tauq"
 fi
 
 run suite "$root/host/scenarios" -o "$tmp/double" --scalar double
 if [ -d "$tmp/double/rrr3_js_full" ]; then
-    set +e
-    "$py" "$here/compare_scalars.py" "$tmp/fixed" "$tmp/double" >"$tmp/cmp" 2>&1
-    rc=$?
-    set -e
-    if [ "$rc" -eq 0 ]; then
-        pass "fixed vs double: $(tail -1 "$tmp/cmp")"
-    else
-        fail "fixed vs double: exit $rc" "$(grep -v '^PASS\|^skip' "$tmp/cmp")"
-    fi
+    check_cmd "fixed vs double" "$py" "$here/compare_scalars.py" "$tmp/fixed" "$tmp/double"
 else
     fail "suite in double did not run: exit $rc" "$(tail -5 "$tmp/err")"
 fi

@@ -16,13 +16,14 @@
 #include <vector>
 
 #include "app/control_loop.hpp"
+#include "app/lockstep_board.hpp"
 #include "fx/eigen.hpp"
 #include "proto/configure_items.hpp"
 #include "robots/rrr3.gen.hpp"
 #include "sil/sil.hpp"
 #include "support/app_messages.hpp"
 #include "support/cmocka.hpp"
-#include "host/runner/sil_board.hpp"
+#include "host/runner/mailbox_backend.hpp"
 
 namespace {
 
@@ -30,8 +31,8 @@ using namespace tauq;
 using proto::Message;
 using proto::MsgType;
 
-// SilBoard (host/runner/sil_board.hpp) with a tick cost, a deadline and a stack depth.
-struct TestBoard : runner::SilBoard {
+// The lockstep board (app/lockstep_board.hpp) with a tick cost, a deadline and a stack depth.
+struct TestBoard : app::LockstepBoard {
     bool late = false;  // every tick overruns its period
     int starts = 0;
     uint32_t started_rate = 0;
@@ -70,7 +71,7 @@ struct Pipe final : hal::sil::Link {
 
 struct Rig {
     runner::MailboxBackend mailbox{3};
-    TestBoard board{{&mailbox}};
+    TestBoard board{{mailbox.box}};
     Pipe pipe;
     proto::Endpoint fw, host;
     app::ControlLoop<fx::q16, 3, TestBoard> loop{robots::rrr3::kParamsQ16, 0xABCD, fw, board};
