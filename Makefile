@@ -53,8 +53,9 @@ ARM_CXXFLAGS := -std=c++17 -Os -g $(ARM_ARCH) $(WARN) $(INCLUDES) $(FW_RULES) \
 	-DTAUQ_TARGET -DEIGEN_MAX_STATIC_ALIGN_BYTES=0 \
 	-ffunction-sections -fdata-sections -fno-threadsafe-statics -fno-use-cxa-atexit \
 	-fno-unwind-tables -fno-asynchronous-unwind-tables
-ARM_LDFLAGS := $(ARM_ARCH) -nostartfiles -T hal/mps2-an385/linker.ld -Wl,--gc-sections \
-	--specs=nano.specs
+# A board's linker.ld INCLUDEs hal/cortex-m/sections.ld (found through -L).
+ARM_LINK_FLAGS := $(ARM_ARCH) -nostartfiles -Lhal/cortex-m -Wl,--gc-sections --specs=nano.specs
+ARM_LDFLAGS := $(ARM_LINK_FLAGS) -T hal/mps2-an385/linker.ld
 
 # ---------------------------------------------------------------------------
 # Sources
@@ -62,7 +63,10 @@ FW_SELFTEST_SRC := firmware/app/selftest.cpp firmware/app/text_out.cpp
 SELFTEST_MAIN := firmware/app/selftest_main.cpp
 HAL_SIL_SRC := hal/sil/sil_hal.cpp hal/sil/fake_plant.cpp
 HAL_MOCK_SRC := hal/mock/hal_mock.cpp
-HAL_MPS2_SRC := $(wildcard hal/mps2-an385/*.cpp)
+# Cortex-M code every board shares (startup, faults, semihosting, SysTick, the lockstep HAL calls).
+HAL_CORTEX_M_SRC := $(wildcard hal/cortex-m/*.cpp)
+HAL_MPS2_SRC := $(wildcard hal/mps2-an385/*.cpp) $(HAL_CORTEX_M_SRC)
+HAL_NETDUINO2_SRC := $(wildcard hal/netduino2/*.cpp) $(HAL_CORTEX_M_SRC)
 
 PLANT_SRC := plant/urdf_chain.cpp
 URDF_LIBS := -lurdfdom_model
@@ -178,6 +182,10 @@ TEST_LIBS_test_sweep_plan := $(URDF_LIBS) $(SCENARIO_LIBS)
 TAUQ := $(BUILD)/host/bin/tauq
 
 TARGET_DIR := $(BUILD)/target/mps2-an385
+# The second board (hal/netduino2, docs/hil.md "The netduino2 board"): STM32F205, Cortex-M3 like the MPS2.
+NETDUINO2_DIR := $(BUILD)/target/netduino2
+NETDUINO2_LDFLAGS := $(ARM_LINK_FLAGS) -T hal/netduino2/linker.ld
+BOARDS := mps2-an385 netduino2
 SELFTEST_ELF := $(TARGET_DIR)/tauq-selftest.elf
 TRAP_ELF := $(TARGET_DIR)/tests/tauq-trap.elf
 WATCHDOG_ELF := $(TARGET_DIR)/tests/tauq-watchdog.elf
@@ -206,9 +214,9 @@ help:
 	@echo "make run       firmware self-test (host and QEMU), then the SIL suite of host/scenarios; results in $(OUT)/"
 	@echo "               and $(OUT)/report.html (figures, replays, comparisons)"
 	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
-	@echo "make pil       every host/scenarios/*.yaml through PIL (the image in QEMU), tau_raw compared with SIL"
+	@echo "make pil [BOARD=mps2-an385|netduino2]  every host/scenarios/*.yaml through PIL (the image in QEMU) on each board, tau_raw compared with SIL"
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
-	@echo "make debug-target ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
+	@echo "make debug-target [BOARD=netduino2] ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
 	@echo "make fx-report measured error of the fixed-point math (table of docs/fixed-point.md)"
 	@echo "make model-fx-report  fixed-point vs double error of the model algorithms per robot"
 	@echo "make fuzz      every libFuzzer target for FUZZ_SECONDS (default 60) each (tests/fuzz/README.md)"
@@ -243,6 +251,7 @@ endef
 $(eval $(call compile_rule,$(BUILD)/host,$(HOST_CXX),$(HOST_CXXFLAGS) $$(FW_FLAGS)))
 $(eval $(call compile_rule,$(BUILD)/asan,$(HOST_CXX),$(ASAN_CXXFLAGS) $$(FW_FLAGS)))
 $(eval $(call compile_rule,$(TARGET_DIR),$(ARM_CXX),$(ARM_CXXFLAGS)))
+$(eval $(call compile_rule,$(NETDUINO2_DIR),$(ARM_CXX),$(ARM_CXXFLAGS)))
 
 # Firmware, HAL and tests obey the firmware rules on the host too; host tools
 # (host/, plant/) may use exceptions and the standard library freely.
@@ -335,13 +344,13 @@ model-fx-report: $(MODEL_FX_REPORT)
 
 # ---------------------------------------------------------------------------
 # Target image
-$(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+$(SELFTEST_ELF): $(call obj,$(TARGET_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 
-$(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+$(TRAP_ELF): $(call obj,$(TARGET_DIR),tests/target/trap_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
-$(WATCHDOG_ELF): $(call obj,$(TARGET_DIR),tests/target/watchdog_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+$(WATCHDOG_ELF): $(call obj,$(TARGET_DIR),tests/target/watchdog_main.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
 
 # Control images for processor-in-the-loop (docs/pil.md): per built-in robot,
@@ -351,14 +360,31 @@ CONTROL_ELFS := $(patsubst %,$(TARGET_DIR)/%/tauq-fw.elf,$(ROBOTS))
 CONTROL_OBJS := $(call obj,$(TARGET_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC))
 firmware: $(CONTROL_ELFS)  # (the rule above is read before CONTROL_ELFS is set)
 
+# The board's header (firmware/app/boards/), for control_main.cpp.
+board_header = -DTAUQ_BOARD_HEADER='"app/boards/$(1).hpp"'
 $(TARGET_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,mps2_an385) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
 
-$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+$(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
 	@tests/target/check_image_symbols.sh $(ARM_NM) $@
+
+# The same control images on the netduino2 (hal/netduino2).
+NETDUINO2_ELFS := $(patsubst %,$(NETDUINO2_DIR)/%/tauq-fw.elf,$(ROBOTS))
+NETDUINO2_OBJS := $(call obj,$(NETDUINO2_DIR),$(FW_PROTO_SRC) $(HAL_NETDUINO2_SRC))
+NETDUINO2_TRAP_ELF := $(NETDUINO2_DIR)/tests/tauq-trap.elf
+firmware: $(NETDUINO2_ELFS)
+$(NETDUINO2_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,netduino2) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
+$(NETDUINO2_DIR)/%/tauq-fw.elf: $(NETDUINO2_DIR)/%/control_main.o $(NETDUINO2_OBJS) hal/netduino2/linker.ld hal/cortex-m/sections.ld
+	$(ARM_CXX) $(NETDUINO2_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+	$(ARM_OBJCOPY) -O binary $@ $(@:.elf=.bin)
+	@tests/target/check_image_symbols.sh $(ARM_NM) $@
+$(NETDUINO2_TRAP_ELF): $(call obj,$(NETDUINO2_DIR),tests/target/trap_main.cpp $(HAL_NETDUINO2_SRC)) hal/netduino2/linker.ld hal/cortex-m/sections.ld
+	$(ARM_CXX) $(NETDUINO2_LDFLAGS) $(filter %.o,$^) -o $@
 
 # PIL (docs/pil.md): every scenario through the image and compared with SIL.
 PIL_COMPARE := tests/target/pil_vs_sil.sh
@@ -366,22 +392,33 @@ PIL_COMPARE := tests/target/pil_vs_sil.sh
 PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_id.yaml host/scenarios/iiwa14_os_circle_trap.yaml
 # Faults through the link: an encoder dropout (SENSOR status bit) and a lost drive, bit-exact with SIL.
 PIL_FAULT_SCENARIOS := host/scenarios/faults/rrr3_encoder_dropout.yaml host/scenarios/faults/rrr3_torque_loss.yaml
+# make test on netduino2: a 3- and a 7-joint scenario, briefly (the board's own check; the mps2 ones cover the rest).
+PIL_NETDUINO2_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/iiwa14_os_circle_trap.yaml
+PIL_NETDUINO2_TEST_DURATION := 0.5
 # PIL_DURATION=S: PIL runs only the first S seconds of each (QEMU takes ~10 ms per tick).
 PIL_DURATION ?=
-pil: $(TAUQ) $(CONTROL_ELFS)
-	@TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(if $(PIL_DURATION),--duration $(PIL_DURATION)) --out $(OUT)/pil host/scenarios/*.yaml
+# BOARD=B: only that board (default: every one of BOARDS); results in $(OUT)/pil/<board>/.
+BOARD ?=
+PIL_BOARDS := $(or $(BOARD),$(BOARDS))
+pil: $(TAUQ) $(CONTROL_ELFS) $(NETDUINO2_ELFS)
+	@status=0; for b in $(PIL_BOARDS); do echo "== PIL on $$b -> $(OUT)/pil/$$b/"; \
+		TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --board $$b $(if $(PIL_DURATION),--duration $(PIL_DURATION)) \
+			--out $(OUT)/pil/$$b host/scenarios/*.yaml || status=1; \
+	done; exit $$status
 
 # QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
 # drives the image once gdb continues; without, UART0 is on stdio and
 # GDB_PORT picks the port (on a shared machine 1234 may be taken).
+# BOARD=netduino2 debugs that board's image (default mps2-an385).
 ROBOT ?= rrr3
 GDB_PORT ?= 1234
-debug-target: $(TARGET_DIR)/$(ROBOT)/tauq-fw.elf $(if $(SCENARIO),$(TAUQ))
+DEBUG_BOARD := $(or $(BOARD),mps2-an385)
+debug-target: $(BUILD)/target/$(DEBUG_BOARD)/$(ROBOT)/tauq-fw.elf $(if $(SCENARIO),$(TAUQ))
 	@echo "attach: gdb-multiarch $< -ex 'target remote localhost:$(if $(SCENARIO),1234,$(GDB_PORT))'"
 ifneq ($(SCENARIO),)
-	$(TAUQ) pil $(SCENARIO) --gdb --image $< -o $(OUT)/debug/$(ROBOT)
+	$(TAUQ) pil $(SCENARIO) --board $(DEBUG_BOARD) --gdb --image $< -o $(OUT)/debug/$(DEBUG_BOARD)/$(ROBOT)
 else
-	$(QEMU) -M mps2-an385 -nographic -monitor none -semihosting-config enable=on,target=native \
+	$(QEMU) -M $(DEBUG_BOARD) -nographic -monitor none -semihosting-config enable=on,target=native \
 		-icount shift=0 -serial stdio -kernel $< -gdb tcp:localhost:$(GDB_PORT) -S
 endif
 
@@ -401,24 +438,34 @@ BENCH_ELFS := $(foreach b,$(BENCH_BUILDS),$(patsubst %,$(TARGET_BENCH_DIR)/$(b)/
 
 $(TARGET_BENCH_DIR)/m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,mps2_an385) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m3-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,mps2_an385) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 $(TARGET_BENCH_DIR)/m4f-float/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
+	$(ARM_CXX) $(ARM_M4F_CXXFLAGS) $(call board_header,mps2_an385) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -DTAUQ_SCALAR=float -fstack-usage -MMD -MP -c $< -o $@
 
-$(TARGET_BENCH_DIR)/m3-%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld
+$(TARGET_BENCH_DIR)/m3-%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m3-%/control_main.o $(CONTROL_OBJS) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 $(TARGET_BENCH_DIR)/m4f-float/%/tauq-fw.elf: $(TARGET_BENCH_DIR)/m4f-float/%/control_main.o \
-		$(call obj,$(M4F_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
+		$(call obj,$(M4F_DIR),$(FW_PROTO_SRC) $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(ARM_M4F_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 
+# netduino2: the fixed-point build only (its ticks timed with SysTick, against the M3 of mps2-an385).
+NETDUINO2_BENCH_ELFS := $(patsubst %,$(TARGET_BENCH_DIR)/netduino2-m3-fixed/%/tauq-fw.elf,$(BENCH_ROBOTS))
+BENCH_ELFS += $(NETDUINO2_BENCH_ELFS)
+$(TARGET_BENCH_DIR)/netduino2-m3-fixed/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,netduino2) -DTAUQ_ROBOT=$* -DTAUQ_BENCH -fstack-usage -MMD -MP -c $< -o $@
+$(TARGET_BENCH_DIR)/netduino2-m3-fixed/%/tauq-fw.elf: $(TARGET_BENCH_DIR)/netduino2-m3-fixed/%/control_main.o $(NETDUINO2_OBJS) \
+		hal/netduino2/linker.ld hal/cortex-m/sections.ld
+	$(ARM_CXX) $(NETDUINO2_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
+
 BENCH_TARGET_JSON := $(BUILD)/bench/target.json
-bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS)
+bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS) $(NETDUINO2_ELFS)
 	@/usr/bin/python3 tests/target/bench_target.py --tauq $(TAUQ) --bench-dir $(TARGET_BENCH_DIR) \
-		--images $(TARGET_DIR) --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
+		--images $(BUILD)/target --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<
@@ -430,7 +477,7 @@ check-image: $(SELFTEST_ELF)
 # ---------------------------------------------------------------------------
 # compile_commands.json for clangd: the host tree, then target-only files.
 $(BUILD)/compile_commands.json: $(HOST_SELFTEST) $(TAUQ) $(HOST_TEST_BINS)
-	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
+	@{ echo '['; cat $$(find $(BUILD)/host $(TARGET_DIR) $(NETDUINO2_DIR) -name '*.o.json' 2>/dev/null) | sed '$$ s/,$$//'; echo ']'; } > $@
 
 # ---------------------------------------------------------------------------
 # Fuzzing (libFuzzer; clang with ASan + UBSan): tests/fuzz/fuzz_TARGET.cpp,
@@ -569,6 +616,9 @@ TEST_ENTRIES := \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
 	check:pil.faults:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(PIL_FAULT_SCENARIOS)" \
+	check:trap.qemu.netduino2:"QEMU_MACHINE=netduino2 tests/target/expect_trap.sh $(NETDUINO2_TRAP_ELF)" \
+	$(foreach r,$(ROBOTS),check:image.symbols.netduino2.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(NETDUINO2_DIR)/$(r)/tauq-fw.elf") \
+	check:pil.bitexact.netduino2:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --board netduino2 --duration $(PIL_NETDUINO2_TEST_DURATION) $(PIL_NETDUINO2_TEST_SCENARIOS)" \
 	check:cli.hostile_files:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hostile_files.sh" \
 	$(FUZZ_TEST_ENTRIES) \
 	check:lint:"tests/lint/run_lint.sh $(GEN)" \
@@ -576,7 +626,7 @@ TEST_ENTRIES := \
 	check:bench.report:"python3 tests/bench/test_bench_report.py" \
 	check:protocol.doc:"tests/tools/protocol_doc.sh $(GEN_PROTOCOL_DOC) docs/protocol.md"
 
-test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(WATCHDOG_ELF) $(FUZZ_BINS)
+test: all $(ASAN_TEST_BINS) firmware $(TRAP_ELF) $(WATCHDOG_ELF) $(NETDUINO2_TRAP_ELF) $(FUZZ_BINS)
 	@TEST_LOG_DIR=$(BUILD)/test-logs tests/run_suite.sh $(TEST_ENTRIES)
 
 test-unit: $(HOST_TEST_BINS)

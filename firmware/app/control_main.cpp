@@ -1,14 +1,14 @@
 // Entry point of the per-robot control image (processor-in-the-loop): the
-// board wiring of the control loop (app/control_loop.hpp), which the SIL
-// session runs too. Here: the robot's table, the MPS2 board's lockstep
-// mailbox, its free-running timer (the tick's cost against the control
-// period: the deadline monitor), its watchdog (armed at HELLO, kicked by
-// every pass of the main loop and every tick: torque off if the loop ever
-// stops) and, in bench images, the painted stack. Under QEMU -icount the
-// clock is instruction-driven, so the deadline is deterministic.
+// wiring of the control loop (app/control_loop.hpp), which the SIL session
+// runs too, to the robot's table and to a board. The board is chosen at build
+// time: TAUQ_BOARD_HEADER names its header (app/boards/<board>.hpp), which
+// provides boards::ControlBoard<N> (the loop's Board: lockstep mailbox, tick
+// timing against the control period -- the deadline monitor --, watchdog,
+// and in bench images the painted stack). Under QEMU -icount the clock is
+// instruction-driven, so the deadline is deterministic.
 //
-// Built once per robot with TAUQ_ROBOT=<name> (the namespace of its
-// generated table robots/<name>.gen.hpp).
+// Built once per robot and board with TAUQ_ROBOT=<name> (the namespace of
+// its generated table robots/<name>.gen.hpp) and TAUQ_BOARD_HEADER.
 #include <optional>
 
 // Before any Eigen header: the firmware's Eigen configuration.
@@ -35,16 +35,19 @@ struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
 };
 #endif
 
+#ifndef TAUQ_BOARD_HEADER
+#error "build with -DTAUQ_BOARD_HEADER='\"app/boards/<board>.hpp\"'"
+#endif
+#include TAUQ_BOARD_HEADER
+
 #include "app/control_loop.hpp"
 #include "app/robot_id.hpp"
+#include "cortex-m/lockstep.hpp"
 #include "model/params_convert.hpp"
-#include "mps2-an385/apb_timer.hpp"
-#include "mps2-an385/lockstep.hpp"
-#include "mps2-an385/watchdog.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
 #ifdef TAUQ_BENCH
-#include "mps2-an385/stack_paint.hpp"
+#include "cortex-m/stack_paint.hpp"
 #endif
 
 namespace {
@@ -62,52 +65,22 @@ using Scalar = fx::q16;
 constexpr const model::ChainParams<Scalar, N>& g_params = robot::kParamsQ16;
 #endif
 
-// The MPS2 AN385 board under the control loop.
-struct Mps2Board {
-    uint32_t period_counts = 0;  // timer counts per control period (HELLO's rate)
-
-    void start(uint32_t rate_hz) {
-        period_counts = hal::mps2::apb_timer::kClockHz / rate_hz;
-        // 50 control periods without a pass of the main loop: hung, not slow.
-        hal::mps2::watchdog::start(hal::mps2::watchdog::kClockHz / rate_hz * 50u);
-    }
-    void deliver(const proto::Sensor& s) {
-        hal::mps2::lockstep::deliver(s.counts, (s.status & proto::kSensorHasRates) != 0 ? s.rates : nullptr, N,
-                                     (s.status & proto::kSensorEncoderFault) == 0);
-    }
-    template <typename F>
-    uint32_t timed(F&& f) {
-        const uint32_t c0 = hal::mps2::apb_timer::count();
-        f();
-        return hal::mps2::apb_timer::count() - c0;
-    }
-#ifdef TAUQ_BENCH
-    // The bench measures the cost: no deadline there.
-    bool over_deadline(uint32_t) const { return false; }
-    uint16_t tick_cost(uint32_t counts) const { return counts > 0xFFFFu ? 0xFFFFu : static_cast<uint16_t>(counts); }
-    uint32_t stack_bytes() const { return hal::mps2::stack_paint::high_water_bytes(); }
-#else
-    bool over_deadline(uint32_t counts) const { return counts > period_counts; }
-    uint16_t tick_cost(uint32_t) const { return 0; }
-    uint32_t stack_bytes() const { return 0; }
-#endif
-    hal::LockstepMailbox::Actuation actuation() const { return hal::mps2::lockstep::actuation(); }
-};
+using Board = app::boards::ControlBoard<N>;
 
 // Static, not on the stack: the endpoint's buffers and the application are
 // the image's largest objects.
 proto::Endpoint g_link;
-Mps2Board g_board;
-app::ControlLoop<Scalar, N, Mps2Board> g_loop(g_params, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)), g_link, g_board);
+Board g_board;
+app::ControlLoop<Scalar, N, Board> g_loop(g_params, app::robot_id(TAUQ_STRINGIFY(TAUQ_ROBOT)), g_link, g_board);
 
 }  // namespace
 
 int main() {
 #ifdef TAUQ_BENCH
-    hal::mps2::stack_paint::paint();
+    hal::cortex_m::stack_paint::paint();
 #endif
     hal::init();
-    hal::mps2::lockstep::serve(N);
+    hal::cortex_m::lockstep::serve(N);
     for (;;) {
         hal::watchdog_kick();
         g_loop.poll();

@@ -1,8 +1,8 @@
 #include "watchdog.hpp"
 
-#include "fault.hpp"
-#include "lockstep.hpp"
-#include "semihosting.hpp"
+#include "cortex-m/fault.hpp"
+#include "cortex-m/lockstep.hpp"
+#include "cortex-m/semihosting.hpp"
 #include "tauq/hal/hal.hpp"
 
 namespace tauq::hal::mps2::watchdog {
@@ -48,9 +48,9 @@ extern "C" void NMI_Handler() {
     using namespace tauq::hal;
     motors_disable();
     set_brake(true);
-    const mps2::lockstep::Actuation a = mps2::lockstep::actuation();
-    mps2::semihosting::write0("\n*** watchdog: the main loop stopped kicking; power stage ");
-    mps2::semihosting::write0(a.enabled ? "STILL ON" : "off");
-    mps2::semihosting::write0(a.brake ? ", brake on\n" : ", brake OFF\n");
-    mps2::fail("watchdog expired");
+    const cortex_m::lockstep::Actuation a = cortex_m::lockstep::actuation();
+    cortex_m::semihosting::write0("\n*** watchdog: the main loop stopped kicking; power stage ");
+    cortex_m::semihosting::write0(a.enabled ? "STILL ON" : "off");
+    cortex_m::semihosting::write0(a.brake ? ", brake on\n" : ", brake OFF\n");
+    cortex_m::fail("watchdog expired");
 }

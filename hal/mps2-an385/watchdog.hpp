@@ -20,5 +20,5 @@ bool armed();
 
 }  // namespace tauq::hal::mps2::watchdog
 
-// Vector-table entry (startup.cpp).
+// Vector-table entry (vector_table.cpp).
 extern "C" void NMI_Handler();

@@ -1,4 +1,4 @@
-// `tauq pil SCENARIO.yaml [-o DIR] [--qemu PATH] [--image ELF] [--duration S]`:
+// `tauq pil SCENARIO.yaml [--board B] [-o DIR] [--qemu PATH] [--image ELF] [--duration S]`:
 // one processor-in-the-loop run (host/runner/pil_runner.hpp): the robot's
 // Cortex-M3 control image in QEMU against the ODE plant. Writes the same
 // DIR/log.csv and DIR/metrics.json as `tauq sil` (default DIR:

@@ -147,23 +147,32 @@ def target_run_figures(doc, path):
             f["goal"] = {"on": "value", "max": goal}
             f["met"] = bool(f["value"] <= goal)
         figs.append(f)
+        mps2 = runs.get((robot, ctl, "m3-fixed"))
+        if build == "netduino2-m3-fixed" and mps2 is not None and mps2["instructions_mean"] > 0:
+            x = round(abs(r["instructions_mean"] / mps2["instructions_mean"] - 1) * 100, 3)
+            figs.append({"name": f"target.{robot}.{ctl}.netduino2_vs_mps2", "value": x, "unit": "%",
+                         "note": "|netduino2 / mps2-an385 - 1| of the instructions per tick (the same code on both M3s)",
+                         "goal": {"on": "value", "max": 5}, "met": bool(x <= 5)})
         soft = runs.get((robot, ctl, "m3-float"))
         if build == "m3-fixed" and soft is not None and r["instructions_mean"] > 0:
             x = round(soft["instructions_mean"] / r["instructions_mean"], 4)
             figs.append({"name": f"target.{robot}.{ctl}.soft_float_over_fixed", "value": x, "unit": "x",
                          "goal": {"on": "value", "min": 3}, "met": bool(x >= 3)})
     for robot, builds in sorted(doc.get("images", {}).items()):
-        pil = builds.get("pil") if isinstance(builds, dict) else None
-        if not isinstance(pil, dict):
-            continue
-        stack = max((r.get("stack_bytes", 0) for (rb, _, b), r in runs.items() if rb == robot and b == "m3-fixed"),
-                    default=0)
-        figs.append({"name": f"target.{robot}.flash.pil", "value": pil["flash_bytes"], "unit": "B",
-                     "goal": {"on": "value", "max": TARGET_FLASH_MAX}, "met": bool(pil["flash_bytes"] <= TARGET_FLASH_MAX)})
-        ram = pil["ram_static_bytes"] + stack
-        figs.append({"name": f"target.{robot}.ram_with_stack.pil", "value": ram, "unit": "B",
-                     "note": "static RAM of the PIL image + worst stack high-water mark of its fixed bench runs",
-                     "goal": {"on": "value", "max": TARGET_RAM_MAX}, "met": bool(ram <= TARGET_RAM_MAX)})
+        # The PIL image of each board: mps2-an385 ("pil") and netduino2 ("pil_netduino2").
+        for key, bench_build in (("pil", "m3-fixed"), ("pil_netduino2", "netduino2-m3-fixed")):
+            pil = builds.get(key) if isinstance(builds, dict) else None
+            if not isinstance(pil, dict):
+                continue
+            stack = max((r.get("stack_bytes", 0) for (rb, _, b), r in runs.items() if rb == robot and b == bench_build),
+                        default=0)
+            figs.append({"name": f"target.{robot}.flash.{key}", "value": pil["flash_bytes"], "unit": "B",
+                         "goal": {"on": "value", "max": TARGET_FLASH_MAX},
+                         "met": bool(pil["flash_bytes"] <= TARGET_FLASH_MAX)})
+            ram = pil["ram_static_bytes"] + stack
+            figs.append({"name": f"target.{robot}.ram_with_stack.{key}", "value": ram, "unit": "B",
+                         "note": "static RAM of the PIL image + worst stack high-water mark of its fixed bench runs",
+                         "goal": {"on": "value", "max": TARGET_RAM_MAX}, "met": bool(ram <= TARGET_RAM_MAX)})
     return figs
 
 

@@ -135,7 +135,10 @@ with tempfile.TemporaryDirectory() as tmp:
         run_of("iiwa14", "os_id", "m3-fixed", 40001, 6000),               # just over: missed
         run_of("iiwa14", "os_id", "m3-float", 120003),                    # 3.0x: met
         {"robot": "iiwa14", "controller": "clik", "build": "m3-fixed", "error": "timeout"},  # skipped
-    ], "images": {"rrr3": {"pil": {"flash_bytes": 65536, "ram_static_bytes": 14884}},    # 14884 + 1500 = 16384: met
+        run_of("rrr3", "computed_torque/full", "netduino2-m3-fixed", 3150, 1600),   # +5 %: met
+        run_of("iiwa14", "os_id", "netduino2-m3-fixed", 37999, 6000),               # -5.005 %: missed
+    ], "images": {"rrr3": {"pil": {"flash_bytes": 65536, "ram_static_bytes": 14884},    # 14884 + 1500 = 16384: met
+                           "pil_netduino2": {"flash_bytes": 65000, "ram_static_bytes": 14785}},  # + 1600 = 16385: missed
                   "iiwa14": {"pil": {"flash_bytes": 65537, "ram_static_bytes": 10385}}}})  # 16385: missed
     out3 = os.path.join(tmp, "bench3.json")
     r = run("--gbench", g2, "--target", tj, "--out", out3)
@@ -146,7 +149,10 @@ with tempfile.TemporaryDirectory() as tmp:
             "target.iiwa14.os_id.m3-fixed": (40001, False),
             "target.iiwa14.os_id.soft_float_over_fixed": (3.0, True),
             "target.rrr3.flash.pil": (65536, True), "target.iiwa14.flash.pil": (65537, False),
-            "target.rrr3.ram_with_stack.pil": (16384, True), "target.iiwa14.ram_with_stack.pil": (16385, False)}
+            "target.rrr3.ram_with_stack.pil": (16384, True), "target.iiwa14.ram_with_stack.pil": (16385, False),
+            "target.rrr3.computed_torque_full.netduino2_vs_mps2": (5.0, True),
+            "target.iiwa14.os_id.netduino2_vs_mps2": (5.005, False),
+            "target.rrr3.flash.pil_netduino2": (65000, True), "target.rrr3.ram_with_stack.pil_netduino2": (16385, False)}
     for name, (value, met) in want.items():
         f = f3.get(name, {})
         check(f"target figure {name}", abs(f.get("value", -1) - value) < 1e-3 and f.get("met") is met, f)

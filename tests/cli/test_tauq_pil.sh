@@ -5,7 +5,7 @@
 # equals tauq sil's on every tick; a QEMU that never answers, answers with a
 # bad CRC or exits fails the run (exit 2, a dump of the last frames, nothing
 # written) and is reaped; an image of another robot fails the HELLO check;
-# bad options exit 2 naming the problem.
+# bad options (an unknown --board) exit 2 naming the problem.
 #   TAUQ=/path/to/tauq tests/cli/test_tauq_pil.sh
 set -euo pipefail
 
@@ -14,7 +14,7 @@ NAME=test_tauq_pil
 
 scen=$root/host/scenarios
 fake=$root/tests/cli/fake_qemu.py
-images=${TAUQ_TARGET_DIR:-$root/build/target/mps2-an385}
+images=${TAUQ_TARGET_DIR:-$root/build/target}/mps2-an385
 
 if expect_ok "rrr3_js_full 0.3 s" pil "$scen/rrr3_js_full.yaml" --duration 0.3 -o "$tmp/pil"; then
     if grep -q "rrr3_js_full: rrr3 computed_torque/full fixed, 0.300 s (300 ticks)" "$tmp/out" &&
@@ -67,11 +67,14 @@ done
 expect_error "image of another robot" "HELLO.*does not match" pil "$scen/rrr3_js_full.yaml" \
     --image "$images/planar2/tauq-fw.elf" -o "$tmp/wrong"
 expect_error "missing image" "no control image" pil "$scen/rrr3_js_full.yaml" --image "$tmp/none.elf" -o "$tmp/none"
+expect_error "unknown board" "--board: no board stm32 \(boards: mps2-an385, netduino2\)" pil "$scen/rrr3_js_full.yaml" \
+    --board stm32 -o "$tmp/none"
 expect_error "bad timeout" "--timeout" pil "$scen/rrr3_js_full.yaml" --timeout 0 -o "$tmp/none"
 expect_error "missing scenario" "no_such|cannot|not found|exist" pil "$tmp/no_such.yaml"
 if [ -e "$tmp/none" ]; then fail "bad input wrote $tmp/none"; else pass "bad input: nothing written"; fi
 
-if expect_ok "help" pil --help && grep -q -- "--image" "$tmp/out" && grep -qi "radians" "$tmp/out"; then
+if expect_ok "help" pil --help && grep -q -- "--image" "$tmp/out" && grep -q -- "--board" "$tmp/out" &&
+    grep -qi "radians" "$tmp/out"; then
     pass "help: options and units"
 fi
 

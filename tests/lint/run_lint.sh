@@ -18,13 +18,13 @@ if ! cppcheck --std=c++17 --language=c++ --enable=warning,style,performance,port
     --error-exitcode=1 -q --suppressions-list=tests/lint/cppcheck-suppressions.txt \
     --template='{file}:{line}: {severity}({id}): {message}' \
     -Ifirmware -Ihal/include -Ihal -I"$gen" -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE -DTAUQ_ROBOT=rrr3 \
-    firmware hal tests/lint/firmware_headers.cpp; then
+    '-DTAUQ_BOARD_HEADER="app/boards/mps2_an385.hpp"' firmware hal tests/lint/firmware_headers.cpp; then
     status=1
 fi
 
-# control_main.cpp is the board's main, built once per robot: analysed for the target, for rrr3.
+# control_main.cpp is the image's main, built once per robot and board: analysed for the target, for rrr3, on each board.
 host_units=(tests/lint/firmware_headers.cpp $(ls firmware/*/*.cpp | grep -v '/control_main\.cpp$') hal/sil/*.cpp hal/mock/*.cpp)
-arm_units=(hal/mps2-an385/*.cpp)
+arm_units=(hal/cortex-m/*.cpp hal/mps2-an385/*.cpp hal/netduino2/*.cpp)
 arm_inc=/usr/lib/arm-none-eabi/include
 arm_ver=$(arm-none-eabi-gcc -dumpversion)
 arm_flags="--target=arm-none-eabi -mcpu=cortex-m3 -mthumb -nostdinc++ -isystem $arm_inc/c++/$arm_ver \
@@ -45,7 +45,9 @@ tidy() {  # unit, extra flags...
 }
 for u in "${host_units[@]}"; do tidy "$u" || status=1; done
 for u in "${arm_units[@]}"; do tidy "$u" $arm_flags || status=1; done
-tidy firmware/app/control_main.cpp $arm_flags -DTAUQ_ROBOT=rrr3 || status=1
+for board in mps2_an385 netduino2; do
+    tidy firmware/app/control_main.cpp $arm_flags -DTAUQ_ROBOT=rrr3 "-DTAUQ_BOARD_HEADER=\"app/boards/$board.hpp\"" || status=1
+done
 
 if [ "$status" -eq 0 ]; then echo "lint: 0 findings"; else echo "lint: findings above"; fi
 exit "$status"

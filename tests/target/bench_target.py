@@ -4,11 +4,14 @@
 For every (robot, controller) pair the scenarios in host/scenarios use, and
 every bench build (m3-fixed: Q16.16 on the Cortex-M3; m3-float: float, soft
 float on the M3; m4f-float: float, hard float on the Cortex-M4F of
-mps2-an386), runs `tauq pil --tick-cost` for the first --duration seconds of
+mps2-an386; netduino2-m3-fixed: Q16.16 on the Cortex-M3 of the netduino2, the
+STM32F205), runs `tauq pil --tick-cost` for the first --duration seconds of
 the first such scenario and reads DIR/target_cost.json. The image brackets
 each tick (estimate + reference + controller + limits + telemetry frame
-build) with reads of the board timer (CMSDK APB Timer0, hal/mps2-an385/apb_timer.hpp); under -icount shift=S one instruction takes 2^S ns
-and the timer counts the 25 MHz clock, so instructions = counts * 40 / 2^S.
+build) with reads of the board timer (mps2-an385: CMSDK APB Timer0 at 25 MHz,
+hal/mps2-an385/apb_timer.hpp; netduino2: SysTick at 120 MHz); under -icount
+shift=S one instruction takes 2^S ns, so instructions = counts * 10^9 /
+(timer rate * 2^S): 40 / 2^S per count on mps2-an385, 25 / (3 * 2^S) on netduino2.
 These are instructions executed, not cycles. Also records flash/RAM of the
 PIL images (arm-none-eabi-size) and the stack high-water mark of the bench
 images (stack painting). Writes --out (JSON) and prints a Markdown table.
@@ -22,12 +25,15 @@ import subprocess
 import sys
 import tempfile
 
-BUILDS = {
-    "m3-fixed": ("mps2-an385", "Cortex-M3, Q16.16"),
-    "m3-float": ("mps2-an385", "Cortex-M3, float (soft float)"),
-    "m4f-float": ("mps2-an386", "Cortex-M4F, float (hard float)"),
+BUILDS = {  # build: (board, QEMU machine, what)
+    "m3-fixed": ("mps2-an385", "mps2-an385", "Cortex-M3, Q16.16"),
+    "m3-float": ("mps2-an385", "mps2-an385", "Cortex-M3, float (soft float)"),
+    "m4f-float": ("mps2-an385", "mps2-an386", "Cortex-M4F, float (hard float)"),
+    "netduino2-m3-fixed": ("netduino2", "netduino2", "netduino2 (STM32F205) Cortex-M3, Q16.16"),
 }
-SHIFT = 2  # 10 instructions per timer count; the 16-bit report holds 655k
+# 10 instructions per timer count on mps2-an385 (the 16-bit report holds 655k),
+# 2.1 on netduino2 (136k: the fixed-point ticks only).
+SHIFT = 2
 
 
 def scenario_pairs(robots):
@@ -56,7 +62,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--tauq", required=True)
     ap.add_argument("--bench-dir", required=True)
-    ap.add_argument("--images", required=True)
+    ap.add_argument("--images", required=True, help="build/target: the PIL images are IMAGES/<board>/<robot>/tauq-fw.elf")
     ap.add_argument("--size", default="arm-none-eabi-size")
     ap.add_argument("--robots", required=True)
     ap.add_argument("--duration", type=float, default=0.3)
@@ -66,10 +72,10 @@ def main():
     runs = []
     with tempfile.TemporaryDirectory() as tmp:
         for (robot, label), scenario in sorted(scenario_pairs(robots).items()):
-            for build, (machine, _) in BUILDS.items():
+            for build, (board, machine, _) in BUILDS.items():
                 elf = os.path.join(a.bench_dir, build, robot, "tauq-fw.elf")
                 out = os.path.join(tmp, f"{robot}-{label.replace('/', '_')}-{build}")
-                cmd = [a.tauq, "pil", scenario, "--image", elf, "--machine", machine, "--tick-cost",
+                cmd = [a.tauq, "pil", scenario, "--image", elf, "--board", board, "--machine", machine, "--tick-cost",
                        "--icount-shift", str(SHIFT), "--duration", str(a.duration), "--timeout", "20", "-o", out]
                 p = subprocess.run(cmd, capture_output=True, text=True)
                 cost_file = os.path.join(out, "target_cost.json")
@@ -84,14 +90,15 @@ def main():
                       f"{cost['instructions_max']:9.0f} max instructions, stack {cost['stack_bytes']} B", file=sys.stderr)
     images = {}
     for robot in sorted(set(robots)):
-        images[robot] = {"pil": size_of(a.size, os.path.join(a.images, robot, "tauq-fw.elf"))}
+        images[robot] = {"pil": size_of(a.size, os.path.join(a.images, "mps2-an385", robot, "tauq-fw.elf")),
+                         "pil_netduino2": size_of(a.size, os.path.join(a.images, "netduino2", robot, "tauq-fw.elf"))}
         for build in BUILDS:
             images[robot][build] = size_of(a.size, os.path.join(a.bench_dir, build, robot, "tauq-fw.elf"))
     result = {
-        "unit": "instructions executed per control tick (QEMU -icount, CMSDK APB timer), not cycles",
+        "unit": "instructions executed per control tick (QEMU -icount, the board's timer), not cycles",
         "icount_shift": SHIFT,
         "duration_s": a.duration,
-        "builds": {k: v[1] for k, v in BUILDS.items()},
+        "builds": {k: v[2] for k, v in BUILDS.items()},
         "runs": runs,
         "images": images,
     }
@@ -102,22 +109,26 @@ def main():
 
     # Markdown table: one row per (robot, controller).
     by = {(r["robot"], r["controller"], r["build"]): r for r in runs}
-    print("| robot | controller | M3 Q16.16 mean / max | M3 soft float mean | M4F hard float mean | soft float / fixed | stack (fixed) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| robot | controller | M3 Q16.16 mean / max | M3 soft float mean | M4F hard float mean | soft float / fixed | stack (fixed) "
+          "| netduino2 Q16.16 mean / max | netduino2 / mps2 |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for robot, label in sorted({(r["robot"], r["controller"]) for r in runs}):
-        f, s, h = (by.get((robot, label, b), {}) for b in BUILDS)
+        f, s, h, n2 = (by.get((robot, label, b), {}) for b in BUILDS)
         def m(x, key="instructions_mean"):
             return f"{x[key]:,.0f}" if key in x else "failed"
         ratio = f"{s['instructions_mean'] / f['instructions_mean']:.1f}x" if "instructions_mean" in f and "instructions_mean" in s else "-"
+        board_ratio = (f"{n2['instructions_mean'] / f['instructions_mean']:.4f}"
+                       if "instructions_mean" in f and "instructions_mean" in n2 else "-")
         print(f"| {robot} | {label} | {m(f)} / {m(f, 'instructions_max')} | {m(s)} | {m(h)} | {ratio} | "
-              f"{f.get('stack_bytes', '-')} B |")
+              f"{f.get('stack_bytes', '-')} B | {m(n2)} / {m(n2, 'instructions_max')} | {board_ratio} |")
     print()
-    print("| robot | PIL image flash | PIL image static RAM | + stack (worst bench run) |")
-    print("|---|---|---|---|")
+    print("| robot | board | PIL image flash | PIL image static RAM | + stack (worst bench run) |")
+    print("|---|---|---|---|---|")
     for robot, im in images.items():
-        stack = max([r.get("stack_bytes", 0) for r in runs if r["robot"] == robot and r["build"] == "m3-fixed"] or [0])
-        print(f"| {robot} | {im['pil']['flash_bytes']:,} B | {im['pil']['ram_static_bytes']:,} B | "
-              f"{im['pil']['ram_static_bytes'] + stack:,} B |")
+        for key, board, build in (("pil", "mps2-an385", "m3-fixed"), ("pil_netduino2", "netduino2", "netduino2-m3-fixed")):
+            stack = max([r.get("stack_bytes", 0) for r in runs if r["robot"] == robot and r["build"] == build] or [0])
+            print(f"| {robot} | {board} | {im[key]['flash_bytes']:,} B | {im[key]['ram_static_bytes']:,} B | "
+                  f"{im[key]['ram_static_bytes'] + stack:,} B |")
     return 1 if any("error" in r for r in runs) else 0
 
 

@@ -8,8 +8,9 @@
 # leaves the same counts in SIL and PIL. Exit 0 if all match, 1 if one
 # differs or a run failed.
 #
-#   pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml...
+#   pil_vs_sil.sh [--board B] [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml...
 #
+# --board B: the board's image (tauq pil --board; default mps2-an385).
 # --duration S: PIL runs only the first S seconds (SIL runs the whole scenario
 # and the comparison covers PIL's ticks; link.json is not compared).
 # --without-faults: SIL runs the scenario with its faults: section removed
@@ -21,11 +22,13 @@ set -uo pipefail
 
 tauq=${TAUQ:-build/host/bin/tauq}
 duration=()
+board=(--board mps2-an385)
 out=""
 without_faults=0
 pil_from=""
 while [[ $# -gt 0 ]]; do
     case $1 in
+        --board) board=(--board "$2"); shift 2 ;;
         --duration) duration=(--duration "$2"); shift 2 ;;
         --out) out=$2; shift 2 ;;
         --without-faults) without_faults=1; shift ;;
@@ -34,7 +37,7 @@ while [[ $# -gt 0 ]]; do
         *) break ;;
     esac
 done
-[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml..." >&2; exit 2; }
+[[ $# -ge 1 ]] || { echo "usage: pil_vs_sil.sh [--board B] [--duration S] [--out DIR] [--without-faults] [--pil-from DIR] SCENARIO.yaml..." >&2; exit 2; }
 [[ -x $tauq ]] || { echo "pil_vs_sil.sh: no tauq at $tauq" >&2; exit 2; }
 mkdir -p "${out:-.}" || exit 2
 if [[ -z $out ]]; then
@@ -79,7 +82,7 @@ for scenario in "$@"; do
         pil=$pil_from/$name
         [[ -f $pil/log.csv ]] || { echo "FAIL $name: no PIL run in $pil"; failed=1; continue; }
     else
-        "$tauq" pil "$scenario" "${duration[@]}" -o "$pil" >"$out/$name.pil.txt" 2>&1
+        "$tauq" pil "$scenario" "${board[@]}" "${duration[@]}" -o "$pil" >"$out/$name.pil.txt" 2>&1
         rc=$?
         if [[ $rc -ge 2 ]]; then
             echo "FAIL $name: tauq pil exited $rc"; sed 's/^/    /' "$out/$name.pil.txt"; failed=1; continue

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Runs a firmware image on QEMU's mps2-an385 board and exits with its status.
+# Runs a firmware image on a QEMU board (mps2-an385 unless QEMU_MACHINE says
+# otherwise, e.g. netduino2) and exits with its status.
 #
 #   run_qemu.sh ELF [TIMEOUT_SECONDS]    (default timeout: 30 s)
 #
-# UART0 output goes to stdout. The image ends the run through semihosting
+# The first UART's output (UART0; USART1 on netduino2) goes to stdout. The image ends the run through semihosting
 # (SYS_EXIT_EXTENDED), whose status becomes ours. On timeout: exit 124.
-# Environment: QEMU (default qemu-system-arm); QEMU_EXTRA_ARGS, split on
+# Environment: QEMU (default qemu-system-arm); QEMU_MACHINE (default
+# mps2-an385); QEMU_EXTRA_ARGS, split on
 # whitespace and appended (e.g. "-icount shift=4" for benchmarks).
 set -euo pipefail
 
@@ -18,6 +20,7 @@ usage() {
 elf=$1
 timeout_s=${2:-30}
 qemu=${QEMU:-qemu-system-arm}
+machine=${QEMU_MACHINE:-mps2-an385}
 
 [[ -f $elf ]] || { echo "run_qemu.sh: no such image: $elf" >&2; exit 2; }
 [[ $timeout_s =~ ^[1-9][0-9]*$ ]] || { echo "run_qemu.sh: bad timeout: $timeout_s" >&2; usage; }
@@ -34,7 +37,7 @@ read -r -a extra <<<"${QEMU_EXTRA_ARGS:-}"
 start=$SECONDS
 rc=0
 timeout --kill-after=5 "$timeout_s" "$qemu" \
-    -M mps2-an385 -nographic -monitor none -serial stdio \
+    -M "$machine" -nographic -monitor none -serial stdio \
     -semihosting-config enable=on,target=native \
     "${extra[@]}" -kernel "$elf" </dev/null || rc=$?
 

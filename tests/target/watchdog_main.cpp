@@ -2,15 +2,16 @@
 // keeps kicking it runs on; once it stops kicking, the watchdog's NMI must
 // cut torque, engage the brake and end the QEMU run with a report
 // (tests/target/expect_trap.sh ... watchdog).
-#include "mps2-an385/lockstep.hpp"
-#include "mps2-an385/semihosting.hpp"
+#include "cortex-m/lockstep.hpp"
+#include "cortex-m/semihosting.hpp"
 #include "mps2-an385/watchdog.hpp"
 #include "tauq/hal/hal.hpp"
 
 int main() {
     namespace mps2 = tauq::hal::mps2;
+    namespace cortex_m = tauq::hal::cortex_m;
     tauq::hal::init();
-    mps2::lockstep::serve(1);
+    cortex_m::lockstep::serve(1);
     tauq::hal::set_brake(false);
     tauq::hal::motors_enable();
     mps2::watchdog::start(mps2::watchdog::kClockHz / 1000u);  // 1 ms
@@ -20,7 +21,7 @@ int main() {
         }
         tauq::hal::watchdog_kick();
     }
-    mps2::semihosting::write0("kicked 20 times: still running, motors on\n");
+    cortex_m::semihosting::write0("kicked 20 times: still running, motors on\n");
     for (;;) {  // hung
     }
 }

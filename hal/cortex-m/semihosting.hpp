@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace tauq::hal::mps2::semihosting {
+namespace tauq::hal::cortex_m::semihosting {
 
 // Operation numbers (ARM semihosting spec v2).
 constexpr uint32_t kSysWrite0 = 0x04;
@@ -22,4 +22,4 @@ void write0(const char* text);
 // Ends the emulation; the host process exits with `status`.
 [[noreturn]] void exit(int status);
 
-}  // namespace tauq::hal::mps2::semihosting
+}  // namespace tauq::hal::cortex_m::semihosting

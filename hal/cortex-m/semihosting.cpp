@@ -1,6 +1,6 @@
 #include "semihosting.hpp"
 
-namespace tauq::hal::mps2::semihosting {
+namespace tauq::hal::cortex_m::semihosting {
 
 uint32_t call(uint32_t op, const void* arg) {
     register uint32_t r0 asm("r0") = op;
@@ -25,4 +25,4 @@ void exit(int status) {
     }
 }
 
-}  // namespace tauq::hal::mps2::semihosting
+}  // namespace tauq::hal::cortex_m::semihosting

@@ -5,11 +5,11 @@
 
 // A call through a pure virtual slot (during construction or destruction).
 extern "C" [[noreturn]] void __cxa_pure_virtual() {
-    tauq::hal::mps2::fail("pure virtual call");
+    tauq::hal::cortex_m::fail("pure virtual call");
 }
 
 // libstdc++ headers call abort() where they would throw under -fno-exceptions
 // (e.g. std::optional::value()); newlib's abort() needs raise()/_kill/_sbrk.
 extern "C" [[noreturn]] void abort() {
-    tauq::hal::mps2::fail("abort");
+    tauq::hal::cortex_m::fail("abort");
 }

@@ -2,7 +2,7 @@
 
 extern "C" uint32_t _estack;
 
-namespace tauq::hal::mps2::stack_paint {
+namespace tauq::hal::cortex_m::stack_paint {
 
 namespace {
 constexpr uint32_t kPattern = 0xC0DEFACEu;
@@ -23,4 +23,4 @@ uint32_t high_water_bytes() {
     return static_cast<uint32_t>(reinterpret_cast<uintptr_t>(top()) - reinterpret_cast<uintptr_t>(p));
 }
 
-}  // namespace tauq::hal::mps2::stack_paint
+}  // namespace tauq::hal::cortex_m::stack_paint

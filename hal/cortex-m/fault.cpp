@@ -2,10 +2,10 @@
 
 #include <cstdint>
 
+#include "console.hpp"
 #include "semihosting.hpp"
-#include "uart_cmsdk.hpp"
 
-namespace tauq::hal::mps2 {
+namespace tauq::hal::cortex_m {
 
 namespace {
 
@@ -33,9 +33,9 @@ const char* exception_name(uint32_t number) {
 }
 
 void put_hex(uint32_t value) {
-    kUart0.puts("0x");
+    console::puts("0x");
     for (int shift = 28; shift >= 0; shift -= 4) {
-        kUart0.putc(static_cast<uint8_t>("0123456789abcdef"[(value >> shift) & 0xFu]));
+        console::putc(static_cast<uint8_t>("0123456789abcdef"[(value >> shift) & 0xFu]));
     }
 }
 
@@ -47,41 +47,41 @@ void put_dec(uint32_t value) {
         value /= 10u;
     } while (value != 0);
     while (n > 0) {
-        kUart0.putc(static_cast<uint8_t>(digits[--n]));
+        console::putc(static_cast<uint8_t>(digits[--n]));
     }
 }
 
 }  // namespace
 
 void fail(const char* why) {
-    kUart0.enable(kUart0BaudDiv);  // the fault may precede hal::init()
-    kUart0.puts("\n*** ");
-    kUart0.puts(why);
-    kUart0.puts("\n");
+    console::enable();  // the fault may precede hal::init()
+    console::puts("\n*** ");
+    console::puts(why);
+    console::puts("\n");
     semihosting::exit(kFaultExitStatus);
 }
 
-}  // namespace tauq::hal::mps2
+}  // namespace tauq::hal::cortex_m
 
 // Called by Default_Handler with the stacked exception frame.
-extern "C" [[noreturn]] void tauq_mps2_report_exception(const uint32_t* frame) {
-    using namespace tauq::hal::mps2;
+extern "C" [[noreturn]] void tauq_cortex_m_report_exception(const uint32_t* frame) {
+    using namespace tauq::hal::cortex_m;
     uint32_t ipsr;
     asm volatile("mrs %0, ipsr" : "=r"(ipsr));
     const uint32_t number = ipsr & 0x1FFu;
 
-    kUart0.enable(kUart0BaudDiv);
-    kUart0.puts("\n*** ");
-    kUart0.puts(exception_name(number));
-    kUart0.puts(" (exception ");
+    console::enable();
+    console::puts("\n*** ");
+    console::puts(exception_name(number));
+    console::puts(" (exception ");
     put_dec(number);
-    kUart0.puts(") pc=");
+    console::puts(") pc=");
     put_hex(frame[kFramePc]);
-    kUart0.puts(" cfsr=");
+    console::puts(" cfsr=");
     put_hex(scs(kCfsr));
-    kUart0.puts(" hfsr=");
+    console::puts(" hfsr=");
     put_hex(scs(kHfsr));
-    kUart0.puts("\n");
+    console::puts("\n");
     semihosting::exit(kFaultExitStatus);
 }
 
@@ -93,5 +93,5 @@ extern "C" __attribute__((naked)) void Default_Handler() {
         "ite eq\n"
         "mrseq r0, msp\n"
         "mrsne r0, psp\n"
-        "b tauq_mps2_report_exception\n");
+        "b tauq_cortex_m_report_exception\n");
 }

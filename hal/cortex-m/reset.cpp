@@ -1,14 +1,13 @@
-// Vector table and reset code for the MPS2 AN385 (Cortex-M3).
+// Reset code for a Cortex-M3 (or M4F) board: copies .data, clears .bss,
+// enables the configurable faults and the divide-by-zero trap, runs the
+// constructors and main(), and ends the run with main()'s status. Each
+// board's vector_table.cpp points the reset vector here.
 #include <cstdint>
 
-#include "fault.hpp"
 #include "semihosting.hpp"
-#include "systick.hpp"
-#include "watchdog.hpp"
 
-// Provided by linker.ld.
+// Provided by the board's linker.ld (sections.ld).
 extern "C" {
-extern uint32_t _estack;
 extern uint32_t _sidata[], _sdata[], _edata[], _sbss[], _ebss[];
 extern void (*__preinit_array_start[])();
 extern void (*__preinit_array_end[])();
@@ -22,17 +21,6 @@ extern void (*__init_array_end[])();
 extern "C" int application_main() __asm__("main");
 
 namespace {
-
-using Handler = void (*)();
-
-// AN385 wires 32 external interrupts into the NVIC.
-constexpr unsigned kIrqCount = 32;
-
-struct VectorTable {
-    const void* initial_sp;
-    Handler exceptions[15];  // exceptions 1 (Reset) .. 15 (SysTick)
-    Handler irqs[kIrqCount];
-};
 
 // SCB registers.
 volatile uint32_t& scb(uintptr_t address) {
@@ -52,36 +40,6 @@ void run(void (**first)(), void (**last)()) {
 }
 
 }  // namespace
-
-// The core reads SP and PC from here at reset (linker.ld puts it at 0).
-__attribute__((section(".isr_vector"), used))
-const VectorTable g_vector_table = {
-    &_estack,
-    {
-        Reset_Handler,
-        NMI_Handler,      // the watchdog (watchdog.cpp)
-        Default_Handler,  // HardFault
-        Default_Handler,  // MemManage
-        Default_Handler,  // BusFault
-        Default_Handler,  // UsageFault
-        nullptr, nullptr, nullptr, nullptr,
-        Default_Handler,  // SVCall
-        Default_Handler,  // DebugMonitor
-        nullptr,
-        Default_Handler,  // PendSV
-        SysTick_Handler,
-    },
-    {
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-        Default_Handler, Default_Handler, Default_Handler, Default_Handler,
-    },
-};
 
 void Reset_Handler() {
 #if defined(__ARM_FP)
@@ -104,5 +62,5 @@ void Reset_Handler() {
 
     run(__preinit_array_start, __preinit_array_end);
     run(__init_array_start, __init_array_end);
-    tauq::hal::mps2::semihosting::exit(application_main());
+    tauq::hal::cortex_m::semihosting::exit(application_main());
 }

@@ -1,0 +1,79 @@
+#include "usart.hpp"
+
+namespace tauq::hal::netduino2 {
+
+namespace {
+constexpr uint32_t kSrRxne = 1u << 5;
+constexpr uint32_t kSrTxe = 1u << 7;
+constexpr uint32_t kCr1Ue = 1u << 13;
+constexpr uint32_t kCr1Rxneie = 1u << 5;
+constexpr uint32_t kCr1Te = 1u << 3;
+constexpr uint32_t kCr1Re = 1u << 2;
+
+// NVIC interrupt set-enable registers (ARMv7-M ARM, B3.4.4): one bit per IRQ.
+volatile uint32_t& nvic_iser(unsigned irq) {
+    return *reinterpret_cast<volatile uint32_t*>(0xE000E100u + 4u * (irq / 32u));
+}
+}  // namespace
+
+void Usart::enable(uint32_t brr) const {
+    reg(kBrr) = brr;
+    reg(kCr1) = (reg(kCr1) & kCr1Rxneie) | kCr1Ue | kCr1Te | kCr1Re;
+}
+
+void Usart::enable_rx_interrupt() const {
+    reg(kCr1) = reg(kCr1) | kCr1Rxneie;
+    nvic_iser(irq_) = 1u << (irq_ % 32u);
+}
+
+void Usart::putc(uint8_t byte) const {
+    while ((reg(kSr) & kSrTxe) == 0) {
+    }
+    reg(kDr) = byte;
+}
+
+void Usart::puts(const char* text) const {
+    while (*text != '\0') {
+        putc(static_cast<uint8_t>(*text++));
+    }
+}
+
+void Usart::on_interrupt(RxRing& ring) const {
+    // Reading DR clears RXNE (and, on the chip, a pending overrun).
+    while ((reg(kSr) & kSrRxne) != 0) {
+        ring.push(static_cast<uint8_t>(reg(kDr)));
+    }
+}
+
+bool RxRing::push(uint8_t byte) {
+    const uint32_t head = head_.load(std::memory_order_relaxed);
+    if (head - tail_.load(std::memory_order_acquire) == kSize) {
+        dropped_.store(dropped_.load(std::memory_order_relaxed) + 1u, std::memory_order_relaxed);
+        return false;
+    }
+    bytes_[head & (kSize - 1)] = byte;
+    head_.store(head + 1u, std::memory_order_release);  // the byte before the index
+    return true;
+}
+
+std::size_t RxRing::pop(uint8_t* buf, std::size_t cap) {
+    const uint32_t tail = tail_.load(std::memory_order_relaxed);
+    const uint32_t available = head_.load(std::memory_order_acquire) - tail;
+    const std::size_t n = available < cap ? available : cap;
+    for (std::size_t i = 0; i < n; ++i) buf[i] = bytes_[(tail + i) & (kSize - 1)];
+    tail_.store(tail + static_cast<uint32_t>(n), std::memory_order_release);  // the slots free after the copy
+    return n;
+}
+
+namespace {
+RxRing g_usart1_rx;
+}  // namespace
+
+RxRing& usart1_rx() { return g_usart1_rx; }
+
+}  // namespace tauq::hal::netduino2
+
+extern "C" void USART1_IRQHandler() {
+    using namespace tauq::hal::netduino2;
+    kUsart1.on_interrupt(usart1_rx());
+}
