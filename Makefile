@@ -375,7 +375,8 @@ $(TARGET_DIR)/%/tauq-fw.elf: $(TARGET_DIR)/%/control_main.o $(CONTROL_OBJS) hal/
 NETDUINO2_ELFS := $(patsubst %,$(NETDUINO2_DIR)/%/tauq-fw.elf,$(ROBOTS))
 NETDUINO2_OBJS := $(call obj,$(NETDUINO2_DIR),$(FW_PROTO_SRC) $(HAL_NETDUINO2_SRC))
 NETDUINO2_TRAP_ELF := $(NETDUINO2_DIR)/tests/tauq-trap.elf
-firmware: $(NETDUINO2_ELFS)
+NETDUINO2_SELFTEST_ELF := $(NETDUINO2_DIR)/tauq-selftest.elf
+firmware: $(NETDUINO2_ELFS) $(NETDUINO2_SELFTEST_ELF)
 $(NETDUINO2_DIR)/%/control_main.o: $(CONTROL_MAIN) $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CXX) $(ARM_CXXFLAGS) $(call board_header,netduino2) -DTAUQ_ROBOT=$* -fstack-usage -MMD -MP -c $< -o $@
@@ -385,6 +386,9 @@ $(NETDUINO2_DIR)/%/tauq-fw.elf: $(NETDUINO2_DIR)/%/control_main.o $(NETDUINO2_OB
 	@tests/target/check_image_symbols.sh $(ARM_NM) $@
 $(NETDUINO2_TRAP_ELF): $(call obj,$(NETDUINO2_DIR),tests/target/trap_main.cpp $(HAL_NETDUINO2_SRC)) hal/netduino2/linker.ld hal/cortex-m/sections.ld
 	$(ARM_CXX) $(NETDUINO2_LDFLAGS) $(filter %.o,$^) -o $@
+$(NETDUINO2_SELFTEST_ELF): $(call obj,$(NETDUINO2_DIR),$(SELFTEST_MAIN) $(FW_SELFTEST_SRC) $(HAL_NETDUINO2_SRC)) hal/netduino2/linker.ld \
+		hal/cortex-m/sections.ld
+	$(ARM_CXX) $(NETDUINO2_LDFLAGS) -Wl,-Map=$(@:.elf=.map) $(filter %.o,$^) -o $@
 
 # PIL (docs/pil.md): every scenario through the image and compared with SIL.
 PIL_COMPARE := tests/target/pil_vs_sil.sh
@@ -616,7 +620,9 @@ TEST_ENTRIES := \
 	$(foreach r,$(ROBOTS),check:image.symbols.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(TARGET_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --duration 1 $(PIL_TEST_SCENARIOS)" \
 	check:pil.faults:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) $(PIL_FAULT_SCENARIOS)" \
+	check:selftest.qemu.netduino2:"QEMU_MACHINE=netduino2 tests/target/run_qemu.sh $(NETDUINO2_SELFTEST_ELF) 60" \
 	check:trap.qemu.netduino2:"QEMU_MACHINE=netduino2 tests/target/expect_trap.sh $(NETDUINO2_TRAP_ELF)" \
+	check:image.symbols.netduino2:"tests/target/check_image_symbols.sh $(ARM_NM) $(NETDUINO2_SELFTEST_ELF)" \
 	$(foreach r,$(ROBOTS),check:image.symbols.netduino2.$(r):"tests/target/check_image_symbols.sh $(ARM_NM) $(NETDUINO2_DIR)/$(r)/tauq-fw.elf") \
 	check:pil.bitexact.netduino2:"TAUQ=$(CURDIR)/$(TAUQ) $(PIL_COMPARE) --board netduino2 --duration $(PIL_NETDUINO2_TEST_DURATION) $(PIL_NETDUINO2_TEST_SCENARIOS)" \
 	check:cli.hostile_files:"TAUQ=$(CURDIR)/$(TAUQ) tests/cli/test_tauq_hostile_files.sh" \

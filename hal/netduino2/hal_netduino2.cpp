@@ -21,6 +21,10 @@ void init() {
     kUsart1.enable(netduino2::kUsart1Brr);
     kUsart1.enable_rx_interrupt();
     cortex_m::systick::start(netduino2::kCoreClockHz / cortex_m::systick::kTickHz);
+    // "Listening": QEMU's USART drops what arrives before the receiver is
+    // enabled, so a host waits for this byte before it sends (and a peer's
+    // frame decoder ignores a lone delimiter).
+    kUsart1.putc(netduino2::kReadyByte);
 }
 
 uint32_t tick_hz() { return cortex_m::systick::kTickHz; }

@@ -45,26 +45,6 @@ void Usart::on_interrupt(RxRing& ring) const {
     }
 }
 
-bool RxRing::push(uint8_t byte) {
-    const uint32_t head = head_.load(std::memory_order_relaxed);
-    if (head - tail_.load(std::memory_order_acquire) == kSize) {
-        dropped_.store(dropped_.load(std::memory_order_relaxed) + 1u, std::memory_order_relaxed);
-        return false;
-    }
-    bytes_[head & (kSize - 1)] = byte;
-    head_.store(head + 1u, std::memory_order_release);  // the byte before the index
-    return true;
-}
-
-std::size_t RxRing::pop(uint8_t* buf, std::size_t cap) {
-    const uint32_t tail = tail_.load(std::memory_order_relaxed);
-    const uint32_t available = head_.load(std::memory_order_acquire) - tail;
-    const std::size_t n = available < cap ? available : cap;
-    for (std::size_t i = 0; i < n; ++i) buf[i] = bytes_[(tail + i) & (kSize - 1)];
-    tail_.store(tail + static_cast<uint32_t>(n), std::memory_order_release);  // the slots free after the copy
-    return n;
-}
-
 namespace {
 RxRing g_usart1_rx;
 }  // namespace

@@ -12,31 +12,12 @@
 // firmware sends its answer after the tick, with nothing else to do.
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
+#include "rx_ring.hpp"
+
 namespace tauq::hal::netduino2 {
-
-// The ring the link's receive interrupt fills (one producer: the interrupt;
-// one consumer: the main loop).
-class RxRing {
-public:
-    static constexpr uint32_t kSize = 512;  // two of the largest frames (proto::kMaxWireFrame)
-
-    // Interrupt side: false (and counted) when full.
-    bool push(uint8_t byte);
-    // Main-loop side: up to cap bytes, oldest first; the number copied.
-    std::size_t pop(uint8_t* buf, std::size_t cap);
-    uint32_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
-
-private:
-    static_assert((kSize & (kSize - 1)) == 0, "indices wrap by masking");
-    uint8_t bytes_[kSize] = {};
-    std::atomic<uint32_t> head_{0};  // written by push (the interrupt)
-    std::atomic<uint32_t> tail_{0};  // written by pop (the main loop)
-    std::atomic<uint32_t> dropped_{0};
-};
 
 class Usart {
 public:
@@ -78,6 +59,10 @@ inline constexpr Usart kUsart1{0x40011000u, 37u};
 // 115200 baud from the 60 MHz APB2 clock: 60e6 / 115200 = 520.83, mantissa
 // 32, fraction 9/16 (RM0033 25.3.4). QEMU stores BRR and ignores it.
 constexpr uint32_t kUsart1Brr = (32u << 4) | 9u;
+
+// Sent once by hal::init() when USART1 receives (a COBS frame delimiter:
+// an empty frame, ignored by any peer's decoder).
+constexpr uint8_t kReadyByte = 0x00;
 
 // The bytes USART1 has received and the link has not yet read.
 RxRing& usart1_rx();

@@ -103,6 +103,7 @@ void run(const PilCliOptions& o) {
     po.reply_timeout_s = o.timeout_s;
     po.gdb = o.gdb;
     po.machine = o.machine.empty() ? board->machine : o.machine;
+    po.wait_ready_byte = board->announces_ready;
     po.tick_cost = o.tick_cost;
     if (o.gdb && o.timeout_s == 5) po.reply_timeout_s = 3600;  // a person at the debugger
     if (o.duration_s < 0) throw InputError("--duration: must be positive (s)");

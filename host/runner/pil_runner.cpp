@@ -18,6 +18,8 @@ RunResult run_pil(const scenario::Scenario& sc, const PilOptions& o, void (*prog
     qo.icount_shift = o.icount_shift;
     qo.gdb = o.gdb;
     qo.machine = o.machine;
+    qo.wait_ready_byte = o.wait_ready_byte;
+    if (o.gdb) qo.ready_timeout_s = o.reply_timeout_s;  // halted until the debugger continues
     SessionOptions so;
     so.scalar = scenario::Scalar::kFixed;  // the image computes in Q16.16
     so.reply_timeout_s = o.reply_timeout_s;

@@ -19,7 +19,8 @@ struct PilOptions {
     bool gdb = false;               // QEMU halted with a gdb server on :1234 (-s -S)
     double reply_timeout_s = 5;
     std::optional<double> duration_s;  // run only this long (shorter than the scenario)
-    std::string machine = "mps2-an385";  // QEMU -M: the board's (target_board.hpp); mps2-an386: the Cortex-M4F comparison build
+    std::string machine = "mps2-an385";
+    bool wait_ready_byte = false;   // the board announces its UART (TargetBoard::announces_ready)  // QEMU -M: the board's (target_board.hpp); mps2-an386: the Cortex-M4F comparison build
     bool tick_cost = false;         // a bench image: keep ACTUATOR tick_cost (the board's timer counts) per tick
 };
 

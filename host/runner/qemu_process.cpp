@@ -110,6 +110,22 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
         stop();
         throw std::runtime_error("accept: " + errno_text());
     }
+    if (o.wait_ready_byte) {
+        uint8_t byte = 0xFF;
+        std::size_t n = 0;
+        try {
+            n = read(&byte, 1, o.ready_timeout_s);
+        } catch (const std::runtime_error&) {
+            stop();
+            throw;
+        }
+        if (n != 1 || byte != 0x00) {
+            stop();
+            throw std::runtime_error(std::string(n != 1 ? "no" : "a wrong") + " ready byte (0x00) from the image within " +
+                                     std::to_string(o.ready_timeout_s) + " s\n  command: " + command_line_ +
+                                     "\n  QEMU said: " + log_tail());
+        }
+    }
 }
 
 QemuProcess::~QemuProcess() {

@@ -22,6 +22,10 @@ struct QemuOptions {
     int icount_shift = 0;       // -icount shift=S: one instruction = 2^S ns of virtual time
     bool gdb = false;           // -s -S: halted, gdb server on :1234
     double connect_timeout_s = 5;
+    // Wait (at most ready_timeout_s) for the image's one 0x00 saying its UART
+    // receives (TargetBoard::announces_ready), and consume it.
+    bool wait_ready_byte = false;
+    double ready_timeout_s = 5;
 };
 
 // The PIL transport: the image's UART0.

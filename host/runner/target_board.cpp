@@ -7,8 +7,8 @@ namespace {
 // The timers: the MPS2's CMSDK APB Timer0 at 25 MHz (hal/mps2-an385/clock.hpp);
 // the netduino2's SysTick at its 120 MHz core clock (hal/netduino2/clock.hpp).
 constexpr TargetBoard kBoards[] = {
-    {"mps2-an385", "mps2-an385", 25'000'000u},
-    {"netduino2", "netduino2", 120'000'000u},
+    {"mps2-an385", "mps2-an385", 25'000'000u, false},
+    {"netduino2", "netduino2", 120'000'000u, true},
 };
 
 }  // namespace

@@ -12,6 +12,9 @@ struct TargetBoard {
     const char* name;      // build/target/<name>/<robot>/tauq-fw.elf
     const char* machine;   // qemu-system-arm -M
     uint32_t tick_timer_hz;  // counts per second of the timer tick_cost counts
+    // The image sends one 0x00 when its UART receives, and the host must wait
+    // for it: QEMU's netduino2 USART drops bytes that arrive before that.
+    bool announces_ready;
 };
 
 // The board called `name`, or null.
