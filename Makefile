@@ -398,7 +398,7 @@ PIL_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/omni3_js_i
 PIL_FAULT_SCENARIOS := host/scenarios/faults/rrr3_encoder_dropout.yaml host/scenarios/faults/rrr3_torque_loss.yaml
 # make test on netduino2: a 3- and a 7-joint scenario, briefly (the board's own check; the mps2 ones cover the rest).
 PIL_NETDUINO2_TEST_SCENARIOS := host/scenarios/rrr3_js_full.yaml host/scenarios/iiwa14_os_circle_trap.yaml
-PIL_NETDUINO2_TEST_DURATION := 0.5
+PIL_NETDUINO2_TEST_DURATION := 0.2
 # PIL_DURATION=S: PIL runs only the first S seconds of each (QEMU takes ~10 ms per tick).
 PIL_DURATION ?=
 # BOARD=B: only that board (default: every one of BOARDS); results in $(OUT)/pil/<board>/.

@@ -4,8 +4,9 @@
 //
 // The QEMU build touches only what QEMU 7.2 models: the core (SysTick,
 // NVIC, SCB) and USART1. RCC, GPIO, FLASH, DMA and the watchdogs are not
-// modelled there and any access is a bus fault, so clock, pin and watchdog
-// set-up are left to a real board's start-up (docs/hil.md).
+// modelled there (Debian's 7.2.22 drops the writes and reads 0, so a wait
+// for PLL-ready would spin forever; the issue saw bus faults), so clock, pin
+// and watchdog set-up are left to a real board's start-up (docs/hil.md).
 #include "tauq/hal/hal.hpp"
 
 #include "clock.hpp"

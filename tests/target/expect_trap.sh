@@ -6,7 +6,8 @@
 set -uo pipefail
 elf=$1
 shift
-out=$(tests/target/run_qemu.sh "$elf" 30 2>&1)  # semihosting output is on stderr
+# semihosting output is on stderr; tr: the netduino2 image announces its USART with a 0x00
+out=$(tests/target/run_qemu.sh "$elf" 30 2>&1 | tr -d '\000')
 rc=$?
 echo "$out"
 ok=1
