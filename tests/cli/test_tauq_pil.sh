@@ -5,7 +5,8 @@
 # equals tauq sil's on every tick; a QEMU that never answers, answers with a
 # bad CRC or exits fails the run (exit 2, a dump of the last frames, nothing
 # written) and is reaped; an image of another robot fails the HELLO check;
-# bad options (an unknown --board) exit 2 naming the problem.
+# an image of the other board never says it listens (netduino2's ready
+# byte); bad options (an unknown --board) exit 2 naming the problem.
 #   TAUQ=/path/to/tauq tests/cli/test_tauq_pil.sh
 set -euo pipefail
 
@@ -66,6 +67,11 @@ done
 
 expect_error "image of another robot" "HELLO.*does not match" pil "$scen/rrr3_js_full.yaml" \
     --image "$images/planar2/tauq-fw.elf" -o "$tmp/wrong"
+# The netduino2 host waits for the image's ready byte: an mps2 image there never sends it (it locks up).
+expect_error "mps2 image on netduino2" "no ready byte \(0x00\) from the image|QEMU closed the UART" pil "$scen/rrr3_js_full.yaml" \
+    --board netduino2 --image "$images/rrr3/tauq-fw.elf" -o "$tmp/wrong_board"
+FAKE_QEMU_MODE=silent FAKE_QEMU_PIDFILE=$tmp/fake.pid expect_error "netduino2: no ready byte" \
+    "no ready byte \(0x00\) from the image within 5" pil "$scen/rrr3_js_full.yaml" --board netduino2 --qemu "$fake" -o "$tmp/none"
 expect_error "missing image" "no control image" pil "$scen/rrr3_js_full.yaml" --image "$tmp/none.elf" -o "$tmp/none"
 expect_error "unknown board" "--board: no board stm32 \(boards: mps2-an385, netduino2\)" pil "$scen/rrr3_js_full.yaml" \
     --board stm32 -o "$tmp/none"
