@@ -66,13 +66,17 @@ def main():
     ap.add_argument("--size", default="arm-none-eabi-size")
     ap.add_argument("--robots", required=True)
     ap.add_argument("--duration", type=float, default=0.3)
+    ap.add_argument("--builds", default=",".join(BUILDS), help="comma-separated subset of " + ", ".join(BUILDS))
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     robots = a.robots.split()
+    builds = {b: BUILDS[b] for b in a.builds.split(",") if b in BUILDS}
+    if len(builds) != len(a.builds.split(",")):
+        ap.error(f"--builds: one of {', '.join(BUILDS)} each")
     runs = []
     with tempfile.TemporaryDirectory() as tmp:
         for (robot, label), scenario in sorted(scenario_pairs(robots).items()):
-            for build, (board, machine, _) in BUILDS.items():
+            for build, (board, machine, _) in builds.items():
                 elf = os.path.join(a.bench_dir, build, robot, "tauq-fw.elf")
                 out = os.path.join(tmp, f"{robot}-{label.replace('/', '_')}-{build}")
                 cmd = [a.tauq, "pil", scenario, "--image", elf, "--board", board, "--machine", machine, "--tick-cost",
@@ -92,13 +96,13 @@ def main():
     for robot in sorted(set(robots)):
         images[robot] = {"pil": size_of(a.size, os.path.join(a.images, "mps2-an385", robot, "tauq-fw.elf")),
                          "pil_netduino2": size_of(a.size, os.path.join(a.images, "netduino2", robot, "tauq-fw.elf"))}
-        for build in BUILDS:
+        for build in builds:
             images[robot][build] = size_of(a.size, os.path.join(a.bench_dir, build, robot, "tauq-fw.elf"))
     result = {
         "unit": "instructions executed per control tick (QEMU -icount, the board's timer), not cycles",
         "icount_shift": SHIFT,
         "duration_s": a.duration,
-        "builds": {k: v[2] for k, v in BUILDS.items()},
+        "builds": {k: v[2] for k, v in builds.items()},
         "runs": runs,
         "images": images,
     }
