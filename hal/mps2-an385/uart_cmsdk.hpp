@@ -39,6 +39,8 @@ private:
 
 // UART0 is the console: QEMU connects it to the first -serial backend.
 inline constexpr CmsdkUart kUart0{0x40004000u};
+// Its receive interrupt (AN385 IRQ 0; uart0_wakeup.hpp).
+constexpr unsigned kUart0RxIrq = 0;
 // PCLK 25 MHz / 115200 baud. QEMU ignores the rate but rejects divisors < 16.
 constexpr uint32_t kUart0BaudDiv = 25'000'000u / 115'200u;
 

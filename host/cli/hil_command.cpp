@@ -39,15 +39,11 @@ void run(const HilCliOptions& o) {
     runner::HilOptions ho;
     ho.port = o.port;
     if (!o.board.empty()) {
-        ho.board = runner::find_qemu_board(o.board);
+        ho.board = runner::find_target_board(o.board);
         if (ho.board == nullptr)
-            throw InputError("--qemu-board: '" + o.board + "' is not one of " + runner::qemu_board_names());
-        // build/target/<board>/<robot>/tauq-fw.elf, next to the PIL images.
-        const fs::path pil = default_image(sc.robot);
-        ho.image = o.image.empty()
-                       ? (pil.parent_path().parent_path().parent_path() / ho.board->image_dir / sc.robot / "tauq-fw.elf")
-                             .string()
-                       : o.image;
+            throw InputError("--qemu-board: '" + o.board + "' is not one of " + runner::target_board_names());
+        // build/target/<board>/<robot>/tauq-fw.elf: the PIL image.
+        ho.image = o.image.empty() ? default_image(ho.board->name, sc.robot) : o.image;
         std::error_code ec;
         if (!fs::is_regular_file(ho.image, ec))
             throw InputError("no control image " + ho.image + " for robot " + sc.robot +
@@ -106,7 +102,7 @@ void add_hil_command(CLI::App& app) {
     cmd->add_option("scenario", o->file, "scenario file (YAML, docs/scenario-format.md; SI units, radians)")->required();
     cmd->add_option("--port", o->port, "serial device of a board running tauq-fw.elf (e.g. /dev/ttyACM0, a pty)");
     cmd->add_option("--qemu-board", o->board,
-                    "start QEMU on this board without -icount, its UART on a pty (" + runner::qemu_board_names() +
+                    "start QEMU on this board without -icount, its UART on a pty (" + runner::target_board_names() +
                         "); QEMU is always stopped");
     cmd->add_option("--baud", o->baud, "serial rate, 8N1 (default 3000000); the host paces its writes to it");
     cmd->add_option("-o,--out", o->out, "output directory (default: out/hil/<scenario name>)");

@@ -18,10 +18,6 @@
 namespace tauq::runner {
 namespace {
 
-constexpr QemuBoard kQemuBoards[] = {
-    {"mps2-an385", "mps2-an385", "mps2-an385"},
-};
-
 // SCHED_FIFO for this thread while it lives (the previous policy after), a
 // 1 ns timer slack (sleeps end on time) and the memory locked; `granted` says
 // whether the kernel allowed the priority.
@@ -57,19 +53,17 @@ private:
     std::string why_;
 };
 
+// The image's one 0x00 saying its UART receives (TargetBoard::announces_ready):
+// QEMU's netduino2 USART drops what arrives before.
+void wait_ready_byte(SerialPort& port, double timeout_s, const QemuProcess& qemu) {
+    uint8_t byte = 0xFF;
+    const std::size_t n = port.read(&byte, 1, timeout_s);
+    if (n != 1 || byte != 0x00)
+        throw std::runtime_error(std::string(n != 1 ? "no" : "a wrong") + " ready byte (0x00) from the image within " +
+                                 std::to_string(timeout_s) + " s (" + qemu.describe() + ")");
+}
+
 }  // namespace
-
-const QemuBoard* find_qemu_board(const std::string& name) {
-    for (const QemuBoard& b : kQemuBoards)
-        if (name == b.name) return &b;
-    return nullptr;
-}
-
-std::string qemu_board_names() {
-    std::string s;
-    for (const QemuBoard& b : kQemuBoards) s += std::string(s.empty() ? "" : ", ") + b.name;
-    return s;
-}
 
 RunResult run_hil(const scenario::Scenario& sc, const HilOptions& o, void (*progress)(double)) {
     if (!with_dof(RobotDofs{}, sc.dof, [](auto) {}))
@@ -87,6 +81,10 @@ RunResult run_hil(const scenario::Scenario& sc, const HilOptions& o, void (*prog
         device = qemu->pty();
     }
     SerialPort port(device, o.baud, o.pace);
+    if (qemu) {
+        qemu->run_guest();  // the pty is open: nothing the guest sends is lost
+        if (o.board->announces_ready) wait_ready_byte(port, o.reply_timeout_s, *qemu);
+    }
     SessionOptions so;
     so.scalar = scenario::Scalar::kFixed;  // the image computes in Q16.16
     so.reply_timeout_s = o.reply_timeout_s;

@@ -58,12 +58,14 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
     const std::string sock = dir_ + "/uart0.sock";
     const std::string log = dir_ + "/qemu.log";
 
-    std::vector<std::string> args = {o.qemu, "-M", o.machine, "-nographic", "-monitor", "none",
-                                     "-semihosting-config", "enable=on,target=native"};
+    std::vector<std::string> args = {o.qemu, "-M", o.machine, "-nographic", "-semihosting-config",
+                                     "enable=on,target=native"};
     if (o.pty) {
         // One thread for the CPU and the I/O: the UART takes one byte at a time, and
         // every byte would otherwise cost two wake-ups across QEMU's threads.
-        args.insert(args.end(), {"-accel", "tcg,thread=single", "-serial", "pty"});
+        // Halted (-S) until run_guest() says "cont" on the monitor's socket.
+        args.insert(args.end(), {"-accel", "tcg,thread=single", "-serial", "pty", "-S", "-monitor",
+                                 "unix:" + dir_ + "/monitor.sock,server=on,wait=off"});
     } else {
         listen_fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
         if (listen_fd_ < 0) throw std::runtime_error("socket: " + errno_text());
@@ -72,7 +74,7 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
         std::strncpy(addr.sun_path, sock.c_str(), sizeof addr.sun_path - 1);
         if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(listen_fd_, 1) != 0)
             throw std::runtime_error("cannot listen on " + sock + ": " + errno_text());
-        args.insert(args.end(), {"-icount", "shift=" + std::to_string(o.icount_shift), "-chardev",
+        args.insert(args.end(), {"-monitor", "none", "-icount", "shift=" + std::to_string(o.icount_shift), "-chardev",
                                  "socket,id=u0,path=" + sock, "-serial", "chardev:u0"});
     }
     args.insert(args.end(), {"-kernel", o.image});
@@ -139,11 +141,28 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
         stop();
         throw std::runtime_error("accept: " + errno_text());
     }
+    if (o.wait_ready_byte) {
+        uint8_t byte = 0xFF;
+        std::size_t n = 0;
+        try {
+            n = read(&byte, 1, o.ready_timeout_s);
+        } catch (const std::runtime_error&) {
+            stop();
+            throw;
+        }
+        if (n != 1 || byte != 0x00) {
+            stop();
+            throw std::runtime_error(std::string(n != 1 ? "no" : "a wrong") + " ready byte (0x00) from the image within " +
+                                     std::to_string(o.ready_timeout_s) + " s\n  command: " + command_line_ +
+                                     "\n  QEMU said: " + log_tail());
+        }
+    }
 }
 
 QemuProcess::~QemuProcess() {
     stop();
     std::remove((dir_ + "/uart0.sock").c_str());
+    std::remove((dir_ + "/monitor.sock").c_str());
     std::remove((dir_ + "/qemu.log").c_str());
     ::rmdir(dir_.c_str());
 }
@@ -159,6 +178,43 @@ void QemuProcess::stop() {
         forget(pid_);
         pid_ = -1;
     }
+}
+
+void QemuProcess::run_guest() {
+    const std::string path = dir_ + "/monitor.sock";
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) throw std::runtime_error("socket: " + errno_text());
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
+    // QEMU makes its chardevs together: the pty is named, the monitor listens.
+    const bool connected = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+    const char cont[] = "cont\n";
+    const bool sent = connected && ::send(fd, cont, sizeof cont - 1, MSG_NOSIGNAL) == static_cast<ssize_t>(sizeof cont - 1);
+    const std::string why = errno_text();
+    if (sent) {
+        // The monitor prints its banner and prompt, then a prompt again once
+        // the command has run: read until the second one (or 1 s), then hang up.
+        char buf[256];
+        pollfd p{fd, POLLIN, 0};
+        std::string said;
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+        const auto prompts = [&said] {
+            int n = 0;
+            for (std::size_t at = said.find("(qemu)"); at != std::string::npos; at = said.find("(qemu)", at + 1)) ++n;
+            return n;
+        };
+        while (prompts() < 2 && std::chrono::steady_clock::now() < give_up &&
+               ::poll(&p, 1, 100) > 0) {
+            const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+            if (n <= 0) break;
+            said.append(buf, static_cast<std::size_t>(n));
+        }
+    }
+    ::close(fd);
+    if (!sent)
+        throw std::runtime_error("cannot start the guest through QEMU's monitor " + path + ": " + why +
+                                 "\n  command: " + command_line_ + "\n  QEMU said: " + log_tail());
 }
 
 void QemuProcess::pause() {
