@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tests of `tauq hil` (host/cli/hil_command.cpp, host/runner/hil_runner.cpp,
 # the free-running control loop in firmware/app/control_loop.hpp) through the
-# built binary and the rrr3 control image in QEMU mps2-an385 without -icount,
+# built binary and the rrr3 control image in QEMU mps2-an385 (and netduino2) without -icount,
 # its UART on a pty (docs/hil.md): a short run in wall-clock time logs every
 # tick, its timing.json counts every frame consistently and its link budget has
 # the frame sizes the protocol implies; a link budget that
@@ -72,12 +72,31 @@ else
 fi
 reaped "short run"
 
+# 1b. The same on netduino2: QEMU halted until the pty is open, then the image's ready byte, then both
+# timing modes on its SysTick (the shared Cortex-M board code).
+run hil "$tmp/scurve.yaml" --qemu-board netduino2 --qemu "$tmp/qemu" --duration 1 -o "$tmp/hil-nd2"
+if [ "$rc" -le 1 ] && [ -s "$tmp/hil-nd2/timing.json" ]; then
+    check_py "netduino2: HIL log and timing.json" '
+import csv, json, sys
+hil = list(csv.DictReader(open(sys.argv[1] + "/log.csv")))
+t = json.load(open(sys.argv[1] + "/timing.json"))
+tx, rx, fw = t["to_firmware"], t["to_host"], t["firmware"]
+assert len(hil) == 100 and tx["sent"] + tx["refused"] == 100, (len(hil), tx)
+assert rx["lost"] == 0 and rx["rejected"] == 0 and rx["nack"] == 0, rx
+assert rx["actuator"] >= 30 and fw["periods"] >= 30 and fw["samples"] >= 30, (rx, fw)
+print("netduino2: 100 ticks, firmware %d periods, %d samples, round trip p50 %.1f ms" %
+      (fw["periods"], fw["samples"], t["round_trip"]["p50_us"] / 1e3))' "$tmp/hil-nd2"
+else
+    fail "netduino2 hil: exit $rc" "$(cat "$tmp/out" "$tmp/err")"
+fi
+reaped "netduino2 run"
+
 # 2. The link budget: 7 joints at 1 kHz do not fit 921600 baud.
 expect_error "budget refused" "does not fit.*fits at [0-9]+ Hz.*from [0-9]+ baud" hil "$scen/iiwa14_os_circle_trap.yaml" \
     --qemu-board mps2-an385 --baud 921600 -o "$tmp/refused"
 if [ -e "$tmp/refused" ]; then fail "budget refused: wrote $tmp/refused"; else pass "budget refused: nothing written"; fi
 expect_error "no port" "one of --port" hil "$scen/rrr3_js_full.yaml" -o "$tmp/none"
-expect_error "bad board" "not one of mps2-an385" hil "$scen/rrr3_js_full.yaml" --qemu-board nosuch -o "$tmp/none"
+expect_error "bad board" "not one of mps2-an385, netduino2" hil "$scen/rrr3_js_full.yaml" --qemu-board nosuch -o "$tmp/none"
 expect_error "bad baud" "not a termios rate" hil "$scen/rrr3_js_full.yaml" --port /dev/null --baud 1234567 -o "$tmp/none"
 
 # 3. A cut link, both ways: 200 ms at 0.3 s into a 1 s run.

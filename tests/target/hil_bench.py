@@ -2,13 +2,13 @@
 """make hil-bench (docs/hil.md): HIL figures CI does not run.
 
 rrr3_js_full and iiwa14_os_circle_trap, whole duration, through `tauq hil
---qemu-board mps2-an385` at 1000, 500 and 250 Hz, and `tauq sil` at the same
+--qemu-board BOARD` (default mps2-an385; netduino2) at 1000, 500 and 250 Hz, and `tauq sil` at the same
 rates; writes OUT/report.md: lost frames, deadline faults, host period error
 and round trip (p50/p99/max), the firmware's counters, HIL vs SIL metrics side
 by side (what the one period of latency costs), the link budget per joint
 count and rate, and the machine's load while it ran.
 
-  tests/target/hil_bench.py TAUQ OUT [--baud B]
+  tests/target/hil_bench.py TAUQ OUT [--baud B] [--board B] [--rates R,R] [--scenarios S,S]
 """
 import json
 import os
@@ -49,14 +49,19 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     tauq, out = sys.argv[1], sys.argv[2]
-    baud = sys.argv[sys.argv.index("--baud") + 1] if "--baud" in sys.argv else "3000000"
+    def option(name, default):
+        return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
+    baud = option("--baud", "3000000")
+    board = option("--board", "mps2-an385")
+    rates = [int(r) for r in option("--rates", ",".join(map(str, RATES))).split(",")]
+    scenarios = option("--scenarios", ",".join(SCENARIOS)).split(",")
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     os.makedirs(out, exist_ok=True)
     load_before = open("/proc/loadavg").read().split()[:3]
     rows, side, budgets = [], [], {}
-    for name in SCENARIOS:
+    for name in scenarios:
         text = open(os.path.join(root, "host", "scenarios", name + ".yaml")).read()
-        for rate in RATES:
+        for rate in rates:
             tag = "%s_%d" % (name, rate)
             scen = os.path.join(out, tag + ".yaml")
             body = re.sub(r"^rate_hz: .*$", "rate_hz: %d" % rate, text, flags=re.M)
@@ -66,7 +71,7 @@ def main():
             open(scen, "w").write(body)
             print("hil-bench: %s at %d Hz ..." % (name, rate), file=sys.stderr, flush=True)
             hil_dir, sil_dir = os.path.join(out, tag, "hil"), os.path.join(out, tag, "sil")
-            hrc = run([tauq, "hil", scen, "--qemu-board", "mps2-an385", "--baud", baud, "-o", hil_dir],
+            hrc = run([tauq, "hil", scen, "--qemu-board", board, "--baud", baud, "-o", hil_dir],
                       os.path.join(out, tag + ".hil.log"))
             src = run([tauq, "sil", scen, "-o", sil_dir], os.path.join(out, tag + ".sil.log"))
             if not os.path.exists(os.path.join(hil_dir, "timing.json")):
@@ -96,8 +101,8 @@ def main():
                     "%+.3g" % (hm[k] - s) if s is not None else "-"))
     load_after = open("/proc/loadavg").read().split()[:3]
     lines = ["# HIL bench (make hil-bench)", "",
-             "QEMU mps2-an385 without -icount, UART on a pty, host-paced at %s baud. Load average before %s, "
-             "after %s (%d CPUs)." % (baud, " ".join(load_before), " ".join(load_after), os.cpu_count()), "",
+             "QEMU %s without -icount, UART on a pty, host-paced at %s baud. Load average before %s, "
+             "after %s (%d CPUs)." % (board, baud, " ".join(load_before), " ".join(load_after), os.cpu_count()), "",
              "| scenario | Hz | exit | frames lost to fw / to host | periods missed / ticks late / ticks without a "
              "new sample | ACTUATOR late | deadline fault | host period error p50/p99/max µs | round trip "
              "p50/p99/max µs | samples ticked / superseded / stale answers | faults |",
