@@ -9,24 +9,14 @@
 #include <string>
 
 #include "host/runner/session.hpp"
+#include "host/runner/target_board.hpp"
 #include "host/scenario/scenario.hpp"
 
 namespace tauq::runner {
 
-// A QEMU machine tauq hil can start: its name on the command line, QEMU's -M,
-// and the build directory of its images (build/target/<dir>/<robot>/tauq-fw.elf).
-struct QemuBoard {
-    const char* name;
-    const char* machine;
-    const char* image_dir;
-};
-// nullptr when `name` is none of them; qemu_board_names() lists them.
-const QemuBoard* find_qemu_board(const std::string& name);
-std::string qemu_board_names();
-
 struct HilOptions {
     std::string port;        // a serial device; empty: start QEMU (board)
-    const QemuBoard* board = nullptr;
+    const TargetBoard* board = nullptr;  // QEMU's machine (target_board.hpp)
     std::string qemu = "qemu-system-arm";
     std::string image;       // the robot's tauq-fw.elf (with board)
     uint32_t baud = 3'000'000;

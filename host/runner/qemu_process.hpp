@@ -9,7 +9,9 @@
 // For HIL (QemuOptions::pty): no -icount (the guest's clock is the host's
 // wall clock) and the UART on a pty (`-serial pty`): pty() names the device
 // for a SerialPort, and this object only owns the process (pause() / resume()
-// stop and continue it: a frozen board).
+// stop and continue it: a frozen board). QEMU starts halted there and
+// run_guest() starts the guest once the pty is open: QEMU drops what the
+// guest sends while nobody holds the pty (netduino2's ready byte).
 #pragma once
 
 #include <cstddef>
@@ -28,6 +30,10 @@ struct QemuOptions {
     bool gdb = false;           // -s -S: halted, gdb server on :1234
     double connect_timeout_s = 5;
     bool pty = false;           // HIL: no -icount, the UART on a pty (read and write it through pty())
+    // Wait (at most ready_timeout_s) for the image's one 0x00 saying its UART
+    // receives (TargetBoard::announces_ready), and consume it.
+    bool wait_ready_byte = false;
+    double ready_timeout_s = 5;
 };
 
 // The PIL transport: the image's UART0.
@@ -53,8 +59,11 @@ public:
     // Kills and reaps QEMU now; later calls do nothing.
     void stop();
 
-    // HIL: the pty's device (/dev/pts/N); QEMU stopped (SIGSTOP) and continued (SIGCONT).
+    // HIL: the pty's device (/dev/pts/N); the halted guest started (through
+    // QEMU's monitor; throws if it cannot be reached); QEMU stopped (SIGSTOP)
+    // and continued (SIGCONT).
     const std::string& pty() const { return pty_; }
+    void run_guest();
     void pause();
     void resume();
 

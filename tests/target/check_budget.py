@@ -35,7 +35,7 @@ EXCEPTION_FRAME = 32  # r0-r3, r12, lr, pc, xPSR (Cortex-M3, no FPU)
 LIBRARY_LEAF_BYTES = 64
 LIBRARY_LEAVES = re.compile(r"(memcpy|memset|memmove|memcmp|strlen|__aeabi_\w+|__udivmoddi4|__(u)?div(mod)?[sd]i\d)$")
 
-ASM_BRANCH_TARGETS = {"tauq_mps2_report_exception"}  # hal/mps2-an385/fault.cpp
+ASM_BRANCH_TARGETS = {"tauq_cortex_m_report_exception"}  # hal/cortex-m/fault.cpp
 NODE = re.compile(r'node: \{ title: "([^"]+)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
 FRAME = re.compile(r"\\n(\d+) bytes \(([a-z,]+)\)")
