@@ -71,12 +71,14 @@ struct Validation {
     std::vector<double> predicted;
 };
 
-Validation validate(const identify::Regressor& y, const Trajectory& tr, const std::vector<double>& theta,
-                    const std::string& source, double min_speed) {
+// `filtered`: the prediction through the measured torques' low-pass (identify::predict_filtered).
+Validation validate(const identify::Regressor& y, const identify::Log& log, const identify::FilterOptions& fo,
+                    const std::vector<double>& theta, const std::string& source, double min_speed, bool filtered) {
     Validation v;
     v.source = source;
-    v.traj = tr;
-    v.predicted = identify::predict(y, tr, theta);
+    v.traj = identify::prepare(log, fo);
+    const Trajectory& tr = v.traj;
+    v.predicted = filtered ? identify::predict_filtered(y, log, theta, fo) : identify::predict(y, tr, theta);
     const int n = tr.dof;
     const auto z = std::vector<double>(static_cast<size_t>(n), 0.0);
     v.rms_error = v.rms_torque = v.rms_error_all = v.rms_torque_all = z;
@@ -166,18 +168,19 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
     const auto load = [&](const std::string& path) {
         identify::Log log = identify::read_log(path, n);
         if (o.encoder_counts > 0) apply_encoders(log, chain, o.encoder_counts, o.encoder_noise, o.seed);
-        return identify::prepare(log, fo);
+        return log;
     };
     std::vector<Trajectory> data;
-    for (const std::string& f : o.logs) data.push_back(load(f));
+    for (const std::string& f : o.logs) data.push_back(identify::prepare(load(f), fo));
     identify::FitOptions fit;
     fit.min_speed = o.min_speed;
     fit.weighted = !o.ols;
     const identify::Estimate e = identify::fit(y, base, data, prior, fit);
     const std::vector<std::string> failures = identify::consistency_failures(e.theta, n);
-    Validation v = o.validate.empty()
-                       ? validate(y, data.front(), e.theta, o.logs.front() + " (training data)", o.min_speed)
-                       : validate(y, load(o.validate), e.theta, o.validate, o.min_speed);
+    Validation v = o.validate.empty() ? validate(y, load(o.logs.front()), fo, e.theta, o.logs.front() + " (training data)",
+                                                 o.min_speed, o.filtered_prediction)
+                                      : validate(y, load(o.validate), fo, e.theta, o.validate, o.min_speed,
+                                                 o.filtered_prediction);
     const plant::Chain identified = identify::chain_with(chain, e.theta);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -231,7 +234,8 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
     j += "],\n  \"validation\": {\"log\": " + json_quote(v.source) + ", \"rms_error\": " + json_numbers(v.rms_error) +
          ", \"rms_torque\": " + json_numbers(v.rms_torque) + ", \"min_speed\": " + json_number(o.min_speed) +
          ", \"rms_error_all_samples\": " + json_numbers(v.rms_error_all) +
-         ", \"rms_torque_all_samples\": " + json_numbers(v.rms_torque_all) + "},\n";
+         ", \"rms_torque_all_samples\": " + json_numbers(v.rms_torque_all) +
+         ", \"prediction_filtered\": " + (o.filtered_prediction ? "true" : "false") + "},\n";
     j += "  \"seconds\": " + json_number(seconds) + "\n}\n";
 
     const std::string urdf = identify::urdf_text(
@@ -313,7 +317,8 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         for (const std::string& f : failures) s << "  " << f << "\n";
     }
     s << "validation on " << v.source << ": torque RMS error per joint (N m, % of the joint's RMS torque) while it "
-      << "moves faster than " << fmt("%g", o.min_speed) << " rad/s; [over all samples, sticking included]:\n";
+      << "moves faster than " << fmt("%g", o.min_speed) << " rad/s; [over all samples, sticking included]"
+      << (o.filtered_prediction ? " (prediction through the same low-pass as the measured torques)" : "") << ":\n";
     for (int k = 0; k < n; ++k) {
         const auto u = static_cast<size_t>(k);
         s << "  joint " << k + 1 << ": " << fmt("%.4g", v.rms_error[u]) << "  ("
@@ -352,6 +357,9 @@ void add_identify_command(CLI::App& app) {
                     "plant's exact q)");
     cmd->add_option("--encoder-noise", options->encoder_noise, "encoder noise, counts (standard deviation)");
     cmd->add_option("--seed", options->seed, "seed of the encoder noise (default 1)");
+    cmd->add_flag("!--unfiltered-prediction", options->filtered_prediction,
+                  "validation: compare the measured (filtered) torques with the unfiltered prediction (default: the "
+                  "prediction through the same low-pass)");
     cmd->add_flag("--ols", options->ols, "ordinary least squares (default: weighted by each joint's residual)");
     cmd->add_flag("!--no-plots", options->plots, "skip the matplotlib figure");
     cmd->add_option("--python", options->python, "Python interpreter for the figure (default /usr/bin/python3)");
@@ -376,6 +384,10 @@ void add_excite_command(CLI::App& app) {
     cmd->add_option("--amax", *amax, "acceleration limits, rad/s^2, one or per joint (default 5)");
     cmd->add_option("--evaluations", o->evaluations, "condition-number evaluations (default 400)");
     cmd->add_option("--seed", o->seed, "optimiser seed (default 1)");
+    cmd->add_flag("--free-start-acceleration", o->free_start_acceleration,
+                  "start at rest with qd(0) = 0 only (default also qdd(0) = 0): the joints then cross zero speed at "
+                  "every period boundary instead of touching it, where stiction holds them; the acceleration steps at "
+                  "the start and the end");
     cmd->callback([=] {
         const plant::Chain chain = plant::load_chain(resolve_robot(*robot));
         if (!start->empty()) o->q_start = parse_joint_values("--start", *start, chain, false);

@@ -46,6 +46,7 @@ struct IdentifyOptions {
     unsigned seed = 1;
     bool plots = true;
     bool ols = false;
+    bool filtered_prediction = true;  // validation: the prediction through the measured torques' low-pass
     std::string python;
 };
 

@@ -104,8 +104,8 @@ Excitation design_excitation(const plant::Chain& chain, const ExcitationOptions&
     e.period_ticks = static_cast<uint32_t>(ticks);
     e.harmonics = nl;
     e.q_start = qs;
-    // x: per joint, free a_il, b_il (l = 2..L): 2 (L - 1) values.
-    const int per = 2 * (nl - 1);
+    // x: per joint, free a_il, b_il (l = 2..L): 2 (L - 1) values, then b_i1 if it is free.
+    const int per = 2 * (nl - 1) + (opt.free_start_acceleration ? 1 : 0);
     const auto build = [&](const std::vector<double>& x) {
         e.offset.assign(static_cast<size_t>(n), 0.0);
         e.a.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(nl), 0.0));
@@ -122,7 +122,7 @@ Excitation design_excitation(const plant::Chain& chain, const ExcitationOptions&
                 sb += (l + 1) * b;
             }
             e.a[u][0] = -sa;
-            e.b[u][0] = -sb;
+            e.b[u][0] = opt.free_start_acceleration ? x[static_cast<size_t>(i * per + per - 1)] : -sb;
             double off = qs[u];
             for (int l = 0; l < nl; ++l) off += e.b[u][static_cast<size_t>(l)] / (w * (l + 1));
             e.offset[u] = off;

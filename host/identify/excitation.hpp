@@ -6,7 +6,12 @@
 //
 // Start at rest: a_i1 = -sum_{l>1} a_il (qd(0) = 0), b_i1 = -sum_{l>1} l b_il
 // (qdd(0) = 0), q0_i = q_start_i + sum_l b_il / (w l) (q(0) = q_start); the
-// free coefficients are a_il, b_il for l = 2..L. Limits: the coefficients of
+// free coefficients are a_il, b_il for l = 2..L. With `free_start_acceleration`
+// b_i1 is free too (qd(0) = 0 only): the reference's acceleration steps at the
+// start and the end, and at every period boundary each joint crosses zero
+// speed at qdd(0) instead of touching zero speed with zero acceleration (where
+// Coulomb stiction holds it: the all-samples validation error,
+// docs/identification.md). Limits: the coefficients of
 // each joint are scaled by the largest factor that keeps q within
 // [q_min + margin, q_max - margin], |qd| <= vmax, |qdd| <= amax on a fine
 // grid over the period. The optimiser: random restarts, then a (1+1)
@@ -32,6 +37,7 @@ struct ExcitationOptions {
     int evaluations = 400;
     int samples = 120;            // regressor samples per period for the condition number
     double band = 0.01;           // friction band of the regressor, rad/s
+    bool free_start_acceleration = false;  // qd(0) = 0 only (default: qd(0) = qdd(0) = 0)
     unsigned seed = 1;
 };
 

@@ -43,6 +43,12 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
               x.begin());
 }
 
+// The kept samples' stride: `decimate`, or from the cutoff rate / (10 cutoff).
+int stride(const FilterOptions& opt, double rate) {
+    if (opt.decimate > 0) return opt.decimate;
+    return opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(rate / (10 * opt.cutoff_hz))) : 1;
+}
+
 }  // namespace
 
 Trajectory prepare(const Log& log, const FilterOptions& opt) {
@@ -74,8 +80,7 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
         zero_phase_lowpass(qj, opt.cutoff_hz, rate);
         zero_phase_lowpass(tj, opt.cutoff_hz, rate);
     }
-    int dec = opt.decimate;
-    if (dec <= 0) dec = opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(rate / (10 * opt.cutoff_hz))) : 1;
+    const int dec = stride(opt, rate);
     // Skip the ends: the first sample's torque has no predecessor; differences need both neighbours.
     const std::size_t edge = 2;
     Trajectory out;
@@ -230,6 +235,29 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
             out[o + static_cast<size_t>(j)] = s;
         }
     }
+    return out;
+}
+
+std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
+                                     const FilterOptions& opt) {
+    FilterOptions every = opt;
+    every.decimate = 1;
+    const Trajectory all = prepare(log, every);
+    std::vector<double> full = predict(y, all, theta);
+    const int n = all.dof;
+    const double rate = 1 / (log.t[1] - log.t[0]);
+    std::vector<double> joint(all.size());
+    for (int j = 0; j < n; ++j) {
+        for (std::size_t k = 0; k < all.size(); ++k) joint[k] = full[k * static_cast<size_t>(n) + static_cast<size_t>(j)];
+        zero_phase_lowpass(joint, opt.cutoff_hz, rate);
+        for (std::size_t k = 0; k < all.size(); ++k) full[k * static_cast<size_t>(n) + static_cast<size_t>(j)] = joint[k];
+    }
+    // prepare(log, opt) keeps every dec-th of the samples `all` holds, from the same first one.
+    const auto dec = static_cast<size_t>(stride(opt, rate));
+    std::vector<double> out;
+    for (std::size_t k = 0; k < all.size(); k += dec)
+        out.insert(out.end(), full.begin() + static_cast<std::ptrdiff_t>(k * static_cast<size_t>(n)),
+                   full.begin() + static_cast<std::ptrdiff_t>((k + 1) * static_cast<size_t>(n)));
     return out;
 }
 

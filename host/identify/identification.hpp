@@ -66,6 +66,14 @@ Estimate fit(const Regressor& y, const BaseParameters& base, const std::vector<T
 // Torques Y theta at every sample of `traj` (samples x dof).
 std::vector<double> predict(const Regressor& y, const Trajectory& traj, const std::vector<double>& theta);
 
+// The validation's prediction: Y theta along `log`'s motion at every sample,
+// passed through the same zero-phase low-pass as the measured torques, at the
+// samples prepare(log, opt) keeps. Like with like: the filter spreads the
+// measured torque's Coulomb step at a reversal over about 1 / cutoff; an
+// unfiltered prediction would charge that spread to the model.
+std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
+                                     const FilterOptions& opt);
+
 // Physical consistency of theta, per link: positive mass, and a positive-
 // definite inertia about the centre of mass satisfying the triangle
 // inequalities. One line per failing link ("link 3: mass -0.2 kg <= 0").
