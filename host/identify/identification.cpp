@@ -12,10 +12,29 @@
 namespace tauq::identify {
 namespace {
 
+// The second difference per sample^2 of the parabola fitted (least squares)
+// to x[first], x[first + step], ... (count samples): the local curvature at an end.
+double end_curvature(const std::vector<double>& x, std::ptrdiff_t first, std::ptrdiff_t step, std::size_t count) {
+    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < count; ++i) {
+        const double t = static_cast<double>(i);
+        const Eigen::Vector3d row(1, t, t * t);
+        ata += row * row.transpose();
+        atb += row * x[static_cast<size_t>(first + step * static_cast<std::ptrdiff_t>(i))];
+    }
+    return 2 * ata.ldlt().solve(atb)(2);
+}
+
 // Second-order Butterworth low-pass (bilinear transform), run forward then
 // backward over x padded at both ends by odd reflection, each pass started
-// at rest on its first value: zero phase, no start-up transient.
-void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz) {
+// at rest on its first value: zero phase, no start-up transient. Odd
+// reflection continues x with its slope but flips its curvature; with
+// `keep_curvature` (positions) the curvature of a parabola fitted to the
+// last 1 / cutoff at each end is added back, so a log that ends while
+// accelerating keeps its acceleration at the ends instead of filtering
+// towards 0 there.
+void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz, bool keep_curvature = false) {
     const std::size_t n = x.size();
     if (cutoff_hz <= 0 || n < 3) return;
     const double k = std::tan(M_PI * cutoff_hz / rate_hz);
@@ -23,11 +42,17 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
     const double b0 = k * k * norm, b1 = 2 * b0, b2 = b0;
     const double a1 = 2 * (k * k - 1) * norm, a2 = (1 - std::sqrt(2.0) * k + k * k) * norm;
     const std::size_t pad = std::min(n - 1, static_cast<std::size_t>(std::ceil(3 * rate_hz / cutoff_hz)));
+    double c0 = 0, c1 = 0;  // second differences at the start and at the end
+    if (keep_curvature) {
+        const std::size_t fit = std::min(n, std::max<std::size_t>(3, static_cast<std::size_t>(std::ceil(rate_hz / cutoff_hz))));
+        c0 = end_curvature(x, 0, 1, fit);
+        c1 = end_curvature(x, static_cast<std::ptrdiff_t>(n - 1), -1, fit);
+    }
     std::vector<double> y;
     y.reserve(n + 2 * pad);
-    for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i]);
+    for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i] + c0 * static_cast<double>(i * i));
     y.insert(y.end(), x.begin(), x.end());
-    for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i]);
+    for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i] + c1 * static_cast<double>(i * i));
     const auto pass = [&](auto begin, auto end) {
         double x1 = *begin, x2 = *begin, y1 = *begin, y2 = *begin;
         for (auto it = begin; it != end; ++it) {
@@ -77,7 +102,7 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
         if (opt.torque_hold) {  // tau_k acts over [t_k, t_k+1): the torque centred on t_k averages k-1 and k
             for (std::size_t k = m - 1; k >= 1; --k) tj[k] = 0.5 * (tj[k] + tj[k - 1]);
         }
-        zero_phase_lowpass(qj, opt.cutoff_hz, rate);
+        zero_phase_lowpass(qj, opt.cutoff_hz, rate, true);
         zero_phase_lowpass(tj, opt.cutoff_hz, rate);
     }
     const int dec = stride(opt, rate);
@@ -243,14 +268,22 @@ std::vector<double> predict_filtered(const Regressor& y, const Log& log, const s
     FilterOptions every = opt;
     every.decimate = 1;
     const Trajectory all = prepare(log, every);
-    std::vector<double> full = predict(y, all, theta);
     const int n = all.dof;
+    // The Coulomb terms alone: theta with every other parameter 0.
+    std::vector<double> coulomb_only(theta.size(), 0.0);
+    for (int j = 0; j < n; ++j) {
+        const auto c = static_cast<size_t>(kInertialPerLink * n + kFrictionPerJoint * j + 1);
+        coulomb_only[c] = theta[c];
+    }
+    std::vector<double> full = predict(y, all, theta);
+    const std::vector<double> coulomb = predict(y, all, coulomb_only);
     const double rate = 1 / (log.t[1] - log.t[0]);
     std::vector<double> joint(all.size());
     for (int j = 0; j < n; ++j) {
-        for (std::size_t k = 0; k < all.size(); ++k) joint[k] = full[k * static_cast<size_t>(n) + static_cast<size_t>(j)];
+        const auto at = [&](std::size_t k) { return k * static_cast<size_t>(n) + static_cast<size_t>(j); };
+        for (std::size_t k = 0; k < all.size(); ++k) joint[k] = coulomb[at(k)];
         zero_phase_lowpass(joint, opt.cutoff_hz, rate);
-        for (std::size_t k = 0; k < all.size(); ++k) full[k * static_cast<size_t>(n) + static_cast<size_t>(j)] = joint[k];
+        for (std::size_t k = 0; k < all.size(); ++k) full[at(k)] += joint[k] - coulomb[at(k)];
     }
     // prepare(log, opt) keeps every dec-th of the samples `all` holds, from the same first one.
     const auto dec = static_cast<size_t>(stride(opt, rate));

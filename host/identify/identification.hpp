@@ -67,10 +67,13 @@ Estimate fit(const Regressor& y, const BaseParameters& base, const std::vector<T
 std::vector<double> predict(const Regressor& y, const Trajectory& traj, const std::vector<double>& theta);
 
 // The validation's prediction: Y theta along `log`'s motion at every sample,
-// passed through the same zero-phase low-pass as the measured torques, at the
-// samples prepare(log, opt) keeps. Like with like: the filter spreads the
-// measured torque's Coulomb step at a reversal over about 1 / cutoff; an
-// unfiltered prediction would charge that spread to the model.
+// its Coulomb terms passed through the same zero-phase low-pass as the
+// measured torques, at the samples prepare(log, opt) keeps. Like with like:
+// the filter spreads the measured torque's Coulomb step at a reversal over
+// about 1 / cutoff, but the sign of the filtered velocity steps sharply (an
+// unfiltered prediction would charge that spread to the model); the other
+// terms come from the filtered q already (filtering them again would smooth
+// an acceleration step twice).
 std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
                                      const FilterOptions& opt);
 
