@@ -12,26 +12,28 @@
 namespace tauq::identify {
 namespace {
 
-// The second difference per sample^2 of the parabola fitted (least squares)
-// to x[first], x[first + step], ... (count samples): the local curvature at an end.
+// The second difference per sample^2 at x[first] of the cubic fitted (least
+// squares) to x[first], x[first + step], ... (count samples): the curvature
+// at an end (a cubic, so that the curvature is the end's, not the window's mean).
 double end_curvature(const std::vector<double>& x, std::ptrdiff_t first, std::ptrdiff_t step, std::size_t count) {
-    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d atb = Eigen::Vector4d::Zero();
+    const double scale = static_cast<double>(count);  // t in [0, 1): a well-conditioned fit
     for (std::size_t i = 0; i < count; ++i) {
-        const double t = static_cast<double>(i);
-        const Eigen::Vector3d row(1, t, t * t);
+        const double t = static_cast<double>(i) / scale;
+        const Eigen::Vector4d row(1, t, t * t, t * t * t);
         ata += row * row.transpose();
         atb += row * x[static_cast<size_t>(first + step * static_cast<std::ptrdiff_t>(i))];
     }
-    return 2 * ata.ldlt().solve(atb)(2);
+    return 2 * ata.ldlt().solve(atb)(2) / (scale * scale);
 }
 
 // Second-order Butterworth low-pass (bilinear transform), run forward then
 // backward over x padded at both ends by odd reflection, each pass started
 // at rest on its first value: zero phase, no start-up transient. Odd
 // reflection continues x with its slope but flips its curvature; with
-// `keep_curvature` (positions) the curvature of a parabola fitted to the
-// last 1 / cutoff at each end is added back, so a log that ends while
+// `keep_curvature` (positions) the curvature at each end (of a cubic fitted
+// to the last 2 / cutoff) is added back, so a log that ends while
 // accelerating keeps its acceleration at the ends instead of filtering
 // towards 0 there.
 void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz, bool keep_curvature = false) {
@@ -44,7 +46,7 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
     const std::size_t pad = std::min(n - 1, static_cast<std::size_t>(std::ceil(3 * rate_hz / cutoff_hz)));
     double c0 = 0, c1 = 0;  // second differences at the start and at the end
     if (keep_curvature) {
-        const std::size_t fit = std::min(n, std::max<std::size_t>(3, static_cast<std::size_t>(std::ceil(rate_hz / cutoff_hz))));
+        const std::size_t fit = std::min(n, std::max<std::size_t>(4, static_cast<std::size_t>(std::ceil(2 * rate_hz / cutoff_hz))));
         c0 = end_curvature(x, 0, 1, fit);
         c1 = end_curvature(x, static_cast<std::ptrdiff_t>(n - 1), -1, fit);
     }

@@ -229,6 +229,80 @@ void test_identify_rrr3_ode(void**) {
     assert_true(fworst < 0.02);
 }
 
+// The validation's comparison on a log of the model itself (rrr3, a sharp
+// 0.001 rad/s Coulomb band, one period of an excitation with a free start
+// acceleration, so the log starts and ends accelerating): q's end padding keeps
+// that acceleration, and the prediction with its Coulomb terms filtered like
+// the measured torques matches them where the unfiltered one misses the
+// filter's spread of each Coulomb step.
+void test_validation_filtering(void**) {
+    const plant::Chain c = robot("rrr3");
+    identify::ExcitationOptions eo;
+    eo.period_s = 4;
+    eo.harmonics = 4;
+    eo.evaluations = 30;
+    eo.free_start_acceleration = true;
+    const identify::Excitation ex = identify::design_excitation(c, eo);
+    const int n = c.dof();
+    const double w = 2 * M_PI / eo.period_s;
+    const identify::Regressor y(c, 0.001);
+    std::vector<double> theta = identify::parameters_of(c);
+    for (int j = 0; j < n; ++j) theta[static_cast<size_t>(10 * n + 3 * j + 1)] = 1.0 + j;  // Coulomb, N m
+    identify::Log log;
+    log.file = "model";
+    log.dof = n;
+    std::vector<double> block(static_cast<size_t>(n * y.columns())), q(3), qd(3), qdd(3), qdd_start(3), qdd_end(3);
+    const int ticks = static_cast<int>(eo.period_s * 1000);
+    for (int k = 0; k <= ticks; ++k) {
+        const double t = k / 1000.0;
+        for (int i = 0; i < n; ++i) {
+            const auto u = static_cast<size_t>(i);
+            q[u] = ex.offset[u], qd[u] = 0, qdd[u] = 0;
+            for (int l = 0; l < ex.harmonics; ++l) {
+                const double wl = w * (l + 1), a = ex.a[u][static_cast<size_t>(l)], b = ex.b[u][static_cast<size_t>(l)];
+                q[u] += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
+                qd[u] += a * std::cos(wl * t) + b * std::sin(wl * t);
+                qdd[u] += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
+            }
+        }
+        if (k == 0) qdd_start = qdd, assert_true(std::fabs(qd[0]) + std::fabs(qd[1]) + std::fabs(qd[2]) < 1e-9);
+        if (k == ticks) qdd_end = qdd;
+        y.evaluate(q.data(), qd.data(), qdd.data(), block.data());
+        log.t.push_back(t);
+        for (int i = 0; i < n; ++i) log.q.push_back(q[static_cast<size_t>(i)]);
+        for (int i = 0; i < n; ++i) log.tau.push_back(dot(&block[static_cast<size_t>(i * y.columns())], theta));
+    }
+    identify::FilterOptions fo;
+    fo.torque_hold = false;
+    const identify::Trajectory tr = identify::prepare(log, fo);
+    const std::size_t last = (tr.size() - 1) * static_cast<size_t>(n);
+    double start_err = 0, end_err = 0, start_acc = 0;
+    for (int i = 0; i < n; ++i) {
+        const auto u = static_cast<size_t>(i);
+        start_err = std::max(start_err, std::fabs(tr.qdd[u] - qdd_start[u]));
+        end_err = std::max(end_err, std::fabs(tr.qdd[last + u] - qdd_end[u]));
+        start_acc = std::max(start_acc, std::fabs(qdd_start[u]));
+    }
+    const std::vector<double> raw = identify::predict(y, tr, theta);
+    const std::vector<double> filtered = identify::predict_filtered(y, log, theta, fo);
+    assert_int_equal(filtered.size(), raw.size());
+    double e_raw = 0, e_filtered = 0, rms = 0;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        e_raw += (raw[k] - tr.tau[k]) * (raw[k] - tr.tau[k]);
+        e_filtered += (filtered[k] - tr.tau[k]) * (filtered[k] - tr.tau[k]);
+        rms += tr.tau[k] * tr.tau[k];
+    }
+    e_raw = std::sqrt(e_raw / rms), e_filtered = std::sqrt(e_filtered / rms);
+    std::printf("[identify] free start acceleration (largest %.3g rad/s^2): filtered qdd at the ends within %.3g, %.3g "
+                "rad/s^2; all-samples torque error, prediction filtered %.3f %%, unfiltered %.3f %%\n",
+                start_acc, start_err, end_err, 100 * e_filtered, 100 * e_raw);
+    assert_true(start_acc > 0.1);
+    assert_true(start_err < 0.04 * start_acc);  // measured 1.0 % and 2.7 %; odd reflection alone filters it towards 0
+    assert_true(end_err < 0.04 * start_acc);
+    assert_true(e_filtered < 0.001);  // measured 0.080 %, unfiltered 0.186 %
+    assert_true(e_filtered < 0.6 * e_raw);
+}
+
 // The firmware's Fourier series in Q16.16 against its closed form in double
 // over a whole period, and its start at rest; and the friction law in Q16.16.
 void test_fourier_and_friction_q16(void**) {
@@ -307,7 +381,7 @@ int main() {
         cmocka_unit_test(test_regressor_iiwa14), cmocka_unit_test(test_regressor_friction),
         cmocka_unit_test(test_base_rrr3),        cmocka_unit_test(test_base_iiwa14),
         cmocka_unit_test(test_urdf_round_trip),  cmocka_unit_test(test_identify_rrr3_ode),
-        cmocka_unit_test(test_fourier_and_friction_q16),
+        cmocka_unit_test(test_fourier_and_friction_q16), cmocka_unit_test(test_validation_filtering),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
