@@ -14,7 +14,7 @@ initial:
   q: [0,0.5,0.2]
 controller:
   kind: computed_torque
-  friction: {viscous: [0.00887807487, 0.0170043266, 0.00579643854], coulomb: [0.00500631261, 0.00800042663, 0.00400562017], offset: [-5.2226088e-07, -1.47521907e-05, 9.24763714e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
+  friction: {viscous: [0.00887807486, 0.0170043266, 0.00579643854], coulomb: [0.00500631262, 0.00800042664, 0.00400562017], offset: [-5.22260783e-07, -1.47521613e-05, 9.247662e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
   wn: 20
   zeta: 1
 reference:

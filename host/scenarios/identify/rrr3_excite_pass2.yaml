@@ -14,7 +14,7 @@ initial:
   q: [0,0.5,-1]
 controller:
   kind: computed_torque
-  friction: {viscous: [0.796036787, 1.2025359, 0.501257661], coulomb: [1.50804388, 1.99442219, 0.697958523], offset: [0.000404318284, 0.00384588042, 0.00180951901], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
+  friction: {viscous: [0.796036823, 1.20253673, 0.501256093], coulomb: [1.50804386, 1.99442123, 0.697959576], offset: [0.000404304249, 0.0038459073, 0.00181056705], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
   wn: 20
   zeta: 1
 reference:
