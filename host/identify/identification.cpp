@@ -267,32 +267,26 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
 
 std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
                                      const FilterOptions& opt) {
+    const Trajectory kept = prepare(log, opt);
+    std::vector<double> out = predict(y, kept, theta);
+    // The Coulomb terms at every sample, filtered; prepare(log, opt) keeps every
+    // dec-th of the samples prepare(log, every) holds, from the same first one.
     FilterOptions every = opt;
     every.decimate = 1;
     const Trajectory all = prepare(log, every);
     const int n = all.dof;
-    // The Coulomb terms alone: theta with every other parameter 0.
-    std::vector<double> coulomb_only(theta.size(), 0.0);
-    for (int j = 0; j < n; ++j) {
-        const auto c = static_cast<size_t>(kInertialPerLink * n + kFrictionPerJoint * j + 1);
-        coulomb_only[c] = theta[c];
-    }
-    std::vector<double> full = predict(y, all, theta);
-    const std::vector<double> coulomb = predict(y, all, coulomb_only);
     const double rate = 1 / (log.t[1] - log.t[0]);
-    std::vector<double> joint(all.size());
-    for (int j = 0; j < n; ++j) {
-        const auto at = [&](std::size_t k) { return k * static_cast<size_t>(n) + static_cast<size_t>(j); };
-        for (std::size_t k = 0; k < all.size(); ++k) joint[k] = coulomb[at(k)];
-        zero_phase_lowpass(joint, opt.cutoff_hz, rate);
-        for (std::size_t k = 0; k < all.size(); ++k) full[at(k)] += joint[k] - coulomb[at(k)];
-    }
-    // prepare(log, opt) keeps every dec-th of the samples `all` holds, from the same first one.
     const auto dec = static_cast<size_t>(stride(opt, rate));
-    std::vector<double> out;
-    for (std::size_t k = 0; k < all.size(); k += dec)
-        out.insert(out.end(), full.begin() + static_cast<std::ptrdiff_t>(k * static_cast<size_t>(n)),
-                   full.begin() + static_cast<std::ptrdiff_t>((k + 1) * static_cast<size_t>(n)));
+    std::vector<double> raw(all.size()), smooth(all.size());
+    for (int j = 0; j < n; ++j) {
+        const double coulomb = theta[static_cast<size_t>(kInertialPerLink * n + kFrictionPerJoint * j + 1)];
+        for (std::size_t k = 0; k < all.size(); ++k)
+            raw[k] = coulomb * y.coulomb_column(all.qd[k * static_cast<size_t>(n) + static_cast<size_t>(j)]);
+        smooth = raw;
+        zero_phase_lowpass(smooth, opt.cutoff_hz, rate);
+        for (std::size_t k = 0; k < kept.size(); ++k)
+            out[k * static_cast<size_t>(n) + static_cast<size_t>(j)] += smooth[k * dec] - raw[k * dec];
+    }
     return out;
 }
 

@@ -188,6 +188,7 @@ double Regressor::band() const { return impl_->band; }
 void Regressor::evaluate(const double* q, const double* qd, const double* qdd, double* out) const {
     impl_->kernel->evaluate(q, qd, qdd, impl_->band, out);
 }
+double Regressor::coulomb_column(double qd) const { return control::smooth_sign(qd, impl_->band); }
 void Regressor::rnea(const double* q, const double* qd, const double* qdd, double* tau) const {
     impl_->kernel->rnea(q, qd, qdd, tau);
 }

@@ -57,6 +57,9 @@ public:
     // (out[i * columns() + c]). q, qd, qdd: dof values each.
     void evaluate(const double* q, const double* qd, const double* qdd, double* out) const;
 
+    // A joint's Coulomb column alone at speed qd: sgn_band(qd) (cheaper than evaluate).
+    double coulomb_column(double qd) const;
+
     // The firmware RNEA's tau (no friction) at the chain's own parameters, for checks.
     void rnea(const double* q, const double* qd, const double* qdd, double* tau) const;
 
