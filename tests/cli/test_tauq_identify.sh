@@ -17,6 +17,23 @@ expect_ok "excite rrr3" excite --robot rrr3 --period 3 --harmonics 3 --evaluatio
         fail "excite rrr3: no fourier reference" "$(cat "$tmp/out")"
 }
 cp "$tmp/out" "$tmp/excite.yaml"
+# The start constraints: qd(0) = sum_l a_l = 0 always; qdd(0) = w sum_l l b_l = 0 unless --free-start-acceleration.
+start_check='
+import re, sys
+text = open(sys.argv[1]).read()
+rows = [[float(x) for x in r.split(",")] for r in re.findall(r"- \[(.*)\]", text)]
+a, b = rows[:3], rows[3:]
+qd0 = max(abs(sum(r)) for r in a)
+qdd0 = max(abs(sum((l + 1) * x for l, x in enumerate(r))) for r in b)
+free = sys.argv[2] == "free"
+assert qd0 < 1e-5, qd0
+assert (qdd0 > 0.05) if free else (qdd0 < 1e-5), qdd0
+print("qd(0) sum %.1g, max |sum l b_l| %.3g rad/s" % (qd0, qdd0))
+'
+check_py "excite: starts at rest with qdd(0) = 0" "$start_check" "$tmp/excite.yaml" zero
+expect_ok "excite rrr3 --free-start-acceleration" excite --robot rrr3 --period 3 --harmonics 3 --evaluations 40 \
+    --free-start-acceleration && check_py "excite --free-start-acceleration: qd(0) = 0, qdd(0) free" "$start_check" \
+    "$tmp/out" free
 
 "$py" - "$tmp/excite.yaml" "$tmp/log.csv" <<'EOF'
 import math, sys, re
@@ -89,6 +106,7 @@ worst = max(max(abs(f["viscous"] - v) / v, abs(f["coulomb"] - c) / c) for f, v, 
 assert worst < 0.01, worst
 assert not d["consistency_failures"], d["consistency_failures"]
 assert d["validation"]["rms_error"][1] < 0.01 * d["validation"]["rms_torque"][1]
+assert d["validation"]["prediction_filtered"] is True
 print("friction within %.3f %%, %d base parameters, cond %.3g" % (100 * worst, len(d["base_parameters"]), d["condition_number"]))
 ' "$tmp/id/identified.json"
     [ -s "$tmp/id/identified.urdf" ] && [ -s "$tmp/id/validation.csv" ] && pass "identify writes identified.urdf and validation.csv" ||
