@@ -36,17 +36,26 @@ mkdir -p "$out"
 band=0.0003
 noisy=(--encoder-counts 1048576 --encoder-noise 0.5)
 ids=()
-for robot in rrr3 omni3 iiwa14; do
+# run_pass ROBOT PASS SUFFIX [tauq identify options]: the excitation and held-out runs of
+# ROBOT_excite$SUFFIX.yaml and ROBOT_excite_check$SUFFIX.yaml, then `tauq identify` noise-free
+# (into ROBOT_identified$SUFFIX) and noisy (ROBOT_identified${SUFFIX}_noisy).
+run_pass() {
+    local robot=$1 pass=$2 sfx=$3 run
+    shift 3
     for run in excite excite_check; do
-        echo "== pass 1: tauq sil ${robot}_$run"
-        "$tauq" sil "$dir/${robot}_$run.yaml" -o "$out/${robot}_$run"
+        echo "== $pass: tauq sil ${robot}_$run$sfx"
+        "$tauq" sil "$dir/${robot}_$run$sfx.yaml" -o "$out/${robot}_$run$sfx"
     done
-    echo "== pass 1: tauq identify $robot (noise-free)"
-    "$tauq" identify "$out/${robot}_excite/log.csv" --robot "$robot" --validate "$out/${robot}_excite_check/log.csv" \
-        --truth-scenario "$dir/${robot}_excite.yaml" -o "$out/${robot}_identified"
-    echo "== pass 1: tauq identify $robot (2^20-count encoders, 0.5 counts of noise)"
-    "$tauq" identify "$out/${robot}_excite/log.csv" --robot "$robot" --validate "$out/${robot}_excite_check/log.csv" \
-        --truth-scenario "$dir/${robot}_excite.yaml" "${noisy[@]}" -o "$out/${robot}_identified_noisy"
+    local id=("$tauq" identify "$out/${robot}_excite$sfx/log.csv" --robot "$robot" "$@"
+              --validate "$out/${robot}_excite_check$sfx/log.csv" --truth-scenario "$dir/${robot}_excite$sfx.yaml")
+    echo "== $pass: tauq identify $robot (noise-free)"
+    "${id[@]}" -o "$out/${robot}_identified$sfx"
+    echo "== $pass: tauq identify $robot (2^20-count encoders, 0.5 counts of noise)"
+    "${id[@]}" "${noisy[@]}" -o "$out/${robot}_identified${sfx}_noisy"
+    ids+=("$out/${robot}_identified$sfx" "$out/${robot}_identified${sfx}_noisy")
+}
+for robot in rrr3 omni3 iiwa14; do
+    run_pass "$robot" "pass 1" ""
     # Pass 2's controller model: the noisy pass-1 identification (inertials in the URDF; friction with offsets and band).
     cp "$out/${robot}_identified_noisy/identified.urdf" "$dir/${robot}_identified_pass1.urdf"
     /usr/bin/python3 - "$out/${robot}_identified_noisy/identified.json" "$band" \
@@ -63,21 +72,8 @@ for path in sys.argv[3:]:
         sys.exit(path + ": no `friction:` line marked \"pass 1's identified friction\" to rewrite")
     open(path, "w").write(new)
 EOF
-    for run in excite excite_check; do
-        echo "== pass 2: tauq sil ${robot}_${run}_pass2"
-        "$tauq" sil "$dir/${robot}_${run}_pass2.yaml" -o "$out/${robot}_${run}_pass2"
-    done
-    echo "== pass 2: tauq identify $robot (noise-free)"
-    "$tauq" identify "$out/${robot}_excite_pass2/log.csv" --robot "$robot" --band "$band" \
-        --validate "$out/${robot}_excite_check_pass2/log.csv" --truth-scenario "$dir/${robot}_excite_pass2.yaml" \
-        -o "$out/${robot}_identified_pass2"
-    echo "== pass 2: tauq identify $robot (2^20-count encoders, 0.5 counts of noise)"
-    "$tauq" identify "$out/${robot}_excite_pass2/log.csv" --robot "$robot" --band "$band" \
-        --validate "$out/${robot}_excite_check_pass2/log.csv" --truth-scenario "$dir/${robot}_excite_pass2.yaml" \
-        "${noisy[@]}" -o "$out/${robot}_identified_pass2_noisy"
+    run_pass "$robot" "pass 2" _pass2 --band "$band"
     if [ "$robot" != rrr3 ]; then cp "$out/${robot}_identified/identified.urdf" "$dir/${robot}_identified.urdf"; fi
-    ids+=("$out/${robot}_identified" "$out/${robot}_identified_noisy" "$out/${robot}_identified_pass2"
-          "$out/${robot}_identified_pass2_noisy")
 done
 /usr/bin/python3 - "${ids[@]}" <<'EOF'
 import json, os, sys

@@ -44,6 +44,22 @@ State random_state(const plant::Chain& c, std::mt19937& rng) {
     return s;
 }
 
+// The excitation's closed form at t (w = 2 pi / period).
+State series_at(const identify::Excitation& ex, double w, double t) {
+    State s;
+    for (std::size_t i = 0; i < ex.offset.size(); ++i) {
+        double q = ex.offset[i], qd = 0, qdd = 0;
+        for (int l = 0; l < ex.harmonics; ++l) {
+            const double wl = w * (l + 1), a = ex.a[i][static_cast<size_t>(l)], b = ex.b[i][static_cast<size_t>(l)];
+            q += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
+            qd += a * std::cos(wl * t) + b * std::sin(wl * t);
+            qdd += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
+        }
+        s.q.push_back(q), s.qd.push_back(qd), s.qdd.push_back(qdd);
+    }
+    return s;
+}
+
 double dot(const double* a, const std::vector<double>& b) {
     double s = 0;
     for (size_t i = 0; i < b.size(); ++i) s += a[i] * b[i];
@@ -187,17 +203,10 @@ void test_identify_rrr3_ode(void**) {
     std::vector<double> block(static_cast<size_t>(n * y.columns())), qr(3), qdr(3), qddr(3), tau(3);
     for (int k = 0; k < ticks; ++k) {
         const double t = k / 1000.0;
+        const State ref = series_at(ex, w, t);
         for (int i = 0; i < n; ++i) {
-            double q = ex.offset[static_cast<size_t>(i)], qd = 0, qdd = 0;
-            for (int l = 0; l < ex.harmonics; ++l) {
-                const double wl = w * (l + 1), a = ex.a[static_cast<size_t>(i)][static_cast<size_t>(l)],
-                             b = ex.b[static_cast<size_t>(i)][static_cast<size_t>(l)];
-                q += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
-                qd += a * std::cos(wl * t) + b * std::sin(wl * t);
-                qdd += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
-            }
             const auto u = static_cast<size_t>(i);
-            qddr[u] = qdd + 400 * (q - plant.q()[u]) + 40 * (qd - plant.qd()[u]);
+            qddr[u] = ref.qdd[u] + 400 * (ref.q[u] - plant.q()[u]) + 40 * (ref.qd[u] - plant.qd()[u]);
             qdr[u] = plant.qd()[u];
         }
         y.evaluate(plant.q().data(), qdr.data(), qddr.data(), block.data());
@@ -251,25 +260,16 @@ void test_validation_filtering(void**) {
     identify::Log log;
     log.file = "model";
     log.dof = n;
-    std::vector<double> block(static_cast<size_t>(n * y.columns())), q(3), qd(3), qdd(3), qdd_start(3), qdd_end(3);
+    std::vector<double> block(static_cast<size_t>(n * y.columns())), qdd_start, qdd_end;
     const int ticks = static_cast<int>(eo.period_s * 1000);
     for (int k = 0; k <= ticks; ++k) {
         const double t = k / 1000.0;
-        for (int i = 0; i < n; ++i) {
-            const auto u = static_cast<size_t>(i);
-            q[u] = ex.offset[u], qd[u] = 0, qdd[u] = 0;
-            for (int l = 0; l < ex.harmonics; ++l) {
-                const double wl = w * (l + 1), a = ex.a[u][static_cast<size_t>(l)], b = ex.b[u][static_cast<size_t>(l)];
-                q[u] += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
-                qd[u] += a * std::cos(wl * t) + b * std::sin(wl * t);
-                qdd[u] += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
-            }
-        }
-        if (k == 0) qdd_start = qdd, assert_true(std::fabs(qd[0]) + std::fabs(qd[1]) + std::fabs(qd[2]) < 1e-9);
-        if (k == ticks) qdd_end = qdd;
-        y.evaluate(q.data(), qd.data(), qdd.data(), block.data());
+        const State x = series_at(ex, w, t);
+        if (k == 0) qdd_start = x.qdd, assert_true(std::fabs(x.qd[0]) + std::fabs(x.qd[1]) + std::fabs(x.qd[2]) < 1e-9);
+        if (k == ticks) qdd_end = x.qdd;
+        y.evaluate(x.q.data(), x.qd.data(), x.qdd.data(), block.data());
         log.t.push_back(t);
-        for (int i = 0; i < n; ++i) log.q.push_back(q[static_cast<size_t>(i)]);
+        for (int i = 0; i < n; ++i) log.q.push_back(x.q[static_cast<size_t>(i)]);
         for (int i = 0; i < n; ++i) log.tau.push_back(dot(&block[static_cast<size_t>(i * y.columns())], theta));
     }
     identify::FilterOptions fo;
