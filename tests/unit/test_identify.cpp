@@ -171,14 +171,20 @@ void test_urdf_round_trip(void**) {
     for (int i = 0; i < 7; ++i) assert_true(std::fabs(ta[i] - tb[i]) < 1e-9);
 }
 
+// A short excitation: 4 s, 4 harmonics, `evaluations` of the optimiser.
+identify::ExcitationOptions short_excitation(int evaluations) {
+    identify::ExcitationOptions eo;
+    eo.period_s = 4;
+    eo.harmonics = 4;
+    eo.evaluations = evaluations;
+    return eo;
+}
+
 // A short excitation on the ODE plant (rrr3, viscous and Coulomb friction,
 // exact q logged): the identified base parameters within 1 %, friction within 2 %.
 void test_identify_rrr3_ode(void**) {
     const plant::Chain c = robot("rrr3");
-    identify::ExcitationOptions eo;
-    eo.period_s = 4;
-    eo.harmonics = 4;
-    eo.evaluations = 60;
+    identify::ExcitationOptions eo = short_excitation(60);
     eo.amax = {8, 8, 8};
     const identify::Excitation ex = identify::design_excitation(c, eo);
     plant::PlantOptions po;
@@ -246,10 +252,7 @@ void test_identify_rrr3_ode(void**) {
 // filter's spread of each Coulomb step.
 void test_validation_filtering(void**) {
     const plant::Chain c = robot("rrr3");
-    identify::ExcitationOptions eo;
-    eo.period_s = 4;
-    eo.harmonics = 4;
-    eo.evaluations = 30;
+    identify::ExcitationOptions eo = short_excitation(30);
     eo.free_start_acceleration = true;
     const identify::Excitation ex = identify::design_excitation(c, eo);
     const int n = c.dof();
