@@ -171,7 +171,11 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
         return log;
     };
     std::vector<Trajectory> data;
-    for (const std::string& f : o.logs) data.push_back(identify::prepare(load(f), fo));
+    for (const std::string& f : o.logs) {
+        const identify::Log log = load(f);
+        data.push_back(identify::prepare(log, fo));
+        data.back().coulomb = identify::filtered_coulomb(y, log, fo);  // like the measured torques
+    }
     identify::FitOptions fit;
     fit.min_speed = o.min_speed;
     fit.weighted = !o.ols;

@@ -73,7 +73,8 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
 // The kept samples' stride: `decimate`, or from the cutoff rate / (10 cutoff).
 int stride(const FilterOptions& opt, double rate) {
     if (opt.decimate > 0) return opt.decimate;
-    return opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(rate / (10 * opt.cutoff_hz))) : 1;
+    // Rounded: a rate from the difference of two times is 1000.0000001 or 999.9999999 Hz.
+    return opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(std::lround(rate / (10 * opt.cutoff_hz)))) : 1;
 }
 
 }  // namespace
@@ -127,6 +128,17 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
 
 namespace {
 
+// Y at tr's kept sample k into out (Regressor::evaluate's layout), with tr's
+// filtered Coulomb columns when it has them.
+void evaluate_at(const Regressor& y, const Trajectory& tr, std::size_t k, double* out) {
+    const int n = y.dof(), p = y.columns();
+    const std::size_t o = k * static_cast<size_t>(n);
+    y.evaluate(&tr.q[o], &tr.qd[o], &tr.qdd[o], out);
+    if (tr.coulomb.empty()) return;
+    for (int j = 0; j < n; ++j)
+        out[static_cast<size_t>(j * p + kInertialPerLink * n + kFrictionPerJoint * j + 1)] = tr.coulomb[o + static_cast<size_t>(j)];
+}
+
 // The base-column regressor rows of every kept equation; joint of each row in `joint`.
 void stack(const Regressor& y, const BaseParameters& base, const std::vector<Trajectory>& data, double min_speed,
            Eigen::MatrixXd& a, Eigen::VectorXd& b, std::vector<int>& joint) {
@@ -145,7 +157,7 @@ void stack(const Regressor& y, const BaseParameters& base, const std::vector<Tra
     for (const Trajectory& tr : data)
         for (std::size_t k = 0; k < tr.size(); ++k) {
             const std::size_t o = k * static_cast<size_t>(n);
-            y.evaluate(&tr.q[o], &tr.qd[o], &tr.qdd[o], block.data());
+            evaluate_at(y, tr, k, block.data());
             for (int j = 0; j < n; ++j) {
                 if (std::fabs(tr.qd[o + static_cast<size_t>(j)]) < min_speed) continue;
                 for (int c = 0; c < r; ++c) a(row, c) = block[static_cast<size_t>(j * p + base.independent[static_cast<size_t>(c)])];
@@ -255,7 +267,7 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
     std::vector<double> out(traj.size() * static_cast<size_t>(n)), block(static_cast<size_t>(n * p));
     for (std::size_t k = 0; k < traj.size(); ++k) {
         const std::size_t o = k * static_cast<size_t>(n);
-        y.evaluate(&traj.q[o], &traj.qd[o], &traj.qdd[o], block.data());
+        evaluate_at(y, traj, k, block.data());
         for (int j = 0; j < n; ++j) {
             double s = 0;
             for (int c = 0; c < p; ++c) s += block[static_cast<size_t>(j * p + c)] * theta[static_cast<size_t>(c)];
@@ -265,29 +277,30 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
     return out;
 }
 
-std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
-                                     const FilterOptions& opt) {
-    const Trajectory kept = prepare(log, opt);
-    std::vector<double> out = predict(y, kept, theta);
-    // The Coulomb terms at every sample, filtered; prepare(log, opt) keeps every
-    // dec-th of the samples prepare(log, every) holds, from the same first one.
+std::vector<double> filtered_coulomb(const Regressor& y, const Log& log, const FilterOptions& opt) {
+    // prepare(log, opt) keeps every dec-th of the samples prepare(log, every) holds, from the same first one.
     FilterOptions every = opt;
     every.decimate = 1;
     const Trajectory all = prepare(log, every);
     const int n = all.dof;
     const double rate = 1 / (log.t[1] - log.t[0]);
     const auto dec = static_cast<size_t>(stride(opt, rate));
-    std::vector<double> raw(all.size()), smooth(all.size());
+    const std::size_t kept = (all.size() + dec - 1) / dec;
+    std::vector<double> out(kept * static_cast<size_t>(n)), column(all.size());
     for (int j = 0; j < n; ++j) {
-        const double coulomb = theta[static_cast<size_t>(kInertialPerLink * n + kFrictionPerJoint * j + 1)];
         for (std::size_t k = 0; k < all.size(); ++k)
-            raw[k] = coulomb * y.coulomb_column(all.qd[k * static_cast<size_t>(n) + static_cast<size_t>(j)]);
-        smooth = raw;
-        zero_phase_lowpass(smooth, opt.cutoff_hz, rate);
-        for (std::size_t k = 0; k < kept.size(); ++k)
-            out[k * static_cast<size_t>(n) + static_cast<size_t>(j)] += smooth[k * dec] - raw[k * dec];
+            column[k] = y.coulomb_column(all.qd[k * static_cast<size_t>(n) + static_cast<size_t>(j)]);
+        zero_phase_lowpass(column, opt.cutoff_hz, rate);
+        for (std::size_t k = 0; k < kept; ++k) out[k * static_cast<size_t>(n) + static_cast<size_t>(j)] = column[k * dec];
     }
     return out;
+}
+
+std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
+                                     const FilterOptions& opt) {
+    Trajectory kept = prepare(log, opt);
+    kept.coulomb = filtered_coulomb(y, log, opt);
+    return predict(y, kept, theta);
 }
 
 std::vector<std::string> consistency_failures(const std::vector<double>& theta, int dof) {

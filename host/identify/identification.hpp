@@ -38,11 +38,23 @@ struct FilterOptions {
 struct Trajectory {
     int dof = 0;
     std::vector<double> t, q, qd, qdd, tau;
+    // The Coulomb columns (samples x dof) through the torques' low-pass
+    // (filtered_coulomb): the fit's like with like. Empty: sgn_band(qd).
+    std::vector<double> coulomb;
     std::size_t size() const { return t.size(); }
 };
 
 // Throws std::runtime_error naming the log when it is too short or not uniformly sampled.
 Trajectory prepare(const Log& log, const FilterOptions& opt);
+
+// The Coulomb columns y.coulomb_column(qd) at every sample of `log`, passed
+// through the same zero-phase low-pass as the measured torques, at the
+// samples prepare(log, opt) keeps (samples x dof). Near a reversal the
+// measured torque's Coulomb step is spread over about 1 / cutoff while the
+// sign of the filtered velocity steps sharply: with the unfiltered column
+// the equations within that spread bias the fit (omni3's inertial base
+// parameters 1.10 % instead of 0.3 %; docs/identification.md).
+std::vector<double> filtered_coulomb(const Regressor& y, const Log& log, const FilterOptions& opt);
 
 struct Estimate {
     std::vector<double> beta, beta_std;  // base parameters and their standard deviations
