@@ -249,7 +249,8 @@ void test_identify_rrr3_ode(void**) {
 // acceleration, so the log starts and ends accelerating): q's end padding keeps
 // that acceleration, and the prediction with its Coulomb terms filtered like
 // the measured torques matches them where the unfiltered one misses the
-// filter's spread of each Coulomb step.
+// filter's spread of each Coulomb step; the fit with its Coulomb column
+// filtered the same way recovers the parameters the raw column biases.
 void test_validation_filtering(void**) {
     const plant::Chain c = robot("rrr3");
     identify::ExcitationOptions eo = short_excitation(30);
@@ -304,6 +305,22 @@ void test_validation_filtering(void**) {
     assert_true(end_err < 0.04 * start_acc);
     assert_true(e_filtered < 0.001);  // measured 0.080 %, unfiltered 0.186 %
     assert_true(e_filtered < 0.6 * e_raw);
+    // The fit from the same log: the Coulomb column filtered like the torques
+    // (identify::filtered_coulomb, as tauq identify does) against the raw one.
+    const identify::BaseParameters base = identify::find_base_parameters(c, y);
+    const std::vector<double> truth = base.of(theta);
+    double worst[2] = {0, 0};
+    for (int filtered_column = 0; filtered_column < 2; ++filtered_column) {
+        identify::Trajectory fit_data = tr;
+        if (filtered_column) fit_data.coulomb = identify::filtered_coulomb(y, log, fo);
+        const identify::Estimate e = identify::fit(y, base, {fit_data}, identify::parameters_of(c), identify::FitOptions{});
+        for (double x : identify::relative_errors(y, base, {fit_data}, e.beta, truth))
+            worst[filtered_column] = std::max(worst[filtered_column], x);
+    }
+    std::printf("[identify] fit from that log: base parameters within %.3f %% (Coulomb column filtered), %.3f %% (raw)\n",
+                100 * worst[1], 100 * worst[0]);
+    assert_true(worst[1] < 0.002);  // measured 0.045 %, raw column 0.951 %
+    assert_true(worst[1] < 0.2 * worst[0]);
 }
 
 // The firmware's Fourier series in Q16.16 against its closed form in double
