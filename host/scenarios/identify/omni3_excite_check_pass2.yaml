@@ -14,7 +14,7 @@ initial:
   q: [0,0.5,0.2]
 controller:
   kind: computed_torque
-  friction: {viscous: [0.00887807486, 0.0170043266, 0.00579643854], coulomb: [0.00500631262, 0.00800042664, 0.00400562017], offset: [-5.22260783e-07, -1.47521613e-05, 9.247662e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
+  friction: {viscous: [0.00887821555, 0.0170057021, 0.0058007982], coulomb: [0.00500664117, 0.00799959002, 0.00400016903], offset: [-4.24670936e-07, -9.40104648e-06, 1.24258815e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
   wn: 20
   zeta: 1
 reference:

@@ -14,7 +14,7 @@ initial:
   q: [0,0.5,-1]
 controller:
   kind: computed_torque
-  friction: {viscous: [0.796036823, 1.20253673, 0.501256093], coulomb: [1.50804386, 1.99442123, 0.697959576], offset: [0.000404304249, 0.0038459073, 0.00181056705], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
+  friction: {viscous: [0.797249464, 1.20490563, 0.503701383], coulomb: [1.50602171, 1.98999129, 0.694501559], offset: [0.000234294423, 0.0035398227, 0.00149164346], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
   wn: 20
   zeta: 1
 reference:
