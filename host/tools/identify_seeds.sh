@@ -14,7 +14,7 @@
 #      model, compensating friction at the reference velocity, on excitations
 #      that cross zero speed at the period boundaries; the plant keeps the
 #      true arm; identified again (--band the same), noise-free and noisy;
-#   3. pass 1's noise-free identified URDF copied to
+#   3. pass 2's noise-free identified URDF copied to
 #      host/scenarios/identify/ROBOT_identified.urdf (what the (b) scenarios
 #      use as the firmware's model);
 #   4. the control comparisons (a) no friction model, (b) identified,
@@ -73,7 +73,7 @@ for path in sys.argv[3:]:
     open(path, "w").write(new)
 EOF
     run_pass "$robot" "pass 2" _pass2 --band "$band"
-    if [ "$robot" != rrr3 ]; then cp "$out/${robot}_identified/identified.urdf" "$dir/${robot}_identified.urdf"; fi
+    if [ "$robot" != rrr3 ]; then cp "$out/${robot}_identified_pass2/identified.urdf" "$dir/${robot}_identified.urdf"; fi
 done
 /usr/bin/python3 - "${ids[@]}" <<'EOF'
 import json, os, sys

@@ -1,5 +1,5 @@
 # Seed 000's circle (iiwa14, r = 0.1 m, cubic, 5 s) with joint-space inverse dynamics (K_P = 100, K_D = 20) fed by open-loop second-order IK,
-# on a plant with joint friction (docs/identification.md). (b) the identified model (iiwa14_identified.urdf from iiwa14_excite, make identify-seeds) with its friction compensated; the plant keeps the true arm (plant.robot).
+# on a plant with joint friction (docs/identification.md). (b) the identified model (iiwa14_identified.urdf from iiwa14_excite_pass2, make identify-seeds) with its friction compensated; the plant keeps the true arm (plant.robot).
 name: iiwa14_js_circle_id_b
 robot: iiwa14_identified.urdf
 rate_hz: 1000

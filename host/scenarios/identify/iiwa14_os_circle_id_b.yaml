@@ -1,5 +1,5 @@
 # Seed 000's circle (iiwa14, r = 0.1 m, cubic, 5 s) with operational-space inverse dynamics with orientation (K_P = 400, K_D = 80), null-space damping,
-# on a plant with joint friction (docs/identification.md). (b) the identified model (iiwa14_identified.urdf from iiwa14_excite, make identify-seeds) with its friction compensated; the plant keeps the true arm (plant.robot).
+# on a plant with joint friction (docs/identification.md). (b) the identified model (iiwa14_identified.urdf from iiwa14_excite_pass2, make identify-seeds) with its friction compensated; the plant keeps the true arm (plant.robot).
 name: iiwa14_os_circle_id_b
 robot: iiwa14_identified.urdf
 rate_hz: 1000

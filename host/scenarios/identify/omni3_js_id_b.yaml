@@ -1,5 +1,5 @@
 # Seed 002 (omni3): the waypoints of omni3_js_id, centralized inverse dynamics (wn = 20, zeta = 1),
-# on a plant with seed 002's viscous F and a small Coulomb term (docs/identification.md). (b) the identified model (omni3_identified.urdf from omni3_excite) with its friction compensated; plant.robot keeps the true arm.
+# on a plant with seed 002's viscous F and a small Coulomb term (docs/identification.md). (b) the identified model (omni3_identified.urdf from omni3_excite_pass2, make identify-seeds) with its friction compensated; plant.robot keeps the true arm.
 name: omni3_js_id_b
 robot: omni3_identified.urdf
 duration_s: 12

@@ -1,5 +1,5 @@
 # Seed 002 (omni3): the trajectory of omni3_os_traj_id, operational-space inverse dynamics,
-# on a plant with seed 002's viscous F and a small Coulomb term (docs/identification.md). (b) the identified model (omni3_identified.urdf from omni3_excite) with its friction compensated; plant.robot keeps the true arm.
+# on a plant with seed 002's viscous F and a small Coulomb term (docs/identification.md). (b) the identified model (omni3_identified.urdf from omni3_excite_pass2, make identify-seeds) with its friction compensated; plant.robot keeps the true arm.
 name: omni3_os_id_b
 robot: omni3_identified.urdf
 duration_s: 8
