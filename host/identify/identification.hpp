@@ -53,7 +53,7 @@ Trajectory prepare(const Log& log, const FilterOptions& opt);
 // measured torque's Coulomb step is spread over about 1 / cutoff while the
 // sign of the filtered velocity steps sharply: with the unfiltered column
 // the equations within that spread bias the fit (omni3's inertial base
-// parameters 1.10 % instead of 0.3 %; docs/identification.md).
+// parameters 1.10 % instead of 0.55 %; docs/identification.md).
 std::vector<double> filtered_coulomb(const Regressor& y, const Log& log, const FilterOptions& opt);
 
 struct Estimate {
