@@ -12,10 +12,31 @@
 namespace tauq::identify {
 namespace {
 
+// The second difference per sample^2 at x[first] of the cubic fitted (least
+// squares) to x[first], x[first + step], ... (count samples): the curvature
+// at an end (a cubic, so that the curvature is the end's, not the window's mean).
+double end_curvature(const std::vector<double>& x, std::ptrdiff_t first, std::ptrdiff_t step, std::size_t count) {
+    Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d atb = Eigen::Vector4d::Zero();
+    const double scale = static_cast<double>(count);  // t in [0, 1): a well-conditioned fit
+    for (std::size_t i = 0; i < count; ++i) {
+        const double t = static_cast<double>(i) / scale;
+        const Eigen::Vector4d row(1, t, t * t, t * t * t);
+        ata += row * row.transpose();
+        atb += row * x[static_cast<size_t>(first + step * static_cast<std::ptrdiff_t>(i))];
+    }
+    return 2 * ata.ldlt().solve(atb)(2) / (scale * scale);
+}
+
 // Second-order Butterworth low-pass (bilinear transform), run forward then
 // backward over x padded at both ends by odd reflection, each pass started
-// at rest on its first value: zero phase, no start-up transient.
-void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz) {
+// at rest on its first value: zero phase, no start-up transient. Odd
+// reflection continues x with its slope but flips its curvature; with
+// `keep_curvature` (positions) the curvature at each end (of a cubic fitted
+// to the last 2 / cutoff) is added back, so a log that ends while
+// accelerating keeps its acceleration at the ends instead of filtering
+// towards 0 there.
+void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz, bool keep_curvature = false) {
     const std::size_t n = x.size();
     if (cutoff_hz <= 0 || n < 3) return;
     const double k = std::tan(M_PI * cutoff_hz / rate_hz);
@@ -23,11 +44,17 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
     const double b0 = k * k * norm, b1 = 2 * b0, b2 = b0;
     const double a1 = 2 * (k * k - 1) * norm, a2 = (1 - std::sqrt(2.0) * k + k * k) * norm;
     const std::size_t pad = std::min(n - 1, static_cast<std::size_t>(std::ceil(3 * rate_hz / cutoff_hz)));
+    double c0 = 0, c1 = 0;  // second differences at the start and at the end
+    if (keep_curvature) {
+        const std::size_t fit = std::min(n, std::max<std::size_t>(4, static_cast<std::size_t>(std::ceil(2 * rate_hz / cutoff_hz))));
+        c0 = end_curvature(x, 0, 1, fit);
+        c1 = end_curvature(x, static_cast<std::ptrdiff_t>(n - 1), -1, fit);
+    }
     std::vector<double> y;
     y.reserve(n + 2 * pad);
-    for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i]);
+    for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i] + c0 * static_cast<double>(i * i));
     y.insert(y.end(), x.begin(), x.end());
-    for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i]);
+    for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i] + c1 * static_cast<double>(i * i));
     const auto pass = [&](auto begin, auto end) {
         double x1 = *begin, x2 = *begin, y1 = *begin, y2 = *begin;
         for (auto it = begin; it != end; ++it) {
@@ -41,6 +68,13 @@ void zero_phase_lowpass(std::vector<double>& x, double cutoff_hz, double rate_hz
     pass(y.rbegin(), y.rend());
     std::copy(y.begin() + static_cast<std::ptrdiff_t>(pad), y.begin() + static_cast<std::ptrdiff_t>(pad + n),
               x.begin());
+}
+
+// The kept samples' stride: `decimate`, or from the cutoff rate / (10 cutoff).
+int stride(const FilterOptions& opt, double rate) {
+    if (opt.decimate > 0) return opt.decimate;
+    // Rounded: a rate from the difference of two times is 1000.0000001 or 999.9999999 Hz.
+    return opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(std::lround(rate / (10 * opt.cutoff_hz)))) : 1;
 }
 
 }  // namespace
@@ -71,11 +105,10 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
         if (opt.torque_hold) {  // tau_k acts over [t_k, t_k+1): the torque centred on t_k averages k-1 and k
             for (std::size_t k = m - 1; k >= 1; --k) tj[k] = 0.5 * (tj[k] + tj[k - 1]);
         }
-        zero_phase_lowpass(qj, opt.cutoff_hz, rate);
+        zero_phase_lowpass(qj, opt.cutoff_hz, rate, true);
         zero_phase_lowpass(tj, opt.cutoff_hz, rate);
     }
-    int dec = opt.decimate;
-    if (dec <= 0) dec = opt.cutoff_hz > 0 ? std::max(1, static_cast<int>(rate / (10 * opt.cutoff_hz))) : 1;
+    const int dec = stride(opt, rate);
     // Skip the ends: the first sample's torque has no predecessor; differences need both neighbours.
     const std::size_t edge = 2;
     Trajectory out;
@@ -95,6 +128,17 @@ Trajectory prepare(const Log& log, const FilterOptions& opt) {
 
 namespace {
 
+// Y at tr's kept sample k into out (Regressor::evaluate's layout), with tr's
+// filtered Coulomb columns when it has them.
+void evaluate_at(const Regressor& y, const Trajectory& tr, std::size_t k, double* out) {
+    const int n = y.dof(), p = y.columns();
+    const std::size_t o = k * static_cast<size_t>(n);
+    y.evaluate(&tr.q[o], &tr.qd[o], &tr.qdd[o], out);
+    if (tr.coulomb.empty()) return;
+    for (int j = 0; j < n; ++j)
+        out[static_cast<size_t>(j * p + kInertialPerLink * n + kFrictionPerJoint * j + 1)] = tr.coulomb[o + static_cast<size_t>(j)];
+}
+
 // The base-column regressor rows of every kept equation; joint of each row in `joint`.
 void stack(const Regressor& y, const BaseParameters& base, const std::vector<Trajectory>& data, double min_speed,
            Eigen::MatrixXd& a, Eigen::VectorXd& b, std::vector<int>& joint) {
@@ -113,7 +157,7 @@ void stack(const Regressor& y, const BaseParameters& base, const std::vector<Tra
     for (const Trajectory& tr : data)
         for (std::size_t k = 0; k < tr.size(); ++k) {
             const std::size_t o = k * static_cast<size_t>(n);
-            y.evaluate(&tr.q[o], &tr.qd[o], &tr.qdd[o], block.data());
+            evaluate_at(y, tr, k, block.data());
             for (int j = 0; j < n; ++j) {
                 if (std::fabs(tr.qd[o + static_cast<size_t>(j)]) < min_speed) continue;
                 for (int c = 0; c < r; ++c) a(row, c) = block[static_cast<size_t>(j * p + base.independent[static_cast<size_t>(c)])];
@@ -223,7 +267,7 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
     std::vector<double> out(traj.size() * static_cast<size_t>(n)), block(static_cast<size_t>(n * p));
     for (std::size_t k = 0; k < traj.size(); ++k) {
         const std::size_t o = k * static_cast<size_t>(n);
-        y.evaluate(&traj.q[o], &traj.qd[o], &traj.qdd[o], block.data());
+        evaluate_at(y, traj, k, block.data());
         for (int j = 0; j < n; ++j) {
             double s = 0;
             for (int c = 0; c < p; ++c) s += block[static_cast<size_t>(j * p + c)] * theta[static_cast<size_t>(c)];
@@ -231,6 +275,32 @@ std::vector<double> predict(const Regressor& y, const Trajectory& traj, const st
         }
     }
     return out;
+}
+
+std::vector<double> filtered_coulomb(const Regressor& y, const Log& log, const FilterOptions& opt) {
+    // prepare(log, opt) keeps every dec-th of the samples prepare(log, every) holds, from the same first one.
+    FilterOptions every = opt;
+    every.decimate = 1;
+    const Trajectory all = prepare(log, every);
+    const int n = all.dof;
+    const double rate = 1 / (log.t[1] - log.t[0]);
+    const auto dec = static_cast<size_t>(stride(opt, rate));
+    const std::size_t kept = (all.size() + dec - 1) / dec;
+    std::vector<double> out(kept * static_cast<size_t>(n)), column(all.size());
+    for (int j = 0; j < n; ++j) {
+        for (std::size_t k = 0; k < all.size(); ++k)
+            column[k] = y.coulomb_column(all.qd[k * static_cast<size_t>(n) + static_cast<size_t>(j)]);
+        zero_phase_lowpass(column, opt.cutoff_hz, rate);
+        for (std::size_t k = 0; k < kept; ++k) out[k * static_cast<size_t>(n) + static_cast<size_t>(j)] = column[k * dec];
+    }
+    return out;
+}
+
+std::vector<double> predict_filtered(const Regressor& y, const Log& log, const std::vector<double>& theta,
+                                     const FilterOptions& opt) {
+    Trajectory kept = prepare(log, opt);
+    kept.coulomb = filtered_coulomb(y, log, opt);
+    return predict(y, kept, theta);
 }
 
 std::vector<std::string> consistency_failures(const std::vector<double>& theta, int dof) {

@@ -44,6 +44,22 @@ State random_state(const plant::Chain& c, std::mt19937& rng) {
     return s;
 }
 
+// The excitation's closed form at t (w = 2 pi / period).
+State series_at(const identify::Excitation& ex, double w, double t) {
+    State s;
+    for (std::size_t i = 0; i < ex.offset.size(); ++i) {
+        double q = ex.offset[i], qd = 0, qdd = 0;
+        for (int l = 0; l < ex.harmonics; ++l) {
+            const double wl = w * (l + 1), a = ex.a[i][static_cast<size_t>(l)], b = ex.b[i][static_cast<size_t>(l)];
+            q += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
+            qd += a * std::cos(wl * t) + b * std::sin(wl * t);
+            qdd += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
+        }
+        s.q.push_back(q), s.qd.push_back(qd), s.qdd.push_back(qdd);
+    }
+    return s;
+}
+
 double dot(const double* a, const std::vector<double>& b) {
     double s = 0;
     for (size_t i = 0; i < b.size(); ++i) s += a[i] * b[i];
@@ -155,14 +171,20 @@ void test_urdf_round_trip(void**) {
     for (int i = 0; i < 7; ++i) assert_true(std::fabs(ta[i] - tb[i]) < 1e-9);
 }
 
+// A short excitation: 4 s, 4 harmonics, `evaluations` of the optimiser.
+identify::ExcitationOptions short_excitation(int evaluations) {
+    identify::ExcitationOptions eo;
+    eo.period_s = 4;
+    eo.harmonics = 4;
+    eo.evaluations = evaluations;
+    return eo;
+}
+
 // A short excitation on the ODE plant (rrr3, viscous and Coulomb friction,
 // exact q logged): the identified base parameters within 1 %, friction within 2 %.
 void test_identify_rrr3_ode(void**) {
     const plant::Chain c = robot("rrr3");
-    identify::ExcitationOptions eo;
-    eo.period_s = 4;
-    eo.harmonics = 4;
-    eo.evaluations = 60;
+    identify::ExcitationOptions eo = short_excitation(60);
     eo.amax = {8, 8, 8};
     const identify::Excitation ex = identify::design_excitation(c, eo);
     plant::PlantOptions po;
@@ -187,17 +209,10 @@ void test_identify_rrr3_ode(void**) {
     std::vector<double> block(static_cast<size_t>(n * y.columns())), qr(3), qdr(3), qddr(3), tau(3);
     for (int k = 0; k < ticks; ++k) {
         const double t = k / 1000.0;
+        const State ref = series_at(ex, w, t);
         for (int i = 0; i < n; ++i) {
-            double q = ex.offset[static_cast<size_t>(i)], qd = 0, qdd = 0;
-            for (int l = 0; l < ex.harmonics; ++l) {
-                const double wl = w * (l + 1), a = ex.a[static_cast<size_t>(i)][static_cast<size_t>(l)],
-                             b = ex.b[static_cast<size_t>(i)][static_cast<size_t>(l)];
-                q += a / wl * std::sin(wl * t) - b / wl * std::cos(wl * t);
-                qd += a * std::cos(wl * t) + b * std::sin(wl * t);
-                qdd += wl * (b * std::cos(wl * t) - a * std::sin(wl * t));
-            }
             const auto u = static_cast<size_t>(i);
-            qddr[u] = qdd + 400 * (q - plant.q()[u]) + 40 * (qd - plant.qd()[u]);
+            qddr[u] = ref.qdd[u] + 400 * (ref.q[u] - plant.q()[u]) + 40 * (ref.qd[u] - plant.qd()[u]);
             qdr[u] = plant.qd()[u];
         }
         y.evaluate(plant.q().data(), qdr.data(), qddr.data(), block.data());
@@ -227,6 +242,85 @@ void test_identify_rrr3_ode(void**) {
                 2 * eo.period_s, e.condition, 100 * worst, 100 * fworst);
     assert_true(worst < 0.01);
     assert_true(fworst < 0.02);
+}
+
+// The validation's comparison on a log of the model itself (rrr3, a sharp
+// 0.001 rad/s Coulomb band, one period of an excitation with a free start
+// acceleration, so the log starts and ends accelerating): q's end padding keeps
+// that acceleration, and the prediction with its Coulomb terms filtered like
+// the measured torques matches them where the unfiltered one misses the
+// filter's spread of each Coulomb step; the fit with its Coulomb column
+// filtered the same way recovers the parameters the raw column biases.
+void test_validation_filtering(void**) {
+    const plant::Chain c = robot("rrr3");
+    identify::ExcitationOptions eo = short_excitation(30);
+    eo.free_start_acceleration = true;
+    const identify::Excitation ex = identify::design_excitation(c, eo);
+    const int n = c.dof();
+    const double w = 2 * M_PI / eo.period_s;
+    const identify::Regressor y(c, 0.001);
+    std::vector<double> theta = identify::parameters_of(c);
+    for (int j = 0; j < n; ++j) theta[static_cast<size_t>(10 * n + 3 * j + 1)] = 1.0 + j;  // Coulomb, N m
+    identify::Log log;
+    log.file = "model";
+    log.dof = n;
+    std::vector<double> block(static_cast<size_t>(n * y.columns())), qdd_start, qdd_end;
+    const int ticks = static_cast<int>(eo.period_s * 1000);
+    for (int k = 0; k <= ticks; ++k) {
+        const double t = k / 1000.0;
+        const State x = series_at(ex, w, t);
+        if (k == 0) qdd_start = x.qdd, assert_true(std::fabs(x.qd[0]) + std::fabs(x.qd[1]) + std::fabs(x.qd[2]) < 1e-9);
+        if (k == ticks) qdd_end = x.qdd;
+        y.evaluate(x.q.data(), x.qd.data(), x.qdd.data(), block.data());
+        log.t.push_back(t);
+        for (int i = 0; i < n; ++i) log.q.push_back(x.q[static_cast<size_t>(i)]);
+        for (int i = 0; i < n; ++i) log.tau.push_back(dot(&block[static_cast<size_t>(i * y.columns())], theta));
+    }
+    identify::FilterOptions fo;
+    fo.torque_hold = false;
+    const identify::Trajectory tr = identify::prepare(log, fo);
+    const std::size_t last = (tr.size() - 1) * static_cast<size_t>(n);
+    double start_err = 0, end_err = 0, start_acc = 0;
+    for (int i = 0; i < n; ++i) {
+        const auto u = static_cast<size_t>(i);
+        start_err = std::max(start_err, std::fabs(tr.qdd[u] - qdd_start[u]));
+        end_err = std::max(end_err, std::fabs(tr.qdd[last + u] - qdd_end[u]));
+        start_acc = std::max(start_acc, std::fabs(qdd_start[u]));
+    }
+    const std::vector<double> raw = identify::predict(y, tr, theta);
+    const std::vector<double> filtered = identify::predict_filtered(y, log, theta, fo);
+    assert_int_equal(filtered.size(), raw.size());
+    double e_raw = 0, e_filtered = 0, rms = 0;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        e_raw += (raw[k] - tr.tau[k]) * (raw[k] - tr.tau[k]);
+        e_filtered += (filtered[k] - tr.tau[k]) * (filtered[k] - tr.tau[k]);
+        rms += tr.tau[k] * tr.tau[k];
+    }
+    e_raw = std::sqrt(e_raw / rms), e_filtered = std::sqrt(e_filtered / rms);
+    std::printf("[identify] free start acceleration (largest %.3g rad/s^2): filtered qdd at the ends within %.3g, %.3g "
+                "rad/s^2; all-samples torque error, prediction filtered %.3f %%, unfiltered %.3f %%\n",
+                start_acc, start_err, end_err, 100 * e_filtered, 100 * e_raw);
+    assert_true(start_acc > 0.1);
+    assert_true(start_err < 0.04 * start_acc);  // measured 1.0 % and 2.7 %; odd reflection alone filters it towards 0
+    assert_true(end_err < 0.04 * start_acc);
+    assert_true(e_filtered < 0.001);  // measured 0.080 %, unfiltered 0.186 %
+    assert_true(e_filtered < 0.6 * e_raw);
+    // The fit from the same log: the Coulomb column filtered like the torques
+    // (identify::filtered_coulomb, as tauq identify does) against the raw one.
+    const identify::BaseParameters base = identify::find_base_parameters(c, y);
+    const std::vector<double> truth = base.of(theta);
+    double worst[2] = {0, 0};
+    for (int filtered_column = 0; filtered_column < 2; ++filtered_column) {
+        identify::Trajectory fit_data = tr;
+        if (filtered_column) fit_data.coulomb = identify::filtered_coulomb(y, log, fo);
+        const identify::Estimate e = identify::fit(y, base, {fit_data}, identify::parameters_of(c), identify::FitOptions{});
+        for (double x : identify::relative_errors(y, base, {fit_data}, e.beta, truth))
+            worst[filtered_column] = std::max(worst[filtered_column], x);
+    }
+    std::printf("[identify] fit from that log: base parameters within %.3f %% (Coulomb column filtered), %.3f %% (raw)\n",
+                100 * worst[1], 100 * worst[0]);
+    assert_true(worst[1] < 0.002);  // measured 0.045 %, raw column 0.951 %
+    assert_true(worst[1] < 0.2 * worst[0]);
 }
 
 // The firmware's Fourier series in Q16.16 against its closed form in double
@@ -307,7 +401,7 @@ int main() {
         cmocka_unit_test(test_regressor_iiwa14), cmocka_unit_test(test_regressor_friction),
         cmocka_unit_test(test_base_rrr3),        cmocka_unit_test(test_base_iiwa14),
         cmocka_unit_test(test_urdf_round_trip),  cmocka_unit_test(test_identify_rrr3_ode),
-        cmocka_unit_test(test_fourier_and_friction_q16),
+        cmocka_unit_test(test_fourier_and_friction_q16), cmocka_unit_test(test_validation_filtering),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
