@@ -242,9 +242,10 @@ void run_identify(const IdentifyOptions& o, std::ostream& out) {
          ", \"prediction_filtered\": " + (o.filtered_prediction ? "true" : "false") + "},\n";
     j += "  \"seconds\": " + json_number(seconds) + "\n}\n";
 
+    // The prior as --robot gave it: a robot's name stays true in another checkout, its resolved path not.
     const std::string urdf = identify::urdf_text(
         identified, chain.name + "_identified",
-        "identified by tauq identify from " + std::to_string(o.logs.size()) + " log(s) with " + resolve_robot(o.robot) +
+        "identified by tauq identify from " + std::to_string(o.logs.size()) + " log(s) with " + o.robot +
             " as the prior; base parameters in identified.json");
 
     // Write everything, then the figures, then the summary.

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- identified by tauq identify from 1 log(s) with /work/wt-id2/plant/robots/iiwa14.urdf as the prior; base parameters in identified.json -->
+<!-- identified by tauq identify from 1 log(s) with iiwa14 as the prior; base parameters in identified.json -->
 <robot name="iiwa14_identified">
   <link name="iiwa_link_0"/>
   <link name="link1">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- identified by tauq identify from 1 log(s) with /work/wt-id2/plant/robots/omni3.urdf as the prior; base parameters in identified.json -->
+<!-- identified by tauq identify from 1 log(s) with omni3 as the prior; base parameters in identified.json -->
 <robot name="omni3_identified">
   <link name="omni3_base"/>
   <link name="link1">

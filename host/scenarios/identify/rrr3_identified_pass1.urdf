@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- identified by tauq identify from 1 log(s) with /work/wt-id2/plant/robots/rrr3.urdf as the prior; base parameters in identified.json -->
+<!-- identified by tauq identify from 1 log(s) with rrr3 as the prior; base parameters in identified.json -->
 <robot name="rrr3_identified">
   <link name="rrr3_base"/>
   <link name="link1">
