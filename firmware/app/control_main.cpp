@@ -23,15 +23,25 @@
 #include TAUQ_STRINGIFY(robots/TAUQ_ROBOT.gen.hpp)
 
 #ifndef TAUQ_SCALAR
+#include "model/number_format.hpp"
+#include "model/params_convert.hpp"
+// The robot's fixed-point format, from its ranges, and its table in it, both
+// at compile time from the double table (model/number_format.hpp; the SIL
+// chooses the same).
+namespace tauq::robots::TAUQ_ROBOT {
+using FixedScalar = fx::Fixed<model::control_frac_bits(kParams)>;
+constexpr model::ChainParams<FixedScalar, kDof> kParamsFixed =
+    model::convert_params<FixedScalar>(kParams, [](double v) { return model::table_value<FixedScalar>(v); });
+}  // namespace tauq::robots::TAUQ_ROBOT
 // The image's one robot, bound before any model code is instantiated: the
 // model folds its table's constants (model/bound_params.hpp). The bound
 // (flattened, unrolled) RNEA costs 2-4 KB of flash per joint: up to 3
 // joints; iiwa14's 7 would not fit in 64 KiB, and it stays unbound.
 constexpr int kMaxBoundJoints = 3;
 template <>
-struct tauq::model::BoundParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof> {
-    static constexpr const ChainParams<tauq::fx::q16, tauq::robots::TAUQ_ROBOT::kDof>* kParams =
-        tauq::robots::TAUQ_ROBOT::kDof <= kMaxBoundJoints ? &tauq::robots::TAUQ_ROBOT::kParamsQ16 : nullptr;
+struct tauq::model::BoundParams<tauq::robots::TAUQ_ROBOT::FixedScalar, tauq::robots::TAUQ_ROBOT::kDof> {
+    static constexpr const ChainParams<tauq::robots::TAUQ_ROBOT::FixedScalar, tauq::robots::TAUQ_ROBOT::kDof>* kParams =
+        tauq::robots::TAUQ_ROBOT::kDof <= kMaxBoundJoints ? &tauq::robots::TAUQ_ROBOT::kParamsFixed : nullptr;
 };
 #endif
 
@@ -60,8 +70,8 @@ using Scalar = TAUQ_SCALAR;
 const model::ChainParams<Scalar, N> g_params =
     model::convert_params<Scalar>(robot::kParams, [](double v) { return static_cast<Scalar>(v); });
 #else
-using Scalar = fx::q16;
-constexpr const model::ChainParams<Scalar, N>& g_params = robot::kParamsQ16;
+using Scalar = robot::FixedScalar;
+constexpr const model::ChainParams<Scalar, N>& g_params = robot::kParamsFixed;
 #endif
 
 // The MPS2 AN385 board under the control loop.

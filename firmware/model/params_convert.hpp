@@ -7,7 +7,7 @@
 namespace tauq::model {
 
 template <typename T, typename S, int N, typename Conv>
-ChainParams<T, N> convert_params(const ChainParams<S, N>& p, Conv to) {
+constexpr ChainParams<T, N> convert_params(const ChainParams<S, N>& p, Conv to) {
     auto vec = [&](T (&dst)[3], const S (&src)[3]) {
         for (int k = 0; k < 3; ++k) dst[k] = to(src[k]);
     };

@@ -5,6 +5,7 @@
 
 #include "host/dof_dispatch.hpp"
 #include "host/runner/memory_transport.hpp"
+#include "model/number_format.hpp"
 #include "plant/urdf_chain.hpp"
 
 namespace tauq::runner {
@@ -24,7 +25,13 @@ RunResult run_sil(const scenario::Scenario& sc, scenario::Scalar scalar, void (*
         switch (scalar) {
             case scenario::Scalar::kDouble: run(std::common_type<double>{}); break;
             case scenario::Scalar::kFloat: run(std::common_type<float>{}); break;
-            case scenario::Scalar::kFixed: run(std::common_type<fx::q16>{}); break;
+            case scenario::Scalar::kFixed:
+                // the robot's own format, from its ranges (model/number_format.hpp), as on the target
+                if (model::control_frac_bits(pd) == model::kFineFracBits)
+                    run(std::common_type<fx::Fixed<model::kFineFracBits>>{});
+                else
+                    run(std::common_type<fx::Fixed<model::kCoarseFracBits>>{});
+                break;
         }
     });
     if (!built)
