@@ -1,4 +1,4 @@
-// Fixed point (Q16.16) against double for the model algorithms of one robot:
+// Fixed point (Q16.16, or the format Fx) against double for the model algorithms of one robot:
 // relative torque error ||tau_fx - tau|| / ||tau|| of RNEA and the EE position
 // error, over random states within the joint and velocity limits. Inputs are
 // quantised once; the double reference uses the unquantised parameters and
@@ -34,9 +34,9 @@ struct ModelFxError {
     int samples = 0;
 };
 
-template <int N>
+template <int N, typename Fx = fx::q16>
 ModelFxError model_fx_error(const std::string& urdf, int samples, unsigned seed) {
-    using fx::q16;
+    using q16 = Fx;  // the format under test
     using namespace tauq::model;
     const ChainParams<double, N> pd = plant::to_params<N>(plant::load_chain(urdf));
     const ChainParams<q16, N> pf = convert_params<q16>(pd, [](double v) { return q16::from_double(v); });
