@@ -109,6 +109,7 @@ TEST_LINK_test_model_fixed := $(PLANT_SRC)
 TEST_LIBS_test_model_fixed := $(URDF_LIBS)
 TEST_LINK_test_robot_tables := $(PLANT_SRC)
 TEST_LIBS_test_robot_tables := $(URDF_LIBS)
+HOST_CODE_TESTS += test_number_format
 TEST_LINK_test_number_format := $(PLANT_SRC)
 TEST_LIBS_test_number_format := $(URDF_LIBS)
 TEST_LINK_test_model_dh := $(PLANT_SRC)
@@ -193,7 +194,7 @@ HOST_TEST_BINS := $(addprefix $(BUILD)/host/tests/,$(UNIT_TESTS))
 # ODE), which would double the build time for code that no target runs,
 # and test_fx_eigen (Eigen numerics of q16: five minutes to compile each time).
 ASAN_SKIP := test_urdf_chain test_model_closed_form test_model_kdl test_model_fixed test_robot_tables test_model_dh \
-	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen test_soak test_plant_mismatch
+	test_model_ik test_traj_kdl test_plant_ode test_plant_io test_fx_eigen test_soak test_plant_mismatch test_number_format
 ASAN_TESTS := $(filter-out $(ASAN_SKIP),$(UNIT_TESTS))
 ASAN_TEST_BINS := $(addprefix $(BUILD)/asan/tests/,$(ASAN_TESTS))
 

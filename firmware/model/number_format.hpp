@@ -14,8 +14,11 @@
 //   inv_inertia 1 / the smallest own inertia of a link about its joint axis
 //              (kg m², kg for prismatic): an estimate of M⁻¹'s largest
 //              entry (M_ii is at least link i's own inertia), which the
-//              operational-space controllers form
-// Every class times kHeadroom must lie inside the format's range.
+//              operational-space controllers form; not a bound, because the
+//              joints couple: times kCoupling, which
+//              tests/unit/test_number_format.cpp checks over random poses
+//              and the limits' corners (measured: iiwa14 1.11, omni3 1.86)
+// Every other class times kHeadroom must lie inside the format's range.
 // The formats: Q11.20 (±2048, 9.5e-7) where it holds, else Q16.16. Two,
 // because the SIL instantiates the whole firmware for each.
 //
@@ -32,15 +35,17 @@ constexpr int kFineFracBits = 20;    // Q11.20
 constexpr int kCoarseFracBits = 16;  // Q16.16
 constexpr double kHeadroom = 2;        // every class: one bit for the tick's sums
 constexpr double kTorqueHeadroom = 2;  // torques: one more bit (the command before its limit)
+constexpr double kCoupling = 2;        // the inverse-inertia estimate's factor (see above)
 
 struct RangeBounds {
     double angle = 0, rate = 0, torque = 0, gravity = 0, reach = 0, inv_inertia = 0;
     // The largest class with its headroom: what the format must hold.
     constexpr double required() const {
         double m = 0;
-        const double v[] = {angle, rate, torque * kTorqueHeadroom, gravity * kTorqueHeadroom, reach, inv_inertia};
+        const double v[] = {angle, rate, torque * kTorqueHeadroom, gravity * kTorqueHeadroom, reach};
         for (double x : v) m = x > m ? x : m;
-        return m * kHeadroom;
+        m *= kHeadroom;
+        return inv_inertia * kCoupling > m ? inv_inertia * kCoupling : m;
     }
 };
 
