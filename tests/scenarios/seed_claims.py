@@ -213,7 +213,9 @@ def claims(s, tauq):
     yield ("002", "omni3_os_traj_id", "operational-space trapezoid (T = 5 s) with operational-space inverse dynamics",
            "max EE error %s m" % fmt(os_["max_ee_error_m"]), os_["max_ee_error_m"] < 1e-3)
     for name, damped in (("omni3_impedance_over", True), ("omni3_impedance_under", False)):
-        n = crossings_after(s.log(name), 3.0, "x")
+        # From the release (the force ends at 2 s). From 3 s, double crossed once (the tail is near the
+        # 1e-5 m threshold) and only Q16.16's 15 um steps made three; from 2 s both scalars cross 4 times.
+        n = crossings_after(s.log(name), 2.0, "x")
         yield ("002", name,
                "impedance, force along -x for 1 s then released: " +
                ("over-damped returns without overshoot" if damped else "under-damped oscillates"),
