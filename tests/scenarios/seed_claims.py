@@ -214,7 +214,7 @@ def claims(s, tauq):
            "max EE error %s m" % fmt(os_["max_ee_error_m"]), os_["max_ee_error_m"] < 1e-3)
     for name, damped in (("omni3_impedance_over", True), ("omni3_impedance_under", False)):
         # From the release (the force ends at 2 s). From 3 s, double crossed once (the tail is near the
-        # 1e-5 m threshold) and only Q16.16's 15 um steps made three; from 2 s both scalars cross 4 times.
+        # 1e-5 m threshold) and only Q16.16's 15 um steps made three; from 2 s double and Q11.20 cross 4 times.
         n = crossings_after(s.log(name), 2.0, "x")
         yield ("002", name,
                "impedance, force along -x for 1 s then released: " +
