@@ -74,8 +74,12 @@ public:
                 reply->type = proto::MsgType::kHello;
                 reply->hello = {proto::kProtocolVersion, static_cast<uint8_t>(N), rate_, robot_id_};
                 return;
-            case proto::MsgType::kConfigure: e = configure(in.configure.params); break;
-            case proto::MsgType::kTrajectory: e = trajectory(in.trajectory.params); break;
+            case proto::MsgType::kConfigure:
+                e = in_range(in.configure.params) ? configure(in.configure.params) : proto::Error::kBadValue;
+                break;
+            case proto::MsgType::kTrajectory:
+                e = in_range(in.trajectory.params) ? trajectory(in.trajectory.params) : proto::Error::kBadValue;
+                break;
             case proto::MsgType::kStart: e = start(); break;
             case proto::MsgType::kStop: e = stop(in.stop.category); break;
             case proto::MsgType::kReset: e = reset(); break;
@@ -309,6 +313,22 @@ private:
         hal::motors_disable();
         hal::set_brake(true);
         state_ = next;
+    }
+
+    // Every value of a block inside the scalar's range. A format finer than
+    // the wire's Q16.16 (Q11.20 holds +-2048) refuses a larger value, the
+    // whole command and before anything is staged, instead of clamping it;
+    // the int fields (ticks, counts) stay far below that bound wherever a
+    // limit admits them (2^27 ticks: 37 h at 1 kHz).
+    static bool in_range(const proto::ParamBlock& b) {
+        if constexpr (fx::kIsFixed<S>) {
+            if constexpr (S::kFracBits > 16) {
+                constexpr int32_t kMax = fx::detail::kRawMax >> (S::kFracBits - 16);
+                for (unsigned i = 0; i < b.count && i < proto::kMaxParams; ++i)
+                    if (b.values[i] > kMax || b.values[i] < -kMax) return false;
+            }
+        }
+        return true;
     }
 
     // --- CONFIGURE: one handler per item of proto::config::ConfigureItems --------

@@ -9,10 +9,14 @@
 // space, PD + gravity, the PID feedforward) add torque(qd) when given one.
 //
 // Fixed point: coulomb / band is formed once, at configure (no division per
-// tick); the tick costs two multiplies, a clamp and two adds per joint.
+// tick), in a format 6 bits coarser than the scalar (SlopeT): a narrow band
+// under a large Coulomb torque (2 N m over 0.0003 rad/s: 6,667 N m s/rad)
+// exceeds Q11.20's 2048. The tick costs two multiplies, a clamp and two adds
+// per joint.
 #pragma once
 
 #include "control/status.hpp"
+#include "fx/generic.hpp"
 #include "model/spatial.hpp"
 
 namespace tauq::control {
@@ -38,12 +42,23 @@ inline double smooth_sign(double v, double band) {
     return s > 1 ? 1.0 : (s < -1 ? -1.0 : s);
 }
 
+template <typename S>
+struct SlopeFormat {
+    using type = S;
+};
+template <int F>
+struct SlopeFormat<fx::Fixed<F>> {
+    using type = fx::Fixed<F - 6>;
+};
+template <typename S>
+using SlopeT = typename SlopeFormat<S>::type;
+
 template <typename S, int N>
 class FrictionModel {
 public:
     // Validates everything before taking anything.
     ControlStatus configure(const JointFriction<S, N>& f) {
-        model::VecN<S, N> slope;
+        SlopeT<S> slope[N];
         for (int i = 0; i < N; ++i) {
             if (!detail::nonnegative(f.viscous(i)) || !detail::nonnegative(f.coulomb(i)) ||
                 !detail::finite(f.viscous(i)) || !detail::finite(f.coulomb(i)) ||
@@ -51,14 +66,18 @@ public:
                 return ControlStatus::kInvalidModel;
             if (!detail::positive(f.band(i)) || !detail::finite(f.band(i)))
                 return ControlStatus::kInvalidModel;
-            slope(i) = f.coulomb(i) / f.band(i);
-            // coulomb / band must fit the scalar (Q16.16: below 32768): slope * band gives coulomb back
-            const S back = slope(i) * f.band(i);
+            if constexpr (fx::kIsFixed<S>) {
+                slope[i] = SlopeT<S>::from_ratio(f.coulomb(i).raw(), f.band(i).raw());
+            } else {
+                slope[i] = f.coulomb(i) / f.band(i);
+            }
+            // coulomb / band must fit SlopeT (Q16.16: below 2^21): slope * band gives coulomb back
+            const S back = fx::mul_as<S>(slope[i], f.band(i));
             const S err = back > f.coulomb(i) ? S(back - f.coulomb(i)) : S(f.coulomb(i) - back);
             if (err > f.coulomb(i) / S(100) + f.band(i)) return ControlStatus::kInvalidModel;
         }
         f_ = f;
-        slope_ = slope;
+        for (int i = 0; i < N; ++i) slope_[i] = slope[i];
         return ControlStatus::kOk;
     }
 
@@ -66,7 +85,7 @@ public:
     model::VecN<S, N> torque(const model::VecN<S, N>& qd) const {
         model::VecN<S, N> t;
         for (int i = 0; i < N; ++i) {
-            S c = slope_.coeff(i) * qd.coeff(i);
+            S c = fx::mul_as<S>(slope_[i], qd.coeff(i));
             const S lim = f_.coulomb.coeff(i);
             if (c > lim) c = lim;
             if (c < -lim) c = S(-lim);
@@ -79,7 +98,7 @@ public:
 
 private:
     JointFriction<S, N> f_{model::VecN<S, N>::Zero(), model::VecN<S, N>::Zero(), model::VecN<S, N>::Zero(), model::VecN<S, N>::Ones()};
-    model::VecN<S, N> slope_ = model::VecN<S, N>::Zero();
+    SlopeT<S> slope_[N] = {};
 };
 
 }  // namespace tauq::control

@@ -180,7 +180,8 @@ void test_commands_validated(void**) {
 }  // namespace
 
 // Issue 24's items through the application: CONFIGURE friction refuses a
-// Coulomb/band ratio that does not fit Q16.16 (0x46 bad gain) and a bad on
+// Coulomb/band ratio that does not fit (0x46 bad gain; Q16.16's slope format
+// holds 2^21) and a bad on
 // flag (0x41); a Fourier series is staged harmonic by harmonic, the last one
 // checks the joint limits (0x41, that harmonic sent again is taken).
 void test_friction_and_fourier_items(void**) {
@@ -197,7 +198,7 @@ void test_friction_and_fourier_items(void**) {
         return block(proto::MsgType::kConfigure, friction, v);
     };
     assert_true(acked(a, friction_block(1, 300, 0.01)));
-    assert_int_equal(nack_code(a, friction_block(1, 400, 0.01)), static_cast<int>(proto::Error::kBadGain));
+    assert_int_equal(nack_code(a, friction_block(1, 30000, 0.01)), static_cast<int>(proto::Error::kBadGain));
     assert_int_equal(nack_code(a, friction_block(1, 1, 0)), static_cast<int>(proto::Error::kBadGain));
     assert_int_equal(nack_code(a, friction_block(2, 1, 0.01)), static_cast<int>(proto::Error::kBadValue));
     assert_true(acked(a, friction_block(0, 0, 0)));
@@ -214,11 +215,28 @@ void test_friction_and_fourier_items(void**) {
     assert_true(acked(a, block(proto::MsgType::kTrajectory, harmonic, {1, raw(1), 0, 0, 0, 0, 0})));
 }
 
+// A scalar finer than the wire's (Q11.20, the iiwa14 and omni3 format)
+// refuses a value beyond its range whole (0x41) instead of clamping it, and
+// takes one inside.
+void test_values_beyond_the_format_refused(void**) {
+    using S = fx::Fixed<20>;
+    const model::ChainParams<S, 3> p =
+        model::convert_params<S>(test::robot<3>("omni3"), [](double v) { return test::from_d<S>(v); });
+    Application<S, 3> a(p, 1000, 3);
+    const uint8_t kp = proto::config::Kp::kKind;
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, kp, raws({100, 2048.5, 100}))),
+                     static_cast<int>(proto::Error::kBadValue));
+    assert_int_equal(nack_code(a, block(proto::MsgType::kConfigure, kp, raws({100, 100, -2049}))),
+                     static_cast<int>(proto::Error::kBadValue));
+    assert_true(acked(a, block(proto::MsgType::kConfigure, kp, raws({2047, 100, -2047}))));
+}
+
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_computed_torque_tracks),
         cmocka_unit_test(test_commands_validated),
         cmocka_unit_test(test_friction_and_fourier_items),
+        cmocka_unit_test(test_values_beyond_the_format_refused),
     };
     return cmocka_run_group_tests_name("app: application loop on the reference plant", tests, nullptr, nullptr);
 }

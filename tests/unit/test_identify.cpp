@@ -388,7 +388,7 @@ void test_fourier_and_friction_q16(void**) {
     g.band(0) = Q(0);
     assert_true(fm.configure(g) == control::ControlStatus::kInvalidModel);  // refused, unchanged
     g = f;
-    g.coulomb(0) = Q(400);  // 400 / 0.01 does not fit Q16.16 (< 32768)
+    g.coulomb(0) = Q(30000);  // 30000 / 0.01 does not fit Q16.16's slope format (< 2^21)
     assert_true(fm.configure(g) == control::ControlStatus::kInvalidModel);
     assert_true(fm.params().coulomb(0) == f.coulomb(0));
 }
