@@ -85,9 +85,11 @@ public:
     model::VecN<S, N> torque(const model::VecN<S, N>& qd) const {
         model::VecN<S, N> t;
         for (int i = 0; i < N; ++i) {
-            S c = fx::mul_as<S>(slope_[i], qd.coeff(i));
-            const S lim = f_.coulomb.coeff(i);
-            if (c > lim) c = lim;
+            // Outside the band the Coulomb term is +-coulomb: the slope times
+            // a fast qd would leave the scalar's range (and flag it).
+            const S v = qd.coeff(i), band = f_.band.coeff(i), lim = f_.coulomb.coeff(i);
+            S c = v >= band ? lim : (v <= S(-band) ? S(-lim) : fx::mul_as<S>(slope_[i], v));
+            if (c > lim) c = lim;  // the slope's rounding
             if (c < -lim) c = S(-lim);
             t.coeffRef(i) = f_.viscous.coeff(i) * qd.coeff(i) + c + f_.offset.coeff(i);
         }

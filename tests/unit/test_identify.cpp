@@ -391,6 +391,22 @@ void test_fourier_and_friction_q16(void**) {
     g.coulomb(0) = Q(30000);  // 30000 / 0.01 does not fit Q16.16's slope format (< 2^21)
     assert_true(fm.configure(g) == control::ControlStatus::kInvalidModel);
     assert_true(fm.params().coulomb(0) == f.coulomb(0));
+
+    // Q11.20 (iiwa14's format) under pass 2's narrow band: a slope of 6,667 N m s/rad,
+    // beyond the scalar's 2048, and a fast joint: +-coulomb, nothing saturated.
+    using F = fx::Fixed<20>;
+    control::FrictionModel<F, 2> fine;
+    const control::JointFriction<F, 2> narrow{model::VecN<F, 2>(F::from_double(0.8), F::from_double(0.8)),
+                                              model::VecN<F, 2>(F(2), F(2)), model::VecN<F, 2>(F(0), F(0)),
+                                              model::VecN<F, 2>(F::from_double(0.0003), F::from_double(0.0003))};
+    assert_true(fine.configure(narrow) == control::ControlStatus::kOk);
+    fx::clear_status();
+    const F half = F::from_double(0.00015);  // about half the band: about half coulomb
+    const model::VecN<F, 2> tf = fine.torque(model::VecN<F, 2>(F(4), half));
+    assert_true(fx::status() == 0);
+    assert_true(std::fabs(tf(0).to_double() - (0.8 * 4 + 2)) < 1e-5);
+    const double want = narrow.viscous(1).to_double() * half.to_double() + 2 * half.to_double() / narrow.band(1).to_double();
+    assert_true(std::fabs(tf(1).to_double() - want) < 1e-5);
 }
 
 }  // namespace
