@@ -403,8 +403,9 @@ private:
         throw std::runtime_error("reference.profile '" + p + "' unknown");
     }
     void move_limits(const scenario::MoveLimits& l, trj::MoveLimits& out) const {
-        // Absent limits: generous defaults (the duration sets the pace).
-        const scenario::Gain dv{{100}}, da{{1000}}, dj{{10000}};
+        // Absent limits: generous defaults (the duration sets the pace), each
+        // inside the narrowest number format's range (Q11.20 holds +-2048).
+        const scenario::Gain dv{{100}}, da{{1000}}, dj{{2000}};
         joints(l.vmax ? *l.vmax : dv, out.vmax);
         joints(l.amax ? *l.amax : da, out.amax);
         joints(l.jmax ? *l.jmax : dj, out.jmax);

@@ -14,7 +14,7 @@ initial:
   q: [0,0.5,0.2]
 controller:
   kind: computed_torque
-  friction: {viscous: [0.00887821555, 0.0170057021, 0.0058007982], coulomb: [0.00500664117, 0.00799959002, 0.00400016903], offset: [-4.24670936e-07, -9.40104648e-06, 1.24258815e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
+  friction: {viscous: [0.00887891083, 0.0170060219, 0.00580083657], coulomb: [0.00500678542, 0.00799926388, 0.0039999753], offset: [-3.02677818e-07, -9.1499963e-06, 1.45354926e-07], band: 0.0003}  # pass 1's identified friction: make identify-seeds rewrites this line
   wn: 20
   zeta: 1
 reference:
