@@ -219,6 +219,7 @@ help:
 	@echo "make figures   key figures of $(OUT)/ into docs/figures/ (after make run)"
 	@echo "make pil [BOARD=mps2-an385|netduino2]  every host/scenarios/*.yaml through PIL (the image in QEMU) on each board, tau_raw compared with SIL"
 	@echo "make hil-bench [BOARD=netduino2]  HIL figures: two scenarios in real time against QEMU at 1000/500/250 Hz (docs/hil.md)"
+	@echo "make qemu-uart-rate [BOARD=netduino2]  bytes per second QEMU's UART takes from the host (docs/hil.md)"
 	@echo "make bench-target  instructions per control tick in QEMU per controller x robot x build -> $(BUILD)/bench/target.json"
 	@echo "make bench-traj-target  instructions of a 7-joint plan from any state and of its sampling on the M3 (QEMU)"
 	@echo "make debug-target [BOARD=netduino2] ROBOT=rrr3 [SCENARIO=file.yaml]  QEMU halted with a gdb server on :1234 (README)"
@@ -453,6 +454,12 @@ pil: $(TAUQ) $(CONTROL_ELFS) $(NETDUINO2_ELFS)
 HIL_BOARD := $(or $(BOARD),mps2-an385)
 hil-bench: $(TAUQ) $(CONTROL_ELFS) $(NETDUINO2_ELFS)
 	@/usr/bin/python3 tests/target/hil_bench.py $(CURDIR)/$(TAUQ) $(OUT)/hil-bench/$(HIL_BOARD) --board $(HIL_BOARD)
+
+# The ceiling of HIL's host -> firmware stream: what QEMU's UART model takes
+# from a pty per second on this machine now (docs/hil.md).
+.PHONY: qemu-uart-rate
+qemu-uart-rate: $(TARGET_DIR)/rrr3/tauq-fw.elf $(NETDUINO2_DIR)/rrr3/tauq-fw.elf
+	@/usr/bin/python3 tests/target/qemu_uart_rate.py $(BUILD)/target/$(HIL_BOARD)/rrr3/tauq-fw.elf --board $(HIL_BOARD)
 
 # QEMU halted with a gdb server on localhost:1234. With SCENARIO, `tauq pil`
 # drives the image once gdb continues; without, UART0 is on stdio and

@@ -18,6 +18,11 @@
 namespace tauq::runner {
 namespace {
 
+// The plant loop's SCHED_FIFO priority, and QEMU's below it: the emulated
+// board gets a CPU as a real one has its own, without delaying the plant.
+constexpr int kPlantPriority = 80;
+constexpr int kQemuPriority = 70;
+
 // SCHED_FIFO for this thread while it lives (the previous policy after), a
 // 1 ns timer slack (sleeps end on time) and the memory locked; `granted` says
 // whether the kernel allowed the priority.
@@ -29,7 +34,7 @@ public:
         old_policy_ = ::sched_getscheduler(0);
         ::sched_getparam(0, &old_param_);
         sched_param p{};
-        p.sched_priority = 80;
+        p.sched_priority = kPlantPriority;
         granted_ = ::sched_setscheduler(0, SCHED_FIFO, &p) == 0;
         if (!granted_) {
             why_ = std::strerror(errno);
@@ -77,6 +82,7 @@ RunResult run_hil(const scenario::Scenario& sc, const HilOptions& o, void (*prog
         qo.machine = o.board->machine;
         qo.image = o.image;
         qo.pty = true;
+        qo.fifo_priority = o.sched_fifo ? kQemuPriority : 0;
         qemu = std::make_unique<QemuProcess>(qo);
         device = qemu->pty();
     }

@@ -13,6 +13,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
@@ -94,6 +95,11 @@ QemuProcess::QemuProcess(const QemuOptions& o) {
         ::dup2(in, 0);
         ::dup2(out, 1);
         ::dup2(out, 2);
+        if (o.fifo_priority > 0) {
+            sched_param sp{};
+            sp.sched_priority = o.fifo_priority;
+            (void)::sched_setscheduler(0, SCHED_FIFO, &sp);
+        }
         std::vector<char*> argv;
         for (std::string& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);

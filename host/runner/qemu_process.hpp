@@ -30,6 +30,10 @@ struct QemuOptions {
     bool gdb = false;           // -s -S: halted, gdb server on :1234
     double connect_timeout_s = 5;
     bool pty = false;           // HIL: no -icount, the UART on a pty (read and write it through pty())
+    // HIL: QEMU's threads at this SCHED_FIFO priority (0: the normal policy;
+    // refused silently where not allowed). Its UART takes one byte per main-loop
+    // wake-up, and on a loaded host each wake-up otherwise waits for a CPU.
+    int fifo_priority = 0;
     // Wait (at most ready_timeout_s) for the image's one 0x00 saying its UART
     // receives (TargetBoard::announces_ready), and consume it.
     bool wait_ready_byte = false;

@@ -16,6 +16,8 @@ import re
 import subprocess
 import sys
 
+import qemu_uart_rate
+
 SCENARIOS = ["rrr3_js_full", "iiwa14_os_circle_trap"]
 RATES = [1000, 500, 250]
 METRICS = ["error", "overshoot", "settling", "torque"]
@@ -58,6 +60,8 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     os.makedirs(out, exist_ok=True)
     load_before = open("/proc/loadavg").read().split()[:3]
+    image = os.path.join(root, "build", "target", board, "rrr3", "tauq-fw.elf")
+    uart_rate = qemu_uart_rate.measure(image, board, 5, qemu_uart_rate.fifo_permitted())
     rows, side, budgets = [], [], {}
     for name in scenarios:
         text = open(os.path.join(root, "host", "scenarios", name + ".yaml")).read()
@@ -102,7 +106,9 @@ def main():
     load_after = open("/proc/loadavg").read().split()[:3]
     lines = ["# HIL bench (make hil-bench)", "",
              "QEMU %s without -icount, UART on a pty, host-paced at %s baud. Load average before %s, "
-             "after %s (%d CPUs)." % (board, baud, " ".join(load_before), " ".join(load_after), os.cpu_count()), "",
+             "after %s (%d CPUs). QEMU's UART took %.1f kB/s from the host before the runs "
+             "(tests/target/qemu_uart_rate.py, rrr3's image): a SENSOR stream above that queues in the pty." % (
+                 board, baud, " ".join(load_before), " ".join(load_after), os.cpu_count(), uart_rate / 1000), "",
              "| scenario | Hz | exit | frames lost to fw / to host | periods missed / ticks late / ticks without a "
              "new sample | ACTUATOR late | deadline fault | host period error p50/p99/max µs | round trip "
              "p50/p99/max µs | samples ticked / superseded / stale answers | faults |",
@@ -110,12 +116,13 @@ def main():
     lines += ["", "## HIL vs SIL metrics", "", "| scenario | Hz | metric | HIL | SIL | HIL - SIL |",
               "|---|---|---|---|---|---|"] + side
     lines += ["", "## Link budget (worst-case wire bytes per control period)", "",
-              "| joints | Hz | SENSOR B | ACTUATOR + TELEMETRY B | baud needed | capacity at %s baud B |" % baud,
-              "|---|---|---|---|---|---|"]
+              "| joints | Hz | SENSOR B | ACTUATOR + TELEMETRY B | baud needed | capacity at %s baud B "
+              "| SENSOR stream kB/s | QEMU's UART kB/s |" % baud,
+              "|---|---|---|---|---|---|---|---|"]
     for (dof, rate), b in sorted(budgets.items()):
-        lines.append("| %d | %d | %d | %d | %d | %.1f |" % (dof, rate, b["to_firmware_bytes_per_tick"],
-                                                          b["to_host_bytes_per_tick"], b["baud_needed"],
-                                                          b["capacity_bytes_per_tick"]))
+        lines.append("| %d | %d | %d | %d | %d | %.1f | %.1f | %.1f |" % (
+            dof, rate, b["to_firmware_bytes_per_tick"], b["to_host_bytes_per_tick"], b["baud_needed"],
+            b["capacity_bytes_per_tick"], b["to_firmware_bytes_per_tick"] * rate / 1000, uart_rate / 1000))
     open(os.path.join(out, "report.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
