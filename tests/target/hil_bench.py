@@ -61,7 +61,11 @@ def main():
     os.makedirs(out, exist_ok=True)
     load_before = open("/proc/loadavg").read().split()[:3]
     image = os.path.join(root, "build", "target", board, "rrr3", "tauq-fw.elf")
-    uart_rate = qemu_uart_rate.measure(image, board, 5, qemu_uart_rate.fifo_permitted())
+    try:
+        uart_rate = qemu_uart_rate.measure(image, board, 5, qemu_uart_rate.fifo_permitted())
+    except SystemExit as e:  # the probe's own message, and the bench goes on
+        print(e, file=sys.stderr)
+        uart_rate = float("nan")
     rows, side, budgets = [], [], {}
     for name in scenarios:
         text = open(os.path.join(root, "host", "scenarios", name + ".yaml")).read()

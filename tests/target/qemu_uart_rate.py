@@ -60,6 +60,7 @@ def measure(image, board, seconds, fifo=True):
             sys.exit("qemu_uart_rate: QEMU did not report its pty")
         fd = os.open(m.group(1), os.O_RDWR | os.O_NONBLOCK | os.O_NOCTTY)
         tty.setraw(fd)
+        time.sleep(1.0)  # the image's start-up: bytes before it enables receive are dropped
         block = b"\0" * 256
         counting, sent, start = False, 0, time.monotonic()
         while not counting or time.monotonic() - start < seconds:
@@ -81,7 +82,8 @@ def measure(image, board, seconds, fifo=True):
                 # The pty is full: from here on it takes exactly what QEMU drains.
                 counting, start = True, time.monotonic()
             elif not counting and time.monotonic() - start > 10:
-                sys.exit("qemu_uart_rate: the pty never filled in 10 s")
+                sys.exit("qemu_uart_rate: the pty never filled in 10 s: QEMU took every byte at once "
+                         "(its UART drops bytes while the guest has receive disabled)")
         return sent / (time.monotonic() - start)
     finally:
         qemu.kill()
