@@ -54,7 +54,6 @@ struct tauq::model::BoundParams<tauq::robots::TAUQ_ROBOT::FixedScalar, tauq::rob
 #include "app/control_loop.hpp"
 #include "app/robot_id.hpp"
 #include "cortex-m/lockstep.hpp"
-#include "model/params_convert.hpp"
 #include "proto/endpoint.hpp"
 #include "tauq/hal/hal.hpp"
 #ifdef TAUQ_BENCH
