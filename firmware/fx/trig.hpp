@@ -1,9 +1,12 @@
 // sin, cos, atan2 and angle wrap for Fixed<F>, integer arithmetic only.
 //
 // Angles go to a 32-bit binary angle (2^32 = one turn) so that wrap-around is
-// the integer's own modulo; sin comes from a quarter-wave table in Q30 with
-// linear interpolation, atan from a table on [0, 1] plus octant symmetry.
-// Accuracy for Q16.16 (measured, docs/fixed-point.md): about 1 LSB.
+// the integer's own modulo; sin comes from a quarter-wave table in Q30,
+// interpolated linearly (error h^2/8 = 4.7e-6) in formats where that is under
+// half an LSB (Q16.16: 0.31), else by a second-order Taylor step from the
+// node with the same table's cos as the derivative (h^3/6 = 3.9e-8, Q11.20:
+// 0.04 LSB); atan from a table on [0, 1] plus octant symmetry.
+// Accuracy (measured, docs/fixed-point.md): Q16.16 0.81 LSB, Q11.20 0.54.
 #pragma once
 
 #include <cstdint>
@@ -28,12 +31,45 @@ constexpr int32_t lookup_q30(const int32_t* table, uint32_t pos_q30) {
     return a + static_cast<int32_t>((int64_t{table[i + 1] - a} * frac) >> kFracShift);
 }
 
-// sin of a binary angle, in Q30.
+// The linear interpolation's error bound h^2/8 in Q30, h = (pi/2) / 2^kTableBits
+// (5053 for 256 intervals): (pi 2^22)^2 = pi^2 2^44, and h^2/8 2^30 = pi^2 2^(25 - 2 kTableBits).
+constexpr int64_t kLinearErrorQ30 = ((kPiQ30 >> 8) * (kPiQ30 >> 8)) >> (44 - 25 + 2 * tables::kTableBits);
+
+// Whether Q-F needs more than the linear interpolation: its error above half an LSB.
+template <int F>
+constexpr bool kSinQuadratic = (kLinearErrorQ30 << F) > (int64_t{1} << 29);
+
+// One table interval in radians, Q32: (pi/2) 2^(32 - kTableBits) = pi 2^(31 - kTableBits).
+constexpr uint32_t kStepQ32 = static_cast<uint32_t>(round_shift(tables::kPiQ61, 30 + tables::kTableBits));
+
+// sin at a Q30 position in [0, 2^30] of the quarter wave, by
+// sin(x_i + d) = s_i + d (c_i - s_i d / 2) + O(d^3/6), c_i = cos(x_i) = the
+// table's mirror entry. Every term is non-negative in the first quadrant
+// (c_i - s_i d/2 >= sin h - h/2 > 0), so the products are unsigned 32x32 -> 64
+// whose high words are the Q30 results (truncated: < 3e-9 in all).
+constexpr int32_t sin_quadratic_q30(uint32_t pos_q30) {
+    const uint32_t i = pos_q30 >> kFracShift;
+    const uint32_t frac = pos_q30 & ((uint32_t{1} << kFracShift) - 1);
+    const int32_t s = tables::kSinQ30[i];
+    if (frac == 0) return s;  // also covers the last entry
+    const uint32_t c = static_cast<uint32_t>(tables::kSinQ30[(1u << tables::kTableBits) - i]);
+    const uint32_t d = static_cast<uint32_t>((uint64_t{frac << (32 - kFracShift)} * kStepQ32) >> 32);  // rad, Q32
+    const uint32_t half_sd = static_cast<uint32_t>((uint64_t{static_cast<uint32_t>(s)} * d) >> 33);  // s d / 2, Q30
+    return s + static_cast<int32_t>((uint64_t{d} * (c - half_sd)) >> 32);
+}
+
+// sin of a binary angle, in Q30, for Q-F (linear or second-order, above).
+template <int F>
 constexpr int32_t sin_bam_q30(uint32_t bam) {
     const uint32_t quadrant = bam >> 30;
     uint32_t pos = bam & 0x3FFFFFFFu;
     if (quadrant & 1u) pos = (uint32_t{1} << 30) - pos;  // mirror: sin(pi/2 + a) = sin(pi/2 - a)
-    const int32_t v = lookup_q30(tables::kSinQ30, pos);
+    int32_t v;
+    if constexpr (kSinQuadratic<F>) {
+        v = sin_quadratic_q30(pos);
+    } else {
+        v = lookup_q30(tables::kSinQ30, pos);
+    }
     return quadrant & 2u ? -v : v;
 }
 
@@ -60,12 +96,12 @@ TAUQ_FX_INLINE constexpr uint32_t to_binary_angle(Fixed<F> x) {
 
 template <int F>
 constexpr Fixed<F> sin(Fixed<F> x) {
-    return detail::from_q30<F>(detail::sin_bam_q30(to_binary_angle(x)));
+    return detail::from_q30<F>(detail::sin_bam_q30<F>(to_binary_angle(x)));
 }
 
 template <int F>
 constexpr Fixed<F> cos(Fixed<F> x) {
-    return detail::from_q30<F>(detail::sin_bam_q30(to_binary_angle(x) + (uint32_t{1} << 30)));
+    return detail::from_q30<F>(detail::sin_bam_q30<F>(to_binary_angle(x) + (uint32_t{1} << 30)));
 }
 
 template <int F>
@@ -78,8 +114,8 @@ struct SinCos {
 // cost about as much as the two rounding steps around the table lookups).
 template <int F>
 TAUQ_FX_INLINE constexpr SinCos<F> sincos_bam(uint32_t bam) {
-    return {detail::from_q30<F>(detail::sin_bam_q30(bam)),
-            detail::from_q30<F>(detail::sin_bam_q30(bam + (uint32_t{1} << 30)))};
+    return {detail::from_q30<F>(detail::sin_bam_q30<F>(bam)),
+            detail::from_q30<F>(detail::sin_bam_q30<F>(bam + (uint32_t{1} << 30)))};
 }
 
 // Both at the cost of one angle conversion.

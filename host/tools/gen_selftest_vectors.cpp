@@ -96,6 +96,19 @@ int main(int argc, char** argv) {
     }
     std::fprintf(out, "};\n");
 
+    // Q11.20 (iiwa14, omni3): the second-order interpolation, 0.54 LSB.
+    const long double angles_q20[] = {0, kPi / 2, -kPi / 2, kPi, -kPi, 2 * kPi, kPi / 4, -3 * kPi / 4, 1, -2.5L,
+                                      0.123456L, 100, -1000, 2000.5L};
+    std::fprintf(out, "constexpr TrigCase kTrigQ20[] = {\n");
+    for (long double a : angles_q20) {
+        const long double one = 1 << 20;
+        const int32_t x = to_raw(a * one).raw;
+        const long double xq = x / one;
+        std::fprintf(out, "    {%ld, %ld, %ld},\n", static_cast<long>(x), static_cast<long>(to_raw(std::sin(xq) * one).raw),
+                     static_cast<long>(to_raw(std::cos(xq) * one).raw));
+    }
+    std::fprintf(out, "};\n");
+
     const long double yx[][2] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}, {1, 1}, {-1, -1}, {1e-4L, -1}, {-1e-4L, -1},
                                  {3, 4}, {-5, 12}, {200, -0.001L}, {0.5L, 0.25L}};
     std::fprintf(out, "constexpr Atan2Case kAtan2[] = {\n");

@@ -20,6 +20,9 @@ constexpr long double kLsb = 1.0L / 65536;
 
 inline long double value(q16 x) { return static_cast<long double>(x.raw()) * kLsb; }
 
+template <int F>
+long double value(fx::Fixed<F> x) { return std::ldexp(static_cast<long double>(x.raw()), -F); }
+
 // Error statistics in LSB of the result format.
 struct ErrorStats {
     long double max_abs = 0;
@@ -39,34 +42,54 @@ struct ErrorStats {
     long double rms() const { return count ? std::sqrt(sum_sq / count) : 0; }
 };
 
-// Every 7th raw angle over [-4pi, 4pi] (past one wrap each way), plus the
-// exact quadrant points: Q16 angles near +-pi/2, +-pi.
-template <typename Fn>
+// Every 7th raw Q16.16 angle over [-4pi, 4pi] (past one wrap each way; in
+// Q-F every 7 * 2^(F-16)th, the same 235k samples), plus the exact quadrant
+// points: angles near +-pi/2, +-pi.
+template <int F, typename Fn>
 void for_each_angle(Fn fn) {
-    const int32_t lim = static_cast<int32_t>(4 * kPi * 65536);
-    for (int32_t r = -lim; r <= lim; r += 7) fn(q16::from_raw(r));
+    const long double one = std::ldexp(1.0L, F);
+    const int32_t lim = static_cast<int32_t>(4 * kPi * one);
+    const int32_t step = F >= 16 ? 7 << (F - 16) : 7;
+    for (int32_t r = -lim; r <= lim; r += step) fn(fx::Fixed<F>::from_raw(r));
     for (long double k : {-2.0L, -1.0L, -0.5L, 0.0L, 0.5L, 1.0L, 2.0L})
-        for (int d = -3; d <= 3; ++d) fn(q16::from_raw(static_cast<int32_t>(std::lround(k * kPi * 65536)) + d));
+        for (int d = -3; d <= 3; ++d) fn(fx::Fixed<F>::from_raw(static_cast<int32_t>(std::lround(k * kPi * one)) + d));
 }
 
-inline ErrorStats sweep_sin() {
+// In LSB of Q-F.
+template <int F = 16>
+ErrorStats sweep_sin() {
     ErrorStats s;
-    for_each_angle([&](q16 x) { s.add((value(fx::sin(x)) - std::sin(value(x))) / kLsb, x.raw()); });
+    for_each_angle<F>([&](fx::Fixed<F> x) { s.add(std::ldexp(value(fx::sin(x)) - std::sin(value(x)), F), x.raw()); });
     return s;
 }
 
-inline ErrorStats sweep_cos() {
+template <int F = 16>
+ErrorStats sweep_cos() {
     ErrorStats s;
-    for_each_angle([&](q16 x) { s.add((value(fx::cos(x)) - std::cos(value(x))) / kLsb, x.raw()); });
+    for_each_angle<F>([&](fx::Fixed<F> x) { s.add(std::ldexp(value(fx::cos(x)) - std::cos(value(x)), F), x.raw()); });
+    return s;
+}
+
+// sincos against both, the worse of the two per angle.
+template <int F = 16>
+ErrorStats sweep_sincos() {
+    ErrorStats s;
+    for_each_angle<F>([&](fx::Fixed<F> x) {
+        const auto sc = fx::sincos(x);
+        const long double es = std::ldexp(value(sc.sin) - std::sin(value(x)), F);
+        const long double ec = std::ldexp(value(sc.cos) - std::cos(value(x)), F);
+        s.add(std::fabs(es) > std::fabs(ec) ? es : ec, x.raw());
+    });
     return s;
 }
 
 // Large angles too: the binary-angle conversion must keep its accuracy.
-inline ErrorStats sweep_sin_large() {
+template <int F = 16>
+ErrorStats sweep_sin_large() {
     ErrorStats s;
     for (int32_t r = INT32_MIN + 12345; r < INT32_MAX - 1000003; r += 1000003) {
-        const q16 x = q16::from_raw(r);
-        s.add((value(fx::sin(x)) - std::sin(value(x))) / kLsb, r);
+        const fx::Fixed<F> x = fx::Fixed<F>::from_raw(r);
+        s.add(std::ldexp(value(fx::sin(x)) - std::sin(value(x)), F), r);
     }
     return s;
 }

@@ -1,5 +1,8 @@
 // sin, cos, atan2, sqrt, wrap_angle (Q16.16) against long double, over dense
-// sweeps; bounds are the targets (sin/cos 2 LSB, sqrt 1, atan2 4).
+// sweeps; bounds are the targets (sqrt 1 LSB, atan2 4) or, for sin
+// and cos, the measured error (docs/fixed-point.md): Q16.16's linear
+// interpolation 0.81 LSB, Q11.20's second-order step 0.54 (its linear
+// interpolation was 5.3).
 #include <cmath>
 
 #include "support/cmocka.hpp"
@@ -12,12 +15,21 @@ namespace fx = tauq::fx;
 
 void assert_bound(const char* what, const ErrorStats& s, long double bound) {
     print_message("%s: %lld samples, max %.3Lf LSB, rms %.3Lf LSB\n", what, s.count, s.max_abs, s.rms());
-    if (s.max_abs > bound) fail_msg("%s: max error %.3Lf LSB at raw %d exceeds %.1Lf", what, s.max_abs, s.worst_input, bound);
+    if (s.max_abs > bound) fail_msg("%s: max error %.3Lf LSB at raw %d exceeds %.2Lf", what, s.max_abs, s.worst_input, bound);
 }
 
-void test_sin_full_circle(void**) { assert_bound("sin", sweep_sin(), 2); }
-void test_cos_full_circle(void**) { assert_bound("cos", sweep_cos(), 2); }
-void test_sin_large_angles(void**) { assert_bound("sin large", sweep_sin_large(), 2); }
+void test_sin_full_circle(void**) { assert_bound("sin", sweep_sin(), 0.85); }
+void test_cos_full_circle(void**) { assert_bound("cos", sweep_cos(), 0.85); }
+void test_sincos_full_circle(void**) { assert_bound("sincos", sweep_sincos(), 0.85); }
+void test_sin_large_angles(void**) { assert_bound("sin large", sweep_sin_large(), 0.9); }
+
+// Q11.20 (iiwa14, omni3): 0.5 LSB of the final rounding + the step's h^3/6 = 0.04.
+void test_sin_q20(void**) { assert_bound("sin Q11.20", sweep_sin<20>(), 0.55); }
+void test_cos_q20(void**) { assert_bound("cos Q11.20", sweep_cos<20>(), 0.55); }
+void test_sincos_q20(void**) { assert_bound("sincos Q11.20", sweep_sincos<20>(), 0.55); }
+// Beyond a few turns the binary angle's constant 2^33/(2 pi), held to 31
+// bits (relative 3.7e-10), adds up to 0.8 LSB at 2048 rad.
+void test_sin_large_q20(void**) { assert_bound("sin large Q11.20", sweep_sin_large<20>(), 0.75); }
 void test_atan2(void**) { assert_bound("atan2", sweep_atan2(), 4); }
 void test_sqrt(void**) { assert_bound("sqrt", sweep_sqrt(), 1); }
 void test_wrap(void**) { assert_bound("wrap", sweep_wrap(), 1); }
@@ -36,6 +48,25 @@ void test_quadrant_points_exact(void**) {
     const auto sc = fx::sincos(-half_pi);
     assert_int_equal(sc.sin.raw(), fx::sin(-half_pi).raw());
     assert_int_equal(sc.cos.raw(), fx::cos(-half_pi).raw());
+}
+
+void test_quadrant_points_exact_q20(void**) {
+    using q20 = fx::Fixed<20>;
+    const q20 half_pi = q20::from_raw(1647099);  // round(pi/2 * 2^20)
+    const q20 pi = q20::from_raw(3294199);
+    const int32_t one = 1 << 20;
+    assert_int_equal(fx::sin(q20(0)).raw(), 0);
+    assert_int_equal(fx::cos(q20(0)).raw(), one);
+    assert_int_equal(fx::sin(half_pi).raw(), one);
+    assert_int_equal(fx::sin(-half_pi).raw(), -one);
+    assert_int_equal(fx::cos(pi).raw(), -one);
+    assert_int_equal(fx::cos(-pi).raw(), -one);
+    // cos(round(pi/2)) = pi/2 - 1647099 2^-20 = 0.33 LSB, sin(round(pi)) = -0.34 LSB: both round to 0.
+    assert_int_equal(fx::cos(-half_pi).raw(), 0);
+    assert_int_equal(fx::sin(pi).raw(), 0);
+    const auto sc = fx::sincos(-half_pi);
+    assert_int_equal(sc.sin.raw(), -one);
+    assert_int_equal(sc.cos.raw(), 0);
 }
 
 void test_atan2_axes_and_range(void**) {
@@ -129,7 +160,10 @@ void test_sqrt_rounded_exactly(void**) {
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sin_full_circle),   cmocka_unit_test(test_cos_full_circle),
-        cmocka_unit_test(test_sin_large_angles),  cmocka_unit_test(test_atan2),
+        cmocka_unit_test(test_sincos_full_circle), cmocka_unit_test(test_sin_large_angles),
+        cmocka_unit_test(test_sin_q20),           cmocka_unit_test(test_cos_q20),
+        cmocka_unit_test(test_sincos_q20),        cmocka_unit_test(test_sin_large_q20),
+        cmocka_unit_test(test_quadrant_points_exact_q20), cmocka_unit_test(test_atan2),
         cmocka_unit_test(test_sqrt),              cmocka_unit_test(test_wrap),
         cmocka_unit_test(test_quadrant_points_exact), cmocka_unit_test(test_atan2_axes_and_range),
         cmocka_unit_test(test_sqrt_domain),       cmocka_unit_test(test_wrap_interval),

@@ -63,13 +63,17 @@ void proof(const char* name, const model::ChainParams<double, N>& pd) {
     print_message("%s: RNEA rel. err p95 %.2e (Q16.16 %.2e), EE max %.2e m (Q16.16 %.2e), %u saturated\n", name,
                   fine95, coarse95, fine_ee, coarse_ee, fine.saturations);
     assert_int_equal(fine.saturations, 0);
-    // 4 more fraction bits, but sin/cos keep their table's interpolation error (4.7e-6, fx/trig.hpp),
-    // which now dominates: measured 2.4x (iiwa14) and 7.8x (omni3) on the torque, 6-7x on the EE.
-    if (!(fine95 < coarse95 / 2)) fail_msg("%s: p95 %.3g not below Q16.16's %.3g / 2", name, fine95, coarse95);
-    if (!(fine_ee < coarse_ee / 4)) fail_msg("%s: EE %.3g not below Q16.16's %.3g / 4", name, fine_ee, coarse_ee);
-    // The EE bound from the trig error: 4.7e-6 per rotation entry over the reach, per joint.
-    const double trig_bound = 4.7e-6 * N * model::range_bounds(pd).reach;
-    if (!(fine_ee < trig_bound)) fail_msg("%s: EE %.3g beyond the trig bound %.3g", name, fine_ee, trig_bound);
+    // 4 more fraction bits, and sin/cos to 0.54 LSB (fx/trig.hpp's second-order step; its linear
+    // interpolation, 4.7e-6 = 5 LSB, had held these to 2.4x (iiwa14's torque) and 6-7x (EE)):
+    // measured 16.8x (iiwa14) and 7.6x (omni3, unchanged: its parameters' rounding) on the torque,
+    // 19x and 16x on the EE.
+    if (!(fine95 < coarse95 / 4)) fail_msg("%s: p95 %.3g not below Q16.16's %.3g / 4", name, fine95, coarse95);
+    if (!(fine_ee < coarse_ee / 10)) fail_msg("%s: EE %.3g not below Q16.16's %.3g / 10", name, fine_ee, coarse_ee);
+    // First-order EE bound, per joint: its offset rounded (sqrt(3)/2 LSB) and the position sum's
+    // rounding (as much), and its rotation's entries (sin/cos 0.54 LSB, the product's 0.5) over the reach.
+    const double lsb = 1.0 / Fine::kOneRaw;
+    const double ee_bound = N * lsb * (std::sqrt(3.0) + 1.04 * model::range_bounds(pd).reach);
+    if (!(fine_ee < ee_bound)) fail_msg("%s: EE %.3g beyond the first-order bound %.3g", name, fine_ee, ee_bound);
     // The inverse-inertia estimate: M⁻¹'s largest entry over random poses and the limits' corners.
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> unit(0, 1);

@@ -14,8 +14,8 @@ void test_selftest_passes(void**) {
     const char* out = tauq::hal::mock::link_output();
     print_message("%s", out);
     assert_int_equal(r.failed, 0);
-    assert_int_equal(r.passed, 9);  // the fixed-point and model groups, and the trajectory group
-    assert_non_null(std::strstr(out, "self-test: 9 passed, 0 failed\n"));
+    assert_int_equal(r.passed, 10);  // the fixed-point (sin/cos in Q16.16 and Q11.20) and model groups, and the trajectory group
+    assert_non_null(std::strstr(out, "self-test: 10 passed, 0 failed\n"));
     assert_non_null(std::strstr(out, "traj Q16 (bit-exact vs host, 8 LSB vs double): ok"));
     assert_null(std::strstr(out, "FAIL"));
 }
