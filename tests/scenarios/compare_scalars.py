@@ -28,8 +28,8 @@ the tolerance, measured with the suite on 2026-12-21). final_ee_error_m keeps
 an absolute term of 20 um, because the robots still in Q16.16 (rrr3 with its
 9000 N·m, planar2 with 2000 N·m) end a few LSB (15 um each) from where
 double ends: rrr3_os_a 21.1 um against 2.7 um, rrr3_os_vlimit 19.3 against
-4.7; in Q11.20, iiwa14_clik_circle_cubic ends 4.8 um from its target against
-double's 0.66 um (sin/cos, fx/trig.hpp, resolve 4.7e-6: the next floor).
+4.7; in Q11.20, iiwa14_clik_circle_cubic ends 1.4 um from its target against
+double's 0.66 um (4.8 um before sin/cos's second-order step, fx/trig.hpp).
 Runs that are chaotic by design (seed 003's P controller at ten times the
 gains, which the seed calls a "chaotic rotation") are listed in CHAOTIC and
 only required to run; LIMIT_CYCLE names metrics that a fixed-point limit
