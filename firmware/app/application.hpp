@@ -244,6 +244,16 @@ private:
     bool powered() const { return state_ == State::kRun || state_ == State::kStopping; }
 
     // RUN: the reference, the controller, and the tracking checks.
+    // The measured state for the joint-space controllers, with q at the
+    // encoder's resolution where the format uses it and it is in range
+    // (control::p_term); made here, so the task-space ticks do not pay for it.
+    TAUQ_FX_INLINE control::JointState<S, N> joint_state() {
+        if constexpr (control::kFineJointError<S>) {
+            if (estimator_.q_fine(q_fine_)) return {q_, qd_, &q_fine_};
+        }
+        return {q_, qd_};
+    }
+
     control::TorqueCommand<S, N> run_control() {
         fx::clear_status();
         control::TorqueCommand<S, N> cmd;
@@ -260,7 +270,7 @@ private:
             e_task_ = sqrt(e.dot(e));
         } else {
             ref_ = reference_.sample(run_ticks_);
-            cmd = bank_.update({q_, qd_}, ref_);
+            cmd = bank_.update(joint_state(), ref_);
         }
         const bool arithmetic = (fx::status() & (fx::kSaturated | fx::kDivByZero)) != 0;
         supervisor_.check_tracking(ref_, q_, task, e_task_, arithmetic);
@@ -275,7 +285,7 @@ private:
         control::TorqueCommand<S, N> cmd;
         if (bank_.tracks_joints()) {
             ref_ = stop_ramp_.sample(stop_ticks_);
-            cmd = bank_.update_stopping({q_, qd_}, ref_);
+            cmd = bank_.update_stopping(joint_state(), ref_);
             supervisor_.check_stop(ref_, q_);
         } else {
             ref_ = control::JointReference<S, N>::hold(q_);
@@ -716,6 +726,8 @@ private:
     int32_t tau_raw_[N] = {};
     uint32_t saturated_ = 0;
     S e_task_{0};
+    // Last, so that it moves no other member's offset; written before it is read (joint_state()).
+    control::FineAngles<S, N> q_fine_;
 };
 
 }  // namespace tauq::app

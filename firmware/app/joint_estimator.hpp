@@ -8,12 +8,15 @@
 // In fixed point q and x are each one exact integer division (nothing is
 // carried from tick to tick), so a joint at rest reads exactly its encoder
 // position. Scales are integers because a 2^20-count encoder has 166886
-// counts per rad, more than Q16.16 holds.
+// counts per rad, more than Q16.16 holds. q_fine(): the same product
+// rounded to control::FineAngleT (Q4.27), which keeps a 2^24-count
+// encoder's 0.37 urad that Q11.20 (0.95 urad) and Q16.16 (15 urad) round away.
 #pragma once
 
 #include <cstdint>
 #include <type_traits>
 
+#include "control/types.hpp"
 #include "fx/generic.hpp"
 #include "model/spatial.hpp"
 
@@ -72,6 +75,25 @@ public:
         } else {
             return static_cast<S>(static_cast<double>(counts) * scale_);
         }
+    }
+
+    // The counts of a sample in the fine format (q at the encoder's
+    // resolution); false, and nothing written, beyond its range (+-16 rad or m).
+    // From the same fields (no more state): revolute, num = counts 2pi 2^28
+    // over den / 2^k = counts_per_rev 2; prismatic, num 2^k over den, k = 27 - F.
+    TAUQ_FX_INLINE bool fine(int32_t counts, control::FineAngleT<S>& out) const {
+        if constexpr (fx::kIsFixed<S>) {
+            constexpr int k = control::FineAngleT<S>::kFracBits - S::kFracBits;
+            const bool revolute = mul_ == kTwoPiQ28;
+            const int64_t num = int64_t{counts} * mul_ * (revolute ? 1 : int64_t{1} << k);
+            const int64_t r = shift_ >= 0 ? fx::detail::round_shift(num, revolute ? shift_ - k : shift_)
+                                          : fx::detail::div_round(num, revolute ? den_ >> k : den_);
+            if (r != static_cast<int32_t>(r)) return false;
+            out = control::FineAngleT<S>::from_raw(static_cast<int32_t>(r));
+        } else {
+            out = (*this)(counts);
+        }
+        return true;
     }
 
 private:
@@ -134,6 +156,14 @@ public:
     }
 
     const Vec& q() const { return q_; }
+    // q at the encoder's resolution (control::FineAngleT), from the last
+    // sample's counts; false if a joint is beyond that format's +-16 (outside
+    // every robot's limits: the controllers then use q).
+    bool q_fine(model::VecN<control::FineAngleT<S>, N>& out) const {
+        for (int i = 0; i < N; ++i)
+            if (!to_units_[i].fine(last_[i], out(i))) return false;
+        return true;
+    }
     const Vec& qd() const { return qd_; }
 
 private:

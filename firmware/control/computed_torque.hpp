@@ -55,7 +55,7 @@ public:
         const model::ChainParams<S, N>& p = *cfg_.model;
         model::VecN<S, N> y;
         for (int i = 0; i < N; ++i)
-            y(i) = r.qdd(i) + cfg_.kd(i) * (r.qd(i) - s.qd(i)) + cfg_.kp(i) * (r.q(i) - s.q(i));
+            y(i) = r.qdd(i) + cfg_.kd(i) * (r.qd(i) - s.qd(i)) + p_term(cfg_.kp, r.q, s, i);
         model::VecN<S, N> tau;
         // M y + C qd + g is the inverse dynamics at q'' = y: one RNEA pass, no
         // mass matrix (kGravityOnly: the same at q' = 0, which drops C qd).

@@ -36,7 +36,7 @@ public:
 
     TorqueCommand<S, N> update(const JointState<S, N>& s, const JointReference<S, N>& r) const {
         model::VecN<S, N> tau;
-        for (int i = 0; i < N; ++i) tau(i) = cfg_.kp(i) * (r.q(i) - s.q(i)) + cfg_.kd(i) * (r.qd(i) - s.qd(i));
+        for (int i = 0; i < N; ++i) tau(i) = p_term(cfg_.kp, r.q, s, i) + cfg_.kd(i) * (r.qd(i) - s.qd(i));
         if (cfg_.gravity_compensation) tau = tau + model::gravity(*cfg_.model, s.q);
         if (cfg_.friction != nullptr) tau = tau + cfg_.friction->torque(s.qd);
         return limit_torque(tau, cfg_.tau_max);

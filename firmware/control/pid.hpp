@@ -8,6 +8,9 @@
 //   tau = limit_torque(u, tau_max)                      (output clamp)
 //   I  <- clamp(I + ki dt e [+ kt dt (tau - u)], +-i_max)  after the output
 //
+// kp e is formed from the state's fine angle where the format has one
+// (control::p_term: a 2^24-count encoder's resolution); I integrates e.
+//
 // tau_f: the friction model's torque at the reference velocity, when one
 // is given (control/friction.hpp): a feedforward, free of measurement noise.
 //
@@ -171,8 +174,14 @@ public:
         const Vec ff = cfg_.friction != nullptr ? cfg_.friction->torque(r.qd) : Vec::Zero().eval();
         for (int i = 0; i < N; ++i) {
             v_(i) = a_(i) * v_(i) + b_(i) * (s.q(i) - q_prev_(i));
-            e_(i) = r.q(i) - s.q(i);
-            u(i) = cfg_.kp(i) * e_(i) + integ_[i].get() - cfg_.kd(i) * v_(i) + cfg_.ff_vel(i) * r.qd(i) +
+            e_(i) = r.q(i) - s.q(i);  // the integrator's; K_P's from the fine angle where there is one
+            S p;
+            if constexpr (kFineJointError<S>) {
+                p = p_term(cfg_.kp, r.q, s, i);
+            } else {
+                p = cfg_.kp(i) * e_(i);
+            }
+            u(i) = p + integ_[i].get() - cfg_.kd(i) * v_(i) + cfg_.ff_vel(i) * r.qd(i) +
                    cfg_.ff_acc(i) * r.qdd(i) + r.tau(i) + ff(i);
         }
         q_prev_ = s.q;
