@@ -429,6 +429,9 @@ private:
         for (int i = 0; i < N; ++i) scale[i] = {x.v[i], scale_[i].revolute};
         if (estimator_.configure(scale, cutoff_, rate_) != EstimatorStatus::kOk) return proto::Error::kBadValue;
         for (int i = 0; i < N; ++i) scale_[i] = scale[i];
+        // Not an encoder jump: the first sample in the new scale restarts the monitors
+        // (a 2^22-count encoder at 0.6 rad read 2.4 rad in the default 2^20 scale).
+        supervisor_.forget_sensors();
         return proto::Error::kNone;
     }
     proto::Error apply(const proto::config::Sensors& x) {

@@ -85,6 +85,9 @@ public:
     const SupervisorLimits<S, N>& limits() const { return limits_; }
     uint16_t latched() const { return latched_; }
     void latch(uint16_t bits) { latched_ = static_cast<uint16_t>(latched_ | bits); }
+    // The encoders' scale changed: the last sample's q is in the old one, so
+    // the next sample starts the jump and stuck monitors afresh.
+    void forget_sensors() { primed_ = false; }
     // RESET: the faults and the monitors' history go.
     void clear() {
         latched_ = 0;

@@ -109,6 +109,37 @@ void run_computed_torque(double& worst, double& final_err) {
     hal::sil::bind(nullptr);
 }
 
+// A finer encoder configured after the first sample (as tauq sil does): the
+// sample before read 0.79 rad as 3.14 in the default 2^20 scale, which is no
+// encoder jump (it latched one before Supervisor::forget_sensors()).
+template <typename S>
+void finer_encoder_configured(int32_t counts_per_rev) {
+    const model::ChainParams<double, 3> pd = test::robot<3>("rrr3");
+    const model::ChainParams<S, 3> p = model::convert_params<S>(pd, [](double v) { return test::from_d<S>(v); });
+    plant::PlantOptions opts;
+    opts.counts_per_rev = counts_per_rev;
+    plant::ReferencePlant plant(plant::load_chain("plant/robots/rrr3.urdf"), opts);
+    plant.reset(kQ0);
+    plant::PlantBackend backend(plant);
+    hal::sil::bind(&backend);
+    Application<S, 3> a(p, 1000, 3);
+    a.tick();
+    assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Encoders::kKind),
+                               {counts_per_rev, counts_per_rev, counts_per_rev})));
+    for (int k = 0; k < 5; ++k) {
+        a.tick();
+        backend.tick();
+    }
+    assert_int_equal(a.faults(), 0);
+    assert_true(std::fabs(test::to_d(a.q()(1)) - kQ0[1]) < 1e-4);
+    hal::sil::bind(nullptr);
+}
+
+void test_finer_encoder_no_jump(void**) {
+    finer_encoder_configured<double>(1 << 24);
+    finer_encoder_configured<q16>(1 << 22);
+}
+
 void test_computed_torque_tracks(void**) {
     double wd, fd, wf, ff;
     run_computed_torque<double>(wd, fd);
@@ -234,6 +265,7 @@ void test_values_beyond_the_format_refused(void**) {
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_computed_torque_tracks),
+        cmocka_unit_test(test_finer_encoder_no_jump),
         cmocka_unit_test(test_commands_validated),
         cmocka_unit_test(test_friction_and_fourier_items),
         cmocka_unit_test(test_values_beyond_the_format_refused),
