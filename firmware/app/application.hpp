@@ -432,6 +432,7 @@ private:
         // Not an encoder jump: the first sample in the new scale restarts the monitors
         // (a 2^22-count encoder at 0.6 rad read 2.4 rad in the default 2^20 scale).
         supervisor_.forget_sensors();
+        q_ = estimator_.q();
         return proto::Error::kNone;
     }
     proto::Error apply(const proto::config::Sensors& x) {

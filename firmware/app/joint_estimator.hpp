@@ -131,7 +131,12 @@ public:
         const S two_tau_rate = S(static_cast<int>(rate_hz)) / (fx::ratio<S>(314159265, 100000000) * cutoff_hz);
         a_ = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
         half_b_ = (S(1) - a_) / S(2);
-        for (int i = 0; i < N; ++i) to_units_[i] = detail::CountsToUnits<S>(scale[i]);
+        // q of the last sample read again in the new scale (a finer encoder
+        // configured after the first sample: q and what is taken from it agree).
+        for (int i = 0; i < N; ++i) {
+            to_units_[i] = detail::CountsToUnits<S>(scale[i]);
+            q_(i) = to_units_[i](last_[i]);
+        }
         rate_ = rate_hz;
         primed_ = false;
         return EstimatorStatus::kOk;

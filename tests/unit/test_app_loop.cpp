@@ -126,6 +126,7 @@ void finer_encoder_configured(int32_t counts_per_rev) {
     a.tick();
     assert_true(acked(a, block(proto::MsgType::kConfigure, uint8_t(proto::config::Encoders::kKind),
                                {counts_per_rev, counts_per_rev, counts_per_rev})));
+    assert_true(std::fabs(test::to_d(a.q()(1)) - kQ0[1]) < 1e-4);  // at once, from the last counts
     for (int k = 0; k < 5; ++k) {
         a.tick();
         backend.tick();
