@@ -52,16 +52,52 @@ struct FineTime<fx::Fixed<F>> {
 template <typename S>
 using FineTimeT = typename FineTime<S>::type;
 
+namespace detail {
+
+// x / d rounded to nearest, ties away from zero: fx::divide_by bit for bit,
+// inlined with its constant divisor (a multiply, not a call, on the M3).
+template <int D>
+TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
+    int32_t q = r / D;
+    const int32_t m = r - q * D;
+    if (2 * (m < 0 ? -m : m) >= D) q += r < 0 ? -1 : 1;
+    return q;
+}
+
+// The raw product a b / 2^Shift, rounded and saturated: fx::mul_as inlined.
+template <int Shift>
+TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
+    return fx::detail::saturate(fx::detail::round_shift(int64_t{a} * b, Shift));
+}
+
+}  // namespace detail
+
 // advance() with the time in the fine format (one rounding per product).
+// Fixed point: the same arithmetic on the raw values, inlined (sampling
+// calls it for every joint and tick: the calls of -Os were half its cost).
 template <typename S>
 KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
-    const S jt = fx::mul_as<S>(tau, j);
-    KinState<S> y;
-    y.a = x.a + jt;
-    y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::divide_by(jt, 2)));
-    y.p = x.p + fx::divide_by(fx::mul_as<S>(tau, S(x.v + y.v)), 2) -
-          fx::divide_by(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 12);
-    return y;
+    if constexpr (fx::kIsFixed<S>) {
+        using fx::detail::add_saturated;
+        using fx::detail::sub_saturated;
+        constexpr int kShift = FineTimeT<S>::kFracBits;
+        const int32_t t = tau.raw();
+        const int32_t jt = detail::mul_raw<kShift>(t, j.raw());
+        const int32_t a = add_saturated(x.a.raw(), jt);
+        const int32_t v =
+            add_saturated(x.v.raw(), detail::mul_raw<kShift>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(jt))));
+        const int32_t mean = detail::divide_raw_by<2>(detail::mul_raw<kShift>(t, add_saturated(x.v.raw(), v)));
+        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<kShift>(t, detail::mul_raw<kShift>(t, jt)));
+        return {S::from_raw(sub_saturated(add_saturated(x.p.raw(), mean), cubic)), S::from_raw(v), S::from_raw(a)};
+    } else {
+        const S jt = fx::mul_as<S>(tau, j);
+        KinState<S> y;
+        y.a = x.a + jt;
+        y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::divide_by(jt, 2)));
+        y.p = x.p + fx::divide_by(fx::mul_as<S>(tau, S(x.v + y.v)), 2) -
+              fx::divide_by(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 12);
+        return y;
+    }
 }
 
 }  // namespace tauq::traj

@@ -87,6 +87,7 @@ public:
     void clamp_to(const JerkLimits<S>& l) {
         clamp_ = true;
         lim_ = l;
+        cruise_v_ = clamped(KinState<S>{S(0), vp_, S(0)}).v;
     }
 
     S duration() const { return end_; }
@@ -106,7 +107,9 @@ public:
     // clock's rate: the instants are k / rate_hz. In fixed point the instant's
     // step per tick, in FineTimeT<S>, as a whole part and a 32-bit fraction,
     // so that sampling needs no division (two 64-bit ones cost ~300
-    // instructions per joint and tick on the M3).
+    // instructions per joint and tick on the M3), and the cruise's position
+    // as the fraction tau / tc of its travel from a precomputed reciprocal
+    // (its mul_div was a 64-bit division per tick).
     void sample_in(uint32_t ticks, uint32_t rate_hz) {
         ticks_ = ticks, rate_ = rate_hz;
         if constexpr (fx::kIsFixed<S>) {
@@ -116,11 +119,27 @@ public:
             const int64_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
             step_ = span / den;
             step_frac_ = static_cast<uint32_t>((static_cast<uint64_t>(span % den) << 32) / static_cast<uint64_t>(den));
+            for (int i = 0; i < kStretches; ++i) fine_begin_[i] = int64_t{begin_[i].raw()} << kExtra;
+            // The instants t whose Q16.16 rounding lies strictly inside (0, end).
+            fine_inside_lo_ = int64_t{1} << (kExtra - 1);
+            fine_inside_hi_ = (int64_t{end_.raw()} << kExtra) - (int64_t{1} << (kExtra - 1));
+            // tau / tc in Q0.32 as (tau >> cruise_pre_) * cruise_recip_ >> cruise_shift_, the
+            // reciprocal floor((2^(32+m) - 1) / tc') of tc' = tc >> cruise_pre_ < 2^32, 2^m <= tc'
+            // < 2^(m+1): below 2^32 and at least 2^31, so that u is 3 units of 2^-32 short at most.
+            uint64_t tc = static_cast<uint64_t>(int64_t{seg_[kCruise].t.raw()} << kExtra);
+            cruise_pre_ = 0;
+            while (tc >= (uint64_t{1} << 32)) tc >>= 1, ++cruise_pre_;  // at most 31 - kExtra times
+            cruise_shift_ = tc != 0 ? 31 - __builtin_clz(static_cast<uint32_t>(tc)) : 0;
+            cruise_recip_ = tc != 0 ? static_cast<uint32_t>(((uint64_t{1} << (32 + cruise_shift_)) - 1) / tc) : 0;
+            cruise_v_ = clamped(KinState<S>{S(0), vp_, S(0)}).v;
+            cursor_ = 0;
         }
     }
 
     // The state at tick k of the sampling set by sample_in, resolved to
-    // FineTimeT<S> inside the stretches of non-zero jerk.
+    // FineTimeT<S> inside the stretches of non-zero jerk. Fixed point: the
+    // stretch found from the last one sampled (a cursor: ticks in order
+    // compare once or twice).
     KinState<S> at_tick(uint32_t k) const {
         if constexpr (!fx::kIsFixed<S>) {
             return at(ticks_ != 0 ? end_ * static_cast<S>(k) / static_cast<S>(ticks_)
@@ -128,13 +147,24 @@ public:
         } else {
             using Fine = FineTimeT<S>;
             constexpr int kExtra = Fine::kFracBits - S::kFracBits;
-            const int64_t t = step_ * k + static_cast<int64_t>((static_cast<uint64_t>(step_frac_) * k) >> 32);
-            const S coarse = S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra)));
-            if (!(coarse > S(0)) || !(coarse < end_)) return at(coarse);
-            int i = 0;
-            while (i < kStretches - 1 && t >= (int64_t{begin_[i + 1].raw()} << kExtra)) ++i;
-            if (i == kCruise) return at(coarse);
-            const int64_t tau = t - (int64_t{begin_[i].raw()} << kExtra);
+            // step k + floor(frac k / 2^32): 32x32 -> 64 products (UMULL).
+            const int64_t t = static_cast<int64_t>(static_cast<uint64_t>(step_) * k +
+                                                   ((static_cast<uint64_t>(step_frac_) * k) >> 32));
+            if (t < fine_inside_lo_ || t >= fine_inside_hi_)
+                return at(S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra))));
+            int i = cursor_;
+            if (t < fine_begin_[i]) i = 0;
+            while (i < kStretches - 1 && t >= fine_begin_[i + 1]) ++i;
+            cursor_ = static_cast<uint8_t>(i);
+            const int64_t tau = t - fine_begin_[i];
+            if (i == kCruise) {
+                const uint32_t tau_c = static_cast<uint32_t>(static_cast<uint64_t>(tau) >> cruise_pre_);
+                const uint32_t u = static_cast<uint32_t>((static_cast<uint64_t>(tau_c) * cruise_recip_) >> cruise_shift_);
+                const int32_t travel = (cruise_to_ - from_[i].p).raw();
+                const int64_t dp = (int64_t{travel} * static_cast<int64_t>(u) + (int64_t{1} << 31)) >> 32;
+                return {S::from_raw(fx::detail::add_saturated(from_[i].p.raw(), static_cast<int32_t>(dp))), cruise_v_,
+                        S(0)};
+            }
             return clamped(advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau))));
         }
     }
@@ -152,7 +182,7 @@ private:
         return x;
     }
 
-    KinState<S> clamped(KinState<S> x) const {
+    TAUQ_FX_INLINE KinState<S> clamped(KinState<S> x) const {
         if (clamp_) {
             x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);
             x.a = x.a > lim_.amax ? lim_.amax : (x.a < lim_.amin ? lim_.amin : x.a);
@@ -194,8 +224,16 @@ private:
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
     uint32_t ticks_ = 0, rate_ = 1000;  // sample_in
-    int64_t step_ = 0;                  // fixed point: FineTimeT<S> raw per tick, and its fraction / 2^32
+    // Fixed point (sample_in): the instant's step per tick, FineTimeT<S> raw and its fraction / 2^32;
+    // the stretches' starts and the inside of (0, end) in it; the cruise's reciprocal and velocity.
+    int64_t step_ = 0;
     uint32_t step_frac_ = 0;
+    int64_t fine_begin_[kStretches] = {};
+    int64_t fine_inside_lo_ = 0, fine_inside_hi_ = 0;
+    uint32_t cruise_recip_ = 0;
+    int cruise_pre_ = 0, cruise_shift_ = 0;
+    S cruise_v_{0};
+    mutable uint8_t cursor_ = 0;  // the stretch of the last tick sampled
     bool open_ = false, clamp_ = false;
     JerkLimits<S> lim_;
 };
