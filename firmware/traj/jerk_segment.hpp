@@ -58,10 +58,8 @@ namespace detail {
 // inlined with its constant divisor (a multiply, not a call, on the M3).
 template <int D>
 TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
-    int32_t q = r / D;
-    const int32_t m = r - q * D;
-    if (2 * (m < 0 ? -m : m) >= D) q += r < 0 ? -1 : 1;
-    return q;
+    const int32_t q = r / D, m = r - q * D;  // m has the sign of r: |m| >= D / 2 rounds away
+    return q + (m >= (D + 1) / 2 ? 1 : 0) - (m <= -(D + 1) / 2 ? 1 : 0);
 }
 
 // The raw product a b / 2^Shift, rounded and saturated: fx::mul_as inlined.
@@ -72,11 +70,14 @@ TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
 
 }  // namespace detail
 
-// advance() with the time in the fine format (one rounding per product).
-// Fixed point: the same arithmetic on the raw values, inlined (sampling
-// calls it for every joint and tick: the calls of -Os were half its cost).
+// advance() with the time in the fine format, for sampling: four products,
+// the halvings folded into them (one rounding each), as
+//   a = a0 + j tau,  v = v0 + tau (2 a0 + j tau) / 2,
+//   p = p0 + tau ((v0 + v) - j tau^2 / 6) / 2      (the mean velocity less the cubic term).
+// Fixed point on the raw values, inlined: sampling calls it for every joint
+// and tick, and the calls and SDIV roundings of -Os were half its cost.
 template <typename S>
-KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
+inline TAUQ_FX_INLINE KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
     if constexpr (fx::kIsFixed<S>) {
         using fx::detail::add_saturated;
         using fx::detail::sub_saturated;
@@ -84,18 +85,17 @@ KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
         const int32_t t = tau.raw();
         const int32_t jt = detail::mul_raw<kShift>(t, j.raw());
         const int32_t a = add_saturated(x.a.raw(), jt);
-        const int32_t v =
-            add_saturated(x.v.raw(), detail::mul_raw<kShift>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(jt))));
-        const int32_t mean = detail::divide_raw_by<2>(detail::mul_raw<kShift>(t, add_saturated(x.v.raw(), v)));
-        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<kShift>(t, detail::mul_raw<kShift>(t, jt)));
-        return {S::from_raw(sub_saturated(add_saturated(x.p.raw(), mean), cubic)), S::from_raw(v), S::from_raw(a)};
+        const int32_t v = add_saturated(
+            x.v.raw(), detail::mul_raw<kShift + 1>(t, add_saturated(add_saturated(x.a.raw(), x.a.raw()), jt)));
+        const int32_t sixth = detail::divide_raw_by<6>(detail::mul_raw<kShift>(t, jt));
+        const int32_t p = add_saturated(x.p.raw(), detail::mul_raw<kShift + 1>(t, sub_saturated(add_saturated(x.v.raw(), v), sixth)));
+        return {S::from_raw(p), S::from_raw(v), S::from_raw(a)};
     } else {
-        const S jt = fx::mul_as<S>(tau, j);
+        const S jt = tau * j;
         KinState<S> y;
         y.a = x.a + jt;
-        y.v = x.v + fx::mul_as<S>(tau, S(x.a + fx::divide_by(jt, 2)));
-        y.p = x.p + fx::divide_by(fx::mul_as<S>(tau, S(x.v + y.v)), 2) -
-              fx::divide_by(fx::mul_as<S>(tau, fx::mul_as<S>(tau, jt)), 12);
+        y.v = x.v + tau * (x.a + x.a + jt) / 2;
+        y.p = x.p + tau * ((x.v + y.v) - tau * jt / 6) / 2;
         return y;
     }
 }
