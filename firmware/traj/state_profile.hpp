@@ -88,6 +88,15 @@ public:
         clamp_ = true;
         lim_ = l;
         cruise_v_ = clamped(KinState<S>{S(0), vp_, S(0)}).v;
+        clamp_v_ = clamp_a_ = 0;
+        for (int i = 0; i < kStretches; ++i) {
+            const KinState<S>& x = from_[i];
+            const KinState<S> y = advance(x, seg_[i].j, seg_[i].t);
+            // Monotone between x and y unless a changes sign inside (an extremum of v there).
+            const bool v_turns = (x.a < S(0) && y.a > S(0)) || (x.a > S(0) && y.a < S(0));
+            if (v_turns || near_limit(x.v, y.v, l.vmin, l.vmax)) clamp_v_ |= static_cast<uint8_t>(1u << i);
+            if (near_limit(x.a, y.a, l.amin, l.amax)) clamp_a_ |= static_cast<uint8_t>(1u << i);
+        }
     }
 
     S duration() const { return end_; }
@@ -119,10 +128,16 @@ public:
             const int64_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
             step_ = span / den;
             step_frac_ = static_cast<uint32_t>((static_cast<uint64_t>(span % den) << 32) / static_cast<uint64_t>(den));
-            for (int i = 0; i < kStretches; ++i) fine_begin_[i] = int64_t{begin_[i].raw()} << kExtra;
-            // The instants t whose Q16.16 rounding lies strictly inside (0, end).
-            fine_inside_lo_ = int64_t{1} << (kExtra - 1);
-            fine_inside_hi_ = (int64_t{end_.raw()} << kExtra) - (int64_t{1} << (kExtra - 1));
+            // The regions of the cursor: bound_[0] and bound_[kStretches] are the instants whose
+            // Q16.16 rounding leaves (0, end) (sampled by at()); stretch i lies in
+            // [bound_[i], bound_[i + 1]), clipped to them (monotone: a stretch may be empty).
+            const int64_t lo = int64_t{1} << (kExtra - 1);
+            const int64_t hi = (int64_t{end_.raw()} << kExtra) - lo;
+            bound_[0] = lo, bound_[kStretches] = hi;
+            for (int i = 0; i < kStretches; ++i) {
+                fine_begin_[i] = int64_t{begin_[i].raw()} << kExtra;
+                if (i > 0) bound_[i] = fine_begin_[i] < lo ? lo : (fine_begin_[i] > hi ? hi : fine_begin_[i]);
+            }
             // tau / tc in Q0.32 as (tau >> cruise_pre_) * cruise_recip_ >> cruise_shift_, the
             // reciprocal floor((2^(32+m) - 1) / tc') of tc' = tc >> cruise_pre_ < 2^32, 2^m <= tc'
             // < 2^(m+1): below 2^32 and at least 2^31, so that u is 3 units of 2^-32 short at most.
@@ -132,7 +147,7 @@ public:
             cruise_shift_ = tc != 0 ? 31 - __builtin_clz(static_cast<uint32_t>(tc)) : 0;
             cruise_recip_ = tc != 0 ? static_cast<uint32_t>(((uint64_t{1} << (32 + cruise_shift_)) - 1) / tc) : 0;
             cruise_v_ = clamped(KinState<S>{S(0), vp_, S(0)}).v;
-            cursor_ = 0;
+            cursor_ = 1;
         }
     }
 
@@ -150,12 +165,12 @@ public:
             // step k + floor(frac k / 2^32): 32x32 -> 64 products (UMULL).
             const int64_t t = static_cast<int64_t>(static_cast<uint64_t>(step_) * k +
                                                    ((static_cast<uint64_t>(step_frac_) * k) >> 32));
-            if (t < fine_inside_lo_ || t >= fine_inside_hi_)
-                return at(S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra))));
-            int i = cursor_;
-            if (t < fine_begin_[i]) i = 0;
-            while (i < kStretches - 1 && t >= fine_begin_[i + 1]) ++i;
-            cursor_ = static_cast<uint8_t>(i);
+            int c = cursor_;  // 1 + the stretch of the last sample inside (0, end)
+            if (t < bound_[c - 1]) c = t < bound_[0] ? 0 : 1;
+            while (c != 0 && c <= kStretches && t >= bound_[c]) ++c;
+            if (c == 0 || c > kStretches) return at(S::from_raw(fx::detail::saturate(fx::detail::round_shift(t, kExtra))));
+            cursor_ = static_cast<uint8_t>(c);
+            const int i = c - 1;
             const int64_t tau = t - fine_begin_[i];
             if (i == kCruise) {
                 const uint32_t tau_c = static_cast<uint32_t>(static_cast<uint64_t>(tau) >> cruise_pre_);
@@ -165,7 +180,10 @@ public:
                 return {S::from_raw(fx::detail::add_saturated(from_[i].p.raw(), static_cast<int32_t>(dp))), cruise_v_,
                         S(0)};
             }
-            return clamped(advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau))));
+            KinState<S> x = advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau)));
+            if (clamp_v_ & (1u << i)) x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);
+            if (clamp_a_ & (1u << i)) x.a = x.a > lim_.amax ? lim_.amax : (x.a < lim_.amin ? lim_.amin : x.a);
+            return x;
         }
     }
 
@@ -180,6 +198,21 @@ private:
             x = after_stretch(a, i, x, jmax);
         }
         return x;
+    }
+
+    // A range [min(x, y), max(x, y)] within kClampMargin of [lo, hi] or beyond: its samples
+    // (rounded differently from advance()'s end state) may pass a limit.
+    static bool near_limit(S x, S y, S lo, S hi) {
+        const S m = clamp_margin();
+        const S top = x > y ? x : y, bottom = x > y ? y : x;
+        return !(top < S(hi - m)) || !(bottom > S(lo + m));
+    }
+    static S clamp_margin() {
+        if constexpr (fx::kIsFixed<S>) {
+            return S::from_raw(16);  // the sample's and advance()'s roundings differ by a few LSB
+        } else {
+            return S(1e-9);
+        }
     }
 
     TAUQ_FX_INLINE KinState<S> clamped(KinState<S> x) const {
@@ -229,11 +262,12 @@ private:
     int64_t step_ = 0;
     uint32_t step_frac_ = 0;
     int64_t fine_begin_[kStretches] = {};
-    int64_t fine_inside_lo_ = 0, fine_inside_hi_ = 0;
+    int64_t bound_[kStretches + 1] = {};
     uint32_t cruise_recip_ = 0;
     int cruise_pre_ = 0, cruise_shift_ = 0;
     S cruise_v_{0};
-    mutable uint8_t cursor_ = 0;  // the stretch of the last tick sampled
+    mutable uint8_t cursor_ = 1;  // at_tick: 1 + the stretch of the last tick sampled
+    uint8_t clamp_v_ = 0, clamp_a_ = 0;  // at_tick: the stretches whose v, a samples are clamped
     bool open_ = false, clamp_ = false;
     JerkLimits<S> lim_;
 };
