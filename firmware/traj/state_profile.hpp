@@ -18,6 +18,7 @@
 #include "fx/generic.hpp"
 #include "traj/jerk_limits.hpp"
 #include "traj/jerk_segment.hpp"
+#include "traj/stretch_polynomial.hpp"
 #include "traj/velocity_change.hpp"
 
 namespace tauq::traj {
@@ -137,6 +138,7 @@ public:
             for (int i = 0; i < kStretches; ++i) {
                 fine_begin_[i] = int64_t{begin_[i].raw()} << kExtra;
                 if (i > 0) bound_[i] = fine_begin_[i] < lo ? lo : (fine_begin_[i] > hi ? hi : fine_begin_[i]);
+                poly_[i] = i == kCruise ? StretchPolynomial{} : stretch_polynomial(from_[i], seg_[i].j, seg_[i].t);
             }
             // tau / tc in Q0.32 as (tau >> cruise_pre_) * cruise_recip_ >> cruise_shift_, the
             // reciprocal floor((2^(32+m) - 1) / tc') of tc' = tc >> cruise_pre_ < 2^32, 2^m <= tc'
@@ -180,7 +182,9 @@ public:
                 return {S::from_raw(fx::detail::add_saturated(from_[i].p.raw(), static_cast<int32_t>(dp))), cruise_v_,
                         S(0)};
             }
-            KinState<S> x = advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau)));
+            KinState<S> x = poly_[i].recip != 0
+                                ? sample_polynomial(from_[i], poly_[i], static_cast<uint32_t>(tau))
+                                : advance_fine(from_[i], seg_[i].j, Fine::from_raw(fx::detail::saturate(tau)));
             if (clamp_v_ & (1u << i)) x.v = x.v > lim_.vmax ? lim_.vmax : (x.v < lim_.vmin ? lim_.vmin : x.v);
             if (clamp_a_ & (1u << i)) x.a = x.a > lim_.amax ? lim_.amax : (x.a < lim_.amin ? lim_.amin : x.a);
             return x;
@@ -263,6 +267,7 @@ private:
     uint32_t step_frac_ = 0;
     int64_t fine_begin_[kStretches] = {};
     int64_t bound_[kStretches + 1] = {};
+    StretchPolynomial poly_[kStretches];  // the stretches' polynomials in tau / T (recip 0: advance_fine)
     uint32_t cruise_recip_ = 0;
     int cruise_pre_ = 0, cruise_shift_ = 0;
     S cruise_v_{0};
