@@ -18,6 +18,7 @@
 
 #include <cstdint>
 
+#include "fx/divide.hpp"
 #include "fx/generic.hpp"
 #include "traj/jerk_segment.hpp"
 
@@ -44,6 +45,14 @@ inline bool coefficient(int64_t x, int shift, int64_t bound, int32_t& out) {
 
 inline int64_t magnitude(int64_t x) { return x < 0 ? -x : x; }
 
+// |x| y < 2^bits for y > 0, from the operands' bit lengths (no division).
+inline bool product_below(int64_t x, int64_t y, int bits) {
+    const uint64_t m = static_cast<uint64_t>(magnitude(x));
+    const int lx = m == 0 ? 0 : 64 - __builtin_clzll(m);
+    const int ly = 64 - __builtin_clzll(static_cast<uint64_t>(y));
+    return lx + ly <= bits;
+}
+
 }  // namespace detail
 
 // The polynomial of the stretch from x under jerk j for T (raw scalar and
@@ -63,15 +72,17 @@ StretchPolynomial stretch_polynomial(const KinState<S>& x, S j, S t) {
     const int64_t at = int64_t{x.a.raw()} * T;  // a0 T in 2^(2F)
     const int64_t vt = int64_t{x.v.raw()} * T;  // v0 T in 2^(2F)
     const int64_t jt_g = fx::detail::round_shift(jt, G), at_g = fx::detail::round_shift(at, G);
-    if (detail::magnitude(jt_g) >= (int64_t{1} << 62) / (T + 1) || detail::magnitude(at_g) >= (int64_t{1} << 62) / (T + 1))
-        return out;
+    if (!detail::product_below(jt_g, T, 62) || !detail::product_below(at_g, T, 62)) return out;
     const int64_t jtt = jt_g * T, att = at_g * T;  // jT^2, a0 T^2 in 2^(3F - G)
     const int64_t jtt_c = fx::detail::round_shift(jtt, F);  // jT^2 in 2^(2F - G)
-    if (detail::magnitude(jtt_c) >= (int64_t{1} << 60) / (T + 1)) return out;
-    const int64_t jttt = fx::detail::div_round(jtt_c * T * 4, 3);  // 8 jT^3 / 6 in 2^(3F - G)
+    if (!detail::product_below(jtt_c, T, 60)) return out;
+    // 8 jT^3 / 6 as 4 jT^3 (raw) divided by 3 in 32 bits (a 64-bit division is a libgcc call on the M3).
+    const int64_t jttt4 = fx::detail::round_shift(jtt_c * T, 2 * F - G - 2);
+    if (jttt4 >= fx::detail::kRawMax || jttt4 <= fx::detail::kRawMin) return out;
+    const int64_t jttt = detail::divide_raw_by<3>(static_cast<int32_t>(jttt4));
     if (!detail::coefficient(jt, F - 1, kCap, out.a1) || !detail::coefficient(at, F - 1, kCap, out.v1) ||
         !detail::coefficient(jtt, 2 * F - G - 1, kCap, out.v2) || !detail::coefficient(vt, F - 1, kCap, out.p1) ||
-        !detail::coefficient(att, 2 * F - G - 1, kCap, out.p2) || !detail::coefficient(jttt, 2 * F - G, kCap, out.p3))
+        !detail::coefficient(att, 2 * F - G - 1, kCap, out.p2) || !detail::coefficient(jttt, 0, kCap, out.p3))
         return out;
     // The sums' magnitudes (each term at most coefficient / 2, / 4, / 8 in raw units).
     const int64_t pa = detail::magnitude(x.a.raw()) + detail::magnitude(out.a1) / 2 + 1;
@@ -80,7 +91,8 @@ StretchPolynomial stretch_polynomial(const KinState<S>& x, S j, S t) {
                        detail::magnitude(out.p3) / 8 + 1;
     if (pa >= kCap || pv >= kCap || pp >= kCap) return out;
     out.norm = __builtin_clz(static_cast<uint32_t>(t_fine));
-    out.recip = static_cast<uint32_t>(((uint64_t{1} << 63) - 1) / (t_fine << out.norm));
+    // (2^63 - 1) / T' with T' >= 2^31: the high word 2^31 - 1 is below T', the quotient fits 32 bits.
+    out.recip = fx::detail::divide_64_by_32(0x7FFFFFFFu, 0xFFFFFFFFu, static_cast<uint32_t>(t_fine << out.norm));
     return out;
 }
 
