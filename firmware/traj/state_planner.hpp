@@ -126,10 +126,10 @@ template <typename S>
 void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     const S abs_a = a < S(0) ? S(-a) : a;
     const S two_j = l.jmax + l.jmax;
-    const S half_a2 = fx::mul_div(a, a, two_j);
+    const S half_a2 = mul_div_fast(a, a, two_j);
     out[0] = v + sign * zero_acceleration_gain(a, abs_a, two_j);
-    out[1] = v + sign * (fx::mul_div(l.amax, l.amax, l.jmax) - half_a2);
-    out[2] = v - sign * (fx::mul_div(l.amin, l.amin, l.jmax) - half_a2);
+    out[1] = v + sign * (mul_div_fast(l.amax, l.amax, l.jmax) - half_a2);
+    out[2] = v - sign * (mul_div_fast(l.amin, l.amin, l.jmax) - half_a2);
 }
 
 // The search velocities in increasing order: the grid over [vmin, vmax],
@@ -236,21 +236,28 @@ struct DurationResidual {
     const KinState<S>& xf;
     const JerkLimits<S>& l;
     S d, duration;
-    bool feasible(S vp) const { return !(shape(x0, xf, l, vp).time > duration); }
-    S operator()(S vp) const {
+    struct Value {
+        bool feasible;
+        S residual;
+    };
+    // Both from one shape (the planner's unit of cost).
+    Value at(S vp) const {
         const Shape<S> s = shape(x0, xf, l, vp);
-        return s.distance + vp * (duration - s.time) - d;
+        return {!(s.time > duration), S(s.distance + vp * (duration - s.time) - d)};
     }
+    bool feasible(S vp) const { return at(vp).feasible; }
+    S operator()(S vp) const { return at(vp).residual; }
 };
 
 // Bisection of r on [near, far] (near: feasible), an infeasible midpoint
-// moving `far` in.
+// moving `far` in; r_near: r(near).
 template <typename S>
-S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
-    const bool near_negative = r(near) < S(0);
+S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
+    const bool near_negative = r_near < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = near + fx::divide_by(S(far - near), 2);
-        if (!r.feasible(mid) || (r(mid) < S(0)) != near_negative) {
+        const typename DurationResidual<S>::Value m = r.at(mid);
+        if (!m.feasible || (m.residual < S(0)) != near_negative) {
             far = mid;
         } else {
             near = mid;
@@ -264,19 +271,27 @@ S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
 // between them, then a sign change between the edge and the feasible end.
 template <typename S>
 bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
-    const bool fu = r.feasible(u), fw = r.feasible(w);
+    const typename DurationResidual<S>::Value at_u = r.at(u), at_w = r.at(w);
+    const bool fu = at_u.feasible, fw = at_w.feasible;
     if (!fu && !fw) return false;
-    S ok = fu ? u : w;
+    const S ok = fu ? u : w;
+    const S r_ok = fu ? at_u.residual : at_w.residual;
     S edge = fu ? (fw ? w : u) : w;
+    S r_edge = fu ? (fw ? at_w.residual : at_u.residual) : at_w.residual;
     if (!(fu && fw)) {  // the feasibility edge, from the feasible side
         S bad = fu ? w : u;
         edge = ok;
+        r_edge = r_ok;
         for (int i = 0; i < bisections<S>(); ++i) {
             const S mid = edge + fx::divide_by(S(bad - edge), 2);
-            (r.feasible(mid) ? edge : bad) = mid;
+            const typename DurationResidual<S>::Value m = r.at(mid);
+            if (m.feasible) {
+                edge = mid, r_edge = m.residual;
+            } else {
+                bad = mid;
+            }
         }
     }
-    const S r_ok = r(ok), r_edge = r(edge);
     if (r_ok == S(0)) {
         vp = ok;
         return true;
@@ -286,7 +301,7 @@ bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
         return true;
     }
     if ((r_ok < S(0)) == (r_edge < S(0))) return false;
-    vp = bisect_feasible(ok, edge, r);
+    vp = bisect_feasible(ok, edge, r_ok, r);
     return true;
 }
 

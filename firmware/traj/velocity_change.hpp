@@ -40,6 +40,27 @@ S root(S x) {
     return sqrt(x);
 }
 
+// a b / c rounded to nearest: fx::mul_div bit for bit, the quotient by
+// the hardware UDIV (fx::detail::divide_64_by_32, ~40 instructions) instead
+// of the 64-bit division of libgcc (~100-350): the planner evaluates it a
+// few hundred times per joint.
+template <typename S>
+S mul_div_fast(S a, S b, S c) {
+    if constexpr (fx::kIsFixed<S>) {
+        if (c.raw() == 0) return fx::mul_div(a, b, c);
+        const int64_t num = int64_t{a.raw()} * b.raw();
+        const bool negative = (num < 0) != (c.raw() < 0);
+        const uint64_t n = num < 0 ? 0u - static_cast<uint64_t>(num) : static_cast<uint64_t>(num);
+        const uint32_t d = c.raw() < 0 ? 0u - static_cast<uint32_t>(c.raw()) : static_cast<uint32_t>(c.raw());
+        const uint64_t rounded = n + (d >> 1);  // |a b| <= 2^62: no carry out
+        const uint32_t hi = static_cast<uint32_t>(rounded >> 32);
+        const int64_t mag = hi >= d ? (int64_t{1} << 32) : fx::detail::divide_64_by_32(hi, static_cast<uint32_t>(rounded), d);
+        return S::from_raw(fx::detail::saturate(negative ? -mag : mag));
+    } else {
+        return fx::mul_div(a, b, c);
+    }
+}
+
 // da / jmax (da >= 0), rounded up in fixed point so that the ramp's jerk
 // da / t never exceeds jmax.
 template <typename S>
@@ -56,7 +77,7 @@ S ramp_time(S da, S jmax) {
 template <typename S>
 VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
     const S abs_a0 = a0 < S(0) ? S(-a0) : a0;
-    const S vs = v0 + fx::mul_div(a0, abs_a0, S(jmax + jmax));
+    const S vs = v0 + detail::mul_div_fast(a0, abs_a0, S(jmax + jmax));
     const bool up = !(v1 < vs);
     // Mirrored so that the change speeds up: w = +-v, b = +-a, cap = the limit ahead.
     const S dw = up ? S(v1 - v0) : S(v0 - v1);
@@ -78,7 +99,7 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
         const bool falling = b0 > cap;  // start acceleration beyond the limit
         const S ramp = detail::ramp_time(falling ? S(b0 - cap) : S(cap - b0), jmax);
         // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
-        const S gained = fx::divide_by(ramp * (b0 + cap), 2) + fx::mul_div(cap, cap, S(jmax + jmax));
+        const S gained = fx::divide_by(ramp * (b0 + cap), 2) + detail::mul_div_fast(cap, cap, S(jmax + jmax));
         out.seg[0] = {ramp, falling ? S(-jmax) : jmax};
         out.seg[1] = {detail::nonneg(fx::divide(S(dw - gained), cap)), S(0)};
         out.seg[2] = {detail::ramp_time(cap, jmax), S(-jmax)};
