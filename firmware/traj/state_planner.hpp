@@ -153,6 +153,15 @@ int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLi
     return n;
 }
 
+// A midpoint on an end of its bracket (adjacent values of the scalar): the
+// halving that evaluates it is the last that can change the bracket (every
+// later one would compute the same midpoint and keep the same ends), so the
+// loops stop there with the result of all bisections<S>() halvings.
+template <typename S>
+bool at_an_end(S mid, S a, S b) {
+    return mid == a || mid == b;
+}
+
 // The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
 // after bisections<S>() halvings; `f` returns the residual.
 template <typename S, typename F>
@@ -160,11 +169,13 @@ S bisect(S lo, S hi, F f) {
     const bool lo_negative = f(lo) < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = lo + fx::divide_by(S(hi - lo), 2);
+        const bool last = at_an_end(mid, lo, hi);
         if ((f(mid) < S(0)) == lo_negative) {
             lo = mid;
         } else {
             hi = mid;
         }
+        if (last) break;
     }
     return lo + fx::divide_by(S(hi - lo), 2);
 }
@@ -256,12 +267,14 @@ S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
     const bool near_negative = r_near < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = near + fx::divide_by(S(far - near), 2);
+        const bool last = at_an_end(mid, near, far);
         const typename DurationResidual<S>::Value m = r.at(mid);
         if (!m.feasible || (m.residual < S(0)) != near_negative) {
             far = mid;
         } else {
             near = mid;
         }
+        if (last) break;
     }
     return near;
 }
@@ -284,12 +297,14 @@ bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
         r_edge = r_ok;
         for (int i = 0; i < bisections<S>(); ++i) {
             const S mid = edge + fx::divide_by(S(bad - edge), 2);
+            const bool last = at_an_end(mid, edge, bad);
             const typename DurationResidual<S>::Value m = r.at(mid);
             if (m.feasible) {
                 edge = mid, r_edge = m.residual;
             } else {
                 bad = mid;
             }
+            if (last) break;
         }
     }
     if (r_ok == S(0)) {
