@@ -22,18 +22,52 @@ struct JerkSegment {
     S j{0};
 };
 
+namespace detail {
+
+// x / d rounded to nearest, ties away from zero: fx::divide_by bit for bit,
+// inlined with its constant divisor (a multiply, not a call, on the M3).
+template <int D>
+TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
+    const int32_t q = r / D, m = r - q * D;  // m has the sign of r: |m| >= D / 2 rounds away
+    return q + (m >= (D + 1) / 2 ? 1 : 0) - (m <= -(D + 1) / 2 ? 1 : 0);
+}
+
+// The raw product a b / 2^Shift, rounded and saturated: fx::mul_as inlined.
+template <int Shift>
+TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
+    return fx::detail::saturate(fx::detail::round_shift(int64_t{a} * b, Shift));
+}
+
+}  // namespace detail
+
 // The state tau seconds after x under jerk j. The position from the mean
 // velocity, p + tau (v + v') / 2 - j tau^3 / 12 (exact), so that fixed point
 // rounds each product once: the Horner form p + tau (v + tau (a/2 + ...))
 // carried the rounding of a/2 times tau^2, 85 LSB over a 9 s plateau.
+// Fixed point: the scalar's operators (rounding, saturation) on the raw
+// values, inlined (the planner integrates six stretches per candidate
+// velocity; the operators' calls were half the cost).
 template <typename S>
 KinState<S> advance(const KinState<S>& x, S j, S tau) {
-    const S jt = j * tau;
-    KinState<S> y;
-    y.a = x.a + jt;
-    y.v = x.v + tau * (x.a + fx::divide_by(jt, 2));
-    y.p = x.p + fx::divide_by(S(tau * (x.v + y.v)), 2) - fx::divide_by(S(tau * (jt * tau)), 12);
-    return y;
+    if constexpr (fx::kIsFixed<S>) {
+        using fx::detail::add_saturated;
+        using fx::detail::sub_saturated;
+        constexpr int F = S::kFracBits;
+        const int32_t t = tau.raw();
+        const int32_t jt = detail::mul_raw<F>(j.raw(), t);
+        const int32_t a = add_saturated(x.a.raw(), jt);
+        const int32_t v = add_saturated(x.v.raw(), detail::mul_raw<F>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(jt))));
+        const int32_t mean = detail::divide_raw_by<2>(detail::mul_raw<F>(t, add_saturated(x.v.raw(), v)));
+        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<F>(t, detail::mul_raw<F>(jt, t)));
+        return {S::from_raw(sub_saturated(add_saturated(x.p.raw(), mean), cubic)), S::from_raw(v), S::from_raw(a)};
+    } else {
+        const S jt = j * tau;
+        KinState<S> y;
+        y.a = x.a + jt;
+        y.v = x.v + tau * (x.a + fx::divide_by(jt, 2));
+        y.p = x.p + fx::divide_by(S(tau * (x.v + y.v)), 2) - fx::divide_by(S(tau * (jt * tau)), 12);
+        return y;
+    }
 }
 
 // The time within a stretch when sampling: the scalar itself in floating
@@ -52,23 +86,6 @@ struct FineTime<fx::Fixed<F>> {
 template <typename S>
 using FineTimeT = typename FineTime<S>::type;
 
-namespace detail {
-
-// x / d rounded to nearest, ties away from zero: fx::divide_by bit for bit,
-// inlined with its constant divisor (a multiply, not a call, on the M3).
-template <int D>
-TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
-    const int32_t q = r / D, m = r - q * D;  // m has the sign of r: |m| >= D / 2 rounds away
-    return q + (m >= (D + 1) / 2 ? 1 : 0) - (m <= -(D + 1) / 2 ? 1 : 0);
-}
-
-// The raw product a b / 2^Shift, rounded and saturated: fx::mul_as inlined.
-template <int Shift>
-TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
-    return fx::detail::saturate(fx::detail::round_shift(int64_t{a} * b, Shift));
-}
-
-}  // namespace detail
 
 // advance() with the time in the fine format, for sampling: four products,
 // the halvings folded into them (one rounding each), as
