@@ -164,9 +164,10 @@ bool at_an_end(S mid, S a, S b) {
 
 // The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
 // after bisections<S>() halvings; `f` returns the residual.
+// (f_lo: f(lo), known to the caller.)
 template <typename S, typename F>
-S bisect(S lo, S hi, F f) {
-    const bool lo_negative = f(lo) < S(0);
+S bisect(S lo, S hi, S f_lo, F f) {
+    const bool lo_negative = f_lo < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = lo + fx::divide_by(S(hi - lo), 2);
         const bool last = at_an_end(mid, lo, hi);
@@ -212,22 +213,24 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
         found = true;
     };
-    {  // cruise at a velocity limit
-        const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
-        if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
-        const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
-        if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
-    }
+    // Cruise at a velocity limit; their residuals are also the grid's ends (vmin, vmax).
+    const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
+    if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
+    const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
+    if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
     const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
+    const auto residual_at = [&](S vp) {
+        return vp == l.vmax ? S(up.distance - d) : (vp == l.vmin ? S(down.distance - d) : residual(vp));
+    };
     S grid[detail::kSearchPoints];
     const int n = detail::search_velocities(x0, xf, l, l.vmax, grid);
     S prev_v = grid[0];
-    S prev_r = residual(prev_v);
+    S prev_r = residual_at(prev_v);
     for (int i = 1; i < n; ++i) {
         const S v = grid[i];
-        const S r = residual(v);
+        const S r = residual_at(v);
         if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
-            const S vp = detail::bisect(prev_v, v, residual);
+            const S vp = detail::bisect(prev_v, v, prev_r, residual);
             consider(vp, detail::shape(x0, xf, l, vp).time, S(0));
         }
         prev_v = v;
