@@ -80,11 +80,23 @@ struct Shape {
     S time{0};      // t(vp)
 };
 
+// The starts of both changes (A from x0, B time-reversed from xf), shared by
+// every candidate vp of a plan.
 template <typename S>
-Shape<S> shape(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
+struct ShapeStarts {
+    ChangeStart<S> a, b_rev;
+};
+
+template <typename S>
+ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l) {
+    return {change_start(x0.v, x0.a, l.amax, l.amin, l.jmax), change_start(S(-xf.v), xf.a, l.amax, l.amin, l.jmax)};
+}
+
+template <typename S>
+Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
     Shape<S> s;
-    s.a = velocity_change(x0.v, x0.a, vp, l.amax, l.amin, l.jmax);
-    s.b_rev = velocity_change(S(-xf.v), xf.a, S(-vp), l.amax, l.amin, l.jmax);
+    s.a = velocity_change(c.a, vp);
+    s.b_rev = velocity_change(c.b_rev, S(-vp));
     const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a}, l.jmax);
     const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a}, l.jmax);
     s.distance = ea.p - eb.p;
@@ -213,12 +225,13 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
         found = true;
     };
+    const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
     // Cruise at a velocity limit; their residuals are also the grid's ends (vmin, vmax).
-    const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
+    const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
     if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
-    const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
+    const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
     if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
-    const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
+    const auto residual = [&](S vp) { return detail::shape(starts, x0, xf, l, vp).distance - d; };
     const auto residual_at = [&](S vp) {
         return vp == l.vmax ? S(up.distance - d) : (vp == l.vmin ? S(down.distance - d) : residual(vp));
     };
@@ -231,7 +244,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         const S r = residual_at(v);
         if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
             const S vp = detail::bisect(prev_v, v, prev_r, residual);
-            consider(vp, detail::shape(x0, xf, l, vp).time, S(0));
+            consider(vp, detail::shape(starts, x0, xf, l, vp).time, S(0));
         }
         prev_v = v;
         prev_r = r;
@@ -250,13 +263,14 @@ struct DurationResidual {
     const KinState<S>& xf;
     const JerkLimits<S>& l;
     S d, duration;
+    ShapeStarts<S> starts;
     struct Value {
         bool feasible;
         S residual;
     };
     // Both from one shape (the planner's unit of cost).
     Value at(S vp) const {
-        const Shape<S> s = shape(x0, xf, l, vp);
+        const Shape<S> s = shape(starts, x0, xf, l, vp);
         return {!(s.time > duration), S(s.distance + vp * (duration - s.time) - d)};
     }
     bool feasible(S vp) const { return at(vp).feasible; }
@@ -333,7 +347,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
                               const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
-    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration};
+    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
     // The optimum's cruise velocity stretched toward zero velocity first,
     // then the grid's neighbours of the optimum, then the whole grid.
     const S opt = min_time.vp;
@@ -352,7 +366,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], r, vp);
     for (int i = 1; !found && i < n; ++i) found = detail::solve_pair(grid[i - 1], grid[i], r, vp);
     if (!found || !r.feasible(vp)) return TrajError::kInfeasible;
-    const detail::Shape<S> s = detail::shape(x0, xf, l, vp);
+    const detail::Shape<S> s = detail::shape(r.starts, x0, xf, l, vp);
     StateProfile<S> p;
     p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
     out = p;
@@ -364,7 +378,7 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(x0, xf, l, min_time.vp);
+    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, l, min_time.vp);
     StateProfile<S> p;
     p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;

@@ -16,6 +16,7 @@
 #include "fx/divide.hpp"
 #include "fx/generic.hpp"
 #include "fx/sqrt.hpp"
+#include "fx/status.hpp"
 #include "traj/jerk_segment.hpp"
 
 namespace tauq::traj {
@@ -74,16 +75,60 @@ S ramp_time(S da, S jmax) {
 
 }  // namespace detail
 
+// What a velocity change from (v0, a0) under the limits shares for every
+// target velocity: vs, and per direction (0 slowing down, 1 speeding up,
+// mirrored) the start acceleration, the limit ahead and the plateau branch's
+// ramps and gain. The planner evaluates changes from one start at a few
+// hundred target velocities. The fixed-point flags (fx::status) each part
+// raised are kept and raised again by the change that uses it, so that a
+// plan flags exactly what computing every change in full would (a flag in
+// RUN faults the robot as arithmetic).
 template <typename S>
-VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
+struct ChangeStart {
+    S v0{0}, vs{0}, jmax{0};
+    S b0[2] = {}, cap[2] = {}, half_b0_sq[2] = {};
+    S ramp[2] = {}, gained[2] = {}, cap_ramp[2] = {};  // the plateau branch
+    bool falling[2] = {};                              // start acceleration beyond the limit
+    uint32_t flags[2] = {}, plateau_flags[2] = {};     // raised by each direction's parts
+};
+
+template <typename S>
+ChangeStart<S> change_start(S v0, S a0, S amax, S amin, S jmax) {
+    ChangeStart<S> c;
     const S abs_a0 = a0 < S(0) ? S(-a0) : a0;
-    const S vs = v0 + detail::mul_div_fast(a0, abs_a0, S(jmax + jmax));
-    const bool up = !(v1 < vs);
-    // Mirrored so that the change speeds up: w = +-v, b = +-a, cap = the limit ahead.
-    const S dw = up ? S(v1 - v0) : S(v0 - v1);
-    const S b0 = up ? a0 : S(-a0);
-    const S cap = up ? amax : S(-amin);
-    const S ap2 = detail::nonneg(S(dw * jmax + fx::divide_by(b0 * b0, 2)));
+    c.v0 = v0, c.jmax = jmax;
+    c.vs = v0 + detail::mul_div_fast(a0, abs_a0, S(jmax + jmax));
+    const uint32_t saved = fx::status();
+    for (int up = 0; up < 2; ++up) {
+        fx::clear_status();
+        // Mirrored so that the change speeds up: b = +-a, cap = the limit ahead.
+        const S b0 = up ? a0 : S(-a0);
+        const S cap = up ? amax : S(-amin);
+        c.b0[up] = b0, c.cap[up] = cap;
+        c.half_b0_sq[up] = fx::divide_by(b0 * b0, 2);
+        c.flags[up] = fx::status();
+        fx::clear_status();
+        c.falling[up] = b0 > cap;
+        c.ramp[up] = detail::ramp_time(c.falling[up] ? S(b0 - cap) : S(cap - b0), jmax);
+        // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
+        c.gained[up] = fx::divide_by(c.ramp[up] * (b0 + cap), 2) + detail::mul_div_fast(cap, cap, S(jmax + jmax));
+        c.cap_ramp[up] = detail::ramp_time(cap, jmax);
+        c.plateau_flags[up] = fx::status();
+    }
+    fx::clear_status();
+    fx::raise(saved);
+    return c;
+}
+
+// The change from c's start to (v1, 0).
+template <typename S>
+VelocityChange<S> velocity_change(const ChangeStart<S>& c, S v1) {
+    const S jmax = c.jmax;
+    const int up = !(v1 < c.vs) ? 1 : 0;
+    const S dw = up ? S(v1 - c.v0) : S(c.v0 - v1);
+    const S b0 = c.b0[up], cap = c.cap[up];
+    fx::raise(c.flags[up]);
+    const S ap2 = detail::nonneg(S(dw * jmax + c.half_b0_sq[up]));
     // Exactly, ap >= b0 whenever the change speeds up (v1 >= vs); vs's
     // rounding can put v1 a fraction of an LSB below it, and the first ramp
     // would then start with a step of the acceleration (70 LSB seen).
@@ -96,19 +141,21 @@ VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
         out.seg[2] = {detail::ramp_time(ap, jmax), S(-jmax)};
         out.knot[0] = out.knot[1] = ap;
     } else {
-        const bool falling = b0 > cap;  // start acceleration beyond the limit
-        const S ramp = detail::ramp_time(falling ? S(b0 - cap) : S(cap - b0), jmax);
-        // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
-        const S gained = fx::divide_by(ramp * (b0 + cap), 2) + detail::mul_div_fast(cap, cap, S(jmax + jmax));
-        out.seg[0] = {ramp, falling ? S(-jmax) : jmax};
-        out.seg[1] = {detail::nonneg(fx::divide(S(dw - gained), cap)), S(0)};
-        out.seg[2] = {detail::ramp_time(cap, jmax), S(-jmax)};
+        fx::raise(c.plateau_flags[up]);
+        out.seg[0] = {c.ramp[up], c.falling[up] ? S(-jmax) : jmax};
+        out.seg[1] = {detail::nonneg(fx::divide(S(dw - c.gained[up]), cap)), S(0)};
+        out.seg[2] = {c.cap_ramp[up], S(-jmax)};
         out.knot[0] = out.knot[1] = cap;
     }
     if (!up)
         for (int i = 0; i < 3; ++i) out.seg[i].j = -out.seg[i].j, out.knot[i] = -out.knot[i];
     out.duration = out.seg[0].t + out.seg[1].t + out.seg[2].t;
     return out;
+}
+
+template <typename S>
+VelocityChange<S> velocity_change(S v0, S a0, S v1, S amax, S amin, S jmax) {
+    return velocity_change(change_start(v0, a0, amax, amin, jmax), v1);
 }
 
 // The jerk of stretch i entered at acceleration a: the one that ends exactly
