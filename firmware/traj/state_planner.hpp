@@ -299,9 +299,10 @@ S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
 // A root of r between u and w, at least one of them feasible: both
 // feasible, a sign change; one feasible, first the edge of feasibility
 // between them, then a sign change between the edge and the feasible end.
+// (at_u, at_w: r at u and w, known to the caller.)
 template <typename S>
-bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
-    const typename DurationResidual<S>::Value at_u = r.at(u), at_w = r.at(w);
+bool solve_pair(S u, S w, const typename DurationResidual<S>::Value& at_u, const typename DurationResidual<S>::Value& at_w,
+                const DurationResidual<S>& r, S& vp) {
     const bool fu = at_u.feasible, fw = at_w.feasible;
     if (!fu && !fw) return false;
     const S ok = fu ? u : w;
@@ -354,19 +355,33 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     S vp(0);
     // The optimum itself when its residual is rounding (the duration within
     // rounding of the minimum): the cruise, or a jump of that size, takes it.
-    const S r_opt = r(opt);
+    using Value = typename detail::DurationResidual<S>::Value;
+    const Value at_opt = r.at(opt);
+    const S r_opt = at_opt.residual;
     bool found = !(r_opt > detail::residual_tolerance<S>()) && !(r_opt < S(-detail::residual_tolerance<S>()));
     if (found) vp = opt;
-    if (!found) found = detail::solve_pair(S(0), opt, r, vp);
-    S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, opt, grid);
-    int at = 0;
-    while (at < n - 1 && grid[at] < opt) ++at;
-    if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r, vp);
-    if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], r, vp);
-    for (int i = 1; !found && i < n; ++i) found = detail::solve_pair(grid[i - 1], grid[i], r, vp);
-    if (!found || !r.feasible(vp)) return TrajError::kInfeasible;
+    if (!found) found = detail::solve_pair(S(0), opt, r.at(S(0)), at_opt, r, vp);
+    if (!found) {
+        S grid[detail::kSearchPoints];
+        const int n = detail::search_velocities(x0, xf, l, opt, grid);
+        int at = 0;
+        while (at < n - 1 && grid[at] < opt) ++at;
+        // grid[at] is opt whenever opt lies inside (vmin, vmax) (search_velocities adds it).
+        const Value at_mid = grid[at] == opt ? at_opt : r.at(grid[at]);
+        if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r.at(grid[at - 1]), at_mid, r, vp);
+        if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], at_mid, r.at(grid[at + 1]), r, vp);
+        Value prev = r.at(grid[0]);
+        for (int i = 1; !found && i < n; ++i) {
+            const Value next = r.at(grid[i]);
+            found = detail::solve_pair(grid[i - 1], grid[i], prev, next, r, vp);
+            prev = next;
+        }
+    }
+    if (!found) return TrajError::kInfeasible;
+    // Every root solve_pair returns is feasible (an end it found feasible, or the
+    // bisection's feasible side); the shape's own time checks it once more.
     const detail::Shape<S> s = detail::shape(r.starts, x0, xf, l, vp);
+    if (s.time > duration) return TrajError::kInfeasible;
     StateProfile<S> p;
     p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
     out = p;
