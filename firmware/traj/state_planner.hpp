@@ -80,11 +80,23 @@ struct Shape {
     S time{0};      // t(vp)
 };
 
+// The starts of both changes (A from x0, B time-reversed from xf), shared by
+// every candidate vp of a plan.
 template <typename S>
-Shape<S> shape(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
+struct ShapeStarts {
+    ChangeStart<S> a, b_rev;
+};
+
+template <typename S>
+ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l) {
+    return {change_start(x0.v, x0.a, l.amax, l.amin, l.jmax), change_start(S(-xf.v), xf.a, l.amax, l.amin, l.jmax)};
+}
+
+template <typename S>
+Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
     Shape<S> s;
-    s.a = velocity_change(x0.v, x0.a, vp, l.amax, l.amin, l.jmax);
-    s.b_rev = velocity_change(S(-xf.v), xf.a, S(-vp), l.amax, l.amin, l.jmax);
+    s.a = velocity_change(c.a, vp);
+    s.b_rev = velocity_change(c.b_rev, S(-vp));
     const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a}, l.jmax);
     const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a}, l.jmax);
     s.distance = ea.p - eb.p;
@@ -126,10 +138,10 @@ template <typename S>
 void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     const S abs_a = a < S(0) ? S(-a) : a;
     const S two_j = l.jmax + l.jmax;
-    const S half_a2 = fx::mul_div(a, a, two_j);
+    const S half_a2 = mul_div_fast(a, a, two_j);
     out[0] = v + sign * zero_acceleration_gain(a, abs_a, two_j);
-    out[1] = v + sign * (fx::mul_div(l.amax, l.amax, l.jmax) - half_a2);
-    out[2] = v - sign * (fx::mul_div(l.amin, l.amin, l.jmax) - half_a2);
+    out[1] = v + sign * (mul_div_fast(l.amax, l.amax, l.jmax) - half_a2);
+    out[2] = v - sign * (mul_div_fast(l.amin, l.amin, l.jmax) - half_a2);
 }
 
 // The search velocities in increasing order: the grid over [vmin, vmax],
@@ -153,18 +165,30 @@ int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLi
     return n;
 }
 
+// A midpoint on an end of its bracket (adjacent values of the scalar): the
+// halving that evaluates it is the last that can change the bracket (every
+// later one would compute the same midpoint and keep the same ends), so the
+// loops stop there with the result of all bisections<S>() halvings.
+template <typename S>
+bool at_an_end(S mid, S a, S b) {
+    return mid == a || mid == b;
+}
+
 // The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
 // after bisections<S>() halvings; `f` returns the residual.
+// (f_lo: f(lo), known to the caller.)
 template <typename S, typename F>
-S bisect(S lo, S hi, F f) {
-    const bool lo_negative = f(lo) < S(0);
+S bisect(S lo, S hi, S f_lo, F f) {
+    const bool lo_negative = f_lo < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = lo + fx::divide_by(S(hi - lo), 2);
+        const bool last = at_an_end(mid, lo, hi);
         if ((f(mid) < S(0)) == lo_negative) {
             lo = mid;
         } else {
             hi = mid;
         }
+        if (last) break;
     }
     return lo + fx::divide_by(S(hi - lo), 2);
 }
@@ -201,23 +225,26 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
         found = true;
     };
-    {  // cruise at a velocity limit
-        const detail::Shape<S> up = detail::shape(x0, xf, l, l.vmax);
-        if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
-        const detail::Shape<S> down = detail::shape(x0, xf, l, l.vmin);
-        if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
-    }
-    const auto residual = [&](S vp) { return detail::shape(x0, xf, l, vp).distance - d; };
+    const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
+    // Cruise at a velocity limit; their residuals are also the grid's ends (vmin, vmax).
+    const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
+    if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
+    const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
+    if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
+    const auto residual = [&](S vp) { return detail::shape(starts, x0, xf, l, vp).distance - d; };
+    const auto residual_at = [&](S vp) {
+        return vp == l.vmax ? S(up.distance - d) : (vp == l.vmin ? S(down.distance - d) : residual(vp));
+    };
     S grid[detail::kSearchPoints];
     const int n = detail::search_velocities(x0, xf, l, l.vmax, grid);
     S prev_v = grid[0];
-    S prev_r = residual(prev_v);
+    S prev_r = residual_at(prev_v);
     for (int i = 1; i < n; ++i) {
         const S v = grid[i];
-        const S r = residual(v);
+        const S r = residual_at(v);
         if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
-            const S vp = detail::bisect(prev_v, v, residual);
-            consider(vp, detail::shape(x0, xf, l, vp).time, S(0));
+            const S vp = detail::bisect(prev_v, v, prev_r, residual);
+            consider(vp, detail::shape(starts, x0, xf, l, vp).time, S(0));
         }
         prev_v = v;
         prev_r = r;
@@ -236,25 +263,35 @@ struct DurationResidual {
     const KinState<S>& xf;
     const JerkLimits<S>& l;
     S d, duration;
-    bool feasible(S vp) const { return !(shape(x0, xf, l, vp).time > duration); }
-    S operator()(S vp) const {
-        const Shape<S> s = shape(x0, xf, l, vp);
-        return s.distance + vp * (duration - s.time) - d;
+    ShapeStarts<S> starts;
+    struct Value {
+        bool feasible;
+        S residual;
+    };
+    // Both from one shape (the planner's unit of cost).
+    Value at(S vp) const {
+        const Shape<S> s = shape(starts, x0, xf, l, vp);
+        return {!(s.time > duration), S(s.distance + vp * (duration - s.time) - d)};
     }
+    bool feasible(S vp) const { return at(vp).feasible; }
+    S operator()(S vp) const { return at(vp).residual; }
 };
 
 // Bisection of r on [near, far] (near: feasible), an infeasible midpoint
-// moving `far` in.
+// moving `far` in; r_near: r(near).
 template <typename S>
-S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
-    const bool near_negative = r(near) < S(0);
+S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
+    const bool near_negative = r_near < S(0);
     for (int i = 0; i < bisections<S>(); ++i) {
         const S mid = near + fx::divide_by(S(far - near), 2);
-        if (!r.feasible(mid) || (r(mid) < S(0)) != near_negative) {
+        const bool last = at_an_end(mid, near, far);
+        const typename DurationResidual<S>::Value m = r.at(mid);
+        if (!m.feasible || (m.residual < S(0)) != near_negative) {
             far = mid;
         } else {
             near = mid;
         }
+        if (last) break;
     }
     return near;
 }
@@ -262,21 +299,32 @@ S bisect_feasible(S near, S far, const DurationResidual<S>& r) {
 // A root of r between u and w, at least one of them feasible: both
 // feasible, a sign change; one feasible, first the edge of feasibility
 // between them, then a sign change between the edge and the feasible end.
+// (at_u, at_w: r at u and w, known to the caller.)
 template <typename S>
-bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
-    const bool fu = r.feasible(u), fw = r.feasible(w);
+bool solve_pair(S u, S w, const typename DurationResidual<S>::Value& at_u, const typename DurationResidual<S>::Value& at_w,
+                const DurationResidual<S>& r, S& vp) {
+    const bool fu = at_u.feasible, fw = at_w.feasible;
     if (!fu && !fw) return false;
-    S ok = fu ? u : w;
+    const S ok = fu ? u : w;
+    const S r_ok = fu ? at_u.residual : at_w.residual;
     S edge = fu ? (fw ? w : u) : w;
+    S r_edge = fu ? (fw ? at_w.residual : at_u.residual) : at_w.residual;
     if (!(fu && fw)) {  // the feasibility edge, from the feasible side
         S bad = fu ? w : u;
         edge = ok;
+        r_edge = r_ok;
         for (int i = 0; i < bisections<S>(); ++i) {
             const S mid = edge + fx::divide_by(S(bad - edge), 2);
-            (r.feasible(mid) ? edge : bad) = mid;
+            const bool last = at_an_end(mid, edge, bad);
+            const typename DurationResidual<S>::Value m = r.at(mid);
+            if (m.feasible) {
+                edge = mid, r_edge = m.residual;
+            } else {
+                bad = mid;
+            }
+            if (last) break;
         }
     }
-    const S r_ok = r(ok), r_edge = r(edge);
     if (r_ok == S(0)) {
         vp = ok;
         return true;
@@ -286,7 +334,7 @@ bool solve_pair(S u, S w, const DurationResidual<S>& r, S& vp) {
         return true;
     }
     if ((r_ok < S(0)) == (r_edge < S(0))) return false;
-    vp = bisect_feasible(ok, edge, r);
+    vp = bisect_feasible(ok, edge, r_ok, r);
     return true;
 }
 
@@ -300,26 +348,40 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
                               const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
-    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration};
+    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
     // The optimum's cruise velocity stretched toward zero velocity first,
     // then the grid's neighbours of the optimum, then the whole grid.
     const S opt = min_time.vp;
     S vp(0);
     // The optimum itself when its residual is rounding (the duration within
     // rounding of the minimum): the cruise, or a jump of that size, takes it.
-    const S r_opt = r(opt);
+    using Value = typename detail::DurationResidual<S>::Value;
+    const Value at_opt = r.at(opt);
+    const S r_opt = at_opt.residual;
     bool found = !(r_opt > detail::residual_tolerance<S>()) && !(r_opt < S(-detail::residual_tolerance<S>()));
     if (found) vp = opt;
-    if (!found) found = detail::solve_pair(S(0), opt, r, vp);
-    S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, opt, grid);
-    int at = 0;
-    while (at < n - 1 && grid[at] < opt) ++at;
-    if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r, vp);
-    if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], r, vp);
-    for (int i = 1; !found && i < n; ++i) found = detail::solve_pair(grid[i - 1], grid[i], r, vp);
-    if (!found || !r.feasible(vp)) return TrajError::kInfeasible;
-    const detail::Shape<S> s = detail::shape(x0, xf, l, vp);
+    if (!found) found = detail::solve_pair(S(0), opt, r.at(S(0)), at_opt, r, vp);
+    if (!found) {
+        S grid[detail::kSearchPoints];
+        const int n = detail::search_velocities(x0, xf, l, opt, grid);
+        int at = 0;
+        while (at < n - 1 && grid[at] < opt) ++at;
+        // grid[at] is opt whenever opt lies inside (vmin, vmax) (search_velocities adds it).
+        const Value at_mid = grid[at] == opt ? at_opt : r.at(grid[at]);
+        if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r.at(grid[at - 1]), at_mid, r, vp);
+        if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], at_mid, r.at(grid[at + 1]), r, vp);
+        Value prev = r.at(grid[0]);
+        for (int i = 1; !found && i < n; ++i) {
+            const Value next = r.at(grid[i]);
+            found = detail::solve_pair(grid[i - 1], grid[i], prev, next, r, vp);
+            prev = next;
+        }
+    }
+    if (!found) return TrajError::kInfeasible;
+    // Every root solve_pair returns is feasible (an end it found feasible, or the
+    // bisection's feasible side); the shape's own time checks it once more.
+    const detail::Shape<S> s = detail::shape(r.starts, x0, xf, l, vp);
+    if (s.time > duration) return TrajError::kInfeasible;
     StateProfile<S> p;
     p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
     out = p;
@@ -331,7 +393,7 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(x0, xf, l, min_time.vp);
+    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, l, min_time.vp);
     StateProfile<S> p;
     p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;
