@@ -64,7 +64,7 @@ constexpr int32_t sin_bam_q30(uint32_t bam) {
     const uint32_t quadrant = bam >> 30;
     uint32_t pos = bam & 0x3FFFFFFFu;
     if (quadrant & 1u) pos = (uint32_t{1} << 30) - pos;  // mirror: sin(pi/2 + a) = sin(pi/2 - a)
-    int32_t v;
+    int32_t v = 0;  // initialised: C++17 constexpr (clang's fuzz build) allows no other
     if constexpr (kSinQuadratic<F>) {
         v = sin_quadratic_q30(pos);
     } else {
