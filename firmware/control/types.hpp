@@ -15,16 +15,7 @@ namespace tauq::control {
 // 50 LSB, where Q11.20's LSB is 0.95 urad and Q16.16's 15 urad); the scalar
 // itself for double and float.
 template <typename S>
-struct FineAngle {
-    using type = S;
-};
-template <int F>
-struct FineAngle<fx::Fixed<F>> {
-    static_assert(F <= 27, "control format finer than the fine angle");
-    using type = fx::Fixed<27>;
-};
-template <typename S>
-using FineAngleT = typename FineAngle<S>::type;
+using FineAngleT = fx::FinerT<S, 27>;
 
 // Whether the firmware forms the joint error from the fine angle: in the
 // formats finer than Q16.16 (Q11.20: iiwa14, omni3). Q16.16 (rrr3, planar2,

@@ -20,6 +20,20 @@ struct IsFixed<Fixed<F>> : std::true_type {};
 template <typename T>
 inline constexpr bool kIsFixed = IsFixed<T>::value;
 
+// A finer companion format of S: Fixed<G> where S is a fixed-point format
+// with at most G fraction bits; S itself for double and float.
+template <typename S, int G>
+struct Finer {
+    using type = S;
+};
+template <int F, int G>
+struct Finer<Fixed<F>, G> {
+    static_assert(F <= G, "the scalar is already finer than the companion format");
+    using type = Fixed<G>;
+};
+template <typename S, int G>
+using FinerT = typename Finer<S, G>::type;
+
 // 2 pi for the floating-point branches of generic code (newlib's strict
 // C++17 headers have no M_PI); fixed point uses binary angles instead.
 inline constexpr double kTwoPi = 6.283185307179586476925;

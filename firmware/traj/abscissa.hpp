@@ -25,16 +25,7 @@ constexpr bool valid_duration(uint64_t ticks) { return ticks != 0 && ticks <= kM
 // The format of s, d1 and d2: the scalar itself for double and float; Q5.27
 // for fixed point (s, d1, d2 stay within +-16 for every profile of traj/).
 template <typename S>
-struct Precise {
-    using type = S;
-};
-template <int F>
-struct Precise<fx::Fixed<F>> {
-    static_assert(F <= 27, "outputs finer than the abscissa format");
-    using type = fx::Fixed<27>;
-};
-template <typename S>
-using PreciseT = typename Precise<S>::type;
+using PreciseT = fx::FinerT<S, 27>;
 
 template <typename S>
 struct AbscissaSample {
