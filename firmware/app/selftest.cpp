@@ -78,10 +78,12 @@ void check_binary(const char* name, const v::BinaryCase (&cases)[N], Op op, Self
     g.finish(r);
 }
 
-void check_trig(SelftestResult& r) {
-    Group g("sin/cos (tol 1 LSB)");
-    for (const auto& c : v::kTrig) {
-        const q16 x = q16::from_raw(c.x);
+// sin, cos and sincos of one format against its vectors, within 1 LSB.
+template <typename Q, unsigned N>
+void check_sin_cos(const char* name, const v::TrigCase (&cases)[N], SelftestResult& r) {
+    Group g(name);
+    for (const auto& c : cases) {
+        const Q x = Q::from_raw(c.x);
         g.expect(fx::sin(x).raw(), c.sin, 1);
         g.expect(fx::cos(x).raw(), c.cos, 1);
         const auto sc = fx::sincos(x);
@@ -89,18 +91,11 @@ void check_trig(SelftestResult& r) {
         g.expect(sc.cos.raw(), c.cos, 1);
     }
     g.finish(r);
+}
 
-    using q20 = fx::Fixed<20>;
-    Group g20("sin/cos Q11.20 (tol 1 LSB)");
-    for (const auto& c : v::kTrigQ20) {
-        const q20 x = q20::from_raw(c.x);
-        g20.expect(fx::sin(x).raw(), c.sin, 1);
-        g20.expect(fx::cos(x).raw(), c.cos, 1);
-        const auto sc = fx::sincos(x);
-        g20.expect(sc.sin.raw(), c.sin, 1);
-        g20.expect(sc.cos.raw(), c.cos, 1);
-    }
-    g20.finish(r);
+void check_trig(SelftestResult& r) {
+    check_sin_cos<q16>("sin/cos (tol 1 LSB)", v::kTrig, r);
+    check_sin_cos<fx::Fixed<20>>("sin/cos Q11.20 (tol 1 LSB)", v::kTrigQ20, r);
 
     Group a("atan2 (tol 4 LSB)");
     for (const auto& c : v::kAtan2) a.expect(fx::atan2(q16::from_raw(c.y), q16::from_raw(c.x)).raw(), c.angle, 4);
