@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fixed point against double: the same seed suite gives the same metrics.
 
-Usage: compare_scalars.py FIXED_DIR DOUBLE_DIR
+Usage: compare_scalars.py [--table] FIXED_DIR DOUBLE_DIR
 
 Both are `tauq suite` outputs of host/scenarios (--scalar fixed, --scalar
 double). For every scenario in both, each error metric of the fixed run must
@@ -35,6 +35,9 @@ gains, which the seed calls a "chaotic rotation") are listed in CHAOTIC and
 only required to run; LIMIT_CYCLE names metrics that a fixed-point limit
 cycle makes incomparable. Prints one line per scenario, the worst ratio of
 difference to tolerance, and exits 1 if any metric is outside.
+
+--table prints instead the Markdown table of docs/scenarios.md, "Fixed point
+against double": per scenario and metric double, fixed (fixed/double).
 """
 import json
 import math
@@ -75,12 +78,50 @@ def scalar(v):
     return v
 
 
+# The table's columns: metric, heading, unit scale.
+TABLE = [
+    ("rms_joint_error_rad", "RMS joint error µrad", 1e6),
+    ("rms_ee_error_m", "RMS EE error µm", 1e6),
+    ("max_ee_error_m", "max EE error µm", 1e6),
+    ("settling_time_s", "settling s", 1.0),
+    ("overshoot_pct", "overshoot %", 1.0),
+]
+
+
+def table_cell(a, b, scale):
+    if a is None or b is None or math.isnan(a) or math.isnan(b):
+        return "-"
+    ratio = "%.2f" % (a / b) if b != 0 else ("1.00" if a == 0 else "inf")
+    return "%.3g, %.3g (%s)" % (b * scale, a * scale, ratio)
+
+
+def print_table(names, fixed_dir, double_dir):
+    print("| scenario | " + " | ".join(h + ": double, fixed (ratio)" if i == 0 else h
+                                       for i, (_, h, _) in enumerate(TABLE)) + " |")
+    print("|---|" + "---|" * len(TABLE))
+    for name in names:
+        with open(os.path.join(fixed_dir, name, "metrics.json")) as f:
+            mf = json.load(f)
+        with open(os.path.join(double_dir, name, "metrics.json")) as f:
+            md = json.load(f)
+        cells = [table_cell(scalar(mf.get(k)), scalar(md.get(k)), sc) for k, _, sc in TABLE]
+        print("| %s | %s |" % (name, " | ".join(cells)))
+    return 0
+
+
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    table = bool(args) and args[0] == "--table"
+    if table:
+        args = args[1:]
+    if len(args) != 2:
         print(__doc__.split("\n")[2], file=sys.stderr)
         return 2
-    fixed_dir, double_dir = sys.argv[1], sys.argv[2]
+    fixed_dir, double_dir = args
     names = sorted(n for n in os.listdir(fixed_dir) if os.path.isfile(os.path.join(fixed_dir, n, "metrics.json")))
+    if table:
+        return print_table([n for n in names if os.path.isfile(os.path.join(double_dir, n, "metrics.json"))],
+                           fixed_dir, double_dir)
     bad, worst_all, compared = 0, 0.0, 0
     for name in names:
         path_d = os.path.join(double_dir, name, "metrics.json")
