@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Rewrites the protocol version of the raw seeds of fuzz_command.
+"""Rewrites the protocol version of the raw seeds of fuzz_command and fuzz_frame.
 
-Usage: raw_seed_version.py VERSION [SEED...]   (default: corpus/command/raw_*)
+Usage: raw_seed_version.py VERSION [SEED...]   (default: corpus/command/raw_*, corpus/frame/*)
 
-A raw seed is fuzz_command's mode byte (odd: raw link bytes), then COBS
-frames ending in 0x00 (firmware/proto/frame.hpp). A frame of another version
+A raw seed of fuzz_command is its mode byte (odd: raw link bytes), then COBS
+frames ending in 0x00 (firmware/proto/frame.hpp); one of fuzz_frame (in a
+directory named frame) is the frames alone. A frame of another version
 is refused at its header, so after a version bump the raw seeds reach
 nothing past it: each frame gets VERSION and its CRC-16/IBM-3740 again.
 A frame whose CRC does not check is left as it is (it is meant to be bad).
@@ -54,11 +55,13 @@ def main():
         return 2
     version = int(sys.argv[1])
     here = os.path.dirname(os.path.abspath(__file__))
-    seeds = sys.argv[2:] or sorted(glob.glob(os.path.join(here, "corpus", "command", "raw_*")))
+    seeds = sys.argv[2:] or sorted(glob.glob(os.path.join(here, "corpus", "command", "raw_*")) +
+                                   glob.glob(os.path.join(here, "corpus", "frame", "*")))
     for path in seeds:
         data = open(path, "rb").read()
-        *frames, tail = data[1:].split(b"\0")
-        out, changed = bytearray(data[:1]), 0
+        mode = 0 if os.path.basename(os.path.dirname(os.path.abspath(path))) == "frame" else 1
+        *frames, tail = data[mode:].split(b"\0")
+        out, changed = bytearray(data[:mode]), 0
         for f in frames:
             d = cobs_decode(f)
             if len(d) >= 8 and crc16(d[:-2]) == int.from_bytes(d[-2:], "little") and d[0] != version:
