@@ -245,13 +245,15 @@ private:
 
     // RUN: the reference, the controller, and the tracking checks.
     // The measured state for the joint-space controllers, with q at the
-    // encoder's resolution where the format uses it and it is in range
-    // (control::p_term); made here, so the task-space ticks do not pay for it.
+    // encoder's resolution in fixed point (control::p_term); made here, so
+    // the task-space ticks do not pay for it.
     TAUQ_FX_INLINE control::JointState<S, N> joint_state() {
         if constexpr (control::kFineJointError<S>) {
-            if (estimator_.q_fine(q_fine_)) return {q_, qd_, &q_fine_};
+            estimator_.q_fine(q_fine_);
+            return {q_, qd_, &q_fine_};
+        } else {
+            return {q_, qd_};
         }
-        return {q_, qd_};
     }
 
     control::TorqueCommand<S, N> run_control() {
@@ -731,7 +733,7 @@ private:
     uint32_t saturated_ = 0;
     S e_task_{0};
     // Last, so that it moves no other member's offset; written before it is read (joint_state()).
-    control::FineAngles<S, N> q_fine_;
+    control::FineAnglesT<S, N> q_fine_;
 };
 
 }  // namespace tauq::app

@@ -8,9 +8,9 @@
 // In fixed point q and x are each one exact integer division (nothing is
 // carried from tick to tick), so a joint at rest reads exactly its encoder
 // position. Scales are integers because a 2^20-count encoder has 166886
-// counts per rad, more than Q16.16 holds. q_fine(): the same product
-// rounded to control::FineAngleT (Q4.27), which keeps a 2^24-count
-// encoder's 0.37 urad that Q11.20 (0.95 urad) and Q16.16 (15 urad) round away.
+// counts per rad, more than Q16.16 holds. q_fine(): the angle modulo 1 rad
+// in Q0.32 (control::FineAngles), which keeps a 2^24-count encoder's
+// 0.37 urad that Q11.20 (0.95 urad) and Q16.16 (15 urad) round away.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +51,7 @@ public:
             shift_ = counts_u != 0 && (counts_u & (counts_u - 1)) == 0
                          ? __builtin_ctz(counts_u) + (e.revolute ? 28 - kF : 0)
                          : -1;
+            set_fine_scale(e);
         } else {
             scale_ = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
         }
@@ -77,23 +78,16 @@ public:
         }
     }
 
-    // The counts of a sample in the fine format (q at the encoder's
-    // resolution); false, and nothing written, beyond its range (+-16 rad or m).
-    // From the same fields (no more state): revolute, num = counts 2pi 2^28
-    // over den / 2^k = counts_per_rev 2; prismatic, num 2^k over den, k = 27 - F.
-    TAUQ_FX_INLINE bool fine(int32_t counts, control::FineAngleT<S>& out) const {
-        if constexpr (fx::kIsFixed<S>) {
-            constexpr int k = control::FineAngleT<S>::kFracBits - S::kFracBits;
-            const bool revolute = mul_ == kTwoPiQ28;
-            const int64_t num = int64_t{counts} * mul_ * (revolute ? 1 : int64_t{1} << k);
-            const int64_t r = shift_ >= 0 ? fx::detail::round_shift(num, revolute ? shift_ - k : shift_)
-                                          : fx::detail::div_round(num, revolute ? den_ >> k : den_);
-            if (r != static_cast<int32_t>(r)) return false;
-            out = control::FineAngleT<S>::from_raw(static_cast<int32_t>(r));
-        } else {
-            out = (*this)(counts);
-        }
-        return true;
+    // The counts of a sample as the fine angle (control::FineAngles: q mod 1
+    // rad or m in Q0.32, at the encoder's resolution): round(2^32 q) mod 2^32
+    // is the high word of counts x M + 2^31 modulo 2^64, M = 2^64 2 pi / cpr
+    // (or 2^64 / cpm) mod 2^64 rounded, split so that it is one SMULL, one
+    // MLA and the carry (fine_lo_ signed, fine_hi_ taking its borrow). Within
+    // 0.5 + |counts| / 2^33 LSB of Q32 (M's rounding), for any count scale.
+    TAUQ_FX_INLINE uint32_t fine(int32_t counts) const {
+        static_assert(fx::kIsFixed<S>, "fine angles in fixed point only");
+        const uint64_t rounded = static_cast<uint64_t>(int64_t{counts} * fine_lo_ + (int64_t{1} << 31));
+        return static_cast<uint32_t>(rounded >> 32) + static_cast<uint32_t>(counts) * fine_hi_;
     }
 
 private:
@@ -106,10 +100,32 @@ private:
         return S::from_raw(fx::detail::saturate(r));
     }
 
+    // round(2^64 x / d) mod 2^64, x = w0 + w1 2^-32 + w2 2^-64 + w3 2^-96: long
+    // division by 32-bit words (configure() only; no 128-bit integers on the M3).
+    static constexpr uint64_t fine_scale(const uint32_t (&w)[4], uint32_t d) {
+        uint32_t q[4] = {};
+        uint64_t rem = 0;
+        for (int k = 0; k < 4; ++k) {
+            const uint64_t cur = rem << 32 | w[k];
+            q[k] = static_cast<uint32_t>(cur / d);
+            rem = cur % d;
+        }
+        return (uint64_t{q[1]} << 32 | q[2]) + (q[3] >> 31);
+    }
+    void set_fine_scale(EncoderScale e) {
+        static constexpr uint32_t kTwoPiQ96[4] = {0x6, 0x487ED511, 0x0B4611A6, 0x2633145C};  // 2 pi 2^96, truncated
+        static constexpr uint32_t kOneQ96[4] = {1, 0, 0, 0};
+        const uint64_t m = fine_scale(e.revolute ? kTwoPiQ96 : kOneQ96, static_cast<uint32_t>(e.counts));
+        fine_lo_ = static_cast<int32_t>(static_cast<uint32_t>(m));
+        fine_hi_ = static_cast<uint32_t>(m >> 32) + (fine_lo_ < 0 ? 1u : 0u);  // m = fine_hi_ 2^32 + fine_lo_
+    }
+
     static constexpr int32_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
     int32_t mul_ = 0;  // fixed: num = counts mul, units = num / den
     int64_t den_ = 1;
     int shift_ = -1;  // den = 2^shift_, or -1
+    int32_t fine_lo_ = 0;  // fixed: the fine angle's scale M = fine_hi_ 2^32 + fine_lo_ (fine())
+    uint32_t fine_hi_ = 0;
     std::conditional_t<fx::kIsFixed<S>, int32_t, double> scale_ = 0;  // floating scalars only
 };
 
@@ -161,13 +177,9 @@ public:
     }
 
     const Vec& q() const { return q_; }
-    // q at the encoder's resolution (control::FineAngleT), from the last
-    // sample's counts; false if a joint is beyond that format's +-16 (outside
-    // every robot's limits: the controllers then use q).
-    bool q_fine(model::VecN<control::FineAngleT<S>, N>& out) const {
-        for (int i = 0; i < N; ++i)
-            if (!to_units_[i].fine(last_[i], out(i))) return false;
-        return true;
+    // q at the encoder's resolution (control::FineAngles), from the last sample's counts.
+    void q_fine(control::FineAngles<N>& out) const {
+        for (int i = 0; i < N; ++i) out.frac[i] = to_units_[i].fine(last_[i]);
     }
     const Vec& qd() const { return qd_; }
 

@@ -10,27 +10,24 @@
 
 namespace tauq::control {
 
-// The measured joint angle at the encoder's resolution (issue 22): Q4.27 in
-// fixed point (+-16 rad or m, 7.5e-9: a 2^24-count encoder's 0.37 urad is
-// 50 LSB, where Q11.20's LSB is 0.95 urad and Q16.16's 15 urad); the scalar
-// itself for double and float.
+// The measured joint angle at the encoder's resolution (issue 22), where q
+// (Q16.16: 15 urad; Q11.20: 0.95 urad) rounds away a 2^20-count encoder's
+// 6 urad or a 2^24-count one's 0.37 urad: in fixed point, each joint's angle
+// modulo 1 rad (or m) in Q0.32 (2.3e-10; one 2^24 count is 1608.5 LSB), from
+// the counts by one product (app/joint_estimator.hpp). Modulo 1 because only
+// the joint error needs it and that is small: p_term below takes the rest
+// from q. Floating scalars have no such member (q is the fine angle).
 template <typename S>
-using FineAngleT = fx::FinerT<S, 27>;
+constexpr bool kFineJointError = fx::kIsFixed<S>;
 
-// Whether the firmware forms the joint error from the fine angle: in the
-// formats finer than Q16.16 (Q11.20: iiwa14, omni3). Q16.16 (rrr3, planar2,
-// rprp4) keeps q: the fine path costs rrr3's computed torque ~60 of its
-// 3,000 instructions a tick (docs/fixed-point.md, "Encoder resolution").
-template <typename S>
-constexpr bool kFineJointError = false;
-template <int F>
-constexpr bool kFineJointError<fx::Fixed<F>> = F > 16;
-
-// A member that is there only where kFineJointError holds (else empty, with
-// nothing to initialise: the Q16.16 tick is unchanged).
+template <int N>
+struct FineAngles {
+    uint32_t frac[N];  // round(2^32 q_exact) mod 2^32
+};
+// A member that is there only in fixed point (else empty, with nothing to initialise).
 struct NoFineAngle {};
 template <typename S, int N>
-using FineAngles = std::conditional_t<kFineJointError<S>, model::VecN<FineAngleT<S>, N>, NoFineAngle>;
+using FineAnglesT = std::conditional_t<fx::kIsFixed<S>, FineAngles<N>, NoFineAngle>;
 
 template <typename S, int N>
 struct JointState {
@@ -38,22 +35,35 @@ struct JointState {
     model::VecN<S, N> qd;  // rad/s (m/s)
     // q at the encoder's resolution, when the caller has it (app/joint_estimator.hpp):
     // the joint-space controllers form K_P (q_ref - q) from it (p_term below).
-    std::conditional_t<kFineJointError<S>, const FineAngles<S, N>*, NoFineAngle> q_fine{};
+    std::conditional_t<fx::kIsFixed<S>, const FineAngles<N>*, NoFineAngle> q_fine{};
 };
 
-// K_P (q_ref - q) for joint i, one rounding. With the fine angle: q_ref - q in
-// Q4.27 (exact; both are inside +-16 within the joint limits), so one
-// encoder count moves the torque by K_P times it even below the format's LSB.
+// K_P (q_ref - q) for joint i, one rounding. With the fine angle, where
+// |q_ref - q| < 1/4 rad (m): the error e in Q0.32, q_ref's raw value shifted
+// to Q32 minus the fine angle modulo 2^32, is exact, because q is within
+// half its LSB of the exact angle (and 2.4e-10 rad a turn, 2 pi's rounding
+// in Q28: under 0.03 rad for the 2^27 turns of int32 counts of an encoder
+// of 16 or more counts a turn), so |e| < 1/2 fits the int32 (q saturates
+// only beyond 2^(31-F) rad, twice every robot's limits, never near q_ref).
+// K_P e is then the high word of one SMULL, rounded: |kp raw| < 2^31 and
+// |e| <= 2^31 keep it below 2^30, nothing to clamp (no 64-bit shift either:
+// the fine format is Q32 so that both products' shifts are 32). Beyond 1/4
+// rad, q (q's rounding is then under 2^(1-F) of the error).
 template <typename S, int N>
 TAUQ_FX_INLINE inline S p_term(const model::VecN<S, N>& kp, const model::VecN<S, N>& q_ref, const JointState<S, N>& s,
                                int i) {
+    const S d = q_ref(i) - s.q(i);
     if constexpr (kFineJointError<S>) {
-        if (s.q_fine != nullptr) {
-            using Fine = FineAngleT<S>;
-            return fx::mul_as<S>(kp(i), fx::convert<Fine>(q_ref(i)) - (*s.q_fine)(i));
+        constexpr int F = S::kFracBits;
+        static_assert(F >= 2 && F < 32, "a format with an integer bit and a quarter");
+        const bool small = static_cast<uint32_t>(d.raw()) + (uint32_t{1} << (F - 2)) < (uint32_t{1} << (F - 1));
+        if (s.q_fine != nullptr && small) {
+            const uint32_t ref = static_cast<uint32_t>(q_ref(i).raw()) << (32 - F);
+            const int32_t e = static_cast<int32_t>(ref - s.q_fine->frac[i]);
+            return S::from_raw(static_cast<int32_t>(fx::detail::round_shift(int64_t{kp(i).raw()} * e, 32)));
         }
     }
-    return kp(i) * (q_ref(i) - s.q(i));
+    return kp(i) * d;
 }
 
 template <typename S, int N>
