@@ -245,12 +245,10 @@ private:
 
     // RUN: the reference, the controller, and the tracking checks.
     // The measured state for the joint-space controllers, with q at the
-    // encoder's resolution in fixed point (control::p_term); made here, so
-    // the task-space ticks do not pay for it.
+    // encoder's resolution in fixed point (control::p_term).
     TAUQ_FX_INLINE control::JointState<S, N> joint_state() {
         if constexpr (control::kFineJointError<S>) {
-            estimator_.q_fine(q_fine_);
-            return {q_, qd_, &q_fine_};
+            return {q_, qd_, &estimator_.q_fine()};
         } else {
             return {q_, qd_};
         }
@@ -732,8 +730,6 @@ private:
     int32_t tau_raw_[N] = {};
     uint32_t saturated_ = 0;
     S e_task_{0};
-    // Last, so that it moves no other member's offset; written before it is read (joint_state()).
-    control::FineAnglesT<S, N> q_fine_;
 };
 
 }  // namespace tauq::app

@@ -70,9 +70,12 @@ public:
     // that the product stays inside int64.
     TAUQ_FX_INLINE S operator()(int64_t counts) const {
         if constexpr (fx::kIsFixed<S>) {
-            if (counts == static_cast<int32_t>(counts)) return (*this)(static_cast<int32_t>(counts));
-            constexpr int64_t kLimit = int64_t{1} << 31;
-            return from_product((counts > 0 ? kLimit : -kLimit) * mul_);
+            // Inside int32 when the high word is the low word's sign; tested
+            // so, not as counts == int32(counts), after which the compiler
+            // multiplied counts itself, 64 x 64 bits (5 instructions, not 1).
+            const int32_t low = static_cast<int32_t>(counts);
+            if (static_cast<int32_t>(static_cast<uint64_t>(counts) >> 32) == (low >> 31)) return (*this)(low);
+            return beyond_int32(counts > 0);
         } else {
             return static_cast<S>(static_cast<double>(counts) * scale_);
         }
@@ -91,12 +94,22 @@ public:
     }
 
 private:
+    // +-2^31 counts, out of line and cold (rates beyond 2^31 counts/s).
+#if defined(__GNUC__)
+    [[gnu::noinline, gnu::cold]]
+#endif
+    S beyond_int32(bool positive) const {
+        const int64_t edge = int64_t{mul_} << 31;
+        return from_product(positive ? edge : -edge);
+    }
+
     // num / den, rounded. A 2^20-count revolute encoder (the default) is a
     // shift by 32: the product's high word and a carry.
+    // The shift by 32 cannot leave the int32 (|num| <= 2^62, a product of two
+    // int32, so |r| <= 2^30): no clamp there.
     TAUQ_FX_INLINE S from_product(int64_t num) const {
-        const int64_t r = shift_ == 32  ? fx::detail::round_shift(num, 32)
-                          : shift_ >= 0 ? fx::detail::round_shift(num, shift_)
-                                        : fx::detail::div_round(num, den_);
+        if (shift_ == 32) return S::from_raw(static_cast<int32_t>(fx::detail::round_shift(num, 32)));
+        const int64_t r = shift_ >= 0 ? fx::detail::round_shift(num, shift_) : fx::detail::div_round(num, den_);
         return S::from_raw(fx::detail::saturate(r));
     }
 
@@ -145,13 +158,19 @@ public:
             return EstimatorStatus::kBadCutoff;
         // 2 tau rate = rate / (pi fc)
         const S two_tau_rate = S(static_cast<int>(rate_hz)) / (fx::ratio<S>(314159265, 100000000) * cutoff_hz);
-        a_ = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
+        const S a = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
+        // |a| < 1 (2 tau rate > 0; in fixed point at most the format's max,
+        // so a <= 1 - 2 / (max + 1)) and 0 < (1 - a)/2 < 1: filter_step's
+        // products cannot leave the format.
+        if (!(a < S(1) && a > S(-1))) return EstimatorStatus::kBadCutoff;
+        a_ = a;
         half_b_ = (S(1) - a_) / S(2);
         // q of the last sample read again in the new scale (a finer encoder
         // configured after the first sample: q and what is taken from it agree).
         for (int i = 0; i < N; ++i) {
             to_units_[i] = detail::CountsToUnits<S>(scale[i]);
             q_(i) = to_units_[i](last_[i]);
+            if constexpr (fx::kIsFixed<S>) fine_.frac[i] = to_units_[i].fine(last_[i]);
         }
         rate_ = rate_hz;
         primed_ = false;
@@ -166,6 +185,7 @@ public:
     void update(const int32_t (&counts)[N], uint32_t elapsed = 1) {
         for (int i = 0; i < N; ++i) {
             q_(i) = to_units_[i](counts[i]);
+            if constexpr (fx::kIsFixed<S>) fine_.frac[i] = to_units_[i].fine(counts[i]);
             const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
             const int64_t scaled = step * rate_;
             const S x = to_units_[i](elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled);
@@ -177,24 +197,29 @@ public:
     }
 
     const Vec& q() const { return q_; }
-    // q at the encoder's resolution (control::FineAngles), from the last sample's counts.
-    void q_fine(control::FineAngles<N>& out) const {
-        for (int i = 0; i < N; ++i) out.frac[i] = to_units_[i].fine(last_[i]);
-    }
+    // q at the encoder's resolution (control::FineAngles; fixed point), from the last sample's counts.
+    const control::FineAnglesT<S, N>& q_fine() const { return fine_; }
     const Vec& qd() const { return qd_; }
 
 private:
     // a v + (1 - a)/2 (x_k + x_{k-1}); fixed point: its two products inlined
-    // (this runs per joint every tick).
+    // (this runs per joint every tick) and unclamped, as |a|, |(1 - a)/2| < 1
+    // (configure()) keep each below its other factor, an int32.
     S filter_step(S v, S x_sum) const {
         if constexpr (fx::kIsFixed<S>) {
-            return mul_inline(a_, v) + mul_inline(half_b_, x_sum);
+            return mul_below_one(a_, v) + mul_below_one(half_b_, x_sum);
         } else {
             return a_ * v + half_b_ * x_sum;
         }
     }
 
+    // c x, rounded, for |c| < 1: |c raw x raw| < 2^(31+F), so the result fits.
+    static TAUQ_FX_INLINE S mul_below_one(S c, S x) {
+        return S::from_raw(static_cast<int32_t>(fx::detail::round_shift(int64_t{c.raw()} * x.raw(), S::kFracBits)));
+    }
+
     detail::CountsToUnits<S> to_units_[N];
+    control::FineAnglesT<S, N> fine_{};
     Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), x_prev_ = Vec::Zero();
     S a_{0}, half_b_{0};
     int32_t last_[N] = {};

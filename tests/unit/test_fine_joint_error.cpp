@@ -55,7 +55,7 @@ void fine_within_bound() {
         const int32_t c[kJ] = {turn(rng) / 16, turn(rng), static_cast<int32_t>(turn(rng) * 10000000LL / (1 << 24)),
                                turn(rng), turn(rng) / 4};  // 5 counts: +-6.7e6 turns; prismatic: +-8.4 m in um
         est.update(c);
-        est.q_fine(qf);
+        qf = est.q_fine();
         const long double want[kJ] = {2 * kPi * c[0] / (1 << 20), 2 * kPi * c[1] / (1 << 24),
                                       2 * kPi * c[2] / 10000000, 2 * kPi * c[3] / 5, c[4] / 1000000.0L};
         for (int i = 0; i < kJ; ++i) {
@@ -101,10 +101,10 @@ void one_count_steps(int q_lo, int q_hi) {
     for (int k = 0; k < 1000; ++k) {
         const int32_t c[1] = {c0 + k}, c1[1] = {c0 + k + 1};
         est.update(c);
-        est.q_fine(a);
+        a = est.q_fine();
         const int32_t q_before = est.q()(0).raw();
         est.update(c1);
-        est.q_fine(b);
+        b = est.q_fine();
         assert_in_range(b.frac[0] - a.frac[0], 1608, 1609);  // modulo 2^32
         q_steps += est.q()(0).raw() != q_before;
     }
@@ -138,7 +138,7 @@ void p_term_vs_exact() {
     for (int trial = 0; trial < 200000; ++trial) {
         const int32_t c[1] = {counts(rng)};
         est.update(c);
-        est.q_fine(qf);
+        qf = est.q_fine();
         const model::VecN<S, 1> q_ref = model::VecN<S, 1>::Constant(S::from_raw(est.q()(0).raw() + offset(rng)));
         const control::JointState<S, 1> s{est.q(), model::VecN<S, 1>::Zero(), &qf};
         const long double e = q_ref(0).raw() * lsb - 2 * kPi * c[0] / (1 << 20);
@@ -182,7 +182,7 @@ void count_steps_vs_double(const char* name, Update update) {
     for (int k = 0; k < 400; ++k) {
         const int32_t c[1] = {3086000 + k};  // around q_ref
         est.update(c);
-        est.q_fine(qf);
+        qf = est.q_fine();
         const long double want = 100 * (q_ref.raw() * lsb - 2 * kPi * c[0] / (1 << 24));
         const control::JointState<S, 1> with{est.q(), model::VecN<S, 1>::Zero(), &qf};
         const control::JointState<S, 1> without{est.q(), model::VecN<S, 1>::Zero()};
