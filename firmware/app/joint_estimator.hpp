@@ -66,16 +66,17 @@ public:
         }
     }
 
-    // Any count (a rate's difference times the rate), clamped to +-2^31 so
-    // that the product stays inside int64.
+    // Any count (a rate's difference times the rate), clamped to int32 (2^31
+    // counts/s: 2048 turns/s of a 2^20-count encoder) and then one 32 x 32-bit
+    // product. The clamp is tested on the high word, not as counts ==
+    // int32(counts), after which the compiler multiplied counts itself, 64 x
+    // 64 bits (5 instructions a joint and sample on the M3, not 1).
     TAUQ_FX_INLINE S operator()(int64_t counts) const {
         if constexpr (fx::kIsFixed<S>) {
-            // Inside int32 when the high word is the low word's sign; tested
-            // so, not as counts == int32(counts), after which the compiler
-            // multiplied counts itself, 64 x 64 bits (5 instructions, not 1).
             const int32_t low = static_cast<int32_t>(counts);
-            if (static_cast<int32_t>(static_cast<uint64_t>(counts) >> 32) == (low >> 31)) return (*this)(low);
-            return beyond_int32(counts > 0);
+            const int32_t high = static_cast<int32_t>(static_cast<uint64_t>(counts) >> 32);
+            if (high == (low < 0 ? -1 : 0)) return (*this)(low);
+            return (*this)(high < 0 ? INT32_MIN : INT32_MAX);
         } else {
             return static_cast<S>(static_cast<double>(counts) * scale_);
         }
@@ -94,17 +95,6 @@ public:
     }
 
 private:
-    // +-2^31 counts, out of line and cold (rates beyond 2^31 counts/s).
-#if defined(__GNUC__)
-    [[gnu::noinline, gnu::cold]]
-#endif
-    S beyond_int32(bool positive) const {
-        const int64_t edge = int64_t{mul_} << 31;
-        return from_product(positive ? edge : -edge);
-    }
-
-    // num / den, rounded. A 2^20-count revolute encoder (the default) is a
-    // shift by 32: the product's high word and a carry.
     // The shift by 32 cannot leave the int32 (|num| <= 2^62, a product of two
     // int32, so |r| <= 2^30): no clamp there.
     TAUQ_FX_INLINE S from_product(int64_t num) const {

@@ -71,11 +71,10 @@ void test_rate_filter(void**) {
 // counts -> units by a shift for 2^n-count encoders: the same raw value as
 // the rounded 64-bit division it replaces (written out here), revolute and
 // prismatic, over every count within +-2^16 and random counts up to the
-// +-2^31 clamp, for 2^0 .. 2^30 counts and for non-powers of two.
+// int32 clamp, for 2^0 .. 2^30 counts and for non-powers of two.
 void test_power_of_two_scale_matches_division(void**) {
     auto by_division = [](int64_t counts, EncoderScale e) {
-        const int64_t lim = int64_t{1} << 31;
-        const int64_t c = counts > lim ? lim : (counts < -lim ? -lim : counts);
+        const int64_t c = counts > INT32_MAX ? INT32_MAX : (counts < INT32_MIN ? INT32_MIN : counts);
         const int64_t num = e.revolute ? c * 1686629713 : c * 65536;
         const int64_t den = e.revolute ? int64_t{e.counts} << 12 : int64_t{e.counts};
         const int64_t q = num >= 0 ? (num + den / 2) / den : -((-num + den / 2) / den);
