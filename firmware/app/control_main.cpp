@@ -22,10 +22,10 @@
 #define TAUQ_STRINGIFY2(x) #x
 #define TAUQ_STRINGIFY(x) TAUQ_STRINGIFY2(x)
 #include TAUQ_STRINGIFY(robots/TAUQ_ROBOT.gen.hpp)
+#include "model/params_convert.hpp"
 
 #ifndef TAUQ_SCALAR
 #include "model/number_format.hpp"
-#include "model/params_convert.hpp"
 // The robot's fixed-point format, from its ranges, and its table in it, both
 // at compile time from the double table (model/number_format.hpp; the SIL
 // chooses the same).
