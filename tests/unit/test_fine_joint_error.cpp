@@ -3,18 +3,21 @@
 // rad in Q0.32) against 2 pi c / cpr in long double, for 2^20- and
 // 2^24-count encoders, a 10^7-count one, a 5-count one (its scale beyond
 // 2^64) and a prismatic axis; control::p_term against K_P (q_ref - q_exact)
-// over errors up to 0.6 rad (the fine path and the fallback to q); and PD
-// and PID with K_P = 100 over single 2^24 counts: the torque moves by K_P
-// times each count, as in double, where q alone moves it only when q's
-// rounding steps. Every torque check fails with kFineJointError off.
+// over errors up to 0.6 rad (the fine path and the fallback to q); PD and
+// PID with K_P = 100 over single 2^24 counts: the torque moves by K_P times
+// each count, as in double, where q alone moves it only when q's rounding
+// steps; and rrr3's computed torque in Q16.16 likewise (by M K_P a count).
+// Every torque check fails with kFineJointError off.
 #include <cmath>
 #include <cstdint>
 #include <random>
 
 #include "app/joint_estimator.hpp"
+#include "control/computed_torque.hpp"
 #include "control/pd.hpp"
 #include "control/pid.hpp"
 #include "fx/eigen.hpp"
+#include "robots/rrr3.gen.hpp"
 // last: cmocka defines macros (fail, ...) that clash with the standard library
 #include "support/cmocka.hpp"
 
@@ -246,6 +249,71 @@ void test_pid_count_steps(void**) {
     pid_count_steps<q16>();
 }
 
+// Computed torque (gravity only, at rest) on rrr3 in Q16.16, K_P = (4 pi)^2:
+// over 400 consecutive counts of joint 3's 2^24 encoder (q steps 10 times)
+// every count moves the torque; while q holds, by M(q) K_P 2 pi c / 2^24
+// from the plateau's first count (double, the same q; spans up to 938 LSB)
+// within |M(j, 3)| + 6 LSB (y_3 is rounded to Q16.16 at both ends, the
+// RNEA rounds: 0.91 of that seen). With q alone the torque moves only when q's
+// rounding steps (and is then off by up to M K_P x 0.5 LSB of q).
+void test_computed_torque_count_steps(void**) {
+    using V3 = model::VecN<q16, 3>;
+    using D3 = model::VecN<double, 3>;
+    JointEstimator<q16, 3> est;
+    const EncoderScale scale[3] = {{1 << 24, true}, {1 << 24, true}, {1 << 24, true}};
+    assert_int_equal(est.configure(scale, q16(50), 1000), EstimatorStatus::kOk);
+    const double kp = 16 * 3.14159265358979323846 * 3.14159265358979323846;
+    control::ComputedTorque<q16, 3> ct;
+    assert_int_equal(ct.configure({control::ComputedTorqueVariant::kGravityOnly, V3::Constant(q16::from_double(kp)),
+                                   V3::Zero(), V3::Zero(), V3::Constant(q16(30000)),
+                                   &robots::rrr3::q16_raw::kParamsQ16}),
+                     control::ControlStatus::kOk);
+    const control::JointReference<q16, 3> ref = control::JointReference<q16, 3>::hold(V3(q16(0), q16(1), q16(-1)));
+    const int32_t c0[3] = {0, 2670000, -2660000};  // about (0, 1, -1) rad
+    int distinct_fine = 0, distinct_coarse = 0, q_steps = 0, compared = 0;
+    long double worst = 0, widest = 0;
+    V3 last_fine = V3::Zero(), last_coarse = V3::Zero(), start_tau = V3::Zero();
+    int start_k = 0;
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 400; ++k) {
+        const int32_t c[3] = {c0[0], c0[1], c0[2] + k};
+        const V3 q_before = est.q();
+        est.update(c);
+        const control::FineAngles<3> qf = est.q_fine();
+        const V3 t_fine = ct.update({est.q(), V3::Zero(), &qf}, ref).tau;
+        const V3 t_coarse = ct.update({est.q(), V3::Zero()}, ref).tau;
+        if (k > 0) {
+            distinct_fine += t_fine != last_fine;
+            distinct_coarse += t_coarse != last_coarse;
+        }
+        if (k == 0 || est.q() != q_before) {  // a new plateau of q: M at it (double)
+            q_steps += k > 0;
+            D3 q_d;
+            for (int j = 0; j < 3; ++j) q_d(j) = est.q()(j).to_double();
+            m = model::mass_matrix(robots::rrr3::kParams, q_d);
+            start_tau = t_fine, start_k = k;
+        } else {
+            for (int j = 0; j < 3; ++j) {
+                // e falls by one count a step: -M(j, 3) K_P 2 pi / 2^24 per count, in LSB.
+                const long double want = -m(j, 2) * kp * 2 * kPi / (1 << 24) * 65536 * (k - start_k);
+                const long double got = static_cast<long double>(t_fine(j).raw()) - start_tau(j).raw();
+                worst = std::fmax(worst, std::fabs(got - want) / (std::fabs(m(j, 2)) + 6));
+                widest = std::fmax(widest, std::fabs(want));
+            }
+            ++compared;
+        }
+        last_fine = t_fine, last_coarse = t_coarse;
+    }
+    print_message("computed torque Q16: 399 single counts of 2^24 (q steps %d): torque changes %d times with q_fine "
+                  "(within a plateau of q vs M K_P dq: worst %.2Lf of the bound over %d, spans up to %.0Lf LSB), %d "
+                  "without\n",
+                  q_steps, distinct_fine, worst, compared, widest, distinct_coarse);
+    assert_int_equal(distinct_fine, 399);
+    assert_true(worst <= 1);
+    assert_true(compared > 350);
+    assert_true(distinct_coarse <= q_steps);
+}
+
 }  // namespace
 
 int main() {
@@ -253,7 +321,7 @@ int main() {
         cmocka_unit_test(test_fine_angle_q20), cmocka_unit_test(test_fine_angle_q16),
         cmocka_unit_test(test_one_count_steps), cmocka_unit_test(test_p_term_q20),
         cmocka_unit_test(test_p_term_q16),     cmocka_unit_test(test_pd_count_steps),
-        cmocka_unit_test(test_pid_count_steps),
+        cmocka_unit_test(test_pid_count_steps), cmocka_unit_test(test_computed_torque_count_steps),
     };
     return cmocka_run_group_tests_name("fine joint error", tests, nullptr, nullptr);
 }
