@@ -8,9 +8,9 @@
 // In fixed point q and x are each one exact integer division (nothing is
 // carried from tick to tick), so a joint at rest reads exactly its encoder
 // position. Scales are integers because a 2^20-count encoder has 166886
-// counts per rad, more than Q16.16 holds. q_fine(): the same product
-// rounded to control::FineAngleT (Q4.27), which keeps a 2^24-count
-// encoder's 0.37 urad that Q11.20 (0.95 urad) and Q16.16 (15 urad) round away.
+// counts per rad, more than Q16.16 holds. q_fine(): the angle modulo 1 rad
+// in Q0.32 (control::FineAngles), which keeps a 2^24-count encoder's
+// 0.37 urad that Q11.20 (0.95 urad) and Q16.16 (15 urad) round away.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +51,7 @@ public:
             shift_ = counts_u != 0 && (counts_u & (counts_u - 1)) == 0
                          ? __builtin_ctz(counts_u) + (e.revolute ? 28 - kF : 0)
                          : -1;
+            set_fine_scale(e);
         } else {
             scale_ = e.revolute ? fx::kTwoPi / e.counts : 1.0 / e.counts;
         }
@@ -65,51 +66,69 @@ public:
         }
     }
 
-    // Any count (a rate's difference times the rate), clamped to +-2^31 so
-    // that the product stays inside int64.
+    // Any count (a rate's difference times the rate), clamped to int32 (2^31
+    // counts/s: 2048 turns/s of a 2^20-count encoder) and then one 32 x 32-bit
+    // product. The clamp is tested on the high word, not as counts ==
+    // int32(counts), after which the compiler multiplied counts itself, 64 x
+    // 64 bits (5 instructions a joint and sample on the M3, not 1).
     TAUQ_FX_INLINE S operator()(int64_t counts) const {
         if constexpr (fx::kIsFixed<S>) {
-            if (counts == static_cast<int32_t>(counts)) return (*this)(static_cast<int32_t>(counts));
-            constexpr int64_t kLimit = int64_t{1} << 31;
-            return from_product((counts > 0 ? kLimit : -kLimit) * mul_);
+            const int32_t low = static_cast<int32_t>(counts);
+            const int32_t high = static_cast<int32_t>(static_cast<uint64_t>(counts) >> 32);
+            if (high == (low < 0 ? -1 : 0)) return (*this)(low);
+            return (*this)(high < 0 ? INT32_MIN : INT32_MAX);
         } else {
             return static_cast<S>(static_cast<double>(counts) * scale_);
         }
     }
 
-    // The counts of a sample in the fine format (q at the encoder's
-    // resolution); false, and nothing written, beyond its range (+-16 rad or m).
-    // From the same fields (no more state): revolute, num = counts 2pi 2^28
-    // over den / 2^k = counts_per_rev 2; prismatic, num 2^k over den, k = 27 - F.
-    TAUQ_FX_INLINE bool fine(int32_t counts, control::FineAngleT<S>& out) const {
-        if constexpr (fx::kIsFixed<S>) {
-            constexpr int k = control::FineAngleT<S>::kFracBits - S::kFracBits;
-            const bool revolute = mul_ == kTwoPiQ28;
-            const int64_t num = int64_t{counts} * mul_ * (revolute ? 1 : int64_t{1} << k);
-            const int64_t r = shift_ >= 0 ? fx::detail::round_shift(num, revolute ? shift_ - k : shift_)
-                                          : fx::detail::div_round(num, revolute ? den_ >> k : den_);
-            if (r != static_cast<int32_t>(r)) return false;
-            out = control::FineAngleT<S>::from_raw(static_cast<int32_t>(r));
-        } else {
-            out = (*this)(counts);
-        }
-        return true;
+    // The counts of a sample as the fine angle (control::FineAngles: q mod 1
+    // rad or m in Q0.32, at the encoder's resolution): round(2^32 q) mod 2^32
+    // is the high word of counts x M + 2^31 modulo 2^64, M = 2^64 2 pi / cpr
+    // (or 2^64 / cpm) mod 2^64 rounded, split so that it is one SMULL, one
+    // MLA and the carry (fine_lo_ signed, fine_hi_ taking its borrow). Within
+    // 0.5 + |counts| / 2^33 LSB of Q32 (M's rounding), for any count scale.
+    TAUQ_FX_INLINE uint32_t fine(int32_t counts) const {
+        static_assert(fx::kIsFixed<S>, "fine angles in fixed point only");
+        const uint64_t rounded = static_cast<uint64_t>(int64_t{counts} * fine_lo_ + (int64_t{1} << 31));
+        return static_cast<uint32_t>(rounded >> 32) + static_cast<uint32_t>(counts) * fine_hi_;
     }
 
 private:
-    // num / den, rounded. A 2^20-count revolute encoder (the default) is a
-    // shift by 32: the product's high word and a carry.
+    // The shift by 32 cannot leave the int32 (|num| <= 2^62, a product of two
+    // int32, so |r| <= 2^30): no clamp there.
     TAUQ_FX_INLINE S from_product(int64_t num) const {
-        const int64_t r = shift_ == 32  ? fx::detail::round_shift(num, 32)
-                          : shift_ >= 0 ? fx::detail::round_shift(num, shift_)
-                                        : fx::detail::div_round(num, den_);
+        if (shift_ == 32) return S::from_raw(static_cast<int32_t>(fx::detail::round_shift(num, 32)));
+        const int64_t r = shift_ >= 0 ? fx::detail::round_shift(num, shift_) : fx::detail::div_round(num, den_);
         return S::from_raw(fx::detail::saturate(r));
+    }
+
+    // round(2^64 x / d) mod 2^64, x = w0 + w1 2^-32 + w2 2^-64 + w3 2^-96: long
+    // division by 32-bit words (configure() only; no 128-bit integers on the M3).
+    static constexpr uint64_t fine_scale(const uint32_t (&w)[4], uint32_t d) {
+        uint32_t q[4] = {};
+        uint64_t rem = 0;
+        for (int k = 0; k < 4; ++k) {
+            const uint64_t cur = rem << 32 | w[k];
+            q[k] = static_cast<uint32_t>(cur / d);
+            rem = cur % d;
+        }
+        return (uint64_t{q[1]} << 32 | q[2]) + (q[3] >> 31);
+    }
+    void set_fine_scale(EncoderScale e) {
+        static constexpr uint32_t kTwoPiQ96[4] = {0x6, 0x487ED511, 0x0B4611A6, 0x2633145C};  // 2 pi 2^96, truncated
+        static constexpr uint32_t kOneQ96[4] = {1, 0, 0, 0};
+        const uint64_t m = fine_scale(e.revolute ? kTwoPiQ96 : kOneQ96, static_cast<uint32_t>(e.counts));
+        fine_lo_ = static_cast<int32_t>(static_cast<uint32_t>(m));
+        fine_hi_ = static_cast<uint32_t>(m >> 32) + (fine_lo_ < 0 ? 1u : 0u);  // m = fine_hi_ 2^32 + fine_lo_
     }
 
     static constexpr int32_t kTwoPiQ28 = 1686629713;  // 2 pi 2^28
     int32_t mul_ = 0;  // fixed: num = counts mul, units = num / den
     int64_t den_ = 1;
     int shift_ = -1;  // den = 2^shift_, or -1
+    int32_t fine_lo_ = 0;  // fixed: the fine angle's scale M = fine_hi_ 2^32 + fine_lo_ (fine())
+    uint32_t fine_hi_ = 0;
     std::conditional_t<fx::kIsFixed<S>, int32_t, double> scale_ = 0;  // floating scalars only
 };
 
@@ -129,13 +148,19 @@ public:
             return EstimatorStatus::kBadCutoff;
         // 2 tau rate = rate / (pi fc)
         const S two_tau_rate = S(static_cast<int>(rate_hz)) / (fx::ratio<S>(314159265, 100000000) * cutoff_hz);
-        a_ = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
+        const S a = (two_tau_rate - S(1)) / (two_tau_rate + S(1));
+        // |a| < 1 (2 tau rate > 0; in fixed point at most the format's max,
+        // so a <= 1 - 2 / (max + 1)) and 0 < (1 - a)/2 < 1: filter_step's
+        // products cannot leave the format.
+        if (!(a < S(1) && a > S(-1))) return EstimatorStatus::kBadCutoff;
+        a_ = a;
         half_b_ = (S(1) - a_) / S(2);
         // q of the last sample read again in the new scale (a finer encoder
         // configured after the first sample: q and what is taken from it agree).
         for (int i = 0; i < N; ++i) {
             to_units_[i] = detail::CountsToUnits<S>(scale[i]);
             q_(i) = to_units_[i](last_[i]);
+            if constexpr (fx::kIsFixed<S>) fine_.frac[i] = to_units_[i].fine(last_[i]);
         }
         rate_ = rate_hz;
         primed_ = false;
@@ -150,6 +175,7 @@ public:
     void update(const int32_t (&counts)[N], uint32_t elapsed = 1) {
         for (int i = 0; i < N; ++i) {
             q_(i) = to_units_[i](counts[i]);
+            if constexpr (fx::kIsFixed<S>) fine_.frac[i] = to_units_[i].fine(counts[i]);
             const int64_t step = primed_ ? int64_t{counts[i]} - last_[i] : 0;
             const int64_t scaled = step * rate_;
             const S x = to_units_[i](elapsed > 1 ? fx::detail::div_round(scaled, int64_t{elapsed}) : scaled);
@@ -161,28 +187,29 @@ public:
     }
 
     const Vec& q() const { return q_; }
-    // q at the encoder's resolution (control::FineAngleT), from the last
-    // sample's counts; false if a joint is beyond that format's +-16 (outside
-    // every robot's limits: the controllers then use q).
-    bool q_fine(model::VecN<control::FineAngleT<S>, N>& out) const {
-        for (int i = 0; i < N; ++i)
-            if (!to_units_[i].fine(last_[i], out(i))) return false;
-        return true;
-    }
+    // q at the encoder's resolution (control::FineAngles; fixed point), from the last sample's counts.
+    const control::FineAnglesT<S, N>& q_fine() const { return fine_; }
     const Vec& qd() const { return qd_; }
 
 private:
     // a v + (1 - a)/2 (x_k + x_{k-1}); fixed point: its two products inlined
-    // (this runs per joint every tick).
+    // (this runs per joint every tick) and unclamped, as |a|, |(1 - a)/2| < 1
+    // (configure()) keep each below its other factor, an int32.
     S filter_step(S v, S x_sum) const {
         if constexpr (fx::kIsFixed<S>) {
-            return mul_inline(a_, v) + mul_inline(half_b_, x_sum);
+            return mul_below_one(a_, v) + mul_below_one(half_b_, x_sum);
         } else {
             return a_ * v + half_b_ * x_sum;
         }
     }
 
+    // c x, rounded, for |c| < 1: |c raw x raw| < 2^(31+F), so the result fits.
+    static TAUQ_FX_INLINE S mul_below_one(S c, S x) {
+        return S::from_raw(static_cast<int32_t>(fx::detail::round_shift(int64_t{c.raw()} * x.raw(), S::kFracBits)));
+    }
+
     detail::CountsToUnits<S> to_units_[N];
+    control::FineAnglesT<S, N> fine_{};
     Vec q_ = Vec::Zero(), qd_ = Vec::Zero(), x_prev_ = Vec::Zero();
     S a_{0}, half_b_{0};
     int32_t last_[N] = {};
