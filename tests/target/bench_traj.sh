@@ -11,14 +11,23 @@ shift_s=2
 out=$(QEMU_EXTRA_ARGS="-icount shift=$shift_s" "$(dirname "$0")/run_qemu.sh" "$1" 600)
 echo "$out" | head -1
 echo "$out" | awk -v per=$((40 >> shift_s)) '
-    /^plan: / || /^sample per tick: / {
+    /^plan: / || /^sample per tick: / || /^phase / {
         name = $0; sub(/:.*/, "", name)
         match($0, /worst [0-9]+/); worst = substr($0, RSTART + 6, RLENGTH - 6) * per
         match($0, /mean [0-9]+/); mean = substr($0, RSTART + 5, RLENGTH - 5) * per
         match($0, /\(at [0-9]+\)/); at = substr($0, RSTART + 4, RLENGTH - 5)
         match($0, /n [0-9]+$/); n = substr($0, RSTART + 2)
         budget = name == "plan" ? 30000 : 1000
-        printf "%-16s worst %10d instructions (%s %s), mean %10d, over %d; budget %d: %s\n", name, worst,
-               name == "plan" ? "move" : "tick", at, mean, n, budget, worst <= budget ? "met" : "NOT met"
+        if (name ~ /^phase /)
+            printf "  %-18s worst %10d instructions (move %s), mean %10d (7 joints)\n", name, worst, at, mean
+        else
+            printf "%-16s worst %10d instructions (%s %s), mean %10d, over %d; budget %d: %s\n", name, worst,
+                   name == "plan" ? "move" : "tick", at, mean, n, budget, worst <= budget ? "met" : "NOT met"
+    }
+    /^phase at worst plan: / {
+        n = split($0, f, /[ ,]+/); line = "  at the worst plan:"
+        for (i = 1; i <= n; ++i) if (f[i] ~ /^[0-9]+$/) f[i] = f[i] * per
+        for (i = 5; i <= n; ++i) line = line " " f[i]
+        print line
     }
     /^failed plans: / { print }'

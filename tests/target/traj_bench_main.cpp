@@ -6,6 +6,13 @@
 // QEMU -icount shift=S one instruction takes 2^S ns, so instructions =
 // counts * 40 / 2^S (tests/target/bench_traj.sh converts). Instructions
 // executed, not cycles. Prints over UART0 and exits 0 (1 if a plan failed).
+//
+// Then the plan's phases, each joint planned again outside configure() and
+// summed over the joints: the minimum times (plan_state_min_time), the
+// profiles of the move's final duration (plan_state_duration), and the
+// sampling's precomputation (sample_in, clamp_to); the rest of configure()
+// is the later ends tried for blocked durations and the joints' own
+// minimum-time profiles.
 #include <cstdint>
 
 #include "app/text_out.hpp"
@@ -28,7 +35,9 @@ traj::StateMove<S, kJoints> g_move;  // static: about 2 KB
 struct Cost {
     uint32_t worst = 0, worst_at = 0;
     uint64_t sum = 0, n = 0;
+    uint32_t last = 0;
     void add(uint32_t c, uint32_t at) {
+        last = c;
         if (c > worst) worst = c, worst_at = at;
         sum += c, ++n;
     }
@@ -51,8 +60,9 @@ struct Cost {
 int main() {
     hal::init();
     std::mt19937_64 rng = test::random_moves_stream(kJoints);
-    Cost plan, sample;
+    Cost plan, sample, min_time, duration, precompute;
     int failed = 0;
+    uint32_t at_worst[3] = {};  // the phases of the worst plan
     for (int c = 0; c < kPlans; ++c) {
         traj::KinState<S> x0[kJoints], xf[kJoints];
         traj::JerkLimits<S> l[kJoints];
@@ -67,6 +77,30 @@ int main() {
             ++failed;
             continue;
         }
+        {
+            traj::StateTiming<S> timing[kJoints];
+            S longest(0);
+            const uint32_t m0 = hal::mps2::apb_timer::count();
+            for (int i = 0; i < kJoints; ++i) {
+                (void)traj::plan_state_min_time(x0[i], xf[i], l[i], timing[i]);
+                if (timing[i].duration > longest) longest = timing[i].duration;
+            }
+            min_time.add(hal::mps2::apb_timer::count() - m0, static_cast<uint32_t>(c));
+            S common = fx::ratio<S>(g_move.duration(), kRate);
+            if (common < longest) common = longest;
+            static traj::StateProfile<S> p[kJoints];
+            const uint32_t d0 = hal::mps2::apb_timer::count();
+            for (int i = 0; i < kJoints; ++i) (void)traj::plan_state_duration(x0[i], xf[i], l[i], timing[i], common, p[i]);
+            duration.add(hal::mps2::apb_timer::count() - d0, static_cast<uint32_t>(c));
+            const uint32_t s0 = hal::mps2::apb_timer::count();
+            for (int i = 0; i < kJoints; ++i) {
+                p[i].sample_in(g_move.duration(), kRate);
+                p[i].clamp_to(l[i]);
+            }
+            precompute.add(hal::mps2::apb_timer::count() - s0, static_cast<uint32_t>(c));
+            if (plan.worst_at == static_cast<uint32_t>(c))
+                at_worst[0] = min_time.last, at_worst[1] = duration.last, at_worst[2] = precompute.last;
+        }
         if (c >= kSampledMoves) continue;
         for (traj::Tick k = 0; k <= g_move.duration(); ++k) {
             const uint32_t s0 = hal::mps2::apb_timer::count();
@@ -77,6 +111,16 @@ int main() {
     }
     app::put("traj bench (timer counts, 25 MHz): StateMove<q16, 7>, random set of test_traj_state\n");
     plan.print("plan");
+    min_time.print("phase min time");
+    duration.print("phase duration");
+    precompute.print("phase precompute");
+    app::put("phase at worst plan: min time ");
+    app::put_int(at_worst[0]);
+    app::put(", duration ");
+    app::put_int(at_worst[1]);
+    app::put(", precompute ");
+    app::put_int(at_worst[2]);
+    app::put("\n");
     sample.print("sample per tick");
     app::put("failed plans: ");
     app::put_int(failed);
