@@ -10,13 +10,24 @@
 //                  right sign, else no cruise and d(vp) = D; the fastest
 //                  candidate wins;
 //   duration T:    d(vp) + vp (T - t(vp)) = D with t(vp) <= T.
-// The roots are bracketed on a fixed grid of kGrid velocities over
-// [vmin, vmax] (plus the bracket [vp_opt, 0] for a duration) and refined by
-// a fixed number of bisections: no unbounded iteration. A start outside the
-// limits is brought back inside first: the first change ramps an
+// The roots are found from the shape of these functions (closed-form
+// slopes, below): safeguarded Newton steps inside proven brackets, with a
+// fixed cap on the evaluations of each root: no unbounded iteration. A start
+// outside the limits is brought back inside first: the first change ramps an
 // acceleration beyond amax (amin) back to it at jmax, and a velocity beyond
 // vmax (vmin) is slowed to the cruise velocity, which lies inside; on the
 // way back the limits are necessarily exceeded, as with Ruckig.
+//
+// Slopes. A velocity change to (w, 0) whose (signed) peak acceleration is p,
+// plateau or not, has dT/dw = 1/p and dD/dw = w/p + |p|/(2 jmax). A ends at
+// vp and B (time-reversed) at -vp, so, with their peaks pA and pB,
+//   t'(vp) = 1/pA - 1/pB,   d'(vp) = vp t'(vp) + (|pA| + |pB|) / (2 jmax),
+// and the duration's residual r = d + vp (T - t) - D has the slope
+// (|pA| + |pB|) / (2 jmax) + T - t: r increases wherever t(vp) <= T.
+// With sA (A's switch, vs) and sB (B's), pA > 0 above sA and pB < 0 above
+// sB: above both, t increases (and d too where vp >= 0); below both, t
+// decreases (and d increases where vp <= 0); between them pA and pB have one
+// sign and t' falls: t is concave there, peaking where |pA| = |pB|.
 #pragma once
 
 #include <cstdint>
@@ -31,9 +42,10 @@ namespace tauq::traj {
 
 namespace detail {
 
-constexpr int kGrid = 16;  // grid intervals over [vmin, vmax] that bracket the roots
+constexpr int kGrid = 16;  // grid intervals over [vmin, vmax]: their points between the switches bracket d's roots
 
-// Bisections: enough to resolve vp to the scalar's resolution.
+// The cap on the evaluations of one root: enough halvings to resolve vp to
+// the scalar's resolution (Newton steps end sooner).
 template <typename S>
 constexpr int bisections() {
     if constexpr (fx::kIsFixed<S>) {
@@ -45,8 +57,21 @@ constexpr int bisections() {
     }
 }
 
-// A distance residual that is only the scalar's rounding (of the roots'
-// bisection included): 4 LSB in fixed point, 1e-9 in double, 1e-4 in float.
+// A Newton step this small has converged: below half an LSB in fixed point
+// (it rounds to 0), far below the plans' tolerances in floating point.
+template <typename S>
+S root_resolution() {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(0);
+    } else if constexpr (sizeof(S) <= 4) {
+        return S(1e-6f);
+    } else {
+        return S(1e-12);
+    }
+}
+
+// A distance residual that is only the scalar's rounding: 4 LSB in fixed
+// point, 1e-9 in double, 1e-4 in float.
 template <typename S>
 S residual_tolerance() {
     if constexpr (fx::kIsFixed<S>) {
@@ -104,13 +129,144 @@ Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>
     return s;
 }
 
+// The switches of the two changes as velocities of vp: A speeds up (pA > 0)
+// from sA on, B's time-reversed change slows down (pB < 0) above sB.
+template <typename S>
+S switch_a(const ShapeStarts<S>& c) {
+    return c.a.vs;
+}
+template <typename S>
+S switch_b(const ShapeStarts<S>& c) {
+    return -c.b_rev.vs;
+}
+
+template <typename S>
+S magnitude(S x) {
+    return x < S(0) ? S(-x) : x;
+}
+template <typename S>
+S clamp_to(S x, S lo, S hi) {
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
+// Arithmetic that only steers a search (a Newton step, a split point): its
+// fixed-point flags are not the plan's (a step that saturates is simply not
+// taken), so they are set aside and the plan's flags restored.
+class QuietFlags {
+public:
+    QuietFlags() : saved_(fx::status()) { fx::clear_status(); }
+    ~QuietFlags() {
+        fx::clear_status();
+        fx::raise(saved_);
+    }
+    QuietFlags(const QuietFlags&) = delete;
+    QuietFlags& operator=(const QuietFlags&) = delete;
+    bool clean() const { return fx::status() == 0; }
+
+private:
+    uint32_t saved_;
+};
+
+// (|pA| + |pB|) / (2 jmax), the part of d'(vp) that does not depend on vp (see the top).
+template <typename S>
+S peak_slope(const Shape<S>& s, S jmax) {
+    return fx::divide(S(magnitude(s.a.knot[0]) + magnitude(s.b_rev.knot[0])), S(jmax + jmax));
+}
+
+// t'(vp) = 1/pA - 1/pB; false where a peak is 0 (a square-root kink: unbounded).
+template <typename S>
+bool time_slope(const Shape<S>& s, S& out) {
+    const S pa = s.a.knot[0], pb = s.b_rev.knot[0];
+    if (pa == S(0) || pb == S(0)) return false;
+    out = fx::divide(S(1), pa) - fx::divide(S(1), pb);
+    return true;
+}
+
+// One evaluation of a bracketed search: which side of the root the point
+// lies on (`near`: the side of the bracket's first end; `across`: beyond the
+// root itself, not merely outside the feasible durations) and, for a Newton
+// step, a value and its slope (`on_residual`: the value is the residual, so
+// that a converged step is a root; otherwise it steers toward an edge of
+// feasibility). `payload`: what the caller keeps of the point.
+template <typename S, typename P>
+struct Probe {
+    bool near = false, across = false;
+    bool newton = false, on_residual = false;
+    S value{0}, slope{0};
+    P payload{};
+};
+
+// A midpoint on an end of its bracket (adjacent values of the scalar): no
+// point is left between the ends.
+template <typename S>
+bool at_an_end(S mid, S a, S b) {
+    return mid == a || mid == b;
+}
+
+template <typename S, typename P>
+struct Root {
+    S x{0};
+    bool found = false;
+    P payload{};
+};
+
+// The root between `near` and `far` (probes at_near and at_far, on opposite
+// sides): Newton steps x - value / slope from the last point probed where
+// they fall strictly inside the bracket and at most halve the previous step
+// (rtsafe, Numerical Recipes 9.4), halvings otherwise; at most bisections<S>()
+// evaluations, ending at a converged Newton step on the residual, or when
+// the bracket's ends are adjacent values of the scalar (then the root lies
+// between them if `far` is across it). Returns the near end otherwise.
+template <typename S, typename P, typename F>
+Root<S, P> bracketed_root(S near, S far, const Probe<S, P>& at_near, const Probe<S, P>& at_far, F probe) {
+    // Newton's first base: the end of smaller value (both on the residual), else the near end.
+    const bool from_far = at_far.newton && at_far.on_residual && at_near.on_residual &&
+                          (!at_near.newton || magnitude(at_far.value) < magnitude(at_near.value));
+    S x = from_far ? far : near;
+    Probe<S, P> px = from_far ? at_far : at_near;
+    P near_payload = at_near.payload;
+    bool far_across = at_far.across;
+    S last_step = magnitude(S(far - near));
+    for (int i = 0; i < bisections<S>(); ++i) {
+        S next = near + fx::divide_by(S(far - near), 2);
+        bool newton = false;
+        if (px.newton) {
+            const QuietFlags quiet;
+            const S step = fx::divide(px.value, px.slope);
+            const S target = x - step;
+            const S lo = near < far ? near : far, hi = near < far ? far : near;
+            if (quiet.clean()) {
+                if (!(magnitude(step) > root_resolution<S>())) {
+                    if (px.on_residual) return {x, true, px.payload};
+                } else if (target > lo && target < hi && !(magnitude(S(step + step)) > last_step)) {
+                    next = target;
+                    newton = true;
+                }
+            }
+        }
+        if (!newton && at_an_end(next, near, far)) break;  // adjacent ends: nothing left between them
+        last_step = magnitude(S(next - x));
+        const Probe<S, P> pn = probe(next);
+        if (pn.near) {
+            near = next;
+            near_payload = pn.payload;
+        } else {
+            far = next;
+            far_across = pn.across;
+        }
+        x = next;
+        px = pn;
+    }
+    return {near, far_across, near_payload};
+}
+
 template <typename S>
 S grid_velocity(const JerkLimits<S>& l, int i) {
     return l.vmin + fx::scale_ratio(S(l.vmax - l.vmin), i, kGrid);
 }
 
-constexpr int kBreaks = 6;                   // kinks of d(vp): see velocity_breaks()
-constexpr int kSearchPoints = kGrid + 2 + kBreaks;
+constexpr int kBreaks = 6;                         // kinks of d(vp): see velocity_breaks()
+constexpr int kSearchPoints = kGrid + 3 + kBreaks;  // vmin, vmax, the dense part's ends, its grid points, kinks
 
 // a |a| / (2 jmax), the velocity gained by bringing a to zero at once; in
 // fixed point its magnitude rounded up. Beside vs = v + that, on the side
@@ -144,53 +300,33 @@ void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     out[2] = v - sign * (mul_div_fast(l.amin, l.amin, l.jmax) - half_a2);
 }
 
-// The search velocities in increasing order: the grid over [vmin, vmax],
-// the kinks of both changes and `extra` inside it (a fixed-size insertion sort).
+// The search velocities of the minimum time in increasing order: vmin,
+// vmax, and inside (vmin, vmax) the ends of the dense part [lo, hi] and the
+// grid points and kinks of both changes strictly inside it (a fixed-size
+// insertion sort). Outside [lo, hi] d(vp) is monotone: its ends bracket it.
 template <typename S>
-int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S extra,
+int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S lo, S hi,
                       S (&out)[kSearchPoints]) {
     S breaks[kBreaks];
     velocity_breaks(x0.v, x0.a, S(1), l, breaks);
     velocity_breaks(xf.v, xf.a, S(-1), l, breaks + 3);
     int n = 0;
-    for (int i = 0; i <= kGrid; ++i) out[n++] = i == kGrid ? l.vmax : grid_velocity(l, i);
+    out[n++] = l.vmin;
+    if (lo > l.vmin && lo < l.vmax) out[n++] = lo;
+    if (hi > lo && hi > l.vmin && hi < l.vmax) out[n++] = hi;
+    for (int i = 1; i < kGrid; ++i) {
+        const S v = grid_velocity(l, i);
+        if (v > lo && v < hi) out[n++] = v;
+    }
     for (const S b : breaks)
-        if (b > l.vmin && b < l.vmax) out[n++] = b;
-    if (extra > l.vmin && extra < l.vmax) out[n++] = extra;
+        if (b > lo && b < hi && b > l.vmin && b < l.vmax) out[n++] = b;
+    out[n++] = l.vmax;
     for (int i = 1; i < n; ++i)
         for (int k = i; k > 0 && out[k] < out[k - 1]; --k) {
             const S t = out[k];
             out[k] = out[k - 1], out[k - 1] = t;
         }
     return n;
-}
-
-// A midpoint on an end of its bracket (adjacent values of the scalar): the
-// halving that evaluates it is the last that can change the bracket (every
-// later one would compute the same midpoint and keep the same ends), so the
-// loops stop there with the result of all bisections<S>() halvings.
-template <typename S>
-bool at_an_end(S mid, S a, S b) {
-    return mid == a || mid == b;
-}
-
-// The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
-// after bisections<S>() halvings; `f` returns the residual.
-// (f_lo: f(lo), known to the caller.)
-template <typename S, typename F>
-S bisect(S lo, S hi, S f_lo, F f) {
-    const bool lo_negative = f_lo < S(0);
-    for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = lo + fx::divide_by(S(hi - lo), 2);
-        const bool last = at_an_end(mid, lo, hi);
-        if ((f(mid) < S(0)) == lo_negative) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if (last) break;
-    }
-    return lo + fx::divide_by(S(hi - lo), 2);
 }
 
 template <typename S>
@@ -204,6 +340,25 @@ TrajError check_states(const KinState<S>& x0, const KinState<S>& xf, const JerkL
     return TrajError::kOk;
 }
 
+// d(vp) - D at vp for the minimum time's search: below zero on the near
+// side; a Newton step from d'(vp) (none at a square-root kink); the time t(vp).
+template <typename S>
+Probe<S, S> distance_probe(const Shape<S>& s, S vp, S d, S jmax) {
+    Probe<S, S> p;
+    p.value = s.distance - d;
+    p.near = p.value < S(0);
+    p.across = !p.near;
+    p.on_residual = true;
+    p.payload = s.time;
+    const QuietFlags quiet;
+    S t_slope(0);
+    if (time_slope(s, t_slope)) {
+        p.slope = vp * t_slope + peak_slope(s, jmax);
+        p.newton = quiet.clean();
+    }
+    return p;
+}
+
 }  // namespace detail
 
 // The minimum-time plan: its duration (s) and its cruise velocity.
@@ -214,6 +369,15 @@ struct StateTiming {
     S cruise{0};  // seconds at vp
 };
 
+// Candidates: a cruise at vmax (vmin) where d(vp) leaves a distance of the
+// right sign, else the roots of d(vp) = D. Only the roots where d crosses D
+// upward can be fastest: with a cruise, the duration
+// tau(vp) = t(vp) + (D - d(vp)) / vp has tau' = -((|pA| + |pB|) / (2 jmax) + tc) / vp,
+// so over vp > 0 (vp < 0) every stretch of cruises is fastest at its right
+// (left) end, where d rises through D or at vmax (vmin). Outside the dense
+// part, the hull of sA, sB and 0, d(vp) increases (see the top): one root at
+// most, bracketed by the part's ends; inside it the grid points and kinks
+// bracket the roots as before.
 template <typename S>
 TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               StateTiming<S>& out) {
@@ -226,28 +390,30 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
-    // Cruise at a velocity limit; their residuals are also the grid's ends (vmin, vmax).
+    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
     const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
     if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
     const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
     if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
-    const auto residual = [&](S vp) { return detail::shape(starts, x0, xf, l, vp).distance - d; };
-    const auto residual_at = [&](S vp) {
-        return vp == l.vmax ? S(up.distance - d) : (vp == l.vmin ? S(down.distance - d) : residual(vp));
-    };
+    const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
+    const S lo = sa < sb ? (sa < S(0) ? sa : S(0)) : (sb < S(0) ? sb : S(0));
+    const S hi = sa > sb ? (sa > S(0) ? sa : S(0)) : (sb > S(0) ? sb : S(0));
     S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, l.vmax, grid);
-    S prev_v = grid[0];
-    S prev_r = residual_at(prev_v);
+    const int n = detail::search_velocities(x0, xf, l, lo, hi, grid);
+    const auto probe = [&](S vp) {
+        return detail::distance_probe(detail::shape(starts, x0, xf, l, vp), vp, d, l.jmax);
+    };
+    detail::Probe<S, S> prev = detail::distance_probe(down, l.vmin, d, l.jmax);
     for (int i = 1; i < n; ++i) {
         const S v = grid[i];
-        const S r = residual_at(v);
-        if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
-            const S vp = detail::bisect(prev_v, v, prev_r, residual);
-            consider(vp, detail::shape(starts, x0, xf, l, vp).time, S(0));
+        const detail::Probe<S, S> next = v == l.vmax ? detail::distance_probe(up, l.vmax, d, l.jmax) : probe(v);
+        if (next.value == S(0)) {
+            consider(v, next.payload, S(0));
+        } else if (prev.near && next.across) {  // d rises through D
+            const detail::Root<S, S> r = detail::bracketed_root(grid[i - 1], v, prev, next, probe);
+            consider(r.x, r.payload, S(0));
         }
-        prev_v = v;
-        prev_r = r;
+        prev = next;
     }
     if (!found) return TrajError::kInfeasible;
     out = best;
@@ -256,7 +422,10 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
 
 namespace detail {
 
-// d(vp) + vp (T - t(vp)) - D; t(vp) > T reads as "vp too far from zero".
+// d(vp) + vp (T - t(vp)) - D; t(vp) > T is infeasible. Feasible points are
+// on the near side when their residual has the sign of the search's start;
+// r increases on the feasible points (see the top). The Newton step is on r
+// at feasible points and on t(vp) - T (toward the edge) at infeasible ones.
 template <typename S>
 struct DurationResidual {
     const KinState<S>& x0;
@@ -264,126 +433,120 @@ struct DurationResidual {
     const JerkLimits<S>& l;
     S d, duration;
     ShapeStarts<S> starts;
-    struct Value {
-        bool feasible;
-        S residual;
-    };
-    // Both from one shape (the planner's unit of cost).
-    Value at(S vp) const {
-        const Shape<S> s = shape(starts, x0, xf, l, vp);
-        return {!(s.time > duration), S(s.distance + vp * (duration - s.time) - d)};
+
+    Probe<S, Shape<S>> at(S vp, bool near_negative) const {
+        Probe<S, Shape<S>> p;
+        p.payload = shape(starts, x0, xf, l, vp);
+        const Shape<S>& s = p.payload;
+        if (!(s.time > duration)) {
+            p.value = s.distance + vp * (duration - s.time) - d;
+            p.on_residual = true;
+            p = sided(p, near_negative);
+            const QuietFlags quiet;
+            p.slope = peak_slope(s, l.jmax) + (duration - s.time);
+            p.newton = quiet.clean();
+        } else {
+            const QuietFlags quiet;
+            p.value = s.time - duration;
+            p.newton = time_slope(s, p.slope) && quiet.clean();
+        }
+        return p;
     }
-    bool feasible(S vp) const { return at(vp).feasible; }
-    S operator()(S vp) const { return at(vp).residual; }
+    static bool feasible(const Probe<S, Shape<S>>& p) { return p.on_residual; }
+    // The sides of a feasible probe for a search starting where r has the sign near_negative.
+    static Probe<S, Shape<S>> sided(Probe<S, Shape<S>> p, bool near_negative) {
+        if (feasible(p)) {
+            p.near = (p.value < S(0)) == near_negative;
+            p.across = !p.near;
+        }
+        return p;
+    }
 };
 
-// Bisection of r on [near, far] (near: feasible), an infeasible midpoint
-// moving `far` in; r_near: r(near).
+// The root of r from `start` (feasible, probe at_start) toward `end`: r
+// increases on the feasible points, so a root lies toward larger vp when
+// r(start) < 0; `lower`/`upper` are the ends of the half of [vmin, vmax]
+// searched. False if there is none on that side (an end of the same sign,
+// or an edge of feasibility first).
 template <typename S>
-S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
-    const bool near_negative = r_near < S(0);
-    for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = near + fx::divide_by(S(far - near), 2);
-        const bool last = at_an_end(mid, near, far);
-        const typename DurationResidual<S>::Value m = r.at(mid);
-        if (!m.feasible || (m.residual < S(0)) != near_negative) {
-            far = mid;
-        } else {
-            near = mid;
-        }
-        if (last) break;
+bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& at_start, S lower, S upper,
+               Root<S, Shape<S>>& out) {
+    if (at_start.value == S(0)) {
+        out = {start, true, at_start.payload};
+        return true;
     }
-    return near;
+    const bool negative = at_start.value < S(0);
+    const S end = negative ? upper : lower;
+    if (end == start) return false;
+    const Probe<S, Shape<S>> at_end = r.at(end, negative);
+    if (at_end.near) return false;  // feasible, r of the same sign: r increases, no root between
+    if (at_end.across && at_end.value == S(0)) {
+        out = {end, true, at_end.payload};
+        return true;
+    }
+    out = bracketed_root(start, end, at_start, at_end, [&](S vp) { return r.at(vp, negative); });
+    return out.found;
 }
 
-// A root of r between u and w, at least one of them feasible: both
-// feasible, a sign change; one feasible, first the edge of feasibility
-// between them, then a sign change between the edge and the feasible end.
-// (at_u, at_w: r at u and w, known to the caller.)
+// The split of [vmin, vmax] into two halves on each of which t(vp) falls then
+// rises (quasi-convex), so that its feasible points form one interval around
+// the half's lowest t, on which r increases: at most one root per half. t
+// decreases below the lower switch, increases above the upper one, and is
+// concave between them, peaking where |pA| = |pB|: with both changes speeding
+// up there (sA < sB), J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing
+// down the mirror (plateaus, of equal caps, flatten the peak around it).
 template <typename S>
-bool solve_pair(S u, S w, const typename DurationResidual<S>::Value& at_u, const typename DurationResidual<S>::Value& at_w,
-                const DurationResidual<S>& r, S& vp) {
-    const bool fu = at_u.feasible, fw = at_w.feasible;
-    if (!fu && !fw) return false;
-    const S ok = fu ? u : w;
-    const S r_ok = fu ? at_u.residual : at_w.residual;
-    S edge = fu ? (fw ? w : u) : w;
-    S r_edge = fu ? (fw ? at_w.residual : at_u.residual) : at_w.residual;
-    if (!(fu && fw)) {  // the feasibility edge, from the feasible side
-        S bad = fu ? w : u;
-        edge = ok;
-        r_edge = r_ok;
-        for (int i = 0; i < bisections<S>(); ++i) {
-            const S mid = edge + fx::divide_by(S(bad - edge), 2);
-            const bool last = at_an_end(mid, edge, bad);
-            const typename DurationResidual<S>::Value m = r.at(mid);
-            if (m.feasible) {
-                edge = mid, r_edge = m.residual;
-            } else {
-                bad = mid;
-            }
-            if (last) break;
-        }
-    }
-    if (r_ok == S(0)) {
-        vp = ok;
-        return true;
-    }
-    if (r_edge == S(0)) {
-        vp = edge;
-        return true;
-    }
-    if ((r_ok < S(0)) == (r_edge < S(0))) return false;
-    vp = bisect_feasible(ok, edge, r_ok, r);
-    return true;
+S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bool speeding_up) {
+    const QuietFlags quiet;
+    const S mean = x0.v + fx::divide_by(S(xf.v - x0.v), 2);
+    const S shift = fx::divide_by(mul_div_fast(S(xf.a - x0.a), S(xf.a + x0.a), S(jmax + jmax)), 2);
+    const S v = speeding_up ? S(mean + shift) : S(mean - shift);
+    return quiet.clean() ? clamp_to(v, lo, hi) : lo + fx::divide_by(S(hi - lo), 2);
 }
 
 }  // namespace detail
 
 // The profile from x0 to xf lasting exactly `duration` seconds (>= the
 // minimum time; `min_time` from plan_state_min_time). kInfeasible when no
-// profile of this family has that duration (a blocked interval).
+// profile of this family has that duration (a blocked interval). The
+// optimum itself when its residual is rounding (the duration within rounding
+// of the minimum); else the root in the optimum's half (toward zero
+// velocity when the duration is longer), else the other half's.
 template <typename S>
 TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
-    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
-    // The optimum's cruise velocity stretched toward zero velocity first,
-    // then the grid's neighbours of the optimum, then the whole grid.
+    using Residual = detail::DurationResidual<S>;
+    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
     const S opt = min_time.vp;
-    S vp(0);
-    // The optimum itself when its residual is rounding (the duration within
-    // rounding of the minimum): the cruise, or a jump of that size, takes it.
-    using Value = typename detail::DurationResidual<S>::Value;
-    const Value at_opt = r.at(opt);
-    const S r_opt = at_opt.residual;
-    bool found = !(r_opt > detail::residual_tolerance<S>()) && !(r_opt < S(-detail::residual_tolerance<S>()));
-    if (found) vp = opt;
-    if (!found) found = detail::solve_pair(S(0), opt, r.at(S(0)), at_opt, r, vp);
-    if (!found) {
-        S grid[detail::kSearchPoints];
-        const int n = detail::search_velocities(x0, xf, l, opt, grid);
-        int at = 0;
-        while (at < n - 1 && grid[at] < opt) ++at;
-        // grid[at] is opt whenever opt lies inside (vmin, vmax) (search_velocities adds it).
-        const Value at_mid = grid[at] == opt ? at_opt : r.at(grid[at]);
-        if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r.at(grid[at - 1]), at_mid, r, vp);
-        if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], at_mid, r.at(grid[at + 1]), r, vp);
-        Value prev = r.at(grid[0]);
-        for (int i = 1; !found && i < n; ++i) {
-            const Value next = r.at(grid[i]);
-            found = detail::solve_pair(grid[i - 1], grid[i], prev, next, r, vp);
-            prev = next;
+    const detail::Probe<S, detail::Shape<S>> at_opt = r.at(opt, true);
+    detail::Root<S, detail::Shape<S>> root;
+    const S tol = detail::residual_tolerance<S>();
+    bool found = Residual::feasible(at_opt) && !(at_opt.value > tol) && !(at_opt.value < S(-tol));
+    if (found) root = {opt, true, at_opt.payload};
+    const S sa = detail::switch_a(r.starts), sb = detail::switch_b(r.starts);
+    const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax), m2 = detail::clamp_to(sa < sb ? sb : sa, l.vmin, l.vmax);
+    const S peak = detail::time_peak(x0, xf, l.jmax, m1, m2, sa < sb);
+    const bool opt_lower = !(opt > peak);
+    if (!found && Residual::feasible(at_opt))
+        found = opt_lower ? detail::root_from(r, opt, at_opt, l.vmin, peak, root)
+                          : detail::root_from(r, opt, at_opt, peak, l.vmax, root);
+    if (!found) {  // the other half, from its lowest t
+        const S m = opt_lower ? m2 : m1;
+        const detail::Probe<S, detail::Shape<S>> at_m = r.at(m, true);
+        if (Residual::feasible(at_m)) {
+            const detail::Probe<S, detail::Shape<S>> start = Residual::sided(at_m, at_m.value < S(0));
+            found = opt_lower ? detail::root_from(r, m, start, peak, l.vmax, root)
+                              : detail::root_from(r, m, start, l.vmin, peak, root);
         }
     }
     if (!found) return TrajError::kInfeasible;
-    // Every root solve_pair returns is feasible (an end it found feasible, or the
-    // bisection's feasible side); the shape's own time checks it once more.
-    const detail::Shape<S> s = detail::shape(r.starts, x0, xf, l, vp);
+    // Every root returned is feasible (a converged step on the residual, or the search's near side).
+    const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
     StateProfile<S> p;
-    p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
+    p.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
     out = p;
     return TrajError::kOk;
 }

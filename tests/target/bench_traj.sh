@@ -11,7 +11,7 @@ shift_s=2
 out=$(QEMU_EXTRA_ARGS="-icount shift=$shift_s" "$(dirname "$0")/run_qemu.sh" "$1" 600)
 echo "$out" | head -1
 echo "$out" | awk -v per=$((40 >> shift_s)) '
-    /^plan: / || /^sample per tick: / || /^phase / {
+    /^plan: / || /^sample per tick: / || (/^phase / && !/^phase at/) {
         name = $0; sub(/:.*/, "", name)
         match($0, /worst [0-9]+/); worst = substr($0, RSTART + 6, RLENGTH - 6) * per
         match($0, /mean [0-9]+/); mean = substr($0, RSTART + 5, RLENGTH - 5) * per
