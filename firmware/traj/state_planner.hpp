@@ -300,33 +300,53 @@ void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     out[2] = v - sign * (mul_div_fast(l.amin, l.amin, l.jmax) - half_a2);
 }
 
-// The search velocities of the minimum time in increasing order: vmin,
-// vmax, and inside (vmin, vmax) the ends of the dense part [lo, hi] and the
-// grid points and kinks of both changes strictly inside it (a fixed-size
-// insertion sort). Outside [lo, hi] d(vp) is monotone: its ends bracket it.
+// The grid points and kinks of both changes strictly inside (lo, hi), in
+// increasing order (a fixed-size insertion sort): the dense search of a
+// piece of d(vp) whose shape alone does not settle its roots.
 template <typename S>
-int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S lo, S hi,
-                      S (&out)[kSearchPoints]) {
+int piece_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S lo, S hi,
+                     S (&out)[kSearchPoints]) {
     S breaks[kBreaks];
     velocity_breaks(x0.v, x0.a, S(1), l, breaks);
     velocity_breaks(xf.v, xf.a, S(-1), l, breaks + 3);
     int n = 0;
-    out[n++] = l.vmin;
-    if (lo > l.vmin && lo < l.vmax) out[n++] = lo;
-    if (hi > lo && hi > l.vmin && hi < l.vmax) out[n++] = hi;
     for (int i = 1; i < kGrid; ++i) {
         const S v = grid_velocity(l, i);
         if (v > lo && v < hi) out[n++] = v;
     }
     for (const S b : breaks)
-        if (b > lo && b < hi && b > l.vmin && b < l.vmax) out[n++] = b;
-    out[n++] = l.vmax;
+        if (b > lo && b < hi) out[n++] = b;
     for (int i = 1; i < n; ++i)
         for (int k = i; k > 0 && out[k] < out[k - 1]; --k) {
             const S t = out[k];
             out[k] = out[k - 1], out[k - 1] = t;
         }
     return n;
+}
+
+// Whether a concave g, below zero at both ends of [a, b] (values ga, gb and,
+// where finite, slopes), stays below -tol throughout: a concave function
+// lies below its tangents, so the lower of the two tangent lines bounds it.
+template <typename S>
+bool tangents_below(S a, S b, S ga, S gb, bool has_sa, S sa, bool has_sb, S sb, S tol) {
+    const QuietFlags quiet;
+    const S width = b - a;
+    S bound(0);
+    if (has_sa && !(sa > S(0))) {
+        bound = ga;  // falling from a
+    } else if (has_sb && !(sb < S(0))) {
+        bound = gb;  // rising to b
+    } else if (has_sa && has_sb) {  // sa > 0 > sb: the tangents meet at a + u
+        const S u = clamp_to(fx::divide(S(gb - ga - sb * width), S(sa - sb)), S(0), width);
+        bound = ga + sa * u;
+    } else if (has_sa) {
+        bound = ga + sa * width;
+    } else if (has_sb) {
+        bound = gb - sb * width;
+    } else {
+        return false;
+    }
+    return quiet.clean() && bound < S(-tol);
 }
 
 template <typename S>
@@ -338,6 +358,19 @@ TrajError check_states(const KinState<S>& x0, const KinState<S>& xf, const JerkL
     // The target must lie inside the limits (a start may not: it is brought back).
     if (xf.v > l.vmax || xf.v < l.vmin || xf.a > l.amax || xf.a < l.amin) return TrajError::kBadTarget;
     return TrajError::kOk;
+}
+
+// Where t(vp) peaks between the switches m1 < m2 (see the top: t decreases
+// below m1, increases above m2 and is concave between them), where |pA| = |pB|: with both changes speeding
+// up there (sA < sB), J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing
+// down the mirror (plateaus, of equal caps, flatten the peak around it).
+template <typename S>
+S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bool speeding_up) {
+    const QuietFlags quiet;
+    const S mean = x0.v + fx::divide_by(S(xf.v - x0.v), 2);
+    const S shift = fx::divide_by(mul_div_fast(S(xf.a - x0.a), S(xf.a + x0.a), S(jmax + jmax)), 2);
+    const S v = speeding_up ? S(mean + shift) : S(mean - shift);
+    return quiet.clean() ? clamp_to(v, lo, hi) : lo + fx::divide_by(S(hi - lo), 2);
 }
 
 // d(vp) - D at vp for the minimum time's search: below zero on the near
@@ -395,25 +428,79 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
     const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
     if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
+    // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
     const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
-    const S lo = sa < sb ? (sa < S(0) ? sa : S(0)) : (sb < S(0) ? sb : S(0));
-    const S hi = sa > sb ? (sa > S(0) ? sa : S(0)) : (sb > S(0) ? sb : S(0));
-    S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, lo, hi, grid);
+    const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax);
+    const S m2 = detail::clamp_to(sa < sb ? sb : sa, l.vmin, l.vmax);
+    const S peak = detail::time_peak(x0, xf, l.jmax, m1, m2, sa < sb);
+    S ends[6];
+    int n = 0;
+    ends[n++] = l.vmin;
+    bool zero_placed = false;
+    const S inner[3] = {m1, peak, m2};
+    for (const S v : inner) {
+        if (!zero_placed && !(v < S(0))) {
+            if (S(0) > ends[n - 1]) ends[n++] = S(0);
+            zero_placed = true;
+        }
+        if (v > ends[n - 1] && v < l.vmax) ends[n++] = v;
+    }
+    if (!zero_placed && S(0) > ends[n - 1]) ends[n++] = S(0);
+    ends[n++] = l.vmax;
     const auto probe = [&](S vp) {
         return detail::distance_probe(detail::shape(starts, x0, xf, l, vp), vp, d, l.jmax);
     };
-    detail::Probe<S, S> prev = detail::distance_probe(down, l.vmin, d, l.jmax);
-    for (int i = 1; i < n; ++i) {
-        const S v = grid[i];
-        const detail::Probe<S, S> next = v == l.vmax ? detail::distance_probe(up, l.vmax, d, l.jmax) : probe(v);
-        if (next.value == S(0)) {
-            consider(v, next.payload, S(0));
-        } else if (prev.near && next.across) {  // d rises through D
-            const detail::Root<S, S> r = detail::bracketed_root(grid[i - 1], v, prev, next, probe);
-            consider(r.x, r.payload, S(0));
+    detail::Probe<S, S> at_end[6];
+    at_end[0] = detail::distance_probe(down, l.vmin, d, l.jmax);
+    for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
+    at_end[n - 1] = detail::distance_probe(up, l.vmax, d, l.jmax);
+    const auto root = [&](S u, S w, const detail::Probe<S, S>& at_u, const detail::Probe<S, S>& at_w) {
+        const detail::Root<S, S> r = detail::bracketed_root(u, w, at_u, at_w, probe);
+        consider(r.x, r.payload, S(0));
+    };
+    // The grid points and kinks inside a piece, where its shape leaves a root possible.
+    const auto dense = [&](S a, S b, const detail::Probe<S, S>& at_a, const detail::Probe<S, S>& at_b) {
+        S pts[detail::kSearchPoints];
+        const int m = detail::piece_velocities(x0, xf, l, a, b, pts);
+        S prev_v = a;
+        detail::Probe<S, S> prev = at_a;
+        for (int k = 0; k <= m; ++k) {
+            const S v = k < m ? pts[k] : b;
+            const detail::Probe<S, S> next = k < m ? probe(v) : at_b;
+            if (next.value == S(0)) {
+                consider(v, next.payload, S(0));
+            } else if (prev.near && next.across) {
+                root(prev_v, v, prev, next);
+            }
+            prev_v = v, prev = next;
         }
-        prev = next;
+    };
+    const S tol = detail::residual_tolerance<S>();
+    for (int i = 0; i + 1 < n; ++i) {
+        const S a = ends[i], b = ends[i + 1];
+        const detail::Probe<S, S>&pa = at_end[i], &pb = at_end[i + 1];
+        if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
+        const S mid = a + fx::divide_by(S(b - a), 2);
+        const bool rising_t = mid < m1 ? false : (mid < peak ? true : !(mid < m2));
+        const bool positive = mid > S(0);
+        if (positive == rising_t) {  // vp t' >= 0: d increases, one root at most
+            if (pa.near && pb.across) root(a, b, pa, pb);
+        } else if (positive) {  // concave: one upward crossing at most, none after g >= 0
+            if (!pa.near) continue;
+            if (pb.across) {
+                root(a, b, pa, pb);
+            } else if (!detail::tangents_below(a, b, pa.value, pb.value, pa.newton, pa.slope, pb.newton, pb.slope, tol)) {
+                dense(a, b, pa, pb);
+            }
+        } else {  // convex: one upward crossing at most, none before g < 0
+            if (!pb.across) continue;
+            if (pa.near) {
+                root(a, b, pa, pb);
+            } else if (!detail::tangents_below(a, b, S(-pa.value), S(-pb.value), pa.newton, S(-pa.slope), pb.newton,
+                                               S(-pb.slope), tol)) {
+                dense(a, b, pa, pb);
+            }
+        }
     }
     if (!found) return TrajError::kInfeasible;
     out = best;
@@ -486,22 +573,6 @@ bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& 
     }
     out = bracketed_root(start, end, at_start, at_end, [&](S vp) { return r.at(vp, negative); });
     return out.found;
-}
-
-// The split of [vmin, vmax] into two halves on each of which t(vp) falls then
-// rises (quasi-convex), so that its feasible points form one interval around
-// the half's lowest t, on which r increases: at most one root per half. t
-// decreases below the lower switch, increases above the upper one, and is
-// concave between them, peaking where |pA| = |pB|: with both changes speeding
-// up there (sA < sB), J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing
-// down the mirror (plateaus, of equal caps, flatten the peak around it).
-template <typename S>
-S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bool speeding_up) {
-    const QuietFlags quiet;
-    const S mean = x0.v + fx::divide_by(S(xf.v - x0.v), 2);
-    const S shift = fx::divide_by(mul_div_fast(S(xf.a - x0.a), S(xf.a + x0.a), S(jmax + jmax)), 2);
-    const S v = speeding_up ? S(mean + shift) : S(mean - shift);
-    return quiet.clean() ? clamp_to(v, lo, hi) : lo + fx::divide_by(S(hi - lo), 2);
 }
 
 }  // namespace detail
