@@ -68,11 +68,16 @@ public:
             if (detail::to_ticks(S(longest - detail::min_time_rounding<S>()), rate_hz, optimum))
                 last_end = optimum + kExtraTicks;
         }
+        // The joint that could not take an end is tried first at the next one (it likely cannot either).
+        int blocker = 0;
         for (int64_t end = ticks; !synced && end <= last_end; ++end) {
             const S stretched = rounded_duration(end, rate_hz, longest);
             synced = true;
-            for (int i = 0; synced && i < N; ++i)
+            for (int k = 0; synced && k < N; ++k) {
+                const int i = (blocker + k) % N;
                 synced = plan_state_duration(x0[i], xf[i], lim[i], timing[i], stretched, p[i]) == TrajError::kOk;
+                if (!synced) blocker = i;
+            }
             if (synced) ticks = end;
         }
         if (!synced) {

@@ -373,20 +373,27 @@ S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bo
     return quiet.clean() ? clamp_to(v, lo, hi) : lo + fx::divide_by(S(hi - lo), 2);
 }
 
-// d(vp) - D at vp for the minimum time's search: below zero on the near
-// side; a Newton step from d'(vp) (none at a square-root kink); the time t(vp).
+// What the duration's search takes over from the minimum time's shape: t,
+// d and (|pA| + |pB|) / (2 jmax) at the optimum.
 template <typename S>
-Probe<S, S> distance_probe(const Shape<S>& s, S vp, S d, S jmax) {
-    Probe<S, S> p;
+struct ShapeSummary {
+    S time{0}, distance{0}, peak_slope{0};
+};
+
+// d(vp) - D at vp for the minimum time's search: below zero on the near
+// side; a Newton step from d'(vp) (none at a square-root kink).
+template <typename S>
+Probe<S, ShapeSummary<S>> distance_probe(const Shape<S>& s, S vp, S d, S jmax) {
+    Probe<S, ShapeSummary<S>> p;
     p.value = s.distance - d;
     p.near = p.value < S(0);
     p.across = !p.near;
     p.on_residual = true;
-    p.payload = s.time;
     const QuietFlags quiet;
+    p.payload = {s.time, s.distance, peak_slope(s, jmax)};
     S t_slope(0);
     if (time_slope(s, t_slope)) {
-        p.slope = vp * t_slope + peak_slope(s, jmax);
+        p.slope = vp * t_slope + p.payload.peak_slope;
         p.newton = quiet.clean();
     }
     return p;
@@ -400,6 +407,7 @@ struct StateTiming {
     S duration{0};
     S vp{0};
     S cruise{0};  // seconds at vp
+    detail::ShapeSummary<S> shape;  // of the changes at vp (plan_state_duration starts from it)
 };
 
 // Candidates: a cruise at vmax (vmin) where d(vp) leaves a distance of the
@@ -416,18 +424,22 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
                               StateTiming<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     const S d = xf.p - x0.p;
+    using Summary = detail::ShapeSummary<S>;
+    using Probe = detail::Probe<S, Summary>;
     bool found = false;
     StateTiming<S> best;
-    const auto consider = [&](S vp, S time, S cruise) {
-        if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
+    const auto consider = [&](S vp, const Summary& s, S cruise) {
+        if (!found || s.time + cruise < best.duration) best = {s.time + cruise, vp, cruise, s};
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
     // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
     const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
-    if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
+    const Probe at_vmax = detail::distance_probe(up, l.vmax, d, l.jmax);
+    if (!(up.distance > d)) consider(l.vmax, at_vmax.payload, fx::divide(S(d - up.distance), l.vmax));
     const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
-    if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
+    const Probe at_vmin = detail::distance_probe(down, l.vmin, d, l.jmax);
+    if (!(down.distance < d)) consider(l.vmin, at_vmin.payload, fx::divide(S(d - down.distance), l.vmin));
     // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
     const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
     const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax);
@@ -450,23 +462,23 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     const auto probe = [&](S vp) {
         return detail::distance_probe(detail::shape(starts, x0, xf, l, vp), vp, d, l.jmax);
     };
-    detail::Probe<S, S> at_end[6];
-    at_end[0] = detail::distance_probe(down, l.vmin, d, l.jmax);
+    Probe at_end[6];
+    at_end[0] = at_vmin;
     for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
-    at_end[n - 1] = detail::distance_probe(up, l.vmax, d, l.jmax);
-    const auto root = [&](S u, S w, const detail::Probe<S, S>& at_u, const detail::Probe<S, S>& at_w) {
-        const detail::Root<S, S> r = detail::bracketed_root(u, w, at_u, at_w, probe);
+    at_end[n - 1] = at_vmax;
+    const auto root = [&](S u, S w, const Probe& at_u, const Probe& at_w) {
+        const detail::Root<S, Summary> r = detail::bracketed_root(u, w, at_u, at_w, probe);
         consider(r.x, r.payload, S(0));
     };
     // The grid points and kinks inside a piece, where its shape leaves a root possible.
-    const auto dense = [&](S a, S b, const detail::Probe<S, S>& at_a, const detail::Probe<S, S>& at_b) {
+    const auto dense = [&](S a, S b, const Probe& at_a, const Probe& at_b) {
         S pts[detail::kSearchPoints];
         const int m = detail::piece_velocities(x0, xf, l, a, b, pts);
         S prev_v = a;
-        detail::Probe<S, S> prev = at_a;
+        Probe prev = at_a;
         for (int k = 0; k <= m; ++k) {
             const S v = k < m ? pts[k] : b;
-            const detail::Probe<S, S> next = k < m ? probe(v) : at_b;
+            const Probe next = k < m ? probe(v) : at_b;
             if (next.value == S(0)) {
                 consider(v, next.payload, S(0));
             } else if (prev.near && next.across) {
@@ -478,7 +490,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     const S tol = detail::residual_tolerance<S>();
     for (int i = 0; i + 1 < n; ++i) {
         const S a = ends[i], b = ends[i + 1];
-        const detail::Probe<S, S>&pa = at_end[i], &pb = at_end[i + 1];
+        const Probe &pa = at_end[i], &pb = at_end[i + 1];
         if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
         const S mid = a + fx::divide_by(S(b - a), 2);
         const bool rising_t = mid < m1 ? false : (mid < peak ? true : !(mid < m2));
@@ -539,6 +551,19 @@ struct DurationResidual {
         }
         return p;
     }
+    // at(vp, true) from a summary of vp's shape, without its payload.
+    Probe<S, Shape<S>> summarised(S vp, const ShapeSummary<S>& s) const {
+        Probe<S, Shape<S>> p;
+        if (!(s.time > duration)) {
+            p.value = s.distance + vp * (duration - s.time) - d;
+            p.on_residual = true;
+            p = sided(p, true);
+            const QuietFlags quiet;
+            p.slope = s.peak_slope + (duration - s.time);
+            p.newton = quiet.clean();
+        }
+        return p;
+    }
     static bool feasible(const Probe<S, Shape<S>>& p) { return p.on_residual; }
     // The sides of a feasible probe for a search starting where r has the sign near_negative.
     static Probe<S, Shape<S>> sided(Probe<S, Shape<S>> p, bool near_negative) {
@@ -591,11 +616,13 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     using Residual = detail::DurationResidual<S>;
     const Residual r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
     const S opt = min_time.vp;
-    const detail::Probe<S, detail::Shape<S>> at_opt = r.at(opt, true);
+    // r and its slope at the optimum from the minimum time's summary of its shape (its
+    // payload, the shape itself, is computed only if the optimum is the root).
+    const detail::Probe<S, detail::Shape<S>> at_opt = r.summarised(opt, min_time.shape);
     detail::Root<S, detail::Shape<S>> root;
     const S tol = detail::residual_tolerance<S>();
     bool found = Residual::feasible(at_opt) && !(at_opt.value > tol) && !(at_opt.value < S(-tol));
-    if (found) root = {opt, true, at_opt.payload};
+    if (found) root = {opt, true, {}};
     const S sa = detail::switch_a(r.starts), sb = detail::switch_b(r.starts);
     const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax), m2 = detail::clamp_to(sa < sb ? sb : sa, l.vmin, l.vmax);
     const S peak = detail::time_peak(x0, xf, l.jmax, m1, m2, sa < sb);
@@ -613,6 +640,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
         }
     }
     if (!found) return TrajError::kInfeasible;
+    if (root.x == opt) root.payload = detail::shape(r.starts, x0, xf, l, opt);
     // Every root returned is feasible (a converged step on the residual, or the search's near side).
     const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
