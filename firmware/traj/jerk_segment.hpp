@@ -40,33 +40,43 @@ TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
 
 }  // namespace detail
 
-// The state tau seconds after x under jerk j. The position from the mean
-// velocity, p + tau (v + v') / 2 - j tau^3 / 12 (exact), so that fixed point
+// The state tau seconds after x under a constant jerk whose product with
+// tau is jt (the change of acceleration). The position from the mean
+// velocity, p + tau (v + v') / 2 - jt tau^2 / 12 (exact), so that fixed point
 // rounds each product once: the Horner form p + tau (v + tau (a/2 + ...))
 // carried the rounding of a/2 times tau^2, 85 LSB over a 9 s plateau.
 // Fixed point: the scalar's operators (rounding, saturation) on the raw
 // values, inlined (the planner integrates six stretches per candidate
 // velocity; the operators' calls were half the cost).
 template <typename S>
-KinState<S> advance(const KinState<S>& x, S j, S tau) {
+KinState<S> advance_by(const KinState<S>& x, S jt, S tau) {
     if constexpr (fx::kIsFixed<S>) {
         using fx::detail::add_saturated;
         using fx::detail::sub_saturated;
         constexpr int F = S::kFracBits;
         const int32_t t = tau.raw();
-        const int32_t jt = detail::mul_raw<F>(j.raw(), t);
-        const int32_t a = add_saturated(x.a.raw(), jt);
-        const int32_t v = add_saturated(x.v.raw(), detail::mul_raw<F>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(jt))));
+        const int32_t dj = jt.raw();
+        const int32_t a = add_saturated(x.a.raw(), dj);
+        const int32_t v = add_saturated(x.v.raw(), detail::mul_raw<F>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(dj))));
         const int32_t mean = detail::divide_raw_by<2>(detail::mul_raw<F>(t, add_saturated(x.v.raw(), v)));
-        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<F>(t, detail::mul_raw<F>(jt, t)));
+        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<F>(t, detail::mul_raw<F>(dj, t)));
         return {S::from_raw(sub_saturated(add_saturated(x.p.raw(), mean), cubic)), S::from_raw(v), S::from_raw(a)};
     } else {
-        const S jt = j * tau;
         KinState<S> y;
         y.a = x.a + jt;
         y.v = x.v + tau * (x.a + fx::divide_by(jt, 2));
         y.p = x.p + fx::divide_by(S(tau * (x.v + y.v)), 2) - fx::divide_by(S(tau * (jt * tau)), 12);
         return y;
+    }
+}
+
+// The state tau seconds after x under jerk j.
+template <typename S>
+KinState<S> advance(const KinState<S>& x, S j, S tau) {
+    if constexpr (fx::kIsFixed<S>) {
+        return advance_by(x, S::from_raw(detail::mul_raw<S::kFracBits>(j.raw(), tau.raw())), tau);
+    } else {
+        return advance_by(x, S(j * tau), tau);
     }
 }
 

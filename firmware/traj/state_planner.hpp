@@ -118,12 +118,12 @@ ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const 
 }
 
 template <typename S>
-Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
+Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, S vp) {
     Shape<S> s;
     s.a = velocity_change(c.a, vp);
     s.b_rev = velocity_change(c.b_rev, S(-vp));
-    const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a}, l.jmax);
-    const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a}, l.jmax);
+    const KinState<S> ea = covered(s.a, KinState<S>{S(0), x0.v, x0.a});
+    const KinState<S> eb = covered(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a});
     s.distance = ea.p - eb.p;
     s.time = s.a.duration + s.b_rev.duration;
     return s;
@@ -434,10 +434,10 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
     // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
-    const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
+    const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
     const Probe at_vmax = detail::distance_probe(up, l.vmax, d, l.jmax);
     if (!(up.distance > d)) consider(l.vmax, at_vmax.payload, fx::divide(S(d - up.distance), l.vmax));
-    const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
+    const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
     const Probe at_vmin = detail::distance_probe(down, l.vmin, d, l.jmax);
     if (!(down.distance < d)) consider(l.vmin, at_vmin.payload, fx::divide(S(d - down.distance), l.vmin));
     // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
@@ -460,7 +460,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     if (!zero_placed && S(0) > ends[n - 1]) ends[n++] = S(0);
     ends[n++] = l.vmax;
     const auto probe = [&](S vp) {
-        return detail::distance_probe(detail::shape(starts, x0, xf, l, vp), vp, d, l.jmax);
+        return detail::distance_probe(detail::shape(starts, x0, xf, vp), vp, d, l.jmax);
     };
     Probe at_end[6];
     at_end[0] = at_vmin;
@@ -535,7 +535,7 @@ struct DurationResidual {
 
     Probe<S, Shape<S>> at(S vp, bool near_negative) const {
         Probe<S, Shape<S>> p;
-        p.payload = shape(starts, x0, xf, l, vp);
+        p.payload = shape(starts, x0, xf, vp);
         const Shape<S>& s = p.payload;
         if (!(s.time > duration)) {
             p.value = s.distance + vp * (duration - s.time) - d;
@@ -640,7 +640,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
         }
     }
     if (!found) return TrajError::kInfeasible;
-    if (root.x == opt) root.payload = detail::shape(r.starts, x0, xf, l, opt);
+    if (root.x == opt) root.payload = detail::shape(r.starts, x0, xf, opt);
     // Every root returned is feasible (a converged step on the residual, or the search's near side).
     const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
@@ -655,7 +655,7 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, l, min_time.vp);
+    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, min_time.vp);
     StateProfile<S> p;
     p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;

@@ -43,7 +43,8 @@ public:
         KinState<S> y{target.p, S(-target.v), target.a};
         for (int r = 0; r < 3; ++r) {
             const S j = knot_jerk(b_reversed, r, y.a, jmax);
-            y = after_stretch(b_reversed, r, y, jmax);
+            y = advance(y, j, b_reversed.seg[r].t);  // after_stretch() with its jerk computed once
+            y.a = b_reversed.knot[r];
             const int i = kStretches - 1 - r;
             seg_[i] = {b_reversed.seg[r].t, S(-j)};
             from_[i] = {y.p, S(-y.v), y.a};
@@ -199,7 +200,8 @@ private:
         for (int i = 0; i < 3; ++i) {
             seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
             from_[i] = x;
-            x = after_stretch(a, i, x, jmax);
+            x = advance(x, seg_[i].j, seg_[i].t);  // after_stretch() with its jerk computed once
+            x.a = a.knot[i];
         }
         return x;
     }

@@ -183,4 +183,18 @@ KinState<S> after(const VelocityChange<S>& c, KinState<S> x, S jmax) {
     return x;
 }
 
+// after() for planning, without its three divisions: each stretch's jerk
+// times its duration is the knot difference itself, which knot_jerk's
+// quotient times the duration rounds (the ramps are rounded up, so the
+// quotient is never clamped). Within an LSB or two of after() in fixed
+// point, where the planner's roots tolerate a few.
+template <typename S>
+KinState<S> covered(const VelocityChange<S>& c, KinState<S> x) {
+    for (int i = 0; i < 3; ++i) {
+        x = advance_by(x, S(c.knot[i] - x.a), c.seg[i].t);
+        x.a = c.knot[i];
+    }
+    return x;
+}
+
 }  // namespace tauq::traj
