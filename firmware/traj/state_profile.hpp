@@ -127,9 +127,15 @@ public:
             using Fine = FineTimeT<S>;
             constexpr int kExtra = Fine::kFracBits - S::kFracBits;
             const int64_t span = ticks != 0 ? int64_t{end_.raw()} << kExtra : int64_t{1} << Fine::kFracBits;
-            const int64_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
-            step_ = span / den;
-            step_frac_ = static_cast<uint32_t>((static_cast<uint64_t>(span % den) << 32) / static_cast<uint64_t>(den));
+            const uint32_t den = ticks != 0 ? ticks : (rate_hz != 0 ? rate_hz : 1);
+            // span / den and the remainder's fraction by the hardware UDIV (fx::detail::divide_64_by_32)
+            // where the quotient fits 32 bits, instead of two 64-bit libgcc divisions.
+            const uint64_t uspan = static_cast<uint64_t>(span);
+            const uint64_t whole = (uspan >> 32) < den ? fx::detail::divide_64_by_32(static_cast<uint32_t>(uspan >> 32),
+                                                                                     static_cast<uint32_t>(uspan), den)
+                                                       : uspan / den;
+            step_ = static_cast<int64_t>(whole);
+            step_frac_ = fx::detail::divide_64_by_32(static_cast<uint32_t>(uspan - whole * den), 0u, den);
             // The regions of the cursor: bound_[0] and bound_[kStretches] are the instants whose
             // Q16.16 rounding leaves (0, end) (sampled by at()); stretch i lies in
             // [bound_[i], bound_[i + 1]), clipped to them (monotone: a stretch may be empty).
@@ -148,7 +154,10 @@ public:
             cruise_pre_ = 0;
             while (tc >= (uint64_t{1} << 32)) tc >>= 1, ++cruise_pre_;  // at most 31 - kExtra times
             cruise_shift_ = tc != 0 ? 31 - __builtin_clz(static_cast<uint32_t>(tc)) : 0;
-            cruise_recip_ = tc != 0 ? static_cast<uint32_t>(((uint64_t{1} << (32 + cruise_shift_)) - 1) / tc) : 0;
+            // (2^(32+m) - 1) / tc': its high word 2^m - 1 is below tc', the quotient fits 32 bits.
+            cruise_recip_ = tc != 0 ? fx::detail::divide_64_by_32((1u << cruise_shift_) - 1u, 0xFFFFFFFFu,
+                                                                  static_cast<uint32_t>(tc))
+                                    : 0;
             cruise_v_ = clamped(KinState<S>{S(0), vp_, S(0)}).v;
             cursor_ = 1;
         }
