@@ -266,7 +266,7 @@ S grid_velocity(const JerkLimits<S>& l, int i) {
 }
 
 constexpr int kBreaks = 6;                         // kinks of d(vp): see velocity_breaks()
-constexpr int kSearchPoints = kGrid + 3 + kBreaks;  // vmin, vmax, the dense part's ends, its grid points, kinks
+constexpr int kSearchPoints = kGrid - 1 + kBreaks;  // a piece's inner grid points and kinks
 
 // a |a| / (2 jmax), the velocity gained by bringing a to zero at once; in
 // fixed point its magnitude rounded up. Beside vs = v + that, on the side
@@ -360,10 +360,12 @@ TrajError check_states(const KinState<S>& x0, const KinState<S>& xf, const JerkL
     return TrajError::kOk;
 }
 
-// Where t(vp) peaks between the switches m1 < m2 (see the top: t decreases
-// below m1, increases above m2 and is concave between them), where |pA| = |pB|: with both changes speeding
-// up there (sA < sB), J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing
-// down the mirror (plateaus, of equal caps, flatten the peak around it).
+// Where t(vp) peaks between the switches m1 <= m2 (see the top: t decreases
+// below m1, increases above m2 and is concave between them): where
+// |pA| = |pB|, with both changes speeding up there (sA < sB)
+// J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing down the mirror
+// (plateaus, of equal caps, flatten the peak around it). Only a split
+// point: its rounding moves it where t' is near 0 and d increases.
 template <typename S>
 S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bool speeding_up) {
     const QuietFlags quiet;
@@ -415,10 +417,16 @@ struct StateTiming {
 // upward can be fastest: with a cruise, the duration
 // tau(vp) = t(vp) + (D - d(vp)) / vp has tau' = -((|pA| + |pB|) / (2 jmax) + tc) / vp,
 // so over vp > 0 (vp < 0) every stretch of cruises is fastest at its right
-// (left) end, where d rises through D or at vmax (vmin). Outside the dense
-// part, the hull of sA, sB and 0, d(vp) increases (see the top): one root at
-// most, bracketed by the part's ends; inside it the grid points and kinks
-// bracket the roots as before.
+// (left) end, where d rises through D or at vmax (vmin). d(vp) is searched
+// by pieces between vmin, m1 = min(sA, sB), t's peak, m2 = max(sA, sB), 0
+// and vmax. On each piece t' and vp keep their signs, and d'(vp) =
+// vp t' + (|pA| + |pB|) / (2 jmax) makes d increasing where vp t' >= 0,
+// concave where vp > 0 > t' and convex where vp < 0 < t' (|p| and 1/p are
+// monotone in vp there, with or without plateaus): each piece has at most
+// one upward crossing, bracketed by its ends, except a concave (convex)
+// piece with both ends below (above) D, where the crossing pair is excluded
+// by the ends' tangents or else searched on the grid points and kinks
+// inside the piece.
 template <typename S>
 TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               StateTiming<S>& out) {
@@ -604,10 +612,14 @@ bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& 
 
 // The profile from x0 to xf lasting exactly `duration` seconds (>= the
 // minimum time; `min_time` from plan_state_min_time). kInfeasible when no
-// profile of this family has that duration (a blocked interval). The
-// optimum itself when its residual is rounding (the duration within rounding
-// of the minimum); else the root in the optimum's half (toward zero
-// velocity when the duration is longer), else the other half's.
+// profile of this family has that duration (a blocked interval). On
+// [vmin, peak] and on [peak, vmax] t is quasi-convex (lowest at m1, m2), so
+// its feasible points form one interval, on which r increases: at most one
+// root per half, and an end of the half (or an edge of feasibility) with the
+// start's sign of r proves there is none. The optimum itself when its
+// residual is rounding (the duration within rounding of the minimum); else
+// the root of the optimum's half, searched from it (toward zero velocity
+// when the duration is longer), else the other half's, from its lowest t.
 template <typename S>
 TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
