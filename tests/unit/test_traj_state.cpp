@@ -163,8 +163,9 @@ bool check_case(std::mt19937_64& rng, bool sampled, Stats& st) {
             if (std::fabs(to_d(g.j)) > jmax || to_d(g.t) < 0) ok = false;
             const KinState<S> y = advance(x, g.j, g.t);
             const KinState<S> next = s + 1 < StateProfile<S>::kStretches ? p.stretch_start(s + 1) : xf[i];
-            double gap = std::max(std::fabs(to_d(y.v) - to_d(next.v)), std::fabs(to_d(y.a) - to_d(next.a)));
-            if (s != StateProfile<S>::kCruise) gap = std::max(gap, std::fabs(to_d(y.p) - to_d(next.p)));
+            // The cruise's position too: its travel is vp tc (a root of the duration's residual).
+            const double gap = std::max({std::fabs(to_d(y.v) - to_d(next.v)), std::fabs(to_d(y.a) - to_d(next.a)),
+                                         std::fabs(to_d(y.p) - to_d(next.p))});
             st.worst_gap = std::max(st.worst_gap, gap / tol);
             if (gap > kMaxGap * tol) ok = false;
             double vx = std::max(to_d(x.v), to_d(y.v)), vn = std::min(to_d(x.v), to_d(y.v));
