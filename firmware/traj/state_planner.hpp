@@ -83,6 +83,14 @@ S residual_tolerance() {
     }
 }
 
+// The largest jump of d(vp) between a switch and its neighbour below from
+// the rounding of the switch (fixed point: tens of LSB seen; 2^12 LSB is
+// generous and rarely reached by |d - D| at a switch).
+template <typename S>
+S kink_jump() {
+    return S::from_raw(1 << 12);
+}
+
 // What the rounding of a fixed-point minimum time adds to the exact one:
 // each of the up to four ramps rounded up by less than 1 LSB (so that
 // |jerk| <= jmax), the plateaus' and the cruise's quotients. (Beside a kink
@@ -208,6 +216,8 @@ struct Root {
     S x{0};
     bool found = false;
     P payload{};
+    S far{0};  // the other end of the last bracket, and what the caller keeps of it
+    P far_payload{};
 };
 
 // The root between `near` and `far` (probes at_near and at_far, on opposite
@@ -224,7 +234,7 @@ Root<S, P> bracketed_root(S near, S far, const Probe<S, P>& at_near, const Probe
                           (!at_near.newton || magnitude(at_far.value) < magnitude(at_near.value));
     S x = from_far ? far : near;
     Probe<S, P> px = from_far ? at_far : at_near;
-    P near_payload = at_near.payload;
+    P near_payload = at_near.payload, far_payload = at_far.payload;
     bool far_across = at_far.across;
     S last_step = magnitude(S(far - near));
     for (int i = 0; i < bisections<S>(); ++i) {
@@ -237,7 +247,7 @@ Root<S, P> bracketed_root(S near, S far, const Probe<S, P>& at_near, const Probe
             const S lo = near < far ? near : far, hi = near < far ? far : near;
             if (quiet.clean()) {
                 if (!(magnitude(step) > root_resolution<S>())) {
-                    if (px.on_residual) return {x, true, px.payload};
+                    if (px.on_residual) return {x, true, px.payload, x, px.payload};
                 } else if (target > lo && target < hi && !(magnitude(S(step + step)) > last_step)) {
                     next = target;
                     newton = true;
@@ -253,11 +263,12 @@ Root<S, P> bracketed_root(S near, S far, const Probe<S, P>& at_near, const Probe
         } else {
             far = next;
             far_across = pn.across;
+            far_payload = pn.payload;
         }
         x = next;
         px = pn;
     }
-    return {near, far_across, near_payload};
+    return {near, far_across, near_payload, far, far_payload};
 }
 
 template <typename S>
@@ -474,9 +485,21 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     at_end[0] = at_vmin;
     for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
     at_end[n - 1] = at_vmax;
+    // A root vp without a cruise, or with the short cruise (D - d) / vp that absorbs its
+    // residual where that is not negative (the side of the root with D - d of vp's sign).
+    const auto consider_root = [&](S vp, const Summary& s) {
+        const S rest = d - s.distance;
+        const bool absorbed = vp != S(0) && rest != S(0) && (rest < S(0)) == (vp < S(0));
+        consider(vp, s, absorbed ? fx::divide(rest, vp) : S(0));
+    };
     const auto root = [&](S u, S w, const Probe& at_u, const Probe& at_w) {
         const detail::Root<S, Summary> r = detail::bracketed_root(u, w, at_u, at_w, probe);
-        consider(r.x, r.payload, S(0));
+        // The near side has d < D (absorbed for vp > 0), the far side d >= D (for vp < 0).
+        if (r.found && r.x < S(0)) {
+            consider_root(r.far, r.far_payload);
+        } else {
+            consider_root(r.x, r.payload);
+        }
     };
     // The grid points and kinks inside a piece, where its shape leaves a root possible.
     const auto dense = [&](S a, S b, const Probe& at_a, const Probe& at_b) {
@@ -495,6 +518,30 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
             prev_v = v, prev = next;
         }
     };
+    // Fixed point: at a switch the side toward v computes d(vp) from the root of a small
+    // number (d grows as the square root of vp - vs there), so the rounding of vs leaves a
+    // jump of tens of LSB between the switch and its neighbour below, where a root at the
+    // switch (the minimum time often lies there) shows as a sign change in either direction.
+    if constexpr (fx::kIsFixed<S>) {
+        const S switches[2] = {sa, sb};
+        for (const S m : switches) {
+            const S below = S::from_raw(m.raw() - 1);
+            if (!(below > l.vmin) || !(m < l.vmax)) continue;
+            int k = 1;
+            while (k + 1 < n && ends[k] != m) ++k;
+            const Probe at_m = k + 1 < n ? at_end[k] : probe(m);  // mostly a piece's end already
+            if (detail::magnitude(at_m.value) > detail::kink_jump<S>()) continue;
+            const Probe at_below = probe(below);
+            if (at_m.value == S(0) || at_m.near != at_below.near) {
+                const bool m_absorbed = (at_m.value < S(0)) == (S(0) < m);  // D - d of m's sign
+                if (m_absorbed || at_m.value == S(0)) {
+                    consider_root(m, at_m.payload);
+                } else {
+                    consider_root(below, at_below.payload);
+                }
+            }
+        }
+    }
     const S tol = detail::residual_tolerance<S>();
     for (int i = 0; i + 1 < n; ++i) {
         const S a = ends[i], b = ends[i + 1];
