@@ -10,13 +10,24 @@
 //                  right sign, else no cruise and d(vp) = D; the fastest
 //                  candidate wins;
 //   duration T:    d(vp) + vp (T - t(vp)) = D with t(vp) <= T.
-// The roots are bracketed on a fixed grid of kGrid velocities over
-// [vmin, vmax] (plus the bracket [vp_opt, 0] for a duration) and refined by
-// a fixed number of bisections: no unbounded iteration. A start outside the
-// limits is brought back inside first: the first change ramps an
+// The roots are found from the shape of these functions (closed-form
+// slopes, below): safeguarded Newton steps inside proven brackets, with a
+// fixed cap on the evaluations of each root: no unbounded iteration. A start
+// outside the limits is brought back inside first: the first change ramps an
 // acceleration beyond amax (amin) back to it at jmax, and a velocity beyond
 // vmax (vmin) is slowed to the cruise velocity, which lies inside; on the
 // way back the limits are necessarily exceeded, as with Ruckig.
+//
+// Slopes. A velocity change to (w, 0) whose (signed) peak acceleration is p,
+// plateau or not, has dT/dw = 1/p and dD/dw = w/p + |p|/(2 jmax). A ends at
+// vp and B (time-reversed) at -vp, so, with their peaks pA and pB,
+//   t'(vp) = 1/pA - 1/pB,   d'(vp) = vp t'(vp) + (|pA| + |pB|) / (2 jmax),
+// and the duration's residual r = d + vp (T - t) - D has the slope
+// (|pA| + |pB|) / (2 jmax) + T - t: r increases wherever t(vp) <= T.
+// With sA (A's switch, vs) and sB (B's), pA > 0 above sA and pB < 0 above
+// sB: above both, t increases (and d too where vp >= 0); below both, t
+// decreases (and d increases where vp <= 0); between them pA and pB have one
+// sign and t' falls: t is concave there, peaking where |pA| = |pB|.
 #pragma once
 
 #include <cstdint>
@@ -31,9 +42,10 @@ namespace tauq::traj {
 
 namespace detail {
 
-constexpr int kGrid = 16;  // grid intervals over [vmin, vmax] that bracket the roots
+constexpr int kGrid = 16;  // grid intervals over [vmin, vmax]: their points between the switches bracket d's roots
 
-// Bisections: enough to resolve vp to the scalar's resolution.
+// The cap on the evaluations of one root: enough halvings to resolve vp to
+// the scalar's resolution (Newton steps end sooner).
 template <typename S>
 constexpr int bisections() {
     if constexpr (fx::kIsFixed<S>) {
@@ -45,8 +57,21 @@ constexpr int bisections() {
     }
 }
 
-// A distance residual that is only the scalar's rounding (of the roots'
-// bisection included): 4 LSB in fixed point, 1e-9 in double, 1e-4 in float.
+// A Newton step this small has converged: below half an LSB in fixed point
+// (it rounds to 0), far below the plans' tolerances in floating point.
+template <typename S>
+S root_resolution() {
+    if constexpr (fx::kIsFixed<S>) {
+        return S::from_raw(0);
+    } else if constexpr (sizeof(S) <= 4) {
+        return S(1e-6f);
+    } else {
+        return S(1e-12);
+    }
+}
+
+// A distance residual that is only the scalar's rounding: 4 LSB in fixed
+// point, 1e-9 in double, 1e-4 in float.
 template <typename S>
 S residual_tolerance() {
     if constexpr (fx::kIsFixed<S>) {
@@ -56,6 +81,14 @@ S residual_tolerance() {
     } else {
         return S(1e-9);
     }
+}
+
+// The largest jump of d(vp) between a switch and its neighbour below from
+// the rounding of the switch (fixed point: tens of LSB seen; 2^12 LSB is
+// generous and rarely reached by |d - D| at a switch).
+template <typename S>
+S kink_jump() {
+    return S::from_raw(1 << 12);
 }
 
 // What the rounding of a fixed-point minimum time adds to the exact one:
@@ -93,15 +126,149 @@ ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const 
 }
 
 template <typename S>
-Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S vp) {
+Shape<S> shape(const ShapeStarts<S>& c, const KinState<S>& x0, const KinState<S>& xf, S vp) {
     Shape<S> s;
     s.a = velocity_change(c.a, vp);
     s.b_rev = velocity_change(c.b_rev, S(-vp));
-    const KinState<S> ea = after(s.a, KinState<S>{S(0), x0.v, x0.a}, l.jmax);
-    const KinState<S> eb = after(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a}, l.jmax);
+    const KinState<S> ea = covered(s.a, KinState<S>{S(0), x0.v, x0.a});
+    const KinState<S> eb = covered(s.b_rev, KinState<S>{S(0), S(-xf.v), xf.a});
     s.distance = ea.p - eb.p;
     s.time = s.a.duration + s.b_rev.duration;
     return s;
+}
+
+// The switches of the two changes as velocities of vp: A speeds up (pA > 0)
+// from sA on, B's time-reversed change slows down (pB < 0) above sB.
+template <typename S>
+S switch_a(const ShapeStarts<S>& c) {
+    return c.a.vs;
+}
+template <typename S>
+S switch_b(const ShapeStarts<S>& c) {
+    return -c.b_rev.vs;
+}
+
+template <typename S>
+S magnitude(S x) {
+    return x < S(0) ? S(-x) : x;
+}
+template <typename S>
+S clamp_to(S x, S lo, S hi) {
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
+// Arithmetic that only steers a search (a Newton step, a split point): its
+// fixed-point flags are not the plan's (a step that saturates is simply not
+// taken), so they are set aside and the plan's flags restored.
+class QuietFlags {
+public:
+    QuietFlags() : saved_(fx::status()) { fx::clear_status(); }
+    ~QuietFlags() {
+        fx::clear_status();
+        fx::raise(saved_);
+    }
+    QuietFlags(const QuietFlags&) = delete;
+    QuietFlags& operator=(const QuietFlags&) = delete;
+    bool clean() const { return fx::status() == 0; }
+
+private:
+    uint32_t saved_;
+};
+
+// (|pA| + |pB|) / (2 jmax), the part of d'(vp) that does not depend on vp (see the top).
+template <typename S>
+S peak_slope(const Shape<S>& s, S jmax) {
+    return fx::divide(S(magnitude(s.a.knot[0]) + magnitude(s.b_rev.knot[0])), S(jmax + jmax));
+}
+
+// t'(vp) = 1/pA - 1/pB; false where a peak is 0 (a square-root kink: unbounded).
+template <typename S>
+bool time_slope(const Shape<S>& s, S& out) {
+    const S pa = s.a.knot[0], pb = s.b_rev.knot[0];
+    if (pa == S(0) || pb == S(0)) return false;
+    out = fx::divide(S(1), pa) - fx::divide(S(1), pb);
+    return true;
+}
+
+// One evaluation of a bracketed search: which side of the root the point
+// lies on (`near`: the side of the bracket's first end; `across`: beyond the
+// root itself, not merely outside the feasible durations) and, for a Newton
+// step, a value and its slope (`on_residual`: the value is the residual, so
+// that a converged step is a root; otherwise it steers toward an edge of
+// feasibility). `payload`: what the caller keeps of the point.
+template <typename S, typename P>
+struct Probe {
+    bool near = false, across = false;
+    bool newton = false, on_residual = false;
+    S value{0}, slope{0};
+    P payload{};
+};
+
+// A midpoint on an end of its bracket (adjacent values of the scalar): no
+// point is left between the ends.
+template <typename S>
+bool at_an_end(S mid, S a, S b) {
+    return mid == a || mid == b;
+}
+
+template <typename S, typename P>
+struct Root {
+    S x{0};
+    bool found = false;
+    P payload{};
+    S far{0};  // the other end of the last bracket, and what the caller keeps of it
+    P far_payload{};
+};
+
+// The root between `near` and `far` (probes at_near and at_far, on opposite
+// sides): Newton steps x - value / slope from the last point probed where
+// they fall strictly inside the bracket and at most halve the previous step
+// (rtsafe, Numerical Recipes 9.4), halvings otherwise; at most bisections<S>()
+// evaluations, ending at a converged Newton step on the residual, or when
+// the bracket's ends are adjacent values of the scalar (then the root lies
+// between them if `far` is across it). Returns the near end otherwise.
+template <typename S, typename P, typename F>
+Root<S, P> bracketed_root(S near, S far, const Probe<S, P>& at_near, const Probe<S, P>& at_far, F probe) {
+    // Newton's first base: the end of smaller value (both on the residual), else the near end.
+    const bool from_far = at_far.newton && at_far.on_residual && at_near.on_residual &&
+                          (!at_near.newton || magnitude(at_far.value) < magnitude(at_near.value));
+    S x = from_far ? far : near;
+    Probe<S, P> px = from_far ? at_far : at_near;
+    P near_payload = at_near.payload, far_payload = at_far.payload;
+    bool far_across = at_far.across;
+    S last_step = magnitude(S(far - near));
+    for (int i = 0; i < bisections<S>(); ++i) {
+        S next = near + fx::divide_by(S(far - near), 2);
+        bool newton = false;
+        if (px.newton) {
+            const QuietFlags quiet;
+            const S step = fx::divide(px.value, px.slope);
+            const S target = x - step;
+            const S lo = near < far ? near : far, hi = near < far ? far : near;
+            if (quiet.clean()) {
+                if (!(magnitude(step) > root_resolution<S>())) {
+                    if (px.on_residual) return {x, true, px.payload, x, px.payload};
+                } else if (target > lo && target < hi && !(magnitude(S(step + step)) > last_step)) {
+                    next = target;
+                    newton = true;
+                }
+            }
+        }
+        if (!newton && at_an_end(next, near, far)) break;  // adjacent ends: nothing left between them
+        last_step = magnitude(S(next - x));
+        const Probe<S, P> pn = probe(next);
+        if (pn.near) {
+            near = next;
+            near_payload = pn.payload;
+        } else {
+            far = next;
+            far_across = pn.across;
+            far_payload = pn.payload;
+        }
+        x = next;
+        px = pn;
+    }
+    return {near, far_across, near_payload, far, far_payload};
 }
 
 template <typename S>
@@ -109,8 +276,8 @@ S grid_velocity(const JerkLimits<S>& l, int i) {
     return l.vmin + fx::scale_ratio(S(l.vmax - l.vmin), i, kGrid);
 }
 
-constexpr int kBreaks = 6;                   // kinks of d(vp): see velocity_breaks()
-constexpr int kSearchPoints = kGrid + 2 + kBreaks;
+constexpr int kBreaks = 6;                         // kinks of d(vp): see velocity_breaks()
+constexpr int kSearchPoints = kGrid - 1 + kBreaks;  // a piece's inner grid points and kinks
 
 // a |a| / (2 jmax), the velocity gained by bringing a to zero at once; in
 // fixed point its magnitude rounded up. Beside vs = v + that, on the side
@@ -144,19 +311,22 @@ void velocity_breaks(S v, S a, S sign, const JerkLimits<S>& l, S* out) {
     out[2] = v - sign * (mul_div_fast(l.amin, l.amin, l.jmax) - half_a2);
 }
 
-// The search velocities in increasing order: the grid over [vmin, vmax],
-// the kinks of both changes and `extra` inside it (a fixed-size insertion sort).
+// The grid points and kinks of both changes strictly inside (lo, hi), in
+// increasing order (a fixed-size insertion sort): the dense search of a
+// piece of d(vp) whose shape alone does not settle its roots.
 template <typename S>
-int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S extra,
-                      S (&out)[kSearchPoints]) {
+int piece_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l, S lo, S hi,
+                     S (&out)[kSearchPoints]) {
     S breaks[kBreaks];
     velocity_breaks(x0.v, x0.a, S(1), l, breaks);
     velocity_breaks(xf.v, xf.a, S(-1), l, breaks + 3);
     int n = 0;
-    for (int i = 0; i <= kGrid; ++i) out[n++] = i == kGrid ? l.vmax : grid_velocity(l, i);
+    for (int i = 1; i < kGrid; ++i) {
+        const S v = grid_velocity(l, i);
+        if (v > lo && v < hi) out[n++] = v;
+    }
     for (const S b : breaks)
-        if (b > l.vmin && b < l.vmax) out[n++] = b;
-    if (extra > l.vmin && extra < l.vmax) out[n++] = extra;
+        if (b > lo && b < hi) out[n++] = b;
     for (int i = 1; i < n; ++i)
         for (int k = i; k > 0 && out[k] < out[k - 1]; --k) {
             const S t = out[k];
@@ -165,32 +335,29 @@ int search_velocities(const KinState<S>& x0, const KinState<S>& xf, const JerkLi
     return n;
 }
 
-// A midpoint on an end of its bracket (adjacent values of the scalar): the
-// halving that evaluates it is the last that can change the bracket (every
-// later one would compute the same midpoint and keep the same ends), so the
-// loops stop there with the result of all bisections<S>() halvings.
+// Whether a concave g, below zero at both ends of [a, b] (values ga, gb and,
+// where finite, slopes), stays below -tol throughout: a concave function
+// lies below its tangents, so the lower of the two tangent lines bounds it.
 template <typename S>
-bool at_an_end(S mid, S a, S b) {
-    return mid == a || mid == b;
-}
-
-// The root of f on [lo, hi] with f(lo) and f(hi) of opposite signs (or zero),
-// after bisections<S>() halvings; `f` returns the residual.
-// (f_lo: f(lo), known to the caller.)
-template <typename S, typename F>
-S bisect(S lo, S hi, S f_lo, F f) {
-    const bool lo_negative = f_lo < S(0);
-    for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = lo + fx::divide_by(S(hi - lo), 2);
-        const bool last = at_an_end(mid, lo, hi);
-        if ((f(mid) < S(0)) == lo_negative) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if (last) break;
+bool tangents_below(S a, S b, S ga, S gb, bool has_sa, S sa, bool has_sb, S sb, S tol) {
+    const QuietFlags quiet;
+    const S width = b - a;
+    S bound(0);
+    if (has_sa && !(sa > S(0))) {
+        bound = ga;  // falling from a
+    } else if (has_sb && !(sb < S(0))) {
+        bound = gb;  // rising to b
+    } else if (has_sa && has_sb) {  // sa > 0 > sb: the tangents meet at a + u
+        const S u = clamp_to(fx::divide(S(gb - ga - sb * width), S(sa - sb)), S(0), width);
+        bound = ga + sa * u;
+    } else if (has_sa) {
+        bound = ga + sa * width;
+    } else if (has_sb) {
+        bound = gb - sb * width;
+    } else {
+        return false;
     }
-    return lo + fx::divide_by(S(hi - lo), 2);
+    return quiet.clean() && bound < S(-tol);
 }
 
 template <typename S>
@@ -204,6 +371,47 @@ TrajError check_states(const KinState<S>& x0, const KinState<S>& xf, const JerkL
     return TrajError::kOk;
 }
 
+// Where t(vp) peaks between the switches m1 <= m2 (see the top: t decreases
+// below m1, increases above m2 and is concave between them): where
+// |pA| = |pB|, with both changes speeding up there (sA < sB)
+// J (vp - v0) + a0^2 / 2 = J (vf - vp) + af^2 / 2, slowing down the mirror
+// (plateaus, of equal caps, flatten the peak around it). Only a split
+// point: its rounding moves it where t' is near 0 and d increases.
+template <typename S>
+S time_peak(const KinState<S>& x0, const KinState<S>& xf, S jmax, S lo, S hi, bool speeding_up) {
+    const QuietFlags quiet;
+    const S mean = x0.v + fx::divide_by(S(xf.v - x0.v), 2);
+    const S shift = fx::divide_by(mul_div_fast(S(xf.a - x0.a), S(xf.a + x0.a), S(jmax + jmax)), 2);
+    const S v = speeding_up ? S(mean + shift) : S(mean - shift);
+    return quiet.clean() ? clamp_to(v, lo, hi) : lo + fx::divide_by(S(hi - lo), 2);
+}
+
+// What the duration's search takes over from the minimum time's shape: t,
+// d and (|pA| + |pB|) / (2 jmax) at the optimum.
+template <typename S>
+struct ShapeSummary {
+    S time{0}, distance{0}, peak_slope{0};
+};
+
+// d(vp) - D at vp for the minimum time's search: below zero on the near
+// side; a Newton step from d'(vp) (none at a square-root kink).
+template <typename S>
+Probe<S, ShapeSummary<S>> distance_probe(const Shape<S>& s, S vp, S d, S jmax) {
+    Probe<S, ShapeSummary<S>> p;
+    p.value = s.distance - d;
+    p.near = p.value < S(0);
+    p.across = !p.near;
+    p.on_residual = true;
+    const QuietFlags quiet;
+    p.payload = {s.time, s.distance, peak_slope(s, jmax)};
+    S t_slope(0);
+    if (time_slope(s, t_slope)) {
+        p.slope = vp * t_slope + p.payload.peak_slope;
+        p.newton = quiet.clean();
+    }
+    return p;
+}
+
 }  // namespace detail
 
 // The minimum-time plan: its duration (s) and its cruise velocity.
@@ -212,42 +420,154 @@ struct StateTiming {
     S duration{0};
     S vp{0};
     S cruise{0};  // seconds at vp
+    detail::ShapeSummary<S> shape;  // of the changes at vp (plan_state_duration starts from it)
 };
 
+// Candidates: a cruise at vmax (vmin) where d(vp) leaves a distance of the
+// right sign, else the roots of d(vp) = D. Only the roots where d crosses D
+// upward can be fastest: with a cruise, the duration
+// tau(vp) = t(vp) + (D - d(vp)) / vp has tau' = -((|pA| + |pB|) / (2 jmax) + tc) / vp,
+// so over vp > 0 (vp < 0) every stretch of cruises is fastest at its right
+// (left) end, where d rises through D or at vmax (vmin). d(vp) is searched
+// by pieces between vmin, m1 = min(sA, sB), t's peak, m2 = max(sA, sB), 0
+// and vmax. On each piece t' and vp keep their signs, and d'(vp) =
+// vp t' + (|pA| + |pB|) / (2 jmax) makes d increasing where vp t' >= 0,
+// concave where vp > 0 > t' and convex where vp < 0 < t' (|p| and 1/p are
+// monotone in vp there, with or without plateaus): each piece has at most
+// one upward crossing, bracketed by its ends, except a concave (convex)
+// piece with both ends below (above) D, where the crossing pair is excluded
+// by the ends' tangents or else searched on the grid points and kinks
+// inside the piece.
 template <typename S>
 TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               StateTiming<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     const S d = xf.p - x0.p;
+    using Summary = detail::ShapeSummary<S>;
+    using Probe = detail::Probe<S, Summary>;
     bool found = false;
     StateTiming<S> best;
-    const auto consider = [&](S vp, S time, S cruise) {
-        if (!found || time + cruise < best.duration) best = {time + cruise, vp, cruise};
+    const auto consider = [&](S vp, const Summary& s, S cruise) {
+        if (!found || s.time + cruise < best.duration) best = {s.time + cruise, vp, cruise, s};
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
-    // Cruise at a velocity limit; their residuals are also the grid's ends (vmin, vmax).
-    const detail::Shape<S> up = detail::shape(starts, x0, xf, l, l.vmax);
-    if (!(up.distance > d)) consider(l.vmax, up.time, fx::divide(S(d - up.distance), l.vmax));
-    const detail::Shape<S> down = detail::shape(starts, x0, xf, l, l.vmin);
-    if (!(down.distance < d)) consider(l.vmin, down.time, fx::divide(S(d - down.distance), l.vmin));
-    const auto residual = [&](S vp) { return detail::shape(starts, x0, xf, l, vp).distance - d; };
-    const auto residual_at = [&](S vp) {
-        return vp == l.vmax ? S(up.distance - d) : (vp == l.vmin ? S(down.distance - d) : residual(vp));
-    };
-    S grid[detail::kSearchPoints];
-    const int n = detail::search_velocities(x0, xf, l, l.vmax, grid);
-    S prev_v = grid[0];
-    S prev_r = residual_at(prev_v);
-    for (int i = 1; i < n; ++i) {
-        const S v = grid[i];
-        const S r = residual_at(v);
-        if ((prev_r < S(0)) != (r < S(0)) || r == S(0)) {
-            const S vp = detail::bisect(prev_v, v, prev_r, residual);
-            consider(vp, detail::shape(starts, x0, xf, l, vp).time, S(0));
+    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
+    const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
+    const Probe at_vmax = detail::distance_probe(up, l.vmax, d, l.jmax);
+    if (!(up.distance > d)) consider(l.vmax, at_vmax.payload, fx::divide(S(d - up.distance), l.vmax));
+    const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
+    const Probe at_vmin = detail::distance_probe(down, l.vmin, d, l.jmax);
+    if (!(down.distance < d)) consider(l.vmin, at_vmin.payload, fx::divide(S(d - down.distance), l.vmin));
+    // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
+    const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
+    const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax);
+    const S m2 = detail::clamp_to(sa < sb ? sb : sa, l.vmin, l.vmax);
+    const S peak = detail::time_peak(x0, xf, l.jmax, m1, m2, sa < sb);
+    S ends[6];
+    int n = 0;
+    ends[n++] = l.vmin;
+    bool zero_placed = false;
+    const S inner[3] = {m1, peak, m2};
+    for (const S v : inner) {
+        if (!zero_placed && !(v < S(0))) {
+            if (S(0) > ends[n - 1]) ends[n++] = S(0);
+            zero_placed = true;
         }
-        prev_v = v;
-        prev_r = r;
+        if (v > ends[n - 1] && v < l.vmax) ends[n++] = v;
+    }
+    if (!zero_placed && S(0) > ends[n - 1]) ends[n++] = S(0);
+    ends[n++] = l.vmax;
+    const auto probe = [&](S vp) {
+        return detail::distance_probe(detail::shape(starts, x0, xf, vp), vp, d, l.jmax);
+    };
+    Probe at_end[6];
+    at_end[0] = at_vmin;
+    for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
+    at_end[n - 1] = at_vmax;
+    // A root vp without a cruise, or with the short cruise (D - d) / vp that absorbs its
+    // residual where that is not negative (the side of the root with D - d of vp's sign).
+    const auto consider_root = [&](S vp, const Summary& s) {
+        const S rest = d - s.distance;
+        const bool absorbed = vp != S(0) && rest != S(0) && (rest < S(0)) == (vp < S(0));
+        consider(vp, s, absorbed ? fx::divide(rest, vp) : S(0));
+    };
+    const auto root = [&](S u, S w, const Probe& at_u, const Probe& at_w) {
+        const detail::Root<S, Summary> r = detail::bracketed_root(u, w, at_u, at_w, probe);
+        // The near side has d < D (absorbed for vp > 0), the far side d >= D (for vp < 0).
+        if (r.found && r.x < S(0)) {
+            consider_root(r.far, r.far_payload);
+        } else {
+            consider_root(r.x, r.payload);
+        }
+    };
+    // The grid points and kinks inside a piece, where its shape leaves a root possible.
+    const auto dense = [&](S a, S b, const Probe& at_a, const Probe& at_b) {
+        S pts[detail::kSearchPoints];
+        const int m = detail::piece_velocities(x0, xf, l, a, b, pts);
+        S prev_v = a;
+        Probe prev = at_a;
+        for (int k = 0; k <= m; ++k) {
+            const S v = k < m ? pts[k] : b;
+            const Probe next = k < m ? probe(v) : at_b;
+            if (next.value == S(0)) {
+                consider(v, next.payload, S(0));
+            } else if (prev.near && next.across) {
+                root(prev_v, v, prev, next);
+            }
+            prev_v = v, prev = next;
+        }
+    };
+    // Fixed point: at a switch the side toward v computes d(vp) from the root of a small
+    // number (d grows as the square root of vp - vs there), so the rounding of vs leaves a
+    // jump of tens of LSB between the switch and its neighbour below, where a root at the
+    // switch (the minimum time often lies there) shows as a sign change in either direction.
+    if constexpr (fx::kIsFixed<S>) {
+        const S switches[2] = {sa, sb};
+        for (const S m : switches) {
+            const S below = S::from_raw(m.raw() - 1);
+            if (!(below > l.vmin) || !(m < l.vmax)) continue;
+            int k = 1;
+            while (k + 1 < n && ends[k] != m) ++k;
+            const Probe at_m = k + 1 < n ? at_end[k] : probe(m);  // mostly a piece's end already
+            if (detail::magnitude(at_m.value) > detail::kink_jump<S>()) continue;
+            const Probe at_below = probe(below);
+            if (at_m.value == S(0) || at_m.near != at_below.near) {
+                const bool m_absorbed = (at_m.value < S(0)) == (S(0) < m);  // D - d of m's sign
+                if (m_absorbed || at_m.value == S(0)) {
+                    consider_root(m, at_m.payload);
+                } else {
+                    consider_root(below, at_below.payload);
+                }
+            }
+        }
+    }
+    const S tol = detail::residual_tolerance<S>();
+    for (int i = 0; i + 1 < n; ++i) {
+        const S a = ends[i], b = ends[i + 1];
+        const Probe &pa = at_end[i], &pb = at_end[i + 1];
+        if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
+        const S mid = a + fx::divide_by(S(b - a), 2);
+        const bool rising_t = mid < m1 ? false : (mid < peak ? true : !(mid < m2));
+        const bool positive = mid > S(0);
+        if (positive == rising_t) {  // vp t' >= 0: d increases, one root at most
+            if (pa.near && pb.across) root(a, b, pa, pb);
+        } else if (positive) {  // concave: one upward crossing at most, none after g >= 0
+            if (!pa.near) continue;
+            if (pb.across) {
+                root(a, b, pa, pb);
+            } else if (!detail::tangents_below(a, b, pa.value, pb.value, pa.newton, pa.slope, pb.newton, pb.slope, tol)) {
+                dense(a, b, pa, pb);
+            }
+        } else {  // convex: one upward crossing at most, none before g < 0
+            if (!pb.across) continue;
+            if (pa.near) {
+                root(a, b, pa, pb);
+            } else if (!detail::tangents_below(a, b, S(-pa.value), S(-pb.value), pa.newton, S(-pa.slope), pb.newton,
+                                               S(-pb.slope), tol)) {
+                dense(a, b, pa, pb);
+            }
+        }
     }
     if (!found) return TrajError::kInfeasible;
     out = best;
@@ -256,7 +576,10 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
 
 namespace detail {
 
-// d(vp) + vp (T - t(vp)) - D; t(vp) > T reads as "vp too far from zero".
+// d(vp) + vp (T - t(vp)) - D; t(vp) > T is infeasible. Feasible points are
+// on the near side when their residual has the sign of the search's start;
+// r increases on the feasible points (see the top). The Newton step is on r
+// at feasible points and on t(vp) - T (toward the edge) at infeasible ones.
 template <typename S>
 struct DurationResidual {
     const KinState<S>& x0;
@@ -264,126 +587,124 @@ struct DurationResidual {
     const JerkLimits<S>& l;
     S d, duration;
     ShapeStarts<S> starts;
-    struct Value {
-        bool feasible;
-        S residual;
-    };
-    // Both from one shape (the planner's unit of cost).
-    Value at(S vp) const {
-        const Shape<S> s = shape(starts, x0, xf, l, vp);
-        return {!(s.time > duration), S(s.distance + vp * (duration - s.time) - d)};
+
+    Probe<S, Shape<S>> at(S vp, bool near_negative) const {
+        Probe<S, Shape<S>> p;
+        p.payload = shape(starts, x0, xf, vp);
+        const Shape<S>& s = p.payload;
+        if (!(s.time > duration)) {
+            p.value = s.distance + vp * (duration - s.time) - d;
+            p.on_residual = true;
+            p = sided(p, near_negative);
+            const QuietFlags quiet;
+            p.slope = peak_slope(s, l.jmax) + (duration - s.time);
+            p.newton = quiet.clean();
+        } else {
+            const QuietFlags quiet;
+            p.value = s.time - duration;
+            p.newton = time_slope(s, p.slope) && quiet.clean();
+        }
+        return p;
     }
-    bool feasible(S vp) const { return at(vp).feasible; }
-    S operator()(S vp) const { return at(vp).residual; }
+    // at(vp, true) from a summary of vp's shape, without its payload.
+    Probe<S, Shape<S>> summarised(S vp, const ShapeSummary<S>& s) const {
+        Probe<S, Shape<S>> p;
+        if (!(s.time > duration)) {
+            p.value = s.distance + vp * (duration - s.time) - d;
+            p.on_residual = true;
+            p = sided(p, true);
+            const QuietFlags quiet;
+            p.slope = s.peak_slope + (duration - s.time);
+            p.newton = quiet.clean();
+        }
+        return p;
+    }
+    static bool feasible(const Probe<S, Shape<S>>& p) { return p.on_residual; }
+    // The sides of a feasible probe for a search starting where r has the sign near_negative.
+    static Probe<S, Shape<S>> sided(Probe<S, Shape<S>> p, bool near_negative) {
+        if (feasible(p)) {
+            p.near = (p.value < S(0)) == near_negative;
+            p.across = !p.near;
+        }
+        return p;
+    }
 };
 
-// Bisection of r on [near, far] (near: feasible), an infeasible midpoint
-// moving `far` in; r_near: r(near).
+// The root of r from `start` (feasible, probe at_start) toward `end`: r
+// increases on the feasible points, so a root lies toward larger vp when
+// r(start) < 0; `lower`/`upper` are the ends of the half of [vmin, vmax]
+// searched. False if there is none on that side (an end of the same sign,
+// or an edge of feasibility first).
 template <typename S>
-S bisect_feasible(S near, S far, S r_near, const DurationResidual<S>& r) {
-    const bool near_negative = r_near < S(0);
-    for (int i = 0; i < bisections<S>(); ++i) {
-        const S mid = near + fx::divide_by(S(far - near), 2);
-        const bool last = at_an_end(mid, near, far);
-        const typename DurationResidual<S>::Value m = r.at(mid);
-        if (!m.feasible || (m.residual < S(0)) != near_negative) {
-            far = mid;
-        } else {
-            near = mid;
-        }
-        if (last) break;
-    }
-    return near;
-}
-
-// A root of r between u and w, at least one of them feasible: both
-// feasible, a sign change; one feasible, first the edge of feasibility
-// between them, then a sign change between the edge and the feasible end.
-// (at_u, at_w: r at u and w, known to the caller.)
-template <typename S>
-bool solve_pair(S u, S w, const typename DurationResidual<S>::Value& at_u, const typename DurationResidual<S>::Value& at_w,
-                const DurationResidual<S>& r, S& vp) {
-    const bool fu = at_u.feasible, fw = at_w.feasible;
-    if (!fu && !fw) return false;
-    const S ok = fu ? u : w;
-    const S r_ok = fu ? at_u.residual : at_w.residual;
-    S edge = fu ? (fw ? w : u) : w;
-    S r_edge = fu ? (fw ? at_w.residual : at_u.residual) : at_w.residual;
-    if (!(fu && fw)) {  // the feasibility edge, from the feasible side
-        S bad = fu ? w : u;
-        edge = ok;
-        r_edge = r_ok;
-        for (int i = 0; i < bisections<S>(); ++i) {
-            const S mid = edge + fx::divide_by(S(bad - edge), 2);
-            const bool last = at_an_end(mid, edge, bad);
-            const typename DurationResidual<S>::Value m = r.at(mid);
-            if (m.feasible) {
-                edge = mid, r_edge = m.residual;
-            } else {
-                bad = mid;
-            }
-            if (last) break;
-        }
-    }
-    if (r_ok == S(0)) {
-        vp = ok;
+bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& at_start, S lower, S upper,
+               Root<S, Shape<S>>& out) {
+    if (at_start.value == S(0)) {
+        out = {start, true, at_start.payload};
         return true;
     }
-    if (r_edge == S(0)) {
-        vp = edge;
+    const bool negative = at_start.value < S(0);
+    const S end = negative ? upper : lower;
+    if (end == start) return false;
+    const Probe<S, Shape<S>> at_end = r.at(end, negative);
+    if (at_end.near) return false;  // feasible, r of the same sign: r increases, no root between
+    if (at_end.across && at_end.value == S(0)) {
+        out = {end, true, at_end.payload};
         return true;
     }
-    if ((r_ok < S(0)) == (r_edge < S(0))) return false;
-    vp = bisect_feasible(ok, edge, r_ok, r);
-    return true;
+    out = bracketed_root(start, end, at_start, at_end, [&](S vp) { return r.at(vp, negative); });
+    return out.found;
 }
 
 }  // namespace detail
 
 // The profile from x0 to xf lasting exactly `duration` seconds (>= the
 // minimum time; `min_time` from plan_state_min_time). kInfeasible when no
-// profile of this family has that duration (a blocked interval).
+// profile of this family has that duration (a blocked interval). On
+// [vmin, peak] and on [peak, vmax] t is quasi-convex (lowest at m1, m2), so
+// its feasible points form one interval, on which r increases: at most one
+// root per half, and an end of the half (or an edge of feasibility) with the
+// start's sign of r proves there is none. The optimum itself when its
+// residual is rounding (the duration within rounding of the minimum); else
+// the root of the optimum's half, searched from it (toward zero velocity
+// when the duration is longer), else the other half's, from its lowest t.
 template <typename S>
 TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                               const StateTiming<S>& min_time, S duration, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
-    const detail::DurationResidual<S> r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
-    // The optimum's cruise velocity stretched toward zero velocity first,
-    // then the grid's neighbours of the optimum, then the whole grid.
+    using Residual = detail::DurationResidual<S>;
+    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
     const S opt = min_time.vp;
-    S vp(0);
-    // The optimum itself when its residual is rounding (the duration within
-    // rounding of the minimum): the cruise, or a jump of that size, takes it.
-    using Value = typename detail::DurationResidual<S>::Value;
-    const Value at_opt = r.at(opt);
-    const S r_opt = at_opt.residual;
-    bool found = !(r_opt > detail::residual_tolerance<S>()) && !(r_opt < S(-detail::residual_tolerance<S>()));
-    if (found) vp = opt;
-    if (!found) found = detail::solve_pair(S(0), opt, r.at(S(0)), at_opt, r, vp);
-    if (!found) {
-        S grid[detail::kSearchPoints];
-        const int n = detail::search_velocities(x0, xf, l, opt, grid);
-        int at = 0;
-        while (at < n - 1 && grid[at] < opt) ++at;
-        // grid[at] is opt whenever opt lies inside (vmin, vmax) (search_velocities adds it).
-        const Value at_mid = grid[at] == opt ? at_opt : r.at(grid[at]);
-        if (!found && at > 0) found = detail::solve_pair(grid[at - 1], grid[at], r.at(grid[at - 1]), at_mid, r, vp);
-        if (!found && at < n - 1) found = detail::solve_pair(grid[at], grid[at + 1], at_mid, r.at(grid[at + 1]), r, vp);
-        Value prev = r.at(grid[0]);
-        for (int i = 1; !found && i < n; ++i) {
-            const Value next = r.at(grid[i]);
-            found = detail::solve_pair(grid[i - 1], grid[i], prev, next, r, vp);
-            prev = next;
+    // r and its slope at the optimum from the minimum time's summary of its shape (its
+    // payload, the shape itself, is computed only if the optimum is the root).
+    const detail::Probe<S, detail::Shape<S>> at_opt = r.summarised(opt, min_time.shape);
+    detail::Root<S, detail::Shape<S>> root;
+    const S tol = detail::residual_tolerance<S>();
+    bool found = Residual::feasible(at_opt) && !(at_opt.value > tol) && !(at_opt.value < S(-tol));
+    if (found) root = {opt, true, {}};
+    const S sa = detail::switch_a(r.starts), sb = detail::switch_b(r.starts);
+    const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax), m2 = detail::clamp_to(sa < sb ? sb : sa, l.vmin, l.vmax);
+    const S peak = detail::time_peak(x0, xf, l.jmax, m1, m2, sa < sb);
+    const bool opt_lower = !(opt > peak);
+    if (!found && Residual::feasible(at_opt))
+        found = opt_lower ? detail::root_from(r, opt, at_opt, l.vmin, peak, root)
+                          : detail::root_from(r, opt, at_opt, peak, l.vmax, root);
+    if (!found) {  // the other half, from its lowest t
+        const S m = opt_lower ? m2 : m1;
+        const detail::Probe<S, detail::Shape<S>> at_m = r.at(m, true);
+        if (Residual::feasible(at_m)) {
+            const detail::Probe<S, detail::Shape<S>> start = Residual::sided(at_m, at_m.value < S(0));
+            found = opt_lower ? detail::root_from(r, m, start, peak, l.vmax, root)
+                              : detail::root_from(r, m, start, l.vmin, peak, root);
         }
     }
     if (!found) return TrajError::kInfeasible;
-    // Every root solve_pair returns is feasible (an end it found feasible, or the
-    // bisection's feasible side); the shape's own time checks it once more.
-    const detail::Shape<S> s = detail::shape(r.starts, x0, xf, l, vp);
+    if (root.x == opt) root.payload = detail::shape(r.starts, x0, xf, opt);
+    // Every root returned is feasible (a converged step on the residual, or the search's near side).
+    const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
     StateProfile<S> p;
-    p.configure(x0, s.a, vp, duration - s.time, s.b_rev, xf, l.jmax);
+    p.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
     out = p;
     return TrajError::kOk;
 }
@@ -393,7 +714,7 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, l, min_time.vp);
+    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, min_time.vp);
     StateProfile<S> p;
     p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;
