@@ -110,6 +110,16 @@ Controller read_controller(const Field& f, const plant::Chain& chain) {
     c.kind = r.require("kind").one_of(controller_kinds());
     const size_t n = static_cast<size_t>(chain.dof());
     if (c.kind == "os_id" || c.kind == "clik" || c.kind == "js_id_ik") read_orientation(r, c);
+    // os_id is OpSpacePose (the pose) on 6 or more joints and OpSpace (the position) on 3
+    // (firmware/app/controller_bank.hpp): a flag that says otherwise would be ignored.
+    if (c.kind == "os_id" && c.orientation != (n >= 6)) {
+        const auto at = r.get("orientation");
+        const Field& where = at ? *at : r.self();
+        where.fail(n >= 6 ? "os_id on a " + std::to_string(n) +
+                                "-joint robot controls the end-effector pose: give orientation: true"
+                          : "os_id on a " + std::to_string(n) +
+                                "-joint robot controls the end-effector position only: orientation must be false");
+    }
     // every kind but impedance compensates a friction model (firmware/app/controller_bank.hpp)
     if (c.kind != "impedance")
         if (const auto fr = r.get("friction")) c.friction = read_friction(*fr, chain);

@@ -351,6 +351,14 @@ void error_messages(void** /*state*/) {
         {replace(b, "  kind: step\n  q: [0, 0, 0]\n", "  kind: step\n  q: [0, 7, 0]\n"),
          "dir/t.yaml:11:10: field 'reference.q[1]': joint 2 (rrr3_joint_2) = 7 rad is outside its limits "
          "[-6.28319, 6.28319] rad"},
+        // os_id's orientation flag against the robot: position only on 3 joints, the pose on 6 or more.
+        {replace(b, "  kind: pd\n", "  kind: os_id\n  orientation: true\n"),
+         "dir/t.yaml:7:16: field 'controller.orientation': os_id on a 3-joint robot controls the end-effector "
+         "position only: orientation must be false"},
+        {"robot: iiwa14\nduration_s: 1\ninitial:\n  q: [0, 0.6, 0, -1.2, 0, 0.9, 0]\ncontroller:\n  kind: os_id\n"
+         "  kp: 1\n  kd: 1\nreference:\n  kind: step\n  ee: [0.5, 0, 0.5]\n",
+         "dir/t.yaml:6:3: field 'controller': os_id on a 7-joint robot controls the end-effector pose: give "
+         "orientation: true"},
         // Unknown kind.
         {replace(b, "  kind: pd\n", "  kind: lqr\n"),
          "dir/t.yaml:6:9: field 'controller.kind': unknown value 'lqr' (one of: pid, p, pd, pd_gravity, "
