@@ -45,6 +45,14 @@ TAUQ_FX_INLINE constexpr uint32_t divide_64_by_32(uint32_t hi, uint32_t lo, uint
     return (q1 << 16) | q0;
 }
 
+// divide_by() below on a raw value with a constant divisor D: bit for bit,
+// inlined (a multiply, not a call, on the M3).
+template <int D>
+TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
+    const int32_t q = r / D, m = r - q * D;  // m has the sign of r: |m| >= D / 2 rounds away
+    return q + (m >= (D + 1) / 2 ? 1 : 0) - (m <= -(D + 1) / 2 ? 1 : 0);
+}
+
 }  // namespace detail
 
 // x / d rounded to nearest (ties away from zero), 0 < d: scale_ratio(x, 1, d)

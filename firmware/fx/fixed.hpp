@@ -137,6 +137,13 @@ constexpr int32_t parse_literal(const char* s) {
     return q > static_cast<uint64_t>(kRawMax) ? kRawMax : static_cast<int32_t>(q);
 }
 
+// The raw product a b / 2^Shift, rounded and saturated: Fixed's product
+// (mul_inline) for raw values in any pair of formats.
+template <int Shift>
+TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
+    return saturate(round_shift(int64_t{a} * b, Shift));
+}
+
 }  // namespace detail
 
 template <int F>
@@ -200,7 +207,7 @@ public:
     // operator* is a call (inlined everywhere it cost ~6 KB of flash);
     // mul_inline() is the same product inlined, for the few hot loops.
     friend TAUQ_FX_INLINE constexpr Fixed mul_inline(Fixed a, Fixed b) {
-        return from_raw(detail::saturate(detail::round_shift(int64_t{a.raw_} * b.raw_, F)));
+        return from_raw(detail::mul_raw<F>(a.raw_, b.raw_));
     }
     friend constexpr Fixed operator*(Fixed a, Fixed b) { return mul_inline(a, b); }
     friend constexpr Fixed operator/(Fixed a, Fixed b) {

@@ -22,24 +22,6 @@ struct JerkSegment {
     S j{0};
 };
 
-namespace detail {
-
-// x / d rounded to nearest, ties away from zero: fx::divide_by bit for bit,
-// inlined with its constant divisor (a multiply, not a call, on the M3).
-template <int D>
-TAUQ_FX_INLINE constexpr int32_t divide_raw_by(int32_t r) {
-    const int32_t q = r / D, m = r - q * D;  // m has the sign of r: |m| >= D / 2 rounds away
-    return q + (m >= (D + 1) / 2 ? 1 : 0) - (m <= -(D + 1) / 2 ? 1 : 0);
-}
-
-// The raw product a b / 2^Shift, rounded and saturated: fx::mul_as inlined.
-template <int Shift>
-TAUQ_FX_INLINE constexpr int32_t mul_raw(int32_t a, int32_t b) {
-    return fx::detail::saturate(fx::detail::round_shift(int64_t{a} * b, Shift));
-}
-
-}  // namespace detail
-
 // The state tau seconds after x under a constant jerk whose product with
 // tau is jt (the change of acceleration). The position from the mean
 // velocity, p + tau (v + v') / 2 - jt tau^2 / 12 (exact), so that fixed point
@@ -52,14 +34,16 @@ template <typename S>
 KinState<S> advance_by(const KinState<S>& x, S jt, S tau) {
     if constexpr (fx::kIsFixed<S>) {
         using fx::detail::add_saturated;
+        using fx::detail::divide_raw_by;
+        using fx::detail::mul_raw;
         using fx::detail::sub_saturated;
         constexpr int F = S::kFracBits;
         const int32_t t = tau.raw();
         const int32_t dj = jt.raw();
         const int32_t a = add_saturated(x.a.raw(), dj);
-        const int32_t v = add_saturated(x.v.raw(), detail::mul_raw<F>(t, add_saturated(x.a.raw(), detail::divide_raw_by<2>(dj))));
-        const int32_t mean = detail::divide_raw_by<2>(detail::mul_raw<F>(t, add_saturated(x.v.raw(), v)));
-        const int32_t cubic = detail::divide_raw_by<12>(detail::mul_raw<F>(t, detail::mul_raw<F>(dj, t)));
+        const int32_t v = add_saturated(x.v.raw(), mul_raw<F>(t, add_saturated(x.a.raw(), divide_raw_by<2>(dj))));
+        const int32_t mean = divide_raw_by<2>(mul_raw<F>(t, add_saturated(x.v.raw(), v)));
+        const int32_t cubic = divide_raw_by<12>(mul_raw<F>(t, mul_raw<F>(dj, t)));
         return {S::from_raw(sub_saturated(add_saturated(x.p.raw(), mean), cubic)), S::from_raw(v), S::from_raw(a)};
     } else {
         KinState<S> y;
@@ -74,7 +58,7 @@ KinState<S> advance_by(const KinState<S>& x, S jt, S tau) {
 template <typename S>
 KinState<S> advance(const KinState<S>& x, S j, S tau) {
     if constexpr (fx::kIsFixed<S>) {
-        return advance_by(x, S::from_raw(detail::mul_raw<S::kFracBits>(j.raw(), tau.raw())), tau);
+        return advance_by(x, S::from_raw(fx::detail::mul_raw<S::kFracBits>(j.raw(), tau.raw())), tau);
     } else {
         return advance_by(x, S(j * tau), tau);
     }
@@ -107,15 +91,17 @@ template <typename S>
 inline TAUQ_FX_INLINE KinState<S> advance_fine(const KinState<S>& x, S j, FineTimeT<S> tau) {
     if constexpr (fx::kIsFixed<S>) {
         using fx::detail::add_saturated;
+        using fx::detail::divide_raw_by;
+        using fx::detail::mul_raw;
         using fx::detail::sub_saturated;
         constexpr int kShift = FineTimeT<S>::kFracBits;
         const int32_t t = tau.raw();
-        const int32_t jt = detail::mul_raw<kShift>(t, j.raw());
+        const int32_t jt = mul_raw<kShift>(t, j.raw());
         const int32_t a = add_saturated(x.a.raw(), jt);
         const int32_t v = add_saturated(
-            x.v.raw(), detail::mul_raw<kShift + 1>(t, add_saturated(add_saturated(x.a.raw(), x.a.raw()), jt)));
-        const int32_t sixth = detail::divide_raw_by<6>(detail::mul_raw<kShift>(t, jt));
-        const int32_t p = add_saturated(x.p.raw(), detail::mul_raw<kShift + 1>(t, sub_saturated(add_saturated(x.v.raw(), v), sixth)));
+            x.v.raw(), mul_raw<kShift + 1>(t, add_saturated(add_saturated(x.a.raw(), x.a.raw()), jt)));
+        const int32_t sixth = divide_raw_by<6>(mul_raw<kShift>(t, jt));
+        const int32_t p = add_saturated(x.p.raw(), mul_raw<kShift + 1>(t, sub_saturated(add_saturated(x.v.raw(), v), sixth)));
         return {S::from_raw(p), S::from_raw(v), S::from_raw(a)};
     } else {
         const S jt = tau * j;

@@ -79,7 +79,7 @@ StretchPolynomial stretch_polynomial(const KinState<S>& x, S j, S t) {
     // 8 jT^3 / 6 as 4 jT^3 (raw) divided by 3 in 32 bits (a 64-bit division is a libgcc call on the M3).
     const int64_t jttt4 = fx::detail::round_shift(jtt_c * T, 2 * F - G - 2);
     if (jttt4 >= fx::detail::kRawMax || jttt4 <= fx::detail::kRawMin) return out;
-    const int64_t jttt = detail::divide_raw_by<3>(static_cast<int32_t>(jttt4));
+    const int64_t jttt = fx::detail::divide_raw_by<3>(static_cast<int32_t>(jttt4));
     if (!detail::coefficient(jt, F - 1, kCap, out.a1) || !detail::coefficient(at, F - 1, kCap, out.v1) ||
         !detail::coefficient(jtt, 2 * F - G - 1, kCap, out.v2) || !detail::coefficient(vt, F - 1, kCap, out.p1) ||
         !detail::coefficient(att, 2 * F - G - 1, kCap, out.p2) || !detail::coefficient(jttt, 0, kCap, out.p3))
