@@ -213,8 +213,10 @@ private:
         for (int i = 0; i < N; ++i) v(i) = fx::from_raw_q16<S>(raw[i]);
         return v;
     }
+    // A wire 3-vector (raw Q?.G: Q16.16, or Q11.20 for a path's geometry) in S.
+    template <int G = 16>
     static model::Vec3<S> vec3(const int32_t (&raw)[3]) {
-        return model::Vec3<S>(fx::from_raw_q16<S>(raw[0]), fx::from_raw_q16<S>(raw[1]), fx::from_raw_q16<S>(raw[2]));
+        return model::Vec3<S>(fx::from_raw_q<G, S>(raw[0]), fx::from_raw_q<G, S>(raw[1]), fx::from_raw_q<G, S>(raw[2]));
     }
     // Every one of the N raw values >= 0 (> 0 when `positive`).
     static bool all_at_least(const int32_t (&raw)[proto::kMaxJoints], bool positive) {
@@ -649,7 +651,7 @@ private:
                                                                             : proto::Error::kBadValue;
     }
     proto::Error stage_reference(const proto::trajectory::EeHold& x) {
-        reference_.stage_ee_hold(vec3(x.x));
+        reference_.stage_ee_hold(vec3<20>(x.x));
         return proto::Error::kNone;
     }
     proto::Error stage_path(const proto::trajectory::PathProfile& p, bool circle, const model::Vec3<S>& to, S radius,
@@ -663,10 +665,11 @@ private:
     }
     proto::Error stage_reference(const proto::trajectory::Line& x) {
         const model::Vec3<S> zero = model::Vec3<S>::Zero();
-        return stage_path(x, false, vec3(x.to), S(0), zero, zero);
+        return stage_path(x, false, vec3<20>(x.to), S(0), zero, zero);
     }
     proto::Error stage_reference(const proto::trajectory::Circle& x) {
-        return stage_path(x, true, model::Vec3<S>::Zero(), fx::from_raw_q16<S>(x.radius), vec3(x.centre), vec3(x.normal));
+        return stage_path(x, true, model::Vec3<S>::Zero(), fx::from_raw_q<20, S>(x.radius), vec3<20>(x.centre),
+                          vec3<20>(x.normal));
     }
 
     proto::Error start() {

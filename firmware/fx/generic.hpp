@@ -133,25 +133,34 @@ constexpr int64_t ceil_ticks(T seconds, uint32_t rate_hz) {
 // Raw Q16.16 units per SI unit (the wire format's scale).
 constexpr double kQ16Scale = 65536.0;
 
-// A value as raw Q16.16 (the wire format: value * kQ16Scale), rounded and
+// A value as raw Q?.G (the wire's formats: value * 2^G), rounded and
 // saturated, and back.
-template <typename T>
-int32_t to_raw_q16(T x) {
+template <int G, typename T>
+int32_t to_raw_q(T x) {
     if constexpr (kIsFixed<T>) {
-        return convert<Fixed<16>>(x).raw();
+        return convert<Fixed<G>>(x).raw();
     } else {
-        const double v = std::round(static_cast<double>(x) * kQ16Scale);
+        const double v = std::round(std::ldexp(static_cast<double>(x), G));
         if (!(v == v)) return 0;
         return v >= 2147483647.0 ? detail::kRawMax : (v <= -2147483648.0 ? detail::kRawMin : static_cast<int32_t>(v));
     }
 }
+template <int G, typename T>
+T from_raw_q(int32_t raw) {
+    if constexpr (kIsFixed<T>) {
+        return convert<T>(Fixed<G>::from_raw(raw));
+    } else {
+        return static_cast<T>(std::ldexp(static_cast<double>(raw), -G));
+    }
+}
+// Q16.16, the wire's format of most values.
+template <typename T>
+int32_t to_raw_q16(T x) {
+    return to_raw_q<16>(x);
+}
 template <typename T>
 T from_raw_q16(int32_t raw) {
-    if constexpr (kIsFixed<T>) {
-        return convert<T>(Fixed<16>::from_raw(raw));
-    } else {
-        return static_cast<T>(static_cast<double>(raw) / kQ16Scale);
-    }
+    return from_raw_q<16, T>(raw);
 }
 
 // False for NaN and infinities (fixed point has neither).

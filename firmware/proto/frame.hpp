@@ -17,8 +17,9 @@
 
 namespace tauq::proto {
 
-constexpr uint8_t kProtocolVersion = 3;  // 2: ACTUATOR flags and tick_cost, STATUS_REPORT stack_bytes;
+constexpr uint8_t kProtocolVersion = 4;  // 2: ACTUATOR flags and tick_cost, STATUS_REPORT stack_bytes;
                                          // 3: free-running timing (CONFIGURE timing, its STATUS_REPORT counters, ACTUATOR stale flag)
+                                         // 4: the Cartesian paths' geometry in Q11.20 (Q16.16 rounded a 0.1 m radius by 6 µm)
 constexpr std::size_t kHeaderSize = 6;
 constexpr std::size_t kCrcSize = 2;
 constexpr std::size_t kMaxPayload = 248;

@@ -40,6 +40,7 @@ namespace tauq::proto {
 // How a value is carried.
 enum class Rep : uint8_t {
     kQ16,  // raw Q16.16 of an SI value (value · 65536)
+    kQ20,  // raw Q11.20 of an SI value (value · 2^20): the Cartesian paths' geometry, to 0.95 µm
     kInt,  // plain int32: ticks, counts, an enumeration or a flag
 };
 

@@ -111,7 +111,7 @@ struct EeHold {
     int32_t x[3];
     template <class W>
     constexpr void fields(W& w) {
-        w.three({"x", Rep::kQ16, "m"}, x);
+        w.three({"x", Rep::kQ20, "m"}, x);
     }
 };
 // The profile of a Cartesian path.
@@ -133,7 +133,7 @@ struct Line : PathProfile {
     template <class W>
     constexpr void fields(W& w) {
         profile_fields(w);
-        w.three({"to", Rep::kQ16, "m"}, to);
+        w.three({"to", Rep::kQ20, "m"}, to);
     }
 };
 struct Circle : PathProfile {
@@ -144,9 +144,9 @@ struct Circle : PathProfile {
     template <class W>
     constexpr void fields(W& w) {
         profile_fields(w);
-        w.one({"radius", Rep::kQ16, "m (0: centre and normal given)"}, radius);
-        w.three({"centre", Rep::kQ16, "m"}, centre);
-        w.three({"normal", Rep::kQ16, "unit vector"}, normal);
+        w.one({"radius", Rep::kQ20, "m (0: centre and normal given)"}, radius);
+        w.three({"centre", Rep::kQ20, "m"}, centre);
+        w.three({"normal", Rep::kQ20, "unit vector"}, normal);
     }
 };
 

@@ -28,10 +28,13 @@ namespace cfg = proto::config;
 namespace trj = proto::trajectory;
 using scenario::Scenario;
 
+// A wire value, raw Q16.16 (or Q11.20: G = 20, a Cartesian path's geometry).
+template <int G = 16>
 int32_t raw(double v) {
-    const int32_t r = fx::to_raw_q16(v);
+    const int32_t r = fx::to_raw_q<G>(v);
     if (r == INT32_MAX || r == INT32_MIN || !std::isfinite(v))
-        throw std::runtime_error("value " + std::to_string(v) + " does not fit Q16.16");
+        throw std::runtime_error("value " + std::to_string(v) + " does not fit Q" + std::to_string(31 - G) + "." +
+                                 std::to_string(G));
     return r;
 }
 double real(int32_t raw) { return fx::from_raw_q16<double>(raw); }
@@ -420,7 +423,7 @@ private:
                 if (task_) {
                     if (!r.ee) throw std::runtime_error("reference.q: a task-space controller needs reference.ee");
                     ee_hold_ = *r.ee;
-                    traj(trj::EeHold{{raw((*r.ee)[0]), raw((*r.ee)[1]), raw((*r.ee)[2])}}, "step ee");
+                    traj(trj::EeHold{{raw<20>((*r.ee)[0]), raw<20>((*r.ee)[1]), raw<20>((*r.ee)[2])}}, "step ee");
                     break;
                 }
                 step_target_ = r.ee ? solve_ik(pd, *r.ee, q0_, "reference.ee") : r.q;
@@ -530,14 +533,14 @@ private:
         traj::TrajError e;
         if (!circle) {
             const model::Vec3<double> to((*r.to)[0], (*r.to)[1], (*r.to)[2]);
-            for (int i = 0; i < 3; ++i) line.to[i] = raw(to(i));
+            for (int i = 0; i < 3; ++i) line.to[i] = raw<20>(to(i));
             e = m.path.configure_line(p0, to);
         } else {
             const scenario::Vec3 c = r.centre ? *r.centre : scenario::Vec3{0, 0, 0};
             const scenario::Vec3 n = r.normal ? *r.normal : scenario::Vec3{1, 0, 0};
-            arc.radius = raw(r.centre ? 0.0 : *r.radius);
-            for (int i = 0; i < 3; ++i) arc.centre[i] = raw(c[static_cast<size_t>(i)]);
-            for (int i = 0; i < 3; ++i) arc.normal[i] = raw(n[static_cast<size_t>(i)]);
+            arc.radius = raw<20>(r.centre ? 0.0 : *r.radius);
+            for (int i = 0; i < 3; ++i) arc.centre[i] = raw<20>(c[static_cast<size_t>(i)]);
+            for (int i = 0; i < 3; ++i) arc.normal[i] = raw<20>(n[static_cast<size_t>(i)]);
             e = r.centre ? m.path.configure_circle(p0, model::Vec3<double>(c[0], c[1], c[2]),
                                                    model::Vec3<double>(n[0], n[1], n[2]))
                          : m.path.configure_circle(p0, *r.radius);

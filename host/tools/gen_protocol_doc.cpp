@@ -26,7 +26,7 @@ public:
 private:
     void add(const FieldSpec& f, const char* count) {
         if (!text.empty()) text += "; ";
-        text += "`" + std::string(f.name) + "` " + count + (f.rep == Rep::kQ16 ? "Q16.16 " : "int ") + f.unit;
+        text += "`" + std::string(f.name) + "` " + count + (f.rep == Rep::kQ16 ? "Q16.16 " : f.rep == Rep::kQ20 ? "Q11.20 " : "int ") + f.unit;
     }
 };
 
