@@ -256,6 +256,15 @@ private:
         }
     }
 
+    // The encoder's fine angles of q_ (fixed point), else none.
+    const uint32_t* fine_frac() const {
+        if constexpr (control::kFineJointError<S>) {
+            return estimator_.q_fine().frac;
+        } else {
+            return nullptr;
+        }
+    }
+
     control::TorqueCommand<S, N> run_control() {
         fx::clear_status();
         control::TorqueCommand<S, N> cmd;
@@ -264,7 +273,7 @@ private:
             const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
             model::Vec3<S> ee = model::Vec3<S>::Zero();  // at q_, from the controller when it has it
             bool has_ee = false;
-            cmd = bank_.update_task({q_, qd_}, pose, &ee, &has_ee);
+            cmd = bank_.update_task(joint_state(), pose, &ee, &has_ee);
             ref_ = has_ik_reference(bank_.active()) ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
             if (!has_ee) ee = model::forward_kinematics(robot_, q_).ee_pos;
             const model::Vec3<S> e = pose.p - ee;
@@ -291,7 +300,7 @@ private:
             supervisor_.check_stop(ref_, q_);
         } else {
             ref_ = control::JointReference<S, N>::hold(q_);
-            cmd = bank_.update_task({q_, qd_}, stop_pose_);
+            cmd = bank_.update_task(joint_state(), stop_pose_);
         }
         ++stop_ticks_;
         if (stop_ramp_.done(stop_ticks_) && supervisor_.at_rest(qd_)) {
@@ -678,7 +687,7 @@ private:
         const bool task = is_task_space(bank_.active());
         if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())
             return proto::Error::kBadState;
-        if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kInfeasibleMove;
+        if (reference_.begin(q_, fine_frac()) != traj::TrajError::kOk) return proto::Error::kInfeasibleMove;
         bank_.start(q_);
         run_ticks_ = 0;
         hal::set_brake(false);

@@ -16,6 +16,7 @@
 #include "app/online_trajectories.hpp"
 #include "control/op_space_pose.hpp"
 #include "control/types.hpp"
+#include "model/fine_kinematics.hpp"
 #include "model/kinematics.hpp"
 #include "traj/cartesian_path.hpp"
 #include "traj/fourier.hpp"
@@ -34,7 +35,9 @@ public:
 
     enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kFourier, kStateMove };
 
-    ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
+    ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {
+        if constexpr (kFineStart) fine_ = model::fine_model(robot, kin_);
+    }
 
     // End-effector references: poses for task-space controllers.
     bool cartesian() const { return request_ == Kind::kEeHold || request_ == Kind::kLine || request_ == Kind::kCircle; }
@@ -171,10 +174,11 @@ public:
     Kind requested() const { return request_; }
 
     // --- START: plan from the measured position --------------------------
-    traj::TrajError begin(const Vec& q_now) {
+    // fine_frac (optional): the encoder's fine angles of q_now (control::FineAngles).
+    traj::TrajError begin(const Vec& q_now, const uint32_t* fine_frac = nullptr) {
         start_q_ = q_now;
         {
-            const model::ChainPoses<S, N> pose = model::forward_kinematics(robot_, q_now);
+            const model::ChainPoses<S, N> pose = start_pose(q_now, fine_frac);
             start_p_ = pose.ee_pos;
             start_r_ = pose.ee_rot;
         }
@@ -281,12 +285,28 @@ public:
     }
 
 private:
+    // The pose controllers' (N >= 6, control/op_space_pose.hpp) start pose
+    // from their finer forward kinematics, so the path starts where they
+    // measure the end effector to be.
+    static constexpr bool kFineStart = N >= 6 && model::kFineKinematics<S>;
+    using K = model::KinematicT<S>;
+
+    model::ChainPoses<S, N> start_pose(const Vec& q, const uint32_t* fine_frac) const {
+        if constexpr (kFineStart) {
+            if (fine_) return model::narrow_poses<S>(model::forward_kinematics(kin_, model::fine_angles<K>(q, fine_frac)));
+        }
+        (void)fine_frac;
+        return model::forward_kinematics(robot_, q);
+    }
+
     static bool valid_profile(traj::ProfileKind p) {
         return p == traj::ProfileKind::kTrapezoid || p == traj::ProfileKind::kCubic ||
                p == traj::ProfileKind::kQuintic || p == traj::ProfileKind::kSCurve;
     }
 
     const model::ChainParams<S, N>& robot_;
+    std::conditional_t<kFineStart, model::ChainParams<K, N>, bool> kin_{};
+    bool fine_ = false;
     uint32_t rate_;
     Kind request_ = Kind::kNone, active_ = Kind::kNone;
     model::Vec3<S> ee_target_ = model::Vec3<S>::Zero(), centre_ = model::Vec3<S>::Zero(), normal_ = model::Vec3<S>::Zero();
