@@ -256,6 +256,14 @@ private:
         }
     }
 
+    // The measured state for the task-space controllers: with the fine angles
+    // for the pose controller (its end-effector position, model/fine_kinematics.hpp)
+    // only; the IK kinds' inner computed torque keeps q_.
+    control::JointState<S, N> task_state() {
+        if (bank_.active() == ControllerKind::kOpSpace) return joint_state();
+        return {q_, qd_};
+    }
+
     // The encoder's fine angles of q_ (fixed point), else none.
     const uint32_t* fine_frac() const {
         if constexpr (control::kFineJointError<S>) {
@@ -273,7 +281,7 @@ private:
             const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
             model::Vec3<S> ee = model::Vec3<S>::Zero();  // at q_, from the controller when it has it
             bool has_ee = false;
-            cmd = bank_.update_task(joint_state(), pose, &ee, &has_ee);
+            cmd = bank_.update_task(task_state(), pose, &ee, &has_ee);
             ref_ = has_ik_reference(bank_.active()) ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
             if (!has_ee) ee = model::forward_kinematics(robot_, q_).ee_pos;
             const model::Vec3<S> e = pose.p - ee;
@@ -300,7 +308,7 @@ private:
             supervisor_.check_stop(ref_, q_);
         } else {
             ref_ = control::JointReference<S, N>::hold(q_);
-            cmd = bank_.update_task(joint_state(), stop_pose_);
+            cmd = bank_.update_task(task_state(), stop_pose_);
         }
         ++stop_ticks_;
         if (stop_ramp_.done(stop_ticks_) && supervisor_.at_rest(qd_)) {

@@ -36,7 +36,7 @@ public:
     enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kFourier, kStateMove };
 
     ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {
-        if constexpr (kFineStart) fine_ = model::fine_model(robot, kin_);
+        fine_ = kFineStart && model::fine_position_fits(robot);
     }
 
     // End-effector references: poses for task-space controllers.
@@ -178,9 +178,13 @@ public:
     traj::TrajError begin(const Vec& q_now, const uint32_t* fine_frac = nullptr) {
         start_q_ = q_now;
         {
-            const model::ChainPoses<S, N> pose = start_pose(q_now, fine_frac);
+            const model::ChainPoses<S, N> pose = model::forward_kinematics(robot_, q_now);
             start_p_ = pose.ee_pos;
             start_r_ = pose.ee_rot;
+            if constexpr (kFineStart) {
+                if (fine_) start_p_ = model::fine_ee_position_in(robot_, q_now, fine_frac);
+            }
+            (void)fine_frac;
         }
         switch (request_) {
             case Kind::kNone:
@@ -285,19 +289,10 @@ public:
     }
 
 private:
-    // The pose controllers' (N >= 6, control/op_space_pose.hpp) start pose
-    // from their finer forward kinematics, so the path starts where they
-    // measure the end effector to be.
+    // The pose controllers' (N >= 6, control/op_space_pose.hpp) start position
+    // from their finer end-effector position, so that the path starts where
+    // they measure the end effector to be.
     static constexpr bool kFineStart = N >= 6 && model::kFineKinematics<S>;
-    using K = model::KinematicT<S>;
-
-    model::ChainPoses<S, N> start_pose(const Vec& q, const uint32_t* fine_frac) const {
-        if constexpr (kFineStart) {
-            if (fine_) return model::narrow_poses<S>(model::forward_kinematics(kin_, model::fine_angles<K>(q, fine_frac)));
-        }
-        (void)fine_frac;
-        return model::forward_kinematics(robot_, q);
-    }
 
     static bool valid_profile(traj::ProfileKind p) {
         return p == traj::ProfileKind::kTrapezoid || p == traj::ProfileKind::kCubic ||
@@ -305,8 +300,7 @@ private:
     }
 
     const model::ChainParams<S, N>& robot_;
-    std::conditional_t<kFineStart, model::ChainParams<K, N>, bool> kin_{};
-    bool fine_ = false;
+    bool fine_ = false;  // kFineStart and the chain fits
     uint32_t rate_;
     Kind request_ = Kind::kNone, active_ = Kind::kNone;
     model::Vec3<S> ee_target_ = model::Vec3<S>::Zero(), centre_ = model::Vec3<S>::Zero(), normal_ = model::Vec3<S>::Zero();

@@ -59,7 +59,7 @@ public:
         if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
         if (c.model == nullptr) return ControlStatus::kMissingModel;
         cfg_ = c;
-        if constexpr (model::kFineKinematics<S>) fine_ = model::fine_model(*c.model, kin_);
+        fine_ = model::kFineKinematics<S> && model::fine_position_fits(*c.model);
         return ControlStatus::kOk;
     }
 
@@ -69,14 +69,10 @@ public:
                                 model::Vec3<S>* ee_pos = nullptr) const {
         const model::ChainParams<S, N>& p = *cfg_.model;
         const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by the model calls
-        model::ChainPoses<S, N> poses;
-        Vec6<S> e;
-        if (!fine_pose(s, r.p, poses, e)) {
-            poses = model::forward_kinematics(p, local);
-            e.template head<3>() = r.p - poses.ee_pos;
-        }
-        if (ee_pos != nullptr) *ee_pos = poses.ee_pos;
+        const model::ChainPoses<S, N> poses = model::forward_kinematics(p, local);
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
+        Vec6<S> e;
+        e.template head<3>() = position_error(s, r.p, poses.ee_pos, ee_pos);
         e.template tail<3>() = model::detail::orientation_error(poses.ee_rot, r.r);
         const Vec6<S> jqd = j * s.qd;
         const Vec6<S> ed = r.v - jqd;
@@ -98,22 +94,26 @@ public:
 private:
     using K = model::KinematicT<S>;
 
-    // The poses from the forward kinematics in K (model/fine_kinematics.hpp)
-    // and the position error p_d - p formed there, each rounded once to S;
-    // false (nothing written) without a fine model.
-    bool fine_pose(const JointState<S, N>& s, const model::Vec3<S>& p_d, model::ChainPoses<S, N>& poses,
-                   Vec6<S>& e) const {
+    // p_d - p, p from the end-effector position in K when the chain has one
+    // (model/fine_kinematics.hpp: Q4.27 in fixed point), the difference
+    // formed there and rounded once; else from the poses. ee_pos (optional): p.
+    model::Vec3<S> position_error(const JointState<S, N>& s, const model::Vec3<S>& p_d, const model::Vec3<S>& coarse,
+                                  model::Vec3<S>* ee_pos) const {
         if constexpr (model::kFineKinematics<S>) {
-            if (!fine_) return false;
-            const uint32_t* frac = s.q_fine != nullptr ? s.q_fine->frac : nullptr;
-            const model::ChainPoses<K, N> fine = model::forward_kinematics(kin_, model::fine_angles<K>(s.q, frac));
-            poses = model::narrow_poses<S>(fine);
-            for (int k = 0; k < 3; ++k) e.coeffRef(k) = fx::convert<S>(fx::convert<K>(p_d.coeff(k)) - fine.ee_pos.coeff(k));
-            return true;
-        } else {
-            (void)s, (void)p_d, (void)poses, (void)e;
-            return false;
+            if (fine_) {
+                const uint32_t* frac = s.q_fine != nullptr ? s.q_fine->frac : nullptr;
+                const model::Vec3<K> x = model::fine_ee_position(*cfg_.model, model::fine_angles<K>(s.q, frac));
+                model::Vec3<S> e;
+                for (int k = 0; k < 3; ++k) {
+                    e.coeffRef(k) = fx::convert<S>(fx::convert<K>(p_d.coeff(k)) - x.coeff(k));
+                    if (ee_pos != nullptr) ee_pos->coeffRef(k) = fx::convert<S>(x.coeff(k));
+                }
+                return e;
+            }
         }
+        (void)s;
+        if (ee_pos != nullptr) *ee_pos = coarse;
+        return p_d - coarse;
     }
 
     TorqueCommand<S, N> limited(const model::VecN<S, N>& tau, const model::VecN<S, N>& qd) const {
@@ -122,9 +122,7 @@ private:
     }
 
     OpSpacePoseConfig<S, N> cfg_{};
-    // The kinematic part of the model in K, when it fits (fixed point only).
-    std::conditional_t<model::kFineKinematics<S>, model::ChainParams<K, N>, bool> kin_{};
-    bool fine_ = false;
+    bool fine_ = false;  // the end-effector position in K (fixed point, a chain that fits)
 };
 
 }  // namespace tauq::control

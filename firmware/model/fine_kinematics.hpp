@@ -1,27 +1,32 @@
-// The forward kinematics in a finer format than the tick's, for the
-// operational-space controllers: Q4.27 for Fixed<F> (F <= 27), the scalar
-// itself for double and float.
+// The end-effector position in a finer format than the tick's, for the
+// pose controllers: Q4.27 for Fixed<F> (F <= 27), the scalar itself for
+// double and float.
 //
-// Why: in Q11.20 the chain's roundings (a rotation entry's 0.5 LSB times the
-// lever to the end effector, over seven joints) put the end effector 1.46 µm
-// RMS, 3.5 µm at worst, off the double FK at the same q along
-// iiwa14_os_circle_cubic, as much as double's whole tracking error; the
-// loop regulates to that point. In Q4.27 the chain's own error is 0.02 µm
-// and what is left is the parameters' Q11.20 rounding (0.42 µm RMS;
-// docs/fixed-point.md "What limits double").
+// Why: in Q11.20 the forward kinematics' roundings (a link rotation's entry,
+// 0.5 LSB, times the lever to the end effector, over seven joints) put the
+// end effector 1.46 µm RMS and 3.5 µm at worst off the double FK at the
+// same q along iiwa14_os_circle_cubic: as much as double's whole tracking
+// error, and the loop regulates to that point. Here what is left is the
+// parameters' Q11.20 rounding, 0.41 µm RMS (docs/fixed-point.md, "What
+// limits double").
 //
-// The parameters are the scalar's own, widened exactly (no second table in
-// flash); q is the tick's q, with the encoder's fine angle (control::
-// FineAngles, Q0.32) when given, so a 2^20-count encoder's angle is not
-// rounded to Q11.20 on its way in. Range: Q4.27 holds +-16; a chain whose
-// offsets add up to 8 m or more is not given a fine model (has_fine_model()).
+// By the backward recursion
+//   v = ee_xyz;  v <- xyz_i + R0_i Rz(q_i) v   (i = N-1 .. 0);  p = v,
+// which only ever turns a vector by one joint's rotation: no product of
+// rotations is formed (nor rounded), two roundings in Q4.27 per joint. The
+// parameters are the scalar's own, widened exactly (no second table in
+// flash); q is the tick's q corrected by the encoder's fine angle (Q0.32,
+// control::FineAngles) when there is one, so the encoder's angle is not
+// rounded to Q11.20 on its way in. For chains of revolute joints about
+// their own z (every built-in robot) whose offsets add up to less than 8 m
+// (Q4.27 holds +-16): fine_position_fits().
 #pragma once
 
 #include <cstdint>
 #include <type_traits>
 
 #include "fx/generic.hpp"
-#include "model/kinematics.hpp"
+#include "model/spatial.hpp"
 
 namespace tauq::model {
 
@@ -32,33 +37,24 @@ using KinematicT = fx::FinerT<S, 27>;
 template <typename S>
 inline constexpr bool kFineKinematics = !std::is_same_v<KinematicT<S>, S>;
 
-// The kinematic part of p (types, origins, rotations, axes, the end
-// effector) widened into K; the dynamic part zero. false: the chain does not
-// fit K with headroom (the sum of its offsets >= 8).
-template <typename K, typename S, int N>
-bool fine_model(const ChainParams<S, N>& p, ChainParams<K, N>& out) {
-    out = ChainParams<K, N>{};
+// Whether fine_ee_position() takes the chain p.
+template <typename S, int N>
+bool fine_position_fits(const ChainParams<S, N>& p) {
     S reach(0);
-    const auto widen3 = [&reach](K (&d)[3], const S (&s)[3], bool length) {
-        for (int k = 0; k < 3; ++k) {
-            d[k] = fx::convert<K>(s[k]);
-            if (length) reach = reach + (s[k] < S(0) ? S(-s[k]) : s[k]);
-        }
+    const auto add = [&reach](const S (&v)[3]) {
+        for (int k = 0; k < 3; ++k) reach = reach + (v[k] < S(0) ? S(-v[k]) : v[k]);
     };
     for (int i = 0; i < N; ++i) {
-        out.joints[i].type = p.joints[i].type;
-        widen3(out.joints[i].xyz, p.joints[i].xyz, true);
-        for (int r = 0; r < 3; ++r) widen3(out.joints[i].rot[r], p.joints[i].rot[r], false);
-        widen3(out.joints[i].axis, p.joints[i].axis, false);
+        if (!revolute_about_z(p.joints[i])) return false;
+        add(p.joints[i].xyz);
     }
-    widen3(out.ee_xyz, p.ee_xyz, true);
-    for (int r = 0; r < 3; ++r) widen3(out.ee_rot[r], p.ee_rot[r], false);
+    add(p.ee_xyz);
     return reach < S(8);
 }
 
-// q in K: the tick's q widened, and within half its LSB corrected by the
-// fine angle (round(2^32 q) mod 2^32) when there is one: their difference
-// in Q0.32 is what the tick's rounding dropped.
+// q in K: the tick's q widened and, when there is a fine angle (round(2^32 q)
+// mod 2^32), corrected by what the tick's rounding dropped: their difference
+// in Q0.32, within half the tick's LSB.
 template <typename K, typename S, int N>
 VecN<K, N> fine_angles(const VecN<S, N>& q, const uint32_t* fine_frac) {
     (void)fine_frac;  // floating point: no fine angle
@@ -67,7 +63,7 @@ VecN<K, N> fine_angles(const VecN<S, N>& q, const uint32_t* fine_frac) {
         out.coeffRef(i) = fx::convert<K>(q.coeff(i));
         if constexpr (fx::kIsFixed<S> && fx::kIsFixed<K>) {
             constexpr int F = S::kFracBits, G = K::kFracBits;
-            static_assert(G > F && G <= 32, "a finer format below Q0.32");
+            static_assert(G > F && G <= 32, "a finer format, at most Q0.32");
             if (fine_frac != nullptr) {
                 const uint32_t tick_q32 = static_cast<uint32_t>(q.coeff(i).raw()) << (32 - F);
                 const int32_t dropped = static_cast<int32_t>(fine_frac[i] - tick_q32);  // |.| <= 2^(31-F)
@@ -79,24 +75,38 @@ VecN<K, N> fine_angles(const VecN<S, N>& q, const uint32_t* fine_frac) {
     return out;
 }
 
-// The poses in S, each entry rounded once.
-template <typename S, typename K, int N>
-ChainPoses<S, N> narrow_poses(const ChainPoses<K, N>& p) {
-    ChainPoses<S, N> out;
-    const auto rot = [](Mat3<S>& d, const Mat3<K>& s) {
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) d.coeffRef(r, c) = fx::convert<S>(s.coeff(r, c));
-    };
-    const auto pos = [](Vec3<S>& d, const Vec3<K>& s) {
-        for (int r = 0; r < 3; ++r) d.coeffRef(r) = fx::convert<S>(s.coeff(r));
-    };
-    for (int i = 0; i < N; ++i) {
-        rot(out.link_rot[i], p.link_rot[i]);
-        pos(out.link_pos[i], p.link_pos[i]);
+// The end-effector position at q (in K) by the recursion above; p must
+// pass fine_position_fits().
+template <typename K, typename S, int N>
+Vec3<K> fine_ee_position(const ChainParams<S, N>& p, const VecN<K, N>& q) {
+    K v[3];
+    for (int k = 0; k < 3; ++k) v[k] = fx::convert<K>(p.ee_xyz[k]);
+    for (int i = N - 1; i >= 0; --i) {
+        const JointParams<S>& j = p.joints[i];
+        const SinCos<K> sc = sincos_of(q.coeff(i));
+        detail::ExactAcc<K> w0, w1;  // Rz(q) v
+        w0.add(sc.cos, v[0]);
+        w0.sub(sc.sin, v[1]);
+        w1.add(sc.sin, v[0]);
+        w1.add(sc.cos, v[1]);
+        const K w[3] = {w0.get(), w1.get(), v[2]};
+        TAUQ_UNROLL3 for (int r = 0; r < 3; ++r) {
+            detail::ExactAcc<K> acc;
+            acc.add(fx::convert<K>(j.xyz[r]));
+            TAUQ_UNROLL3 for (int k = 0; k < 3; ++k)
+                if (j.rot[r][k] != S(0)) acc.add(fx::convert<K>(j.rot[r][k]), w[k]);  // an axis-aligned R0: 1 of 3
+            v[r] = acc.get();
+        }
     }
-    rot(out.ee_rot, p.ee_rot);
-    pos(out.ee_pos, p.ee_pos);
-    return out;
+    return Vec3<K>(v[0], v[1], v[2]);
+}
+
+// fine_ee_position() in S, each entry rounded once.
+template <typename S, int N>
+Vec3<S> fine_ee_position_in(const ChainParams<S, N>& p, const VecN<S, N>& q, const uint32_t* fine_frac) {
+    using K = KinematicT<S>;
+    const Vec3<K> x = fine_ee_position(p, fine_angles<K>(q, fine_frac));
+    return Vec3<S>(fx::convert<S>(x.coeff(0)), fx::convert<S>(x.coeff(1)), fx::convert<S>(x.coeff(2)));
 }
 
 }  // namespace tauq::model
