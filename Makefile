@@ -354,6 +354,14 @@ $(MODEL_FX_REPORT): $(BUILD)/host/tests/tools/model_fx_report.o $(call obj,$(BUI
 model-fx-report: $(MODEL_FX_REPORT)
 	@$<
 
+# The firmware's EE position against double's along a logged iiwa14 run (docs/fixed-point.md, "What limits double").
+FK_ALONG_LOG := $(BUILD)/host/bin/fk_along_log
+$(FK_ALONG_LOG): $(BUILD)/host/tests/tools/fk_along_log.o
+	$(HOST_CXX) $^ -o $@
+
+.PHONY: fk-along-log
+fk-along-log: $(FK_ALONG_LOG)
+
 # ---------------------------------------------------------------------------
 # Target image
 # The target images leave out the online references (app/online_trajectories.hpp) until they fit

@@ -11,7 +11,9 @@
 
 #include <Eigen/LU>
 
+#include "model/fine_kinematics.hpp"
 #include "model/number_format.hpp"
+#include "model/params_convert.hpp"
 #include "robots/iiwa14.gen.hpp"
 #include "robots/omni3.gen.hpp"
 #include "robots/planar2.gen.hpp"
@@ -95,6 +97,71 @@ void proof(const char* name, const model::ChainParams<double, N>& pd) {
 }
 
 void test_proof_iiwa14(void**) { proof<7>("iiwa14", robots::iiwa14::kParams); }
+
+// The pose controllers' end-effector position (model/fine_kinematics.hpp) over
+// 2000 random poses inside the limits, against double: its own arithmetic
+// (Q4.27, against double at the same rounded parameters and the same q) and
+// in all (the parameters' Q11.20 rounding, against the exact model at the
+// exact q, the fine angle given as the encoder's Q0.32), against the Q11.20
+// forward kinematics at the same q.
+void test_fine_ee_position_iiwa14(void**) {
+    constexpr int N = 7;
+    using K = model::KinematicT<Fine>;
+    const auto& pd = robots::iiwa14::kParams;
+    const auto pf = model::convert_params<Fine>(pd, [](double v) { return Fine::from_double(v); });
+    const auto pfd = model::convert_params<double>(pf, [](Fine v) { return v.to_double(); });
+    assert_true(model::fine_position_fits(pf));
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double own = 0, fine = 0, coarse = 0, fine2 = 0, coarse2 = 0, params = 0, excess = 0;
+    for (int s = 0; s < 2000; ++s) {
+        model::VecN<double, N> q;
+        model::VecN<Fine, N> q20;
+        uint32_t frac[N];
+        for (int i = 0; i < N; ++i) {
+            const auto& j = pd.joints[i];
+            q(i) = j.q_min + (j.q_max - j.q_min) * unit(rng);
+            q20(i) = Fine::from_double(q(i));
+            frac[i] = static_cast<uint32_t>(static_cast<int64_t>(std::llround(std::ldexp(q(i), 32))));
+        }
+        const model::VecN<K, N> qk = model::fine_angles<K>(q20, frac);
+        model::VecN<double, N> qkd;
+        for (int i = 0; i < N; ++i) qkd(i) = qk(i).to_double();
+        for (int i = 0; i < N; ++i)  // half a Q4.27 LSB and Q0.32's
+            if (!(std::fabs(qkd(i) - q(i)) <= std::ldexp(1.0, -28) + std::ldexp(1.0, -33)))
+                fail_msg("fine angle %d: %.3g rad off", i, qkd(i) - q(i));
+        const model::Vec3<K> xk = model::fine_ee_position(pf, qk);
+        const model::Vec3<Fine> x20 = model::fine_ee_position_in(pf, q20, frac);
+        Eigen::Vector3d a, b, c;
+        for (int k = 0; k < 3; ++k) a(k) = xk(k).to_double(), b(k) = x20(k).to_double();
+        const model::Vec3<Fine> xc = model::forward_kinematics(pf, q20).ee_pos;
+        for (int k = 0; k < 3; ++k) c(k) = xc(k).to_double();
+        own = std::fmax(own, (a - model::forward_kinematics(pfd, qkd).ee_pos).norm());
+        const Eigen::Vector3d exact = model::forward_kinematics(pd, q).ee_pos;
+        fine = std::fmax(fine, (b - exact).norm());
+        coarse = std::fmax(coarse, (c - exact).norm());
+        fine2 += (b - exact).squaredNorm();
+        coarse2 += (c - exact).squaredNorm();
+        const double of_params = (Eigen::Vector3d(model::forward_kinematics(pfd, q).ee_pos) - exact).norm();
+        params = std::fmax(params, of_params);
+        excess = std::fmax(excess, (b - exact).norm() - of_params);
+    }
+    const double fine_rms = std::sqrt(fine2 / 2000), coarse_rms = std::sqrt(coarse2 / 2000);
+    print_message("iiwa14 EE position, 2000 poses: Q4.27 recursion's own max %.3g m; in all max %.3g, RMS %.3g m "
+                  "(Q11.20 FK %.3g, %.3g m; the Q11.20 parameters alone, in double: max %.3g m)\n",
+                  own, fine, fine_rms, coarse, coarse_rms, params);
+    // Per joint two Q4.27 roundings and sin/cos's, over a lever under 1.3 m: 8 LSB of Q4.27 in all (6e-8 m).
+    if (!(own < 8 * std::ldexp(1.0, -27) * N)) fail_msg("recursion's own error %.3g m", own);
+    // The 8 offsets' Q11.20 rounding (sqrt(3)/2 LSB each at most) and the result's: 9 sqrt(3)/2 LSB = 7.4e-6 m
+    // at worst; the roundings are independent, measured a quarter of that.
+    const double lsb = 1.0 / Fine::kOneRaw;
+    if (!(fine < 9 * std::sqrt(3.0) / 2 * lsb)) fail_msg("EE %.3g m beyond the offsets' rounding", fine);
+    // Per pose, beyond the parameters' own error: the result's rounding (sqrt(3)/2 LSB) and the recursion's.
+    if (!(excess < std::sqrt(3.0) / 2 * lsb + own)) fail_msg("EE %.3g m beyond the parameters' error", excess);
+    // Over random poses the parameters' rounding is most of what is left (measured 1.74x below the Q11.20 FK's RMS;
+    // along iiwa14_os_circle_cubic 3.8x, docs/fixed-point.md).
+    if (!(fine_rms < coarse_rms / 1.5)) fail_msg("EE RMS %.3g m not below the Q11.20 FK's %.3g / 1.5", fine_rms, coarse_rms);
+}
 void test_proof_omni3(void**) { proof<3>("omni3", robots::omni3::kParams); }
 
 }  // namespace
@@ -104,6 +171,7 @@ int main() {
         cmocka_unit_test(test_formats_per_robot),
         cmocka_unit_test(test_table_value_rounds_like_host),
         cmocka_unit_test(test_proof_iiwa14),
+        cmocka_unit_test(test_fine_ee_position_iiwa14),
         cmocka_unit_test(test_proof_omni3),
     };
     return cmocka_run_group_tests_name("per-robot number format", tests, nullptr, nullptr);
