@@ -6,6 +6,9 @@
 //   y   = xdd_d - J' qd + K_D x~' + K_P x~                      (6-vector)
 //   tau = limit(B (J^+ y + (1 - J^+ J) z) + C qd + g)
 //   z   = K_null (q_rest - q) - K_n qd                          (null-space posture)
+// p is the end-effector position in Q4.27 in fixed point (model/fine_kinematics.hpp:
+// Q11.20's forward kinematics erred by 3.5 µm), from the encoder's fine angle when
+// s.q_fine is given; J, J' qd and e_o use the tick's Q11.20 poses.
 // (plus the friction model's torque at the measured qd when one is given,
 // control/friction.hpp). J^+ the damped pseudoinverse of control/damped_pinv.hpp (damping grows as
 // the manipulability falls below w0). An LLT failure (no damping at a

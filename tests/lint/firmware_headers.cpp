@@ -32,6 +32,7 @@
 #include "model/chain_params.hpp"
 #include "model/dh.hpp"
 #include "model/dynamics.hpp"
+#include "model/fine_kinematics.hpp"
 #include "model/ik.hpp"
 #include "model/kinematics.hpp"
 #include "model/manipulability.hpp"
