@@ -333,7 +333,8 @@ private:
         }
         if (!planned) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
-        stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
+        stop_pose_ = {reference_.ee_position(q_, fine_frac(), fk.ee_pos), fk.ee_rot, control::Vec6<S>::Zero(),
+                      control::Vec6<S>::Zero()};
         state_ = State::kStopping;
     }
 

@@ -174,17 +174,23 @@ public:
     Kind requested() const { return request_; }
 
     // --- START: plan from the measured position --------------------------
+    // The end effector's position at q as the pose controllers measure it
+    // (their finer one, kFineStart), else fk_pos (the forward kinematics' at q).
+    model::Vec3<S> ee_position(const Vec& q, const uint32_t* fine_frac, const model::Vec3<S>& fk_pos) const {
+        if constexpr (kFineStart) {
+            if (fine_) return model::fine_ee_position_in(robot_, q, fine_frac);
+        }
+        (void)q, (void)fine_frac;
+        return fk_pos;
+    }
+
     // fine_frac (optional): the encoder's fine angles of q_now (control::FineAngles).
     traj::TrajError begin(const Vec& q_now, const uint32_t* fine_frac = nullptr) {
         start_q_ = q_now;
         {
             const model::ChainPoses<S, N> pose = model::forward_kinematics(robot_, q_now);
-            start_p_ = pose.ee_pos;
+            start_p_ = ee_position(q_now, fine_frac, pose.ee_pos);
             start_r_ = pose.ee_rot;
-            if constexpr (kFineStart) {
-                if (fine_) start_p_ = model::fine_ee_position_in(robot_, q_now, fine_frac);
-            }
-            (void)fine_frac;
         }
         switch (request_) {
             case Kind::kNone:
@@ -289,9 +295,9 @@ public:
     }
 
 private:
-    // The pose controllers' (N >= 6, control/op_space_pose.hpp) start position
-    // from their finer end-effector position, so that the path starts where
-    // they measure the end effector to be.
+    // The pose controllers' (N >= 6, control/op_space_pose.hpp) finer
+    // end-effector position for the path's start (and the stop's hold), so
+    // that the path starts where they measure the end effector to be.
     static constexpr bool kFineStart = N >= 6 && model::kFineKinematics<S>;
 
     static bool valid_profile(traj::ProfileKind p) {
