@@ -213,8 +213,10 @@ private:
         for (int i = 0; i < N; ++i) v(i) = fx::from_raw_q16<S>(raw[i]);
         return v;
     }
+    // A wire 3-vector (raw Q?.G: Q16.16, or Q11.20 for a path's geometry) in S.
+    template <int G = 16>
     static model::Vec3<S> vec3(const int32_t (&raw)[3]) {
-        return model::Vec3<S>(fx::from_raw_q16<S>(raw[0]), fx::from_raw_q16<S>(raw[1]), fx::from_raw_q16<S>(raw[2]));
+        return model::Vec3<S>(fx::from_raw_q<G, S>(raw[0]), fx::from_raw_q<G, S>(raw[1]), fx::from_raw_q<G, S>(raw[2]));
     }
     // Every one of the N raw values >= 0 (> 0 when `positive`).
     static bool all_at_least(const int32_t (&raw)[proto::kMaxJoints], bool positive) {
@@ -254,6 +256,23 @@ private:
         }
     }
 
+    // The measured state for the task-space controllers: with the fine angles
+    // for the pose controller (its end-effector position, model/fine_kinematics.hpp)
+    // only; the IK kinds' inner computed torque keeps q_.
+    control::JointState<S, N> task_state() {
+        if (bank_.active() == ControllerKind::kOpSpace) return joint_state();
+        return {q_, qd_};
+    }
+
+    // The encoder's fine angles of q_ (fixed point), else none.
+    const uint32_t* fine_frac() const {
+        if constexpr (control::kFineJointError<S>) {
+            return estimator_.q_fine().frac;
+        } else {
+            return nullptr;
+        }
+    }
+
     control::TorqueCommand<S, N> run_control() {
         fx::clear_status();
         control::TorqueCommand<S, N> cmd;
@@ -262,7 +281,7 @@ private:
             const control::PoseReference<S> pose = reference_.sample_pose(run_ticks_);
             model::Vec3<S> ee = model::Vec3<S>::Zero();  // at q_, from the controller when it has it
             bool has_ee = false;
-            cmd = bank_.update_task({q_, qd_}, pose, &ee, &has_ee);
+            cmd = bank_.update_task(task_state(), pose, &ee, &has_ee);
             ref_ = has_ik_reference(bank_.active()) ? bank_.ik_reference() : control::JointReference<S, N>::hold(q_);
             if (!has_ee) ee = model::forward_kinematics(robot_, q_).ee_pos;
             const model::Vec3<S> e = pose.p - ee;
@@ -289,7 +308,7 @@ private:
             supervisor_.check_stop(ref_, q_);
         } else {
             ref_ = control::JointReference<S, N>::hold(q_);
-            cmd = bank_.update_task({q_, qd_}, stop_pose_);
+            cmd = bank_.update_task(task_state(), stop_pose_);
         }
         ++stop_ticks_;
         if (stop_ramp_.done(stop_ticks_) && supervisor_.at_rest(qd_)) {
@@ -314,7 +333,8 @@ private:
         }
         if (!planned) stop_ramp_.begin(q_, qd_, l.stop_decel, rate_);
         const model::ChainPoses<S, N> fk = model::forward_kinematics(robot_, q_);
-        stop_pose_ = {fk.ee_pos, fk.ee_rot, control::Vec6<S>::Zero(), control::Vec6<S>::Zero()};
+        stop_pose_ = {reference_.ee_position(q_, fine_frac(), fk.ee_pos), fk.ee_rot, control::Vec6<S>::Zero(),
+                      control::Vec6<S>::Zero()};
         state_ = State::kStopping;
     }
 
@@ -649,7 +669,7 @@ private:
                                                                             : proto::Error::kBadValue;
     }
     proto::Error stage_reference(const proto::trajectory::EeHold& x) {
-        reference_.stage_ee_hold(vec3(x.x));
+        reference_.stage_ee_hold(vec3<20>(x.x));
         return proto::Error::kNone;
     }
     proto::Error stage_path(const proto::trajectory::PathProfile& p, bool circle, const model::Vec3<S>& to, S radius,
@@ -663,10 +683,11 @@ private:
     }
     proto::Error stage_reference(const proto::trajectory::Line& x) {
         const model::Vec3<S> zero = model::Vec3<S>::Zero();
-        return stage_path(x, false, vec3(x.to), S(0), zero, zero);
+        return stage_path(x, false, vec3<20>(x.to), S(0), zero, zero);
     }
     proto::Error stage_reference(const proto::trajectory::Circle& x) {
-        return stage_path(x, true, model::Vec3<S>::Zero(), fx::from_raw_q16<S>(x.radius), vec3(x.centre), vec3(x.normal));
+        return stage_path(x, true, model::Vec3<S>::Zero(), fx::from_raw_q<20, S>(x.radius), vec3<20>(x.centre),
+                          vec3<20>(x.normal));
     }
 
     proto::Error start() {
@@ -675,7 +696,7 @@ private:
         const bool task = is_task_space(bank_.active());
         if (reference_.requested() != ReferenceSource<S, N>::Kind::kNone && task != reference_.cartesian())
             return proto::Error::kBadState;
-        if (reference_.begin(q_) != traj::TrajError::kOk) return proto::Error::kInfeasibleMove;
+        if (reference_.begin(q_, fine_frac()) != traj::TrajError::kOk) return proto::Error::kInfeasibleMove;
         bank_.start(q_);
         run_ticks_ = 0;
         hal::set_brake(false);

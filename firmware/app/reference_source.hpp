@@ -16,6 +16,7 @@
 #include "app/online_trajectories.hpp"
 #include "control/op_space_pose.hpp"
 #include "control/types.hpp"
+#include "model/fine_kinematics.hpp"
 #include "model/kinematics.hpp"
 #include "traj/cartesian_path.hpp"
 #include "traj/fourier.hpp"
@@ -34,7 +35,9 @@ public:
 
     enum class Kind : uint8_t { kNone, kHold, kJointMove, kSinusoid, kWaypoints, kEeHold, kLine, kCircle, kFourier, kStateMove };
 
-    ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {}
+    ReferenceSource(const model::ChainParams<S, N>& robot, uint32_t rate_hz) : robot_(robot), rate_(rate_hz) {
+        fine_ = kFineStart && model::fine_position_fits(robot);
+    }
 
     // End-effector references: poses for task-space controllers.
     bool cartesian() const { return request_ == Kind::kEeHold || request_ == Kind::kLine || request_ == Kind::kCircle; }
@@ -171,11 +174,22 @@ public:
     Kind requested() const { return request_; }
 
     // --- START: plan from the measured position --------------------------
-    traj::TrajError begin(const Vec& q_now) {
+    // The end effector's position at q as the pose controllers measure it
+    // (their finer one, kFineStart), else fk_pos (the forward kinematics' at q).
+    model::Vec3<S> ee_position(const Vec& q, const uint32_t* fine_frac, const model::Vec3<S>& fk_pos) const {
+        if constexpr (kFineStart) {
+            if (fine_) return model::fine_ee_position_in(robot_, q, fine_frac);
+        }
+        (void)q, (void)fine_frac;
+        return fk_pos;
+    }
+
+    // fine_frac (optional): the encoder's fine angles of q_now (control::FineAngles).
+    traj::TrajError begin(const Vec& q_now, const uint32_t* fine_frac = nullptr) {
         start_q_ = q_now;
         {
             const model::ChainPoses<S, N> pose = model::forward_kinematics(robot_, q_now);
-            start_p_ = pose.ee_pos;
+            start_p_ = ee_position(q_now, fine_frac, pose.ee_pos);
             start_r_ = pose.ee_rot;
         }
         switch (request_) {
@@ -281,12 +295,18 @@ public:
     }
 
 private:
+    // The pose controllers' (N >= 6, control/op_space_pose.hpp) finer
+    // end-effector position for the path's start (and the stop's hold), so
+    // that the path starts where they measure the end effector to be.
+    static constexpr bool kFineStart = N >= 6 && model::kFineKinematics<S>;
+
     static bool valid_profile(traj::ProfileKind p) {
         return p == traj::ProfileKind::kTrapezoid || p == traj::ProfileKind::kCubic ||
                p == traj::ProfileKind::kQuintic || p == traj::ProfileKind::kSCurve;
     }
 
     const model::ChainParams<S, N>& robot_;
+    bool fine_ = false;  // kFineStart and the chain fits
     uint32_t rate_;
     Kind request_ = Kind::kNone, active_ = Kind::kNone;
     model::Vec3<S> ee_target_ = model::Vec3<S>::Zero(), centre_ = model::Vec3<S>::Zero(), normal_ = model::Vec3<S>::Zero();

@@ -6,6 +6,9 @@
 //   y   = xdd_d - J' qd + K_D x~' + K_P x~                      (6-vector)
 //   tau = limit(B (J^+ y + (1 - J^+ J) z) + C qd + g)
 //   z   = K_null (q_rest - q) - K_n qd                          (null-space posture)
+// p is the end-effector position in Q4.27 in fixed point (model/fine_kinematics.hpp:
+// Q11.20's forward kinematics erred by 3.5 µm), from the encoder's fine angle when
+// s.q_fine is given; J, J' qd and e_o use the tick's Q11.20 poses.
 // (plus the friction model's torque at the measured qd when one is given,
 // control/friction.hpp). J^+ the damped pseudoinverse of control/damped_pinv.hpp (damping grows as
 // the manipulability falls below w0). An LLT failure (no damping at a
@@ -19,6 +22,7 @@
 #include "control/torque_limit.hpp"
 #include "control/types.hpp"
 #include "model/dynamics.hpp"
+#include "model/fine_kinematics.hpp"
 #include "model/ik.hpp"  // detail::orientation_error
 
 namespace tauq::control {
@@ -58,6 +62,7 @@ public:
         if (!detail::all_positive(c.tau_max)) return ControlStatus::kInvalidLimit;
         if (c.model == nullptr) return ControlStatus::kMissingModel;
         cfg_ = c;
+        fine_ = model::kFineKinematics<S> && model::fine_position_fits(*c.model);
         return ControlStatus::kOk;
     }
 
@@ -68,10 +73,9 @@ public:
         const model::ChainParams<S, N>& p = *cfg_.model;
         const model::LocalPoses<S, N> local = model::local_poses(p, s.q);  // shared by the model calls
         const model::ChainPoses<S, N> poses = model::forward_kinematics(p, local);
-        if (ee_pos != nullptr) *ee_pos = poses.ee_pos;
         const Eigen::Matrix<S, 6, N> j = model::jacobian(p, poses);
         Vec6<S> e;
-        e.template head<3>() = r.p - poses.ee_pos;
+        e.template head<3>() = position_error(s, r.p, poses.ee_pos, ee_pos);
         e.template tail<3>() = model::detail::orientation_error(poses.ee_rot, r.r);
         const Vec6<S> jqd = j * s.qd;
         const Vec6<S> ed = r.v - jqd;
@@ -91,12 +95,37 @@ public:
     const OpSpacePoseConfig<S, N>& config() const { return cfg_; }
 
 private:
+    using K = model::KinematicT<S>;
+
+    // p_d - p, p from the end-effector position in K when the chain has one
+    // (model/fine_kinematics.hpp: Q4.27 in fixed point), the difference
+    // formed there and rounded once; else from the poses. ee_pos (optional): p.
+    model::Vec3<S> position_error(const JointState<S, N>& s, const model::Vec3<S>& p_d, const model::Vec3<S>& coarse,
+                                  model::Vec3<S>* ee_pos) const {
+        if constexpr (model::kFineKinematics<S>) {
+            if (fine_) {
+                const uint32_t* frac = s.q_fine != nullptr ? s.q_fine->frac : nullptr;
+                const model::Vec3<K> x = model::fine_ee_position(*cfg_.model, model::fine_angles<K>(s.q, frac));
+                model::Vec3<S> e;
+                for (int k = 0; k < 3; ++k) {
+                    e.coeffRef(k) = fx::convert<S>(fx::convert<K>(p_d.coeff(k)) - x.coeff(k));
+                    if (ee_pos != nullptr) ee_pos->coeffRef(k) = fx::convert<S>(x.coeff(k));
+                }
+                return e;
+            }
+        }
+        (void)s;
+        if (ee_pos != nullptr) *ee_pos = coarse;
+        return p_d - coarse;
+    }
+
     TorqueCommand<S, N> limited(const model::VecN<S, N>& tau, const model::VecN<S, N>& qd) const {
         if (cfg_.friction == nullptr) return limit_torque(tau, cfg_.tau_max);
         return limit_torque(model::VecN<S, N>(tau + cfg_.friction->torque(qd)), cfg_.tau_max);
     }
 
     OpSpacePoseConfig<S, N> cfg_{};
+    bool fine_ = false;  // the end-effector position in K (fixed point, a chain that fits)
 };
 
 }  // namespace tauq::control
