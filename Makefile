@@ -531,8 +531,17 @@ $(TARGET_BENCH_DIR)/traj_bench_main.o: tests/target/traj_bench_main.cpp $(GENERA
 $(TRAJ_BENCH_ELF): $(TARGET_BENCH_DIR)/traj_bench_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
 		hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
-bench-traj-target: $(TRAJ_BENCH_ELF)
-	@tests/target/bench_traj.sh $<
+# The floor: the rest-to-rest plan and the planner's primitives, a separate image
+# (their instantiations would move -Os's inlining in the plan's).
+TRAJ_FLOOR_ELF := $(TARGET_BENCH_DIR)/tauq-traj-floor.elf
+$(TARGET_BENCH_DIR)/traj_floor_main.o: tests/target/traj_floor_main.cpp $(GENERATED) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(ARM_CXXFLAGS) -Itests -MMD -MP -c $< -o $@
+$(TRAJ_FLOOR_ELF): $(TARGET_BENCH_DIR)/traj_floor_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
+		hal/mps2-an385/linker.ld
+	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
+bench-traj-target: $(TRAJ_BENCH_ELF) $(TRAJ_FLOOR_ELF)
+	@tests/target/bench_traj.sh $(TRAJ_BENCH_ELF) $(TRAJ_FLOOR_ELF)
 
 size: $(SELFTEST_ELF)
 	@$(ARM_SIZE) $<

@@ -4,9 +4,12 @@
 # instructions executed, not cycles) beside the budgets of issue 25:
 # a 7-joint plan <= 30,000 in the worst case, sampling <= 1,000 per tick.
 #
-#   bench_traj.sh ELF
+# FLOOR_ELF (tests/target/traj_floor_main.cpp): the cost floor, the
+# rest-to-rest plan and the planner's primitives, each a worst and a mean.
+#
+#   bench_traj.sh ELF [FLOOR_ELF]
 set -euo pipefail
-[[ $# -eq 1 ]] || { echo "usage: $0 ELF" >&2; exit 2; }
+[[ $# -eq 1 || $# -eq 2 ]] || { echo "usage: $0 ELF [FLOOR_ELF]" >&2; exit 2; }
 shift_s=2
 out=$(QEMU_EXTRA_ARGS="-icount shift=$shift_s" "$(dirname "$0")/run_qemu.sh" "$1" 600)
 echo "$out" | head -1
@@ -31,3 +34,14 @@ echo "$out" | awk -v per=$((40 >> shift_s)) '
         print line
     }
     /^failed plans: / { print }'
+[[ $# -eq 2 ]] || exit 0
+floor=$(QEMU_EXTRA_ARGS="-icount shift=$shift_s" "$(dirname "$0")/run_qemu.sh" "$2" 600)
+echo "$floor" | awk -v per=$((40 >> shift_s)) '
+    BEGIN { print "floor (instructions per call; means to ~1, worst cases to +-" per "):" }
+    /^floor / {
+        name = $0; sub(/^floor /, "", name); sub(/: worst.*/, "", name)
+        match($0, /worst -?[0-9]+/); worst = substr($0, RSTART + 6, RLENGTH - 6) * per
+        match($0, /mean16 -?[0-9]+/); mean = substr($0, RSTART + 7, RLENGTH - 7) * per / 16
+        match($0, /n [0-9]+$/); n = substr($0, RSTART + 2)
+        printf "  %-40s worst %8d, mean %9.1f, over %d\n", name, worst, mean, n
+    }'
