@@ -421,6 +421,10 @@ struct StateTiming {
     S vp{0};
     S cruise{0};  // seconds at vp
     detail::ShapeSummary<S> shape;  // of the changes at vp (plan_state_duration starts from it)
+    // The changes' starts of this move (x0, xf, limits), shared by every later plan of
+    // it (each plan_state_duration of a blocked move's ends, the own profile): two
+    // ChangeStarts are ~1,800 instructions on the M3.
+    detail::ShapeStarts<S> starts;
 };
 
 // Candidates: a cruise at vmax (vmin) where d(vp) leaves a distance of the
@@ -448,7 +452,8 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     bool found = false;
     StateTiming<S> best;
     const auto consider = [&](S vp, const Summary& s, S cruise) {
-        if (!found || s.time + cruise < best.duration) best = {s.time + cruise, vp, cruise, s};
+        if (!found || s.time + cruise < best.duration)
+            best.duration = s.time + cruise, best.vp = vp, best.cruise = cruise, best.shape = s;
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
@@ -571,6 +576,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     }
     if (!found) return TrajError::kInfeasible;
     out = best;
+    out.starts = starts;
     return TrajError::kOk;
 }
 
@@ -673,7 +679,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
     using Residual = detail::DurationResidual<S>;
-    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
+    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, min_time.starts};
     const S opt = min_time.vp;
     // r and its slope at the optimum from the minimum time's summary of its shape (its
     // payload, the shape itself, is computed only if the optimum is the root).
@@ -714,7 +720,7 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, min_time.vp);
+    const detail::Shape<S> s = detail::shape(min_time.starts, x0, xf, min_time.vp);
     StateProfile<S> p;
     p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     out = p;
