@@ -77,6 +77,7 @@ public:
         }
         f(start_, S(0), y, jy);
         start_ = y;
+        a_ends_kept_ = false;  // clamp_to integrates the mapped stretches
         f(KinState<S>{cruise_to_, S(0), S(0)}, S(0), y, jy);
         cruise_to_ = y.p;
         vp_ = from_[kCruise].v;
@@ -93,7 +94,11 @@ public:
         clamp_v_ = clamp_a_ = 0;
         for (int i = 0; i < kStretches; ++i) {
             const KinState<S>& x = from_[i];
-            const KinState<S> y = advance(x, seg_[i].j, seg_[i].t);
+            // The end as advance() gives it: A's kept from begin_with(); the cruise's is its
+            // start (jerk 0 from a = 0: exactly); B's integrated here.
+            const KinState<S> y = i < 3 && a_ends_kept_ ? a_end_[i]
+                                  : i == kCruise     ? x
+                                                     : advance(x, seg_[i].j, seg_[i].t);
             // Monotone between x and y unless a changes sign inside (an extremum of v there).
             const bool v_turns = (x.a < S(0) && y.a > S(0)) || (x.a > S(0) && y.a < S(0));
             if (v_turns || near_limit(x.v, y.v, l.vmin, l.vmax)) clamp_v_ |= static_cast<uint8_t>(1u << i);
@@ -210,8 +215,10 @@ private:
             seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
             from_[i] = x;
             x = advance(x, seg_[i].j, seg_[i].t);  // after_stretch() with its jerk computed once
+            a_end_[i] = x;
             x.a = a.knot[i];
         }
+        a_ends_kept_ = true;
         return x;
     }
 
@@ -268,6 +275,8 @@ private:
 
     JerkSegment<S> seg_[kStretches];
     KinState<S> from_[kStretches];
+    KinState<S> a_end_[3];  // A's stretches' ends by advance(), before their knots (clamp_to's ranges)
+    bool a_ends_kept_ = false;
     S begin_[kStretches] = {};
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
