@@ -188,10 +188,13 @@ KinState<S> after(const VelocityChange<S>& c, KinState<S> x, S jmax) {
 // quotient times the duration rounds (the ramps are rounded up, so the
 // quotient is never clamped). Within an LSB or two of after() in fixed
 // point, where the planner's roots tolerate a few.
+// A stretch of no duration (the plateau of a change without one, a ramp
+// from the peak itself) leaves p and v as they are, exactly as advance_by()
+// of tau = 0 would: it is skipped.
 template <typename S>
 KinState<S> covered(const VelocityChange<S>& c, KinState<S> x) {
     for (int i = 0; i < 3; ++i) {
-        x = advance_by(x, S(c.knot[i] - x.a), c.seg[i].t);
+        if (c.seg[i].t != S(0)) x = advance_by(x, S(c.knot[i] - x.a), c.seg[i].t);
         x.a = c.knot[i];
     }
     return x;
