@@ -651,13 +651,41 @@ bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& 
     const bool negative = at_start.value < S(0);
     const S end = negative ? upper : lower;
     if (end == start) return false;
+    const auto probe = [&](S vp) { return r.at(vp, negative); };
+    // A Newton step from the start first. Landing across the root, or beyond the edge of
+    // feasibility (the feasible points are one interval holding the start, so the edge and
+    // any root on this side lie before it), it brackets the root without probing the end;
+    // landing short, it is the nearer start.
+    S from = start;
+    Probe<S, Shape<S>> at_from = at_start;
+    if (at_start.newton) {
+        S target = start;
+        bool inside = false;
+        {
+            const QuietFlags quiet;
+            target = start - fx::divide(at_start.value, at_start.slope);
+            inside = quiet.clean() && (start < end ? (target > start && target < end) : (target < start && target > end));
+        }
+        if (inside) {
+            const Probe<S, Shape<S>> at_target = probe(target);
+            if (at_target.across && at_target.value == S(0)) {
+                out = {target, true, at_target.payload};
+                return true;
+            }
+            if (!at_target.near) {
+                out = bracketed_root(start, target, at_start, at_target, probe);
+                return out.found;
+            }
+            from = target, at_from = at_target;
+        }
+    }
     const Probe<S, Shape<S>> at_end = r.at(end, negative);
     if (at_end.near) return false;  // feasible, r of the same sign: r increases, no root between
     if (at_end.across && at_end.value == S(0)) {
         out = {end, true, at_end.payload};
         return true;
     }
-    out = bracketed_root(start, end, at_start, at_end, [&](S vp) { return r.at(vp, negative); });
+    out = bracketed_root(from, end, at_from, at_end, probe);
     return out.found;
 }
 
