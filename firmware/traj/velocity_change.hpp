@@ -64,8 +64,24 @@ S mul_div_fast(S a, S b, S c) {
 
 // da / jmax (da >= 0), rounded up in fixed point so that the ramp's jerk
 // da / t never exceeds jmax.
+//
+// In fixed point that is ceil(da 2^F / jmax) on the raw values (the
+// rounded quotient, one more LSB where its product falls short), so one
+// UDIV-based division of da 2^F + jmax - 1 gives it, without the product's
+// check; beyond the quotient's 31 bits (saturation) the rounded form.
 template <typename S>
 S ramp_time(S da, S jmax) {
+    if constexpr (fx::kIsFixed<S>) {
+        const uint32_t d = static_cast<uint32_t>(jmax.raw());
+        if (da.raw() >= 0 && jmax.raw() > 0) {
+            const uint64_t num = (uint64_t{static_cast<uint32_t>(da.raw())} << S::kFracBits) + (d - 1u);
+            const uint32_t hi = static_cast<uint32_t>(num >> 32);
+            if (hi < d) {
+                const uint32_t q = fx::detail::divide_64_by_32(hi, static_cast<uint32_t>(num), d);
+                if (q <= static_cast<uint32_t>(fx::detail::kRawMax)) return S::from_raw(static_cast<int32_t>(q));
+            }
+        }
+    }
     const S t = fx::divide(da, jmax);
     if constexpr (fx::kIsFixed<S>) {
         if (fx::product_less(t, jmax, da, S(1))) return S::from_raw(t.raw() + 1);
