@@ -122,7 +122,8 @@ struct ShapeStarts {
 
 template <typename S>
 ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l) {
-    return {change_start(x0.v, x0.a, l.amax, l.amin, l.jmax), change_start(S(-xf.v), xf.a, l.amax, l.amin, l.jmax)};
+    const ChangeLimits<S> k = change_limits(l.amax, l.amin, l.jmax);
+    return {change_start(x0.v, x0.a, k, l.jmax), change_start(S(-xf.v), xf.a, k, l.jmax)};
 }
 
 template <typename S>

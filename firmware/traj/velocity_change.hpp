@@ -108,8 +108,36 @@ struct ChangeStart {
     uint32_t flags[2] = {}, plateau_flags[2] = {};     // raised by each direction's parts
 };
 
+// What the changes of a plan take from the limits alone, per direction (0
+// slowing down, 1 speeding up, mirrored): the limit ahead, its ramp from 0
+// and cap^2 / (2 jmax); shared by both changes (A and B) of a plan. The
+// fixed-point flags each part raised, kept as ChangeStart keeps its own.
 template <typename S>
-ChangeStart<S> change_start(S v0, S a0, S amax, S amin, S jmax) {
+struct ChangeLimits {
+    S cap[2] = {}, cap_ramp[2] = {}, cap_gain[2] = {};
+    uint32_t cap_flags[2] = {}, plateau_flags[2] = {};
+};
+
+template <typename S>
+ChangeLimits<S> change_limits(S amax, S amin, S jmax) {
+    ChangeLimits<S> k;
+    const uint32_t saved = fx::status();
+    for (int up = 0; up < 2; ++up) {
+        fx::clear_status();
+        k.cap[up] = up ? amax : S(-amin);
+        k.cap_flags[up] = fx::status();
+        fx::clear_status();
+        k.cap_gain[up] = detail::mul_div_fast(k.cap[up], k.cap[up], S(jmax + jmax));
+        k.cap_ramp[up] = detail::ramp_time(k.cap[up], jmax);
+        k.plateau_flags[up] = fx::status();
+    }
+    fx::clear_status();
+    fx::raise(saved);
+    return k;
+}
+
+template <typename S>
+ChangeStart<S> change_start(S v0, S a0, const ChangeLimits<S>& k, S jmax) {
     ChangeStart<S> c;
     const S abs_a0 = a0 < S(0) ? S(-a0) : a0;
     c.v0 = v0, c.jmax = jmax;
@@ -119,21 +147,26 @@ ChangeStart<S> change_start(S v0, S a0, S amax, S amin, S jmax) {
         fx::clear_status();
         // Mirrored so that the change speeds up: b = +-a, cap = the limit ahead.
         const S b0 = up ? a0 : S(-a0);
-        const S cap = up ? amax : S(-amin);
+        const S cap = k.cap[up];
         c.b0[up] = b0, c.cap[up] = cap;
         c.half_b0_sq[up] = fx::divide_by(b0 * b0, 2);
-        c.flags[up] = fx::status();
+        c.flags[up] = fx::status() | k.cap_flags[up];
         fx::clear_status();
         c.falling[up] = b0 > cap;
         c.ramp[up] = detail::ramp_time(c.falling[up] ? S(b0 - cap) : S(cap - b0), jmax);
         // Velocity gained on the two ramps: (cap^2 - b0^2) / (2 J) and cap^2 / (2 jmax).
-        c.gained[up] = fx::divide_by(c.ramp[up] * (b0 + cap), 2) + detail::mul_div_fast(cap, cap, S(jmax + jmax));
-        c.cap_ramp[up] = detail::ramp_time(cap, jmax);
-        c.plateau_flags[up] = fx::status();
+        c.gained[up] = fx::divide_by(c.ramp[up] * (b0 + cap), 2) + k.cap_gain[up];
+        c.cap_ramp[up] = k.cap_ramp[up];
+        c.plateau_flags[up] = fx::status() | k.plateau_flags[up];
     }
     fx::clear_status();
     fx::raise(saved);
     return c;
+}
+
+template <typename S>
+ChangeStart<S> change_start(S v0, S a0, S amax, S amin, S jmax) {
+    return change_start(v0, a0, change_limits(amax, amin, jmax), jmax);
 }
 
 // The change from c's start to (v1, 0).
