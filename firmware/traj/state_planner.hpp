@@ -738,9 +738,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     // Every root returned is feasible (a converged step on the residual, or the search's near side).
     const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
-    StateProfile<S> p;
-    p.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
-    out = p;
+    out.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
     return TrajError::kOk;
 }
 
@@ -750,9 +748,7 @@ TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, c
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     const detail::Shape<S> s = detail::shape(min_time.starts, x0, xf, min_time.vp);
-    StateProfile<S> p;
-    p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
-    out = p;
+    out.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     return TrajError::kOk;
 }
 
@@ -761,9 +757,7 @@ TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, c
 template <typename S>
 TrajError plan_state_velocity(const KinState<S>& x0, S v, const JerkLimits<S>& l, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, KinState<S>{S(0), v, S(0)}, l); e != TrajError::kOk) return e;
-    StateProfile<S> p;
-    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), v, l.jmax);
-    out = p;
+    out.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), v, l.jmax);
     return TrajError::kOk;
 }
 

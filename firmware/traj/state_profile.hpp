@@ -31,8 +31,12 @@ public:
 
     // A from `start`, then tc seconds at vp, then B (given time-reversed, as
     // the change from (-vf, af) to (-vp, 0)) into `target`.
+    // Configuring anew keeps nothing of a former profile that sampling reads
+    // before sample_in and clamp_to set it (the planner configures its output in
+    // place: a copy of the ~660 bytes cost ~500 instructions a joint on the M3).
     void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
                    const VelocityChange<S>& b_reversed, const KinState<S>& target, S jmax) {
+        unclamp();
         open_ = false;
         target_ = target;
         vp_ = vp;
@@ -55,6 +59,7 @@ public:
 
     // A from `start` to velocity vp (exactly, after A), then vp for ever.
     void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S vp, S jmax) {
+        unclamp();
         open_ = true;
         const KinState<S> x = begin_with(start, a, jmax);
         vp_ = vp;
@@ -207,6 +212,11 @@ public:
     }
 
 private:
+    void unclamp() {
+        clamp_ = false;
+        clamp_v_ = clamp_a_ = 0;
+    }
+
     // Change A's stretches from `start`, integrated forward; the state after them.
     KinState<S> begin_with(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
         start_ = start;
