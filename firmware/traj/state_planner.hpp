@@ -475,12 +475,17 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     ends[n++] = l.vmin;
     bool zero_placed = false;
     const S inner[3] = {m1, peak, m2};
-    for (const S v : inner) {
+    int k_peak = 0;  // the peak's index among the ends, 0 if it is none of them
+    for (int j = 0; j < 3; ++j) {
+        const S v = inner[j];
         if (!zero_placed && !(v < S(0))) {
             if (S(0) > ends[n - 1]) ends[n++] = S(0);
             zero_placed = true;
         }
-        if (v > ends[n - 1] && v < l.vmax) ends[n++] = v;
+        if (v > ends[n - 1] && v < l.vmax) {
+            if (j == 1) k_peak = n;
+            ends[n++] = v;
+        }
     }
     if (!zero_placed && S(0) > ends[n - 1]) ends[n++] = S(0);
     ends[n++] = l.vmax;
@@ -489,8 +494,27 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     };
     Probe at_end[6];
     at_end[0] = at_vmin;
-    for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
+    for (int i = 1; i + 1 < n; ++i)
+        if (i != k_peak) at_end[i] = probe(ends[i]);
     at_end[n - 1] = at_vmax;
+    // Across the peak t rises, then falls; where vp keeps one sign over the span [L, R] of
+    // the peak's neighbours, d increases and then is concave there (vp > 0), or is convex and
+    // then increases (vp < 0). Such a span has one upward crossing at most, and then exactly
+    // where its ends' signs differ, unless both ends lie below D (vp > 0) or both at or
+    // above it (vp < 0), where a crossing pair may hide: only then is the peak probed;
+    // otherwise [L, R] is searched as one piece (`merged`).
+    int merged = -1;
+    if (k_peak > 0) {
+        const Probe &at_l = at_end[k_peak - 1], &at_r = at_end[k_peak + 1];
+        const bool positive = !(ends[k_peak - 1] < S(0)), negative = !(ends[k_peak + 1] > S(0));
+        if ((positive && !(at_l.near && at_r.near)) || (negative && !(at_l.across && at_r.across))) {
+            for (int i = k_peak; i + 1 < n; ++i) ends[i] = ends[i + 1], at_end[i] = at_end[i + 1];
+            --n;
+            merged = k_peak - 1;
+        } else {
+            at_end[k_peak] = probe(ends[k_peak]);
+        }
+    }
     // A root vp without a cruise, or with the short cruise (D - d) / vp that absorbs its
     // residual where that is not negative (the side of the root with D - d of vp's sign).
     const auto consider_root = [&](S vp, const Summary& s) {
@@ -553,6 +577,10 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         const S a = ends[i], b = ends[i + 1];
         const Probe &pa = at_end[i], &pb = at_end[i + 1];
         if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
+        if (i == merged) {  // the span across the peak: a root where its ends' signs differ
+            if (pa.near && pb.across) root(a, b, pa, pb);
+            continue;
+        }
         const S mid = a + fx::divide_by(S(b - a), 2);
         const bool rising_t = mid < m1 ? false : (mid < peak ? true : !(mid < m2));
         const bool positive = mid > S(0);
