@@ -91,6 +91,20 @@ S kink_jump() {
     return S::from_raw(1 << 12);
 }
 
+// How far d(vp) may stray from monotone on a piece where it increases: in
+// fixed point the jumps at the switches (kink_jump), in floating point the
+// last bits.
+template <typename S>
+S monotone_margin() {
+    if constexpr (fx::kIsFixed<S>) {
+        return kink_jump<S>();
+    } else if constexpr (sizeof(S) <= 4) {
+        return S(1e-4f);
+    } else {
+        return S(1e-9);
+    }
+}
+
 // What the rounding of a fixed-point minimum time adds to the exact one:
 // each of the up to four ramps rounded up by less than 1 LSB (so that
 // |jerk| <= jmax), the plateaus' and the cruise's quotients. (Beside a kink
@@ -458,13 +472,6 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
-    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
-    const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
-    const Probe at_vmax = detail::distance_probe(up, l.vmax, d, l.jmax);
-    if (!(up.distance > d)) consider(l.vmax, at_vmax.payload, fx::divide(S(d - up.distance), l.vmax));
-    const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
-    const Probe at_vmin = detail::distance_probe(down, l.vmin, d, l.jmax);
-    if (!(down.distance < d)) consider(l.vmin, at_vmin.payload, fx::divide(S(d - down.distance), l.vmin));
     // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
     const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
     const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax);
@@ -493,10 +500,26 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         return detail::distance_probe(detail::shape(starts, x0, xf, vp), vp, d, l.jmax);
     };
     Probe at_end[6];
-    at_end[0] = at_vmin;
     for (int i = 1; i + 1 < n; ++i)
         if (i != k_peak) at_end[i] = probe(ends[i]);
-    at_end[n - 1] = at_vmax;
+    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax). The
+    // outer pieces [vmin, e1] (vp <= 0, t falling) and [e, vmax] (vp >= 0, t rising), where
+    // they are pieces of their own, have d increasing: with d(e1) below D (d(e) above it)
+    // by more than d's rounding, d(vmin) < D (d(vmax) > D), so that the limit has no cruise
+    // and the piece no root: the limit is not probed.
+    const S margin = detail::monotone_margin<S>();
+    const bool skip_vmin = n > 2 && !(ends[1] > m1) && !(ends[1] > S(0)) && at_end[1].value < S(-margin);
+    const bool skip_vmax = n > 2 && !(ends[n - 2] < m2) && !(ends[n - 2] < S(0)) && at_end[n - 2].value > margin;
+    if (!skip_vmax) {
+        const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
+        at_end[n - 1] = detail::distance_probe(up, l.vmax, d, l.jmax);
+        if (!(up.distance > d)) consider(l.vmax, at_end[n - 1].payload, fx::divide(S(d - up.distance), l.vmax));
+    }
+    if (!skip_vmin) {
+        const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
+        at_end[0] = detail::distance_probe(down, l.vmin, d, l.jmax);
+        if (!(down.distance < d)) consider(l.vmin, at_end[0].payload, fx::divide(S(d - down.distance), l.vmin));
+    }
     // Across the peak t rises, then falls; where vp keeps one sign over the span [L, R] of
     // the peak's neighbours, d increases and then is concave there (vp > 0), or is convex and
     // then increases (vp < 0). Such a span has one upward crossing at most, and then exactly
@@ -577,6 +600,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         const S a = ends[i], b = ends[i + 1];
         const Probe &pa = at_end[i], &pb = at_end[i + 1];
         if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
+        if ((i == 0 && skip_vmin) || (i + 2 == n && skip_vmax)) continue;  // no root (above)
         if (i == merged) {  // the span across the peak: a root where its ends' signs differ
             if (pa.near && pb.across) root(a, b, pa, pb);
             continue;
