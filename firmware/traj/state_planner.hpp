@@ -689,6 +689,8 @@ struct DurationResidual {
     }
 };
 
+constexpr int kNewtonFirst = 5;  // Newton steps of root_from before the half's end is probed
+
 // The root of r from `start` (feasible, probe at_start) toward `end`: r
 // increases on the feasible points, so a root lies toward larger vp when
 // r(start) < 0; `lower`/`upper` are the ends of the half of [vmin, vmax]
@@ -705,32 +707,37 @@ bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& 
     const S end = negative ? upper : lower;
     if (end == start) return false;
     const auto probe = [&](S vp) { return r.at(vp, negative); };
-    // A Newton step from the start first. Landing across the root, or beyond the edge of
-    // feasibility (the feasible points are one interval holding the start, so the edge and
-    // any root on this side lie before it), it brackets the root without probing the end;
-    // landing short, it is the nearer start.
+    // Newton steps from the start first (at most kNewtonFirst). Landing across the root, or
+    // beyond the edge of feasibility (the feasible points are one interval holding the start,
+    // so the edge and any root on this side lie before it), a step brackets the root without
+    // probing the end; landing short, it is the nearer start, and a step that rounds to
+    // nothing there is the root (as in bracketed_root).
     S from = start;
     Probe<S, Shape<S>> at_from = at_start;
-    if (at_start.newton) {
-        S target = start;
+    for (int k = 0; k < kNewtonFirst && at_from.newton; ++k) {
+        S target = from, step = S(0);
         bool inside = false;
         {
             const QuietFlags quiet;
-            target = start - fx::divide(at_start.value, at_start.slope);
-            inside = quiet.clean() && (start < end ? (target > start && target < end) : (target < start && target > end));
-        }
-        if (inside) {
-            const Probe<S, Shape<S>> at_target = probe(target);
-            if (at_target.across && at_target.value == S(0)) {
-                out = {target, true, at_target.payload};
+            step = fx::divide(at_from.value, at_from.slope);
+            target = from - step;
+            inside = quiet.clean() && (from < end ? (target > from && target < end) : (target < from && target > end));
+            if (quiet.clean() && !(magnitude(step) > root_resolution<S>())) {
+                out = {from, true, at_from.payload};
                 return true;
             }
-            if (!at_target.near) {
-                out = bracketed_root(start, target, at_start, at_target, probe);
-                return out.found;
-            }
-            from = target, at_from = at_target;
         }
+        if (!inside) break;
+        const Probe<S, Shape<S>> at_target = probe(target);
+        if (at_target.across && at_target.value == S(0)) {
+            out = {target, true, at_target.payload};
+            return true;
+        }
+        if (!at_target.near) {
+            out = bracketed_root(from, target, at_from, at_target, probe);
+            return out.found;
+        }
+        from = target, at_from = at_target;
     }
     const Probe<S, Shape<S>> at_end = r.at(end, negative);
     if (at_end.near) return false;  // feasible, r of the same sign: r increases, no root between
