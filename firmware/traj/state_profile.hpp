@@ -286,7 +286,6 @@ private:
     JerkSegment<S> seg_[kStretches];
     KinState<S> from_[kStretches];
     KinState<S> a_end_[3];  // A's stretches' ends by advance(), before their knots (clamp_to's ranges)
-    bool a_ends_kept_ = false;
     S begin_[kStretches] = {};
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
@@ -304,6 +303,7 @@ private:
     mutable uint8_t cursor_ = 1;  // at_tick: 1 + the stretch of the last tick sampled
     uint8_t clamp_v_ = 0, clamp_a_ = 0;  // at_tick: the stretches whose v, a samples are clamped
     bool open_ = false, clamp_ = false;
+    bool a_ends_kept_ = false;  // a_end_ holds A's ends (not after map())
     JerkLimits<S> lim_;
 };
 
