@@ -525,9 +525,10 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     // then increases (vp < 0). Such a span has one upward crossing at most, and then exactly
     // where its ends' signs differ, unless both ends lie below D (vp > 0) or both at or
     // above it (vp < 0), where a crossing pair may hide: only then is the peak probed;
-    // otherwise [L, R] is searched as one piece (`merged`).
+    // otherwise [L, R] is searched as one piece (`merged`). (A peak clamped to m2 has t
+    // rising on both sides: it is always probed.)
     int merged = -1;
-    if (k_peak > 0) {
+    if (k_peak > 0 && peak < m2) {
         const Probe &at_l = at_end[k_peak - 1], &at_r = at_end[k_peak + 1];
         const bool positive = !(ends[k_peak - 1] < S(0)), negative = !(ends[k_peak + 1] > S(0));
         if ((positive && !(at_l.near && at_r.near)) || (negative && !(at_l.across && at_r.across))) {
@@ -537,6 +538,8 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         } else {
             at_end[k_peak] = probe(ends[k_peak]);
         }
+    } else if (k_peak > 0) {
+        at_end[k_peak] = probe(ends[k_peak]);
     }
     // A root vp without a cruise, or with the short cruise (D - d) / vp that absorbs its
     // residual where that is not negative (the side of the root with D - d of vp's sign).
