@@ -91,6 +91,20 @@ S kink_jump() {
     return S::from_raw(1 << 12);
 }
 
+// How far d(vp) may stray from monotone on a piece where it increases: in
+// fixed point the jumps at the switches (kink_jump), in floating point the
+// last bits.
+template <typename S>
+S monotone_margin() {
+    if constexpr (fx::kIsFixed<S>) {
+        return kink_jump<S>();
+    } else if constexpr (sizeof(S) <= 4) {
+        return S(1e-4f);
+    } else {
+        return S(1e-9);
+    }
+}
+
 // What the rounding of a fixed-point minimum time adds to the exact one:
 // each of the up to four ramps rounded up by less than 1 LSB (so that
 // |jerk| <= jmax), the plateaus' and the cruise's quotients. (Beside a kink
@@ -122,7 +136,8 @@ struct ShapeStarts {
 
 template <typename S>
 ShapeStarts<S> shape_starts(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l) {
-    return {change_start(x0.v, x0.a, l.amax, l.amin, l.jmax), change_start(S(-xf.v), xf.a, l.amax, l.amin, l.jmax)};
+    const ChangeLimits<S> k = change_limits(l.amax, l.amin, l.jmax);
+    return {change_start(x0.v, x0.a, k, l.jmax), change_start(S(-xf.v), xf.a, k, l.jmax)};
 }
 
 template <typename S>
@@ -421,6 +436,10 @@ struct StateTiming {
     S vp{0};
     S cruise{0};  // seconds at vp
     detail::ShapeSummary<S> shape;  // of the changes at vp (plan_state_duration starts from it)
+    // The changes' starts of this move (x0, xf, limits), shared by every later plan of
+    // it (each plan_state_duration of a blocked move's ends, the own profile): two
+    // ChangeStarts are ~1,800 instructions on the M3.
+    detail::ShapeStarts<S> starts;
 };
 
 // Candidates: a cruise at vmax (vmin) where d(vp) leaves a distance of the
@@ -448,17 +467,11 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     bool found = false;
     StateTiming<S> best;
     const auto consider = [&](S vp, const Summary& s, S cruise) {
-        if (!found || s.time + cruise < best.duration) best = {s.time + cruise, vp, cruise, s};
+        if (!found || s.time + cruise < best.duration)
+            best.duration = s.time + cruise, best.vp = vp, best.cruise = cruise, best.shape = s;
         found = true;
     };
     const detail::ShapeStarts<S> starts = detail::shape_starts(x0, xf, l);
-    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax).
-    const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
-    const Probe at_vmax = detail::distance_probe(up, l.vmax, d, l.jmax);
-    if (!(up.distance > d)) consider(l.vmax, at_vmax.payload, fx::divide(S(d - up.distance), l.vmax));
-    const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
-    const Probe at_vmin = detail::distance_probe(down, l.vmin, d, l.jmax);
-    if (!(down.distance < d)) consider(l.vmin, at_vmin.payload, fx::divide(S(d - down.distance), l.vmin));
     // The pieces of d(vp): their ends vmin, m1, the peak of t, m2 and 0 (see the top), vmax.
     const S sa = detail::switch_a(starts), sb = detail::switch_b(starts);
     const S m1 = detail::clamp_to(sa < sb ? sa : sb, l.vmin, l.vmax);
@@ -469,12 +482,17 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     ends[n++] = l.vmin;
     bool zero_placed = false;
     const S inner[3] = {m1, peak, m2};
-    for (const S v : inner) {
+    int k_peak = 0;  // the peak's index among the ends, 0 if it is none of them
+    for (int j = 0; j < 3; ++j) {
+        const S v = inner[j];
         if (!zero_placed && !(v < S(0))) {
             if (S(0) > ends[n - 1]) ends[n++] = S(0);
             zero_placed = true;
         }
-        if (v > ends[n - 1] && v < l.vmax) ends[n++] = v;
+        if (v > ends[n - 1] && v < l.vmax) {
+            if (j == 1) k_peak = n;
+            ends[n++] = v;
+        }
     }
     if (!zero_placed && S(0) > ends[n - 1]) ends[n++] = S(0);
     ends[n++] = l.vmax;
@@ -482,9 +500,47 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         return detail::distance_probe(detail::shape(starts, x0, xf, vp), vp, d, l.jmax);
     };
     Probe at_end[6];
-    at_end[0] = at_vmin;
-    for (int i = 1; i + 1 < n; ++i) at_end[i] = probe(ends[i]);
-    at_end[n - 1] = at_vmax;
+    for (int i = 1; i + 1 < n; ++i)
+        if (i != k_peak) at_end[i] = probe(ends[i]);
+    // Cruise at a velocity limit; their shapes are also the search's ends (vmin, vmax). The
+    // outer pieces [vmin, e1] (vp <= 0, t falling) and [e, vmax] (vp >= 0, t rising), where
+    // they are pieces of their own, have d increasing: with d(e1) below D (d(e) above it)
+    // by more than d's rounding, d(vmin) < D (d(vmax) > D), so that the limit has no cruise
+    // and the piece no root: the limit is not probed.
+    const S margin = detail::monotone_margin<S>();
+    const bool skip_vmin = n > 2 && !(ends[1] > m1) && !(ends[1] > S(0)) && at_end[1].value < S(-margin);
+    const bool skip_vmax = n > 2 && !(ends[n - 2] < m2) && !(ends[n - 2] < S(0)) && at_end[n - 2].value > margin;
+    if (!skip_vmax) {
+        const detail::Shape<S> up = detail::shape(starts, x0, xf, l.vmax);
+        at_end[n - 1] = detail::distance_probe(up, l.vmax, d, l.jmax);
+        if (!(up.distance > d)) consider(l.vmax, at_end[n - 1].payload, fx::divide(S(d - up.distance), l.vmax));
+    }
+    if (!skip_vmin) {
+        const detail::Shape<S> down = detail::shape(starts, x0, xf, l.vmin);
+        at_end[0] = detail::distance_probe(down, l.vmin, d, l.jmax);
+        if (!(down.distance < d)) consider(l.vmin, at_end[0].payload, fx::divide(S(d - down.distance), l.vmin));
+    }
+    // Across the peak t rises, then falls; where vp keeps one sign over the span [L, R] of
+    // the peak's neighbours, d increases and then is concave there (vp > 0), or is convex and
+    // then increases (vp < 0). Such a span has one upward crossing at most, and then exactly
+    // where its ends' signs differ, unless both ends lie below D (vp > 0) or both at or
+    // above it (vp < 0), where a crossing pair may hide: only then is the peak probed;
+    // otherwise [L, R] is searched as one piece (`merged`). (A peak clamped to m2 has t
+    // rising on both sides: it is always probed.)
+    int merged = -1;
+    if (k_peak > 0 && peak < m2) {
+        const Probe &at_l = at_end[k_peak - 1], &at_r = at_end[k_peak + 1];
+        const bool positive = !(ends[k_peak - 1] < S(0)), negative = !(ends[k_peak + 1] > S(0));
+        if ((positive && !(at_l.near && at_r.near)) || (negative && !(at_l.across && at_r.across))) {
+            for (int i = k_peak; i + 1 < n; ++i) ends[i] = ends[i + 1], at_end[i] = at_end[i + 1];
+            --n;
+            merged = k_peak - 1;
+        } else {
+            at_end[k_peak] = probe(ends[k_peak]);
+        }
+    } else if (k_peak > 0) {
+        at_end[k_peak] = probe(ends[k_peak]);
+    }
     // A root vp without a cruise, or with the short cruise (D - d) / vp that absorbs its
     // residual where that is not negative (the side of the root with D - d of vp's sign).
     const auto consider_root = [&](S vp, const Summary& s) {
@@ -547,6 +603,11 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
         const S a = ends[i], b = ends[i + 1];
         const Probe &pa = at_end[i], &pb = at_end[i + 1];
         if (i > 0 && pa.value == S(0)) consider(a, pa.payload, S(0));
+        if ((i == 0 && skip_vmin) || (i + 2 == n && skip_vmax)) continue;  // no root (above)
+        if (i == merged) {  // the span across the peak: a root where its ends' signs differ
+            if (pa.near && pb.across) root(a, b, pa, pb);
+            continue;
+        }
         const S mid = a + fx::divide_by(S(b - a), 2);
         const bool rising_t = mid < m1 ? false : (mid < peak ? true : !(mid < m2));
         const bool positive = mid > S(0);
@@ -571,6 +632,7 @@ TrajError plan_state_min_time(const KinState<S>& x0, const KinState<S>& xf, cons
     }
     if (!found) return TrajError::kInfeasible;
     out = best;
+    out.starts = starts;
     return TrajError::kOk;
 }
 
@@ -630,6 +692,8 @@ struct DurationResidual {
     }
 };
 
+constexpr int kNewtonFirst = 5;  // Newton steps of root_from before the half's end is probed
+
 // The root of r from `start` (feasible, probe at_start) toward `end`: r
 // increases on the feasible points, so a root lies toward larger vp when
 // r(start) < 0; `lower`/`upper` are the ends of the half of [vmin, vmax]
@@ -645,13 +709,46 @@ bool root_from(const DurationResidual<S>& r, S start, const Probe<S, Shape<S>>& 
     const bool negative = at_start.value < S(0);
     const S end = negative ? upper : lower;
     if (end == start) return false;
+    const auto probe = [&](S vp) { return r.at(vp, negative); };
+    // Newton steps from the start first (at most kNewtonFirst). Landing across the root, or
+    // beyond the edge of feasibility (the feasible points are one interval holding the start,
+    // so the edge and any root on this side lie before it), a step brackets the root without
+    // probing the end; landing short, it is the nearer start, and a step that rounds to
+    // nothing there is the root (as in bracketed_root).
+    S from = start;
+    Probe<S, Shape<S>> at_from = at_start;
+    for (int k = 0; k < kNewtonFirst && at_from.newton; ++k) {
+        S target = from, step = S(0);
+        bool inside = false;
+        {
+            const QuietFlags quiet;
+            step = fx::divide(at_from.value, at_from.slope);
+            target = from - step;
+            inside = quiet.clean() && (from < end ? (target > from && target < end) : (target < from && target > end));
+            if (quiet.clean() && !(magnitude(step) > root_resolution<S>())) {
+                out = {from, true, at_from.payload};
+                return true;
+            }
+        }
+        if (!inside) break;
+        const Probe<S, Shape<S>> at_target = probe(target);
+        if (at_target.across && at_target.value == S(0)) {
+            out = {target, true, at_target.payload};
+            return true;
+        }
+        if (!at_target.near) {
+            out = bracketed_root(from, target, at_from, at_target, probe);
+            return out.found;
+        }
+        from = target, at_from = at_target;
+    }
     const Probe<S, Shape<S>> at_end = r.at(end, negative);
     if (at_end.near) return false;  // feasible, r of the same sign: r increases, no root between
     if (at_end.across && at_end.value == S(0)) {
         out = {end, true, at_end.payload};
         return true;
     }
-    out = bracketed_root(start, end, at_start, at_end, [&](S vp) { return r.at(vp, negative); });
+    out = bracketed_root(from, end, at_from, at_end, probe);
     return out.found;
 }
 
@@ -673,7 +770,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
     if (duration < min_time.duration) return TrajError::kInfeasible;
     using Residual = detail::DurationResidual<S>;
-    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, detail::shape_starts(x0, xf, l)};
+    const Residual r{x0, xf, l, S(xf.p - x0.p), duration, min_time.starts};
     const S opt = min_time.vp;
     // r and its slope at the optimum from the minimum time's summary of its shape (its
     // payload, the shape itself, is computed only if the optimum is the root).
@@ -703,9 +800,7 @@ TrajError plan_state_duration(const KinState<S>& x0, const KinState<S>& xf, cons
     // Every root returned is feasible (a converged step on the residual, or the search's near side).
     const detail::Shape<S>& s = root.payload;
     if (s.time > duration) return TrajError::kInfeasible;
-    StateProfile<S> p;
-    p.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
-    out = p;
+    out.configure(x0, s.a, root.x, duration - s.time, s.b_rev, xf, l.jmax);
     return TrajError::kOk;
 }
 
@@ -714,10 +809,8 @@ template <typename S>
 TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, const JerkLimits<S>& l,
                                  const StateTiming<S>& min_time, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, xf, l); e != TrajError::kOk) return e;
-    const detail::Shape<S> s = detail::shape(detail::shape_starts(x0, xf, l), x0, xf, min_time.vp);
-    StateProfile<S> p;
-    p.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
-    out = p;
+    const detail::Shape<S> s = detail::shape(min_time.starts, x0, xf, min_time.vp);
+    out.configure(x0, s.a, min_time.vp, min_time.cruise, s.b_rev, xf, l.jmax);
     return TrajError::kOk;
 }
 
@@ -726,9 +819,7 @@ TrajError plan_state_min_profile(const KinState<S>& x0, const KinState<S>& xf, c
 template <typename S>
 TrajError plan_state_velocity(const KinState<S>& x0, S v, const JerkLimits<S>& l, StateProfile<S>& out) {
     if (const TrajError e = detail::check_states(x0, KinState<S>{S(0), v, S(0)}, l); e != TrajError::kOk) return e;
-    StateProfile<S> p;
-    p.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), v, l.jmax);
-    out = p;
+    out.configure_open(x0, velocity_change(x0.v, x0.a, v, l.amax, l.amin, l.jmax), v, l.jmax);
     return TrajError::kOk;
 }
 

@@ -31,8 +31,12 @@ public:
 
     // A from `start`, then tc seconds at vp, then B (given time-reversed, as
     // the change from (-vf, af) to (-vp, 0)) into `target`.
+    // Configuring anew keeps nothing of a former profile that sampling reads
+    // before sample_in and clamp_to set it (the planner configures its output in
+    // place: a copy of the ~660 bytes cost ~500 instructions a joint on the M3).
     void configure(const KinState<S>& start, const VelocityChange<S>& a, S vp, S tc,
                    const VelocityChange<S>& b_reversed, const KinState<S>& target, S jmax) {
+        unclamp();
         open_ = false;
         target_ = target;
         vp_ = vp;
@@ -55,6 +59,7 @@ public:
 
     // A from `start` to velocity vp (exactly, after A), then vp for ever.
     void configure_open(const KinState<S>& start, const VelocityChange<S>& a, S vp, S jmax) {
+        unclamp();
         open_ = true;
         const KinState<S> x = begin_with(start, a, jmax);
         vp_ = vp;
@@ -77,6 +82,7 @@ public:
         }
         f(start_, S(0), y, jy);
         start_ = y;
+        a_ends_kept_ = false;  // clamp_to integrates the mapped stretches
         f(KinState<S>{cruise_to_, S(0), S(0)}, S(0), y, jy);
         cruise_to_ = y.p;
         vp_ = from_[kCruise].v;
@@ -93,7 +99,11 @@ public:
         clamp_v_ = clamp_a_ = 0;
         for (int i = 0; i < kStretches; ++i) {
             const KinState<S>& x = from_[i];
-            const KinState<S> y = advance(x, seg_[i].j, seg_[i].t);
+            // The end as advance() gives it: A's kept from begin_with(); the cruise's is its
+            // start (jerk 0 from a = 0: exactly); B's integrated here.
+            const KinState<S> y = i < 3 && a_ends_kept_ ? a_end_[i]
+                                  : i == kCruise     ? x
+                                                     : advance(x, seg_[i].j, seg_[i].t);
             // Monotone between x and y unless a changes sign inside (an extremum of v there).
             const bool v_turns = (x.a < S(0) && y.a > S(0)) || (x.a > S(0) && y.a < S(0));
             if (v_turns || near_limit(x.v, y.v, l.vmin, l.vmax)) clamp_v_ |= static_cast<uint8_t>(1u << i);
@@ -202,6 +212,11 @@ public:
     }
 
 private:
+    void unclamp() {
+        clamp_ = false;
+        clamp_v_ = clamp_a_ = 0;
+    }
+
     // Change A's stretches from `start`, integrated forward; the state after them.
     KinState<S> begin_with(const KinState<S>& start, const VelocityChange<S>& a, S jmax) {
         start_ = start;
@@ -210,8 +225,10 @@ private:
             seg_[i] = {a.seg[i].t, knot_jerk(a, i, x.a, jmax)};
             from_[i] = x;
             x = advance(x, seg_[i].j, seg_[i].t);  // after_stretch() with its jerk computed once
+            a_end_[i] = x;
             x.a = a.knot[i];
         }
+        a_ends_kept_ = true;
         return x;
     }
 
@@ -268,6 +285,7 @@ private:
 
     JerkSegment<S> seg_[kStretches];
     KinState<S> from_[kStretches];
+    KinState<S> a_end_[3];  // A's stretches' ends by advance(), before their knots (clamp_to's ranges)
     S begin_[kStretches] = {};
     KinState<S> start_, target_;
     S vp_{0}, cruise_to_{0}, end_{0};
@@ -285,6 +303,7 @@ private:
     mutable uint8_t cursor_ = 1;  // at_tick: 1 + the stretch of the last tick sampled
     uint8_t clamp_v_ = 0, clamp_a_ = 0;  // at_tick: the stretches whose v, a samples are clamped
     bool open_ = false, clamp_ = false;
+    bool a_ends_kept_ = false;  // a_end_ holds A's ends (not after map())
     JerkLimits<S> lim_;
 };
 
