@@ -62,11 +62,17 @@ assert (b["sensor_bytes"], b["actuator_bytes"], b["telemetry_bytes"]) == (33 + 1
 assert b["to_host_bytes_per_tick"] == 31 + 82 and abs(b["capacity_bytes_per_tick"] - 3000.0) < 1e-9, b
 assert b["baud_needed"] == 113 * 10 * 100 and b["max_rate_hz"] == 3000000 // 10 // 113, b
 # The plant moved under the firmware torques (q1 starts at 0, the move goes to pi/2; a fault on a
-# loaded machine may stop it anywhere).
-assert abs(float(hil[-1]["q1"])) > 0.05, hil[-1]["q1"]
-print("100 ticks, %d answered, round trip p50 %.1f ms p99 %.1f ms, firmware %d periods, %d without a new sample" %
+# loaded machine may stop it anywhere). Without -icount QEMU keeps host time, so on a loaded
+# machine a tick can overrun its period even at SCHED_FIFO (CI saw one at the first tick, TCG still
+# translating): then the firmware must have counted it and stopped on its deadline monitor.
+late = fw["ticks_late"] + fw["periods_missed"]
+if late == 0:
+    assert abs(float(hil[-1]["q1"])) > 0.05, hil[-1]["q1"]
+else:
+    assert "deadline" in t["faults_seen"], (late, t["faults_seen"])
+print("100 ticks, %d answered, round trip p50 %.1f ms p99 %.1f ms, firmware %d periods, %d without a new sample%s" %
       (rx["actuator"] - rx["stale"], t["round_trip"]["p50_us"] / 1e3, t["round_trip"]["p99_us"] / 1e3,
-       fw["periods"], fw["samples_missing"]))' "$tmp/hil"
+       fw["periods"], fw["samples_missing"], ", %d late: deadline stop" % late if late else ""))' "$tmp/hil"
 else
     fail "rrr3 s-curve hil: exit $rc" "$(cat "$tmp/out" "$tmp/err")"
 fi
