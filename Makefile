@@ -531,22 +531,16 @@ bench-target: $(TAUQ) $(BENCH_ELFS) $(CONTROL_ELFS) $(NETDUINO2_ELFS)
 		--images $(BUILD)/target --size $(ARM_SIZE) --robots "$(BENCH_ROBOTS)" --out $(BENCH_TARGET_JSON)
 
 # Cost on the M3 of the planner from any state (docs/trajectories.md): 7-joint
-# plans of test_traj_state's random set and sampling, instructions under -icount.
+# plans of test_traj_state's random set and sampling, instructions under -icount;
+# and the floor, the rest-to-rest plan and the planner's primitives, in an image
+# of its own (their instantiations would move -Os's inlining in the plan's).
 TRAJ_BENCH_ELF := $(TARGET_BENCH_DIR)/tauq-traj-bench.elf
-$(TARGET_BENCH_DIR)/traj_bench_main.o: tests/target/traj_bench_main.cpp $(GENERATED) | $(DEPS_STAMP)
-	@mkdir -p $(@D)
-	$(ARM_CXX) $(ARM_CXXFLAGS) -Itests -MMD -MP -c $< -o $@
-$(TRAJ_BENCH_ELF): $(TARGET_BENCH_DIR)/traj_bench_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
-		hal/mps2-an385/linker.ld
-	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
-# The floor: the rest-to-rest plan and the planner's primitives, a separate image
-# (their instantiations would move -Os's inlining in the plan's).
 TRAJ_FLOOR_ELF := $(TARGET_BENCH_DIR)/tauq-traj-floor.elf
-$(TARGET_BENCH_DIR)/traj_floor_main.o: tests/target/traj_floor_main.cpp $(GENERATED) | $(DEPS_STAMP)
+$(TARGET_BENCH_DIR)/traj_%_main.o: tests/target/traj_%_main.cpp $(GENERATED) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CXX) $(ARM_CXXFLAGS) -Itests -MMD -MP -c $< -o $@
-$(TRAJ_FLOOR_ELF): $(TARGET_BENCH_DIR)/traj_floor_main.o $(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) \
-		hal/mps2-an385/linker.ld
+$(TARGET_BENCH_DIR)/tauq-traj-%.elf: $(TARGET_BENCH_DIR)/traj_%_main.o \
+		$(call obj,$(TARGET_DIR),firmware/app/text_out.cpp $(HAL_MPS2_SRC)) hal/mps2-an385/linker.ld
 	$(ARM_CXX) $(ARM_LDFLAGS) $(filter %.o,$^) -o $@
 bench-traj-target: $(TRAJ_BENCH_ELF) $(TRAJ_FLOOR_ELF)
 	@tests/target/bench_traj.sh $(TRAJ_BENCH_ELF) $(TRAJ_FLOOR_ELF)
