@@ -93,15 +93,13 @@ S kink_jump() {
 
 // How far d(vp) may stray from monotone on a piece where it increases: in
 // fixed point the jumps at the switches (kink_jump), in floating point the
-// last bits.
+// last bits (residual_tolerance).
 template <typename S>
 S monotone_margin() {
     if constexpr (fx::kIsFixed<S>) {
         return kink_jump<S>();
-    } else if constexpr (sizeof(S) <= 4) {
-        return S(1e-4f);
     } else {
-        return S(1e-9);
+        return residual_tolerance<S>();
     }
 }
 
